@@ -1,0 +1,67 @@
+#include "core/polygon.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace fdem {
+
+PolygonProperties polygon_properties(const Polygon& poly) {
+  if (poly.size() < 3) throw std::invalid_argument("polygon_properties: fewer than 3 vertices");
+  // Shoelace sums about the first vertex, which keeps round-off small for grains far
+  // from the origin (world coordinates of a packing).
+  const Vec2 o = poly.front();
+  double a2 = 0.0, cx6 = 0.0, cy6 = 0.0, jxx12 = 0.0, jyy12 = 0.0;
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p = poly[i] - o;
+    const Vec2 q = poly[(i + 1) % n] - o;
+    const double cr = p.x() * q.y() - q.x() * p.y();
+    a2 += cr;
+    cx6 += (p.x() + q.x()) * cr;
+    cy6 += (p.y() + q.y()) * cr;
+    jyy12 += (p.x() * p.x() + p.x() * q.x() + q.x() * q.x()) * cr;  // ∫x² dA
+    jxx12 += (p.y() * p.y() + p.y() * q.y() + q.y() * q.y()) * cr;  // ∫y² dA
+  }
+  PolygonProperties r;
+  r.area = 0.5 * a2;
+  if (r.area == 0.0) throw std::invalid_argument("polygon_properties: zero area");
+  const Vec2 c_rel(cx6 / (3.0 * a2), cy6 / (3.0 * a2));
+  r.centroid = o + c_rel;
+  const double j_origin = (jxx12 + jyy12) / 12.0;  // about o
+  r.polar_moment_centroid = j_origin - r.area * c_rel.squaredNorm();
+  return r;
+}
+
+RigidBodyProperties prism_properties(const PolygonProperties& props, double thickness,
+                                     double density) {
+  if (!(thickness > 0.0) || !(density > 0.0))
+    throw std::invalid_argument("prism_properties: thickness and density must be > 0");
+  const double a = std::abs(props.area);
+  return {a * thickness * density, std::abs(props.polar_moment_centroid) * thickness * density};
+}
+
+namespace {
+double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const double d1 = orient(c, d, a), d2 = orient(c, d, b);
+  const double d3 = orient(a, b, c), d4 = orient(a, b, d);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 &&
+         d4 != 0;
+}
+}  // namespace
+
+bool polygon_is_simple(const Polygon& poly) {
+  const std::size_t n = poly.size();
+  if (n < 3) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
+      if (segments_cross(poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n])) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace fdem

@@ -1,0 +1,30 @@
+#pragma once
+// Exact properties of a simple polygon (closed implicitly: last vertex joins the first).
+#include <Eigen/Core>
+#include <vector>
+
+namespace fdem {
+
+using Vec2 = Eigen::Vector2d;
+using Polygon = std::vector<Vec2>;
+
+struct PolygonProperties {
+  double area = 0.0;       // signed area > 0 for counter-clockwise vertices
+  Vec2 centroid{0.0, 0.0}; // area centroid
+  double polar_moment_centroid = 0.0;  // ∫(x²+y²) dA about the centroid (m^4)
+};
+
+PolygonProperties polygon_properties(const Polygon& poly);
+
+// Mass and moment of inertia about z through the centroid for a prism of thickness t.
+struct RigidBodyProperties {
+  double mass = 0.0;
+  double inertia_zz = 0.0;
+};
+RigidBodyProperties prism_properties(const PolygonProperties& props, double thickness,
+                                     double density);
+
+// True if no two non-adjacent edges intersect (O(n²), fine for 128-point contours).
+bool polygon_is_simple(const Polygon& poly);
+
+}  // namespace fdem
