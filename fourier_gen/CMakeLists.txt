@@ -1,0 +1,17 @@
+# fdem_gen: the generator library (shape, ODEC, Voronoi packing, I/O).
+# fourier_gen: a thin CLI over it; each subcommand lives in its own cli_<name>.cpp.
+file(GLOB FDEM_GEN_ALL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(FDEM_GEN_LIB_SOURCES ${FDEM_GEN_ALL})
+list(FILTER FDEM_GEN_LIB_SOURCES EXCLUDE REGEX "/(cli_[^/]*|main)\\.cpp$")
+set(FDEM_GEN_CLI_SOURCES ${FDEM_GEN_ALL})
+list(FILTER FDEM_GEN_CLI_SOURCES INCLUDE REGEX "/(cli_[^/]*|main)\\.cpp$")
+
+add_library(fdem_gen STATIC ${FDEM_GEN_LIB_SOURCES})
+target_include_directories(fdem_gen PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fdem_gen PUBLIC fdem_core CGAL::CGAL ${VTK_LIBRARIES})
+target_compile_definitions(fdem_gen PUBLIC FDEM_VERSION="${FDEM_VERSION_STRING}")
+target_compile_options(fdem_gen PRIVATE -Wall -Wextra)
+vtk_module_autoinit(TARGETS fdem_gen MODULES ${VTK_LIBRARIES})
+
+add_executable(fourier_gen ${FDEM_GEN_CLI_SOURCES})
+target_link_libraries(fourier_gen PRIVATE fdem_gen CLI11::CLI11)
