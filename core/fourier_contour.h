@@ -31,7 +31,7 @@ RadiusMinimum min_normalised_radius(const GrainShape& g, int samples = 4096);
 
 // N contour points at θ_i = 2π i/N, scaled by r0, counter-clockwise, about the polar
 // centre (NOT re-centred). Throws std::invalid_argument naming the value and angle if
-// r(θ) <= 0 anywhere on the fine grid or the polygon is not simple.
+// r(θ) <= 0 anywhere on the fine grid (the polygon is then simple: star-shaped).
 Polygon grain_contour_polar(const GrainShape& g, double r0, int n_points = 128);
 
 // Same, translated so that the origin is the area centroid (the form written to files).

@@ -1,6 +1,7 @@
 #include "core/polygon.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace fdem {
@@ -10,7 +11,7 @@ PolygonProperties polygon_properties(const Polygon& poly) {
   // Shoelace sums about the first vertex, which keeps round-off small for grains far
   // from the origin (world coordinates of a packing).
   const Vec2 o = poly.front();
-  double a2 = 0.0, cx6 = 0.0, cy6 = 0.0, jxx12 = 0.0, jyy12 = 0.0;
+  double a2 = 0.0, cx6 = 0.0, cy6 = 0.0, jxx12 = 0.0, jyy12 = 0.0, jxy24 = 0.0;
   const std::size_t n = poly.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 p = poly[i] - o;
@@ -21,14 +22,18 @@ PolygonProperties polygon_properties(const Polygon& poly) {
     cy6 += (p.y() + q.y()) * cr;
     jyy12 += (p.x() * p.x() + p.x() * q.x() + q.x() * q.x()) * cr;  // ∫x² dA
     jxx12 += (p.y() * p.y() + p.y() * q.y() + q.y() * q.y()) * cr;  // ∫y² dA
+    jxy24 += (p.x() * q.y() + 2 * p.x() * p.y() + 2 * q.x() * q.y() + q.x() * p.y()) * cr;  // ∫xy dA
   }
   PolygonProperties r;
   r.area = 0.5 * a2;
   if (r.area == 0.0) throw std::invalid_argument("polygon_properties: zero area");
   const Vec2 c_rel(cx6 / (3.0 * a2), cy6 / (3.0 * a2));
   r.centroid = o + c_rel;
-  const double j_origin = (jxx12 + jyy12) / 12.0;  // about o
-  r.polar_moment_centroid = j_origin - r.area * c_rel.squaredNorm();
+  // Parallel-axis shift from o to the centroid.
+  r.sxx = jyy12 / 12.0 - r.area * c_rel.x() * c_rel.x();
+  r.syy = jxx12 / 12.0 - r.area * c_rel.y() * c_rel.y();
+  r.sxy = jxy24 / 24.0 - r.area * c_rel.x() * c_rel.y();
+  r.polar_moment_centroid = r.sxx + r.syy;
   return r;
 }
 
@@ -36,8 +41,18 @@ RigidBodyProperties prism_properties(const PolygonProperties& props, double thic
                                      double density) {
   if (!(thickness > 0.0) || !(density > 0.0))
     throw std::invalid_argument("prism_properties: thickness and density must be > 0");
-  const double a = std::abs(props.area);
-  return {a * thickness * density, std::abs(props.polar_moment_centroid) * thickness * density};
+  // A clockwise polygon has all its moments negated: normalise the sign with the area's.
+  const double sgn = props.area < 0.0 ? -1.0 : 1.0;
+  const double rho_t = thickness * density;
+  RigidBodyProperties b;
+  b.mass = sgn * props.area * rho_t;
+  b.inertia_zz = sgn * props.polar_moment_centroid * rho_t;
+  const double slab = b.mass * thickness * thickness / 12.0;
+  b.inertia_tensor[0] = sgn * props.syy * rho_t + slab;  // Ixx = ρ∫(y²+z²)dV
+  b.inertia_tensor[1] = -sgn * props.sxy * rho_t;        // Ixy = −ρ∫xy dV
+  b.inertia_tensor[3] = sgn * props.sxx * rho_t + slab;  // Iyy
+  b.inertia_tensor[5] = b.inertia_zz;                    // Izz
+  return b;
 }
 
 namespace {

@@ -12,14 +12,20 @@ struct PolygonProperties {
   double area = 0.0;       // signed area > 0 for counter-clockwise vertices
   Vec2 centroid{0.0, 0.0}; // area centroid
   double polar_moment_centroid = 0.0;  // ∫(x²+y²) dA about the centroid (m^4)
+  // Second moments about the centroid (m^4): sxx = ∫x² dA, syy = ∫y² dA, sxy = ∫xy dA
+  // (sxx + syy = polar_moment_centroid); needed for a full 3D inertia tensor.
+  double sxx = 0.0, syy = 0.0, sxy = 0.0;
 };
 
 PolygonProperties polygon_properties(const Polygon& poly);
 
-// Mass and moment of inertia about z through the centroid for a prism of thickness t.
+// Mass and inertia about the centroid of a prism of thickness t (mid-plane z = 0).
 struct RigidBodyProperties {
   double mass = 0.0;
   double inertia_zz = 0.0;
+  // Full tensor in LIGGGHTS order Ixx Ixy Ixz Iyy Iyz Izz (kg m²). Ixx and Iyy include
+  // the thickness term m t²/12 so the tensor is positive definite, as LIGGGHTS requires.
+  double inertia_tensor[6] = {0, 0, 0, 0, 0, 0};
 };
 RigidBodyProperties prism_properties(const PolygonProperties& props, double thickness,
                                      double density);

@@ -1,37 +1,45 @@
 #pragma once
 // ODEC (Ferellec & McDowell 2008, 2D form of Mollon's Packing2D): fill a grain contour
 // with overlapping circles (equations.md "Sample").
-#include "core/polygon.h"
-
 #include <cstdint>
 #include <vector>
 
+#include "core/circle.h"
+#include "core/polygon.h"
+
 namespace fdem {
 
-struct Circle {
-  Vec2 c{0, 0};
-  double r = 0.0;
-};
-
-// Parameters relative to the grain's mean radius r0.
+// Parameters relative to the grain's mean radius r0. The defaults are the project's
+// recommended trade-off (bench/bench_shapes.sh: D3 = 0.12 grains).
 struct OdecParams {
-  double d_min = 0.0;   // covered-band width added to R when marking contour points (× r0)
-  double r_min = 0.0;   // smallest circle kept (× r0)
+  double d_min = 0.04;  // covered-band width added to R when marking contour points (× r0)
+  double r_min = 0.05;  // smallest circle kept (× r0)
   double p_max = 0.0;   // stop when the uncovered fraction of contour points <= p_max
-  std::uint64_t seed = 0;
+  std::uint64_t seed = 0;  // breaks ties between equal radii (e.g. every point of a disc)
 };
 
 struct OdecQuality {
   int n_circles = 0;
-  double coverage = 0.0;        // area(union ∩ polygon) / area(polygon)
-  double outside_area = 0.0;    // area(union \ polygon) / area(polygon)
-  double hausdorff = 0.0;       // Hausdorff(contour, union boundary) / r0
+  double coverage = 0.0;       // area(union ∩ polygon) / area(polygon)
+  double outside_area = 0.0;   // area(union \ polygon) / area(polygon)
+  double hausdorff = 0.0;      // Hausdorff(contour, union boundary) / r0
+  double max_protrusion = 0.0; // largest distance of a union point outside the contour / r0
 };
 
-// Circles in the contour's frame. Deterministic for a given seed.
-std::vector<Circle> odec_cluster(const Polygon& contour, double r0, const OdecParams& p);
+// Throws std::invalid_argument naming the parameter if a value is out of range
+// (d_min, r_min >= 0 and finite; 0 <= p_max < 1).
+void check_odec_params(const OdecParams& p);
 
-// Quality measures; how each is measured (and its resolution) is documented in odec.cpp.
-OdecQuality odec_quality(const Polygon& contour, double r0, const std::vector<Circle>& circles);
+// Circles in the contour's frame. The contour must be simple and counter-clockwise.
+// Deterministic for a given seed.
+std::vector<Circle> odec_cluster(const Polygon& contour, double r0, const OdecParams& p = {});
+
+// Resolution of the quality measures (× r0); see odec_quality.cpp for the method.
+struct QualityResolution {
+  double scanline = 1e-3;  // spacing of the horizontal scanlines for the areas
+  double sample = 5e-3;    // arc-length spacing of boundary samples for the distances
+};
+OdecQuality odec_quality(const Polygon& contour, double r0, const std::vector<Circle>& circles,
+                         const QualityResolution& res = {});
 
 }  // namespace fdem

@@ -1,0 +1,34 @@
+# liggghts_fdem: Debian's libliggghts plus the project's styles (fdem/...).
+# The executable lands in <build>/liggghts_plugin/liggghts_fdem.
+#
+# Compile only against the installed 3.8.0 headers, with the defines the library was
+# built with (LAMMPS_VTK, LAMMPS_JPEG); never SUPERQUADRIC_ACTIVE_FLAG or
+# NONSPHERICAL_ACTIVE_FLAG, which change class layouts (liggghts-notes.md).
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATHS /usr/include/liggghts NO_DEFAULT_PATH REQUIRED)
+find_library(LIGGGHTS_LIBRARY NAMES liggghts REQUIRED)
+
+# LIGGGHTS-free helpers of the plugin (unit-tested without LIGGGHTS).
+add_library(fdem_plugin_math STATIC critical_timestep.cpp box_servo.cpp)
+target_link_libraries(fdem_plugin_math PUBLIC fdem_core)
+target_include_directories(fdem_plugin_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+
+# Every style file: adapters over core/ that need LIGGGHTS.
+add_library(fdem_styles STATIC
+  style_registration.cpp
+  body_access.cpp
+  contact_gather.cpp
+  fdem_insert.cpp
+  fix_fdem_biaxial.cpp
+  fix_fdem_damping.cpp
+  fix_fdem_csv.cpp
+  compute_fdem_stress.cpp
+  compute_fdem_dtcrit.cpp)
+target_include_directories(fdem_styles PUBLIC ${LIGGGHTS_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(fdem_styles PUBLIC LAMMPS_VTK LAMMPS_JPEG)
+target_link_libraries(fdem_styles PUBLIC fdem_plugin_math fdem_core ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
+# LIGGGHTS headers are noisy; keep warnings for our code only where they help.
+target_compile_options(fdem_styles PRIVATE -Wall -Wno-unused-parameter -Wno-deprecated-declarations)
+
+add_executable(liggghts_fdem main.cpp)
+target_link_libraries(liggghts_fdem PRIVATE fdem_styles)

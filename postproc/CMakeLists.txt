@@ -1,0 +1,10 @@
+# fdem_postproc: offline reduction of a run's dumps over the same core functions the
+# plugin's computes call; fdem_reduce is its command-line front end.
+add_library(fdem_postproc STATIC reduce_dumps.cpp rose_diagram.cpp)
+target_include_directories(fdem_postproc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(fdem_postproc PUBLIC fdem_core)
+target_compile_options(fdem_postproc PRIVATE -Wall -Wextra)
+
+add_executable(fdem_reduce fdem_reduce.cpp)
+target_link_libraries(fdem_reduce PRIVATE fdem_postproc CLI11::CLI11)
+add_subdirectory(study)

@@ -1,0 +1,41 @@
+#pragma once
+// Accumulated (unwrapped) in-plane rotation of every body since the start of shear, and
+// the rotation mobility θ = sqrt(Σ_i Δθ_i² / N_p) (equations.md [16]).
+// Orientations come in wrapped, e.g. from a quaternion, so the change between two
+// evaluations is unwrapped to (−π, π]: evaluations must be frequent enough that no body
+// turns by π or more between them. Bodies are matched by id, not by position in the
+// input, so rank migration and periodic wrapping of the centroid do not matter.
+#include <cstdint>
+#include <map>
+#include <vector>
+
+namespace fdem {
+
+// Wraps an angle to (−π, π].
+double wrap_angle(double angle);
+
+// In-plane angle of a rotation about z given as a unit quaternion (w, x, y, z) with
+// x = y = 0: 2 atan2(z, w), wrapped.
+double planar_angle_from_quaternion(double w, double z);
+
+class RotationTracker {
+ public:
+  // Forgets everything; the next update() of a body defines its Δθ = 0.
+  void reset();
+  // ids[k] has the wrapped orientation angles[k]. A body seen for the first time starts
+  // at Δθ = 0; a known body adds wrap_angle(angle − previous angle).
+  void update(const std::vector<std::int64_t>& ids, const std::vector<double>& angles);
+  // Δθ of a body (0 for an unknown id).
+  double accumulated(std::int64_t id) const;
+  // Δθ of every known body, in ascending id order.
+  const std::map<std::int64_t, double>& accumulated_by_id() const { return accumulated_; }
+
+ private:
+  std::map<std::int64_t, double> last_angle_;
+  std::map<std::int64_t, double> accumulated_;
+};
+
+// sqrt(mean of Δθ_i²); 0 for no bodies.
+double rotation_mobility(const std::vector<double>& accumulated_rotations);
+
+}  // namespace fdem

@@ -1,0 +1,105 @@
+// fourier_gen analyze: D_n spectrum of a contour CSV, or of every grain of a binary
+// image with the mean and standard deviation of D_n over the grains.
+#include <cmath>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "core/atomic_file.h"
+#include "core/fourier_analysis.h"
+#include "fourier_gen/cli_commands.h"
+#include "fourier_gen/csv_io.h"
+#include "fourier_gen/grain_files.h"
+#include "fourier_gen/image_contours.h"
+
+namespace fdem::cli {
+
+namespace {
+
+struct Opts {
+  std::string contour, image, out, grains, spectrum_out;
+  int n_angles = 128, n_max = 64;
+  ImageContourOptions img;
+};
+
+// "n D_n" lines: the format --spectrum reads, so a measured sand can be regenerated.
+void write_spectrum_file(const std::string& path, const std::vector<double>& D, const std::string& comment) {
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << "# " << comment << "\n";
+    for (std::size_t n = 0; n < D.size(); ++n) out << fmt::format("{} {}\n", n, n == 0 ? 1.0 : D[n]);
+  });
+}
+
+void run(const Opts& o) {
+  if (!o.contour.empty()) {
+    const ContourAnalysis a = analyze_contour(read_contour_csv(o.contour), o.n_angles, o.n_max);
+    const auto& D = a.shape.spectrum.D;
+    fmt::print("r0 {} centroid {} {}\n", a.r0, a.origin.x(), a.origin.y());
+    std::vector<std::vector<double>> rows;
+    for (std::size_t n = 0; n < D.size(); ++n) rows.push_back({double(n), D[n], a.shape.phase[n]});
+    for (int n = 1; n <= std::min(o.n_max, 8); ++n) fmt::print("D{} {:.6f}\n", n, D[n]);
+    if (!o.out.empty()) write_csv(o.out, {"n", "D", "phase"}, rows);
+    if (!o.spectrum_out.empty()) write_spectrum_file(o.spectrum_out, D, "fourier_gen analyze " + o.contour);
+    return;
+  }
+  const std::vector<Polygon> grains = image_grain_contours(o.image, o.img);
+  if (grains.empty()) throw std::runtime_error(fmt::format("{}: no closed grain outlines found", o.image));
+  std::vector<double> sum(o.n_max + 1, 0.0), sum2(o.n_max + 1, 0.0);
+  std::vector<std::vector<double>> per_grain;
+  std::vector<std::string> header{"grain", "r0", "area", "cx", "cy"};
+  for (int n = 1; n <= o.n_max; ++n) header.push_back(fmt::format("D{}", n));
+  for (std::size_t k = 0; k < grains.size(); ++k) {
+    const ContourAnalysis a = analyze_contour(grains[k], o.n_angles, o.n_max);
+    std::vector<double> row{double(k), a.r0, polygon_properties(grains[k]).area, a.origin.x(), a.origin.y()};
+    for (int n = 1; n <= o.n_max; ++n) {
+      const double d = a.shape.spectrum.D[n];
+      sum[n] += d, sum2[n] += d * d;
+      row.push_back(d);
+    }
+    per_grain.push_back(std::move(row));
+  }
+  const double g = grains.size();
+  std::vector<double> mean(o.n_max + 1, 1.0);
+  std::vector<std::vector<double>> rows{{0.0, 1.0, 0.0}};
+  for (int n = 1; n <= o.n_max; ++n) {
+    mean[n] = sum[n] / g;
+    // Sample standard deviation; 0 for a single grain.
+    const double var = g > 1 ? std::max(0.0, (sum2[n] - g * mean[n] * mean[n]) / (g - 1)) : 0.0;
+    rows.push_back({double(n), mean[n], std::sqrt(var)});
+  }
+  fmt::print("grains {}\n", grains.size());
+  for (int n = 1; n <= std::min(o.n_max, 8); ++n) fmt::print("D{} mean {:.6f} std {:.6f}\n", n, rows[n][1], rows[n][2]);
+  if (!o.out.empty()) write_csv(o.out, {"n", "mean", "std"}, rows);
+  if (!o.grains.empty()) write_csv(o.grains, header, per_grain);
+  if (!o.spectrum_out.empty()) write_spectrum_file(o.spectrum_out, mean, "mean over the grains of " + o.image);
+}
+
+}  // namespace
+
+void add_analyze_command(CLI::App& app) {
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand("analyze", "Fourier spectrum D_n of a contour CSV or of the grains of a binary image");
+  auto* c = cmd->add_option("--in", o->contour, "contour CSV (x,y); re-centred on its area centroid")->check(CLI::ExistingFile);
+  auto* i = cmd->add_option("--image", o->image, "binary image (.png or .pgm), one closed outline per grain")->check(CLI::ExistingFile);
+  c->excludes(i);
+  i->excludes(c);
+  cmd->add_option("--angles", o->n_angles, "number N of resampling angles")->check(CLI::Range(16, 4096))->capture_default_str();
+  cmd->add_option("--nmax", o->n_max, "highest harmonic (<= N/2)")->check(CLI::Range(1, 2048))->capture_default_str();
+  cmd->add_option("--out", o->out, "CSV: n,D,phase for --in; n,mean,std for --image");
+  cmd->add_option("--grains", o->grains, "per-grain CSV for --image: grain,r0,area,cx,cy,D1..Dnmax")->needs(i);
+  cmd->add_option("--spectrum-out", o->spectrum_out, "spectrum file 'n D_n' (the mean for --image), readable by --spectrum");
+  cmd->add_option("--threshold", o->img.threshold, "iso-level as a fraction of the grey range")
+      ->check(CLI::Range(0.01, 0.99))->capture_default_str()->needs(i);
+  cmd->add_option("--pixel-size", o->img.pixel_size, "pixel size (output length unit per pixel)")
+      ->check(CLI::PositiveNumber)->capture_default_str()->needs(i);
+  cmd->add_option("--min-pixels", o->img.min_pixels, "drop outlines enclosing fewer pixels")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->needs(i);
+  cmd->callback([o] {
+    if (o->contour.empty() && o->image.empty()) throw CLI::RequiredError("--in or --image");
+    if (o->n_max > o->n_angles / 2)
+      throw CLI::ValidationError("--nmax", fmt::format("{} exceeds --angles/2 = {}", o->n_max, o->n_angles / 2));
+    run(*o);
+  });
+}
+
+}  // namespace fdem::cli

@@ -1,0 +1,21 @@
+#pragma once
+// The per-grain CSV files of docs/formats.md: contour (x,y) and circles (x,y,r).
+#include <string>
+#include <vector>
+
+#include "core/circle.h"
+#include "core/polygon.h"
+
+namespace fdem {
+
+// Contour CSV with columns x,y (other columns ignored). Throws std::runtime_error
+// naming the file for fewer than 3 points or a polygon that is not simple; a
+// clockwise contour is reversed so the result is counter-clockwise.
+Polygon read_contour_csv(const std::string& path);
+void write_contour_csv(const std::string& path, const Polygon& contour);
+
+// Circles CSV with columns x,y,r; r must be > 0.
+std::vector<Circle> read_circles_csv(const std::string& path);
+void write_circles_csv(const std::string& path, const std::vector<Circle>& circles);
+
+}  // namespace fdem

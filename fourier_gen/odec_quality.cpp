@@ -1,0 +1,202 @@
+// Quality of an ODEC cluster against its contour.
+//  Areas: horizontal scanlines spaced res.scanline·r0 (midpoint rule in y); on each line
+//  the polygon's interior intervals (edge crossings) and the union of the circles'
+//  chords are exact, so only the y-integration is discretised (error O(h²)).
+//  Distances: the union boundary is computed exactly as arcs (each circle minus the
+//  angular intervals covered by the others); the contour is sampled every
+//  res.sample·r0 and its distance to the arcs is exact; the arcs are sampled at the
+//  same spacing and their distance to the contour polyline is exact. Sampling
+//  underestimates a supremum by at most res.sample/2 · r0.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "fourier_gen/odec.h"
+
+namespace fdem {
+
+namespace {
+
+struct Interval {
+  double a, b;
+};
+
+double total_length(const std::vector<Interval>& v) {
+  double s = 0.0;
+  for (const Interval& i : v) s += i.b - i.a;
+  return s;
+}
+
+// Both lists sorted and disjoint.
+double overlap_length(const std::vector<Interval>& u, const std::vector<Interval>& v) {
+  double s = 0.0;
+  std::size_t i = 0, j = 0;
+  while (i < u.size() && j < v.size()) {
+    const double lo = std::max(u[i].a, v[j].a), hi = std::min(u[i].b, v[j].b);
+    if (hi > lo) s += hi - lo;
+    (u[i].b < v[j].b) ? ++i : ++j;
+  }
+  return s;
+}
+
+struct Arc {
+  Vec2 c;
+  double r, a0, a1;  // counter-clockwise from a0 to a1, a1 > a0
+};
+
+double wrap_angle(double a) {  // into [0, 2π)
+  a = std::fmod(a, 2.0 * M_PI);
+  return a < 0.0 ? a + 2.0 * M_PI : a;
+}
+
+// Boundary of the union: for each circle, the complement of the angular intervals that
+// the other circles cover.
+std::vector<Arc> union_boundary(const std::vector<Circle>& cs) {
+  std::vector<Arc> arcs;
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    std::vector<Interval> cov;
+    bool swallowed = false;
+    for (std::size_t j = 0; j < cs.size() && !swallowed; ++j) {
+      if (j == i) continue;
+      const Vec2 d = cs[j].c - cs[i].c;
+      const double dist = d.norm(), ri = cs[i].r, rj = cs[j].r;
+      // Identical circles: the lower index keeps the boundary.
+      if (dist + ri < rj || (dist + ri == rj && j < i)) swallowed = true;
+      if (swallowed || dist >= ri + rj || dist + rj <= ri) continue;
+      const double beta = std::acos(std::clamp((ri * ri + dist * dist - rj * rj) / (2 * ri * dist), -1.0, 1.0));
+      const double phi = wrap_angle(std::atan2(d.y(), d.x()));
+      const double lo = phi - beta, hi = phi + beta;
+      if (lo < 0.0) {
+        cov.push_back({lo + 2 * M_PI, 2 * M_PI});
+        cov.push_back({0.0, hi});
+      } else if (hi > 2 * M_PI) {
+        cov.push_back({lo, 2 * M_PI});
+        cov.push_back({0.0, hi - 2 * M_PI});
+      } else {
+        cov.push_back({lo, hi});
+      }
+    }
+    if (swallowed) continue;
+    std::sort(cov.begin(), cov.end(), [](const Interval& x, const Interval& y) { return x.a < y.a; });
+    double at = 0.0;
+    for (const Interval& iv : cov) {
+      if (iv.a > at) arcs.push_back({cs[i].c, cs[i].r, at, iv.a});
+      at = std::max(at, iv.b);
+    }
+    if (at < 2 * M_PI) arcs.push_back({cs[i].c, cs[i].r, at, 2 * M_PI});
+  }
+  return arcs;
+}
+
+double distance_to_arc(const Vec2& x, const Arc& arc) {
+  const Vec2 d = x - arc.c;
+  const double rho = d.norm();
+  if (rho > 0.0) {
+    const double t = wrap_angle(std::atan2(d.y(), d.x()));
+    if (t >= arc.a0 && t <= arc.a1) return std::abs(rho - arc.r);
+  }
+  const Vec2 e0 = arc.c + arc.r * Vec2(std::cos(arc.a0), std::sin(arc.a0));
+  const Vec2 e1 = arc.c + arc.r * Vec2(std::cos(arc.a1), std::sin(arc.a1));
+  return std::min((x - e0).norm(), (x - e1).norm());
+}
+
+// Distance from x to the polygon's boundary, and whether x is inside (crossing number).
+std::pair<double, bool> distance_to_polygon(const Vec2& x, const Polygon& poly) {
+  double d2 = INFINITY;
+  bool inside = false;
+  const std::size_t m = poly.size();
+  for (std::size_t j = 0, k = m - 1; j < m; k = j++) {
+    const Vec2 a = poly[k], e = poly[j] - a;
+    const double u = std::clamp((x - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    d2 = std::min(d2, (a + u * e - x).squaredNorm());
+    if ((poly[j].y() > x.y()) != (a.y() > x.y()) &&
+        x.x() < a.x() + (x.y() - a.y()) * e.x() / e.y())
+      inside = !inside;
+  }
+  return {std::sqrt(d2), inside};
+}
+
+}  // namespace
+
+OdecQuality odec_quality(const Polygon& contour, double r0, const std::vector<Circle>& circles,
+                         const QualityResolution& res) {
+  if (circles.empty()) throw std::invalid_argument("ODEC quality: no circles");
+  if (!(r0 > 0.0) || !(res.scanline > 0.0) || !(res.sample > 0.0))
+    throw std::invalid_argument("ODEC quality: r0 and resolutions must be > 0");
+  OdecQuality q;
+  q.n_circles = static_cast<int>(circles.size());
+
+  // --- areas by scanlines ---
+  double ylo = INFINITY, yhi = -INFINITY;
+  for (const Vec2& p : contour) ylo = std::min(ylo, p.y()), yhi = std::max(yhi, p.y());
+  for (const Circle& c : circles) ylo = std::min(ylo, c.c.y() - c.r), yhi = std::max(yhi, c.c.y() + c.r);
+  const double h = res.scanline * r0;
+  const int lines = std::max(1, static_cast<int>(std::ceil((yhi - ylo) / h)));
+  const double dy = (yhi - ylo) / lines;
+  const std::size_t m = contour.size();
+  std::vector<double> xs;
+  std::vector<Interval> poly_iv, circ_iv, merged;
+  double a_poly = 0.0, a_both = 0.0, a_union = 0.0;
+  for (int l = 0; l < lines; ++l) {
+    const double y = ylo + (l + 0.5) * dy;
+    xs.clear();
+    for (std::size_t j = 0, k = m - 1; j < m; k = j++) {
+      const Vec2 &a = contour[k], &b = contour[j];
+      if ((a.y() > y) != (b.y() > y)) xs.push_back(a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
+    }
+    std::sort(xs.begin(), xs.end());
+    poly_iv.clear();
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2) poly_iv.push_back({xs[k], xs[k + 1]});
+    circ_iv.clear();
+    for (const Circle& c : circles) {
+      const double dyc = y - c.c.y();
+      if (std::abs(dyc) < c.r) {
+        const double w = std::sqrt(c.r * c.r - dyc * dyc);
+        circ_iv.push_back({c.c.x() - w, c.c.x() + w});
+      }
+    }
+    std::sort(circ_iv.begin(), circ_iv.end(), [](const Interval& x, const Interval& y) { return x.a < y.a; });
+    merged.clear();
+    for (const Interval& iv : circ_iv) {
+      if (!merged.empty() && iv.a <= merged.back().b) merged.back().b = std::max(merged.back().b, iv.b);
+      else merged.push_back(iv);
+    }
+    a_poly += total_length(poly_iv);
+    a_union += total_length(merged);
+    a_both += overlap_length(poly_iv, merged);
+  }
+  q.coverage = a_both / a_poly;
+  q.outside_area = (a_union - a_both) / a_poly;
+
+  // --- distances ---
+  const std::vector<Arc> arcs = union_boundary(circles);
+  const double step = res.sample * r0;
+  double h_contour = 0.0;  // sup over the contour of the distance to the union boundary
+  for (std::size_t j = 0; j < m; ++j) {
+    const Vec2 a = contour[j], e = contour[(j + 1) % m] - a;
+    const int ns = std::max(1, static_cast<int>(std::ceil(e.norm() / step)));
+    for (int s = 0; s < ns; ++s) {
+      const Vec2 x = a + (static_cast<double>(s) / ns) * e;
+      double d = INFINITY;
+      for (const Arc& arc : arcs) d = std::min(d, distance_to_arc(x, arc));
+      h_contour = std::max(h_contour, d);
+    }
+  }
+  double h_union = 0.0, protrusion = 0.0;
+  for (const Arc& arc : arcs) {
+    const int ns = std::max(1, static_cast<int>(std::ceil(arc.r * (arc.a1 - arc.a0) / step)));
+    for (int s = 0; s <= ns; ++s) {
+      const double t = arc.a0 + (arc.a1 - arc.a0) * s / ns;
+      const auto [d, inside] = distance_to_polygon(arc.c + arc.r * Vec2(std::cos(t), std::sin(t)), contour);
+      h_union = std::max(h_union, d);
+      if (!inside) protrusion = std::max(protrusion, d);
+    }
+  }
+  q.hausdorff = std::max(h_contour, h_union) / r0;
+  q.max_protrusion = protrusion / r0;
+  return q;
+}
+
+}  // namespace fdem

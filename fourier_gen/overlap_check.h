@@ -1,0 +1,23 @@
+#pragma once
+// Exact overlap test of polygons in a periodic box, images included (`fourier_gen check`).
+#include "core/polygon.h"
+
+#include <vector>
+
+namespace fdem {
+
+// Polygon b translated by (kx·Lx, ky·Ly) shares at least one point with polygon a
+// (touching counts). kx, ky refer to the polygons' coordinates as given.
+struct Overlap {
+  int a = 0, b = 0;
+  int kx = 0, ky = 0;
+};
+
+// All overlapping pairs (a < b, or a == b with a non-zero image of itself). Candidates
+// come from bounding circles; each candidate pair is decided with CGAL's exact
+// kernel: exact segment-intersection predicates on the edges (the image translation is
+// added exactly, not rounded), and an exact point-in-polygon test for containment.
+// The polygons must be simple. Result sorted by (a, b, kx, ky).
+std::vector<Overlap> find_overlaps(const std::vector<Polygon>& polygons, double Lx, double Ly);
+
+}  // namespace fdem

@@ -1,0 +1,167 @@
+#include "fourier_gen/packing.h"
+
+#include "fourier_gen/grain_fitting.h"
+#include "fourier_gen/periodic_voronoi.h"
+#include "fourier_gen/seed_process.h"
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace fdem {
+
+namespace {
+
+double wrap(double x, double L) {
+  x -= L * std::floor(x / L);
+  return x >= L ? 0.0 : x;
+}
+
+// Independent stream per (grain, draw), so a grain's phases depend neither on the order
+// grains are processed nor on how many draws other grains needed.
+std::mt19937_64 grain_rng(std::uint64_t seed, int grain, int draw) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(grain), static_cast<std::uint32_t>(draw), 0x9e3779b9u};
+  return std::mt19937_64(seq);
+}
+
+struct Trial {
+  GrainShape shape;
+  Polygon unit_polar;  // contour for r0 = 1 about the polar centre
+  GrainFit fit;
+};
+
+Trial try_grain(const PackParams& p, const VoronoiCell& cell, int grain, int draw) {
+  auto rng = grain_rng(p.seed, grain, draw);
+  Trial t;
+  t.shape = random_grain_shape(p.spectrum, rng);
+  try {
+    t.unit_polar = grain_contour_polar(t.shape, 1.0, p.n_points);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format(
+        "pack: grain {} (draw {}): the spectrum gives a grain that is not star-shaped and simple "
+        "(reduce D3/D2/tail so that sum D_n < 1): {}", grain, draw, e.what()));
+  }
+  t.fit = fit_grain_in_cell(t.unit_polar, cell, p.clearance, p.n_angles);
+  return t;
+}
+
+void check_params(const PackParams& p) {
+  if (p.n < 1) throw std::invalid_argument(fmt::format("pack: --n = {} must be >= 1", p.n));
+  if (!(p.r_min > 0) || !(p.r_max >= p.r_min) || !std::isfinite(p.r_max))
+    throw std::invalid_argument(fmt::format(
+        "pack: impossible radius range [r_min, r_max] = [{}, {}] m (need 0 < r_min <= r_max)", p.r_min, p.r_max));
+  if (!(p.box >= 0)) throw std::invalid_argument(fmt::format("pack: --box = {} must be >= 0", p.box));
+  if (!(p.clearance >= 0 && p.clearance < 0.5))
+    throw std::invalid_argument(fmt::format("pack: --clearance = {} must be in [0, 0.5)", p.clearance));
+  if (!(p.thickness > 0) || !(p.density > 0))
+    throw std::invalid_argument(fmt::format("pack: thickness = {} and density = {} must be > 0", p.thickness, p.density));
+  if (!(p.hard_core >= 0) || p.lloyd_iterations < 0 || p.n_angles < 1 || p.n_points < 8 || p.max_redraws < 0 ||
+      !(p.redraw_quantile >= 0 && p.redraw_quantile < 1))
+    throw std::invalid_argument("pack: hard_core >= 0, lloyd >= 0, n_angles >= 1, n_points >= 8, "
+                                "max_redraws >= 0 and redraw_quantile in [0,1) are required");
+}
+
+}  // namespace
+
+PackedSample generate_packing(const PackParams& p) {
+  check_params(p);
+  // Everything is built in a box of unit mean cell area, then scaled: a fit scales
+  // linearly with the tessellation, so the scale can be chosen after fitting.
+  const double Lu = std::sqrt(static_cast<double>(p.n));
+  std::vector<Vec2> seeds;
+  {
+    std::seed_seq seq{static_cast<std::uint32_t>(p.seed), static_cast<std::uint32_t>(p.seed >> 32), 0x5eedu};
+    std::mt19937_64 rng(seq);
+    seeds = hard_core_points(p.n, Lu, p.hard_core, rng);
+  }
+  lloyd_relax(seeds, Lu, p.lloyd_iterations);
+  const auto cells = periodic_voronoi(seeds, Lu);
+
+  std::vector<Trial> trials;
+  trials.reserve(p.n);
+  for (int i = 0; i < p.n; ++i) trials.push_back(try_grain(p, cells[i], i, 0));
+
+  // Scale: a given box fixes it; otherwise the smallest fit becomes r_min. In both cases
+  // grains below a floor get new phases first, so that one awkward grain does not
+  // shrink the whole sample (or fail a given box).
+  double scale = p.box > 0 ? p.box / Lu : 0.0;
+  double floor_unit;
+  if (p.box > 0) {
+    floor_unit = p.r_min / scale;
+  } else {
+    std::vector<double> fits;
+    for (const auto& t : trials) fits.push_back(t.fit.scale);
+    const auto k = static_cast<std::size_t>(p.redraw_quantile * (fits.size() - 1));
+    std::nth_element(fits.begin(), fits.begin() + k, fits.end());
+    floor_unit = fits[k];
+  }
+  std::vector<int> redraws(p.n, 0);
+  bool disc = true;  // new phases cannot change a disc
+  for (std::size_t k = 1; k < p.spectrum.D.size(); ++k) disc = disc && p.spectrum.D[k] == 0.0;
+  for (int i = 0; i < p.n && !disc; ++i)
+    for (int d = 1; d <= p.max_redraws && trials[i].fit.scale < floor_unit; ++d) {
+      Trial t = try_grain(p, cells[i], i, d);
+      redraws[i] = d;
+      if (t.fit.scale > trials[i].fit.scale) trials[i] = std::move(t);
+    }
+  double min_fit = trials[0].fit.scale;
+  int worst = 0;
+  for (int i = 0; i < p.n; ++i)
+    if (trials[i].fit.scale < min_fit) { min_fit = trials[i].fit.scale; worst = i; }
+  if (p.box > 0) {
+    if (min_fit * scale < p.r_min)
+      throw std::invalid_argument(fmt::format(
+          "pack: --n = {} is too large for the domain --box = {} m: grain {} fits only r0 = {:.4g} mm < r_min = {:.4g} mm "
+          "(mean cell area {:.4g} mm²); use a larger box or fewer grains",
+          p.n, p.box, worst, min_fit * scale * 1e3, p.r_min * 1e3, scale * scale * 1e6));
+  } else {
+    scale = p.r_min / min_fit;
+  }
+
+  PackedSample out;
+  out.L = Lu * scale;
+  out.thickness = p.thickness;
+  out.density = p.density;
+  out.grains.resize(p.n);
+  for (int i = 0; i < p.n; ++i) {
+    const Trial& t = trials[i];
+    PackedGrain& g = out.grains[i];
+    g.shape = t.shape;
+    g.seed = cells[i].seed * scale;
+    g.theta = t.fit.alpha;
+    g.r0_fit = t.fit.scale * scale;
+    g.r0 = std::min(g.r0_fit, p.r_max);
+    g.redraws = redraws[i];
+    // The polar centre sits on the seed; the grain frame has its origin at the centroid.
+    Polygon polar = t.unit_polar;
+    for (Vec2& v : polar) v *= g.r0;
+    const PolygonProperties props = polygon_properties(polar);
+    g.frame_contour = polar;
+    for (Vec2& v : g.frame_contour) v -= props.centroid;
+    const RigidBodyProperties body = prism_properties(props, p.thickness, p.density);
+    g.area = props.area;
+    g.mass = body.mass;
+    g.inertia = body.inertia_zz;
+    const Eigen::Rotation2Dd R(g.theta);
+    const Vec2 c = g.seed + R * props.centroid;
+    g.centroid = {wrap(c.x(), out.L), wrap(c.y(), out.L)};
+    g.world_contour.reserve(g.frame_contour.size());
+    for (const Vec2& v : g.frame_contour) g.world_contour.push_back(R * v + g.centroid);
+    g.cell_area = polygon_properties(cells[i].polygon).area * scale * scale;
+  }
+  return out;
+}
+
+void cluster_packing(PackedSample& s, const OdecParams& p) {
+  for (std::size_t i = 0; i < s.grains.size(); ++i) {
+    OdecParams pi = p;
+    pi.seed = p.seed + i;
+    s.grains[i].circles = odec_cluster(s.grains[i].frame_contour, s.grains[i].r0, pi);
+  }
+}
+
+}  // namespace fdem

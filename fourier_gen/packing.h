@@ -1,0 +1,62 @@
+#pragma once
+// Fourier–Voronoi packing (Mollon & Zhao 2012; docs/formats.md "How a packing is made"):
+// seeds → periodic Voronoi cells → one Fourier grain per cell, polar centre on the seed,
+// rotated and scaled to the largest size that fits → domain scaled so that every r0 is
+// in [r_min, r_max] → ODEC circles per grain.
+#include "core/fourier_contour.h"
+#include "core/polygon.h"
+#include "fourier_gen/odec.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace fdem {
+
+struct PackParams {
+  int n = 2500;                    // number of grains
+  Spectrum spectrum;               // shape spectrum shared by all grains
+  std::uint64_t seed = 1;
+  double r_min = 6.0e-3;           // m: every grain's r0 ends in [r_min, r_max]
+  double r_max = 7.0e-3;
+  double box = 0.0;                // square side L (m); 0 = choose L (smallest fit = r_min)
+  double clearance = 0.01;         // gap kept to the cell boundary, × r0
+  double hard_core = 0.7;          // min seed distance × sqrt(mean cell area)
+  int lloyd_iterations = 50;
+  int n_angles = 48;               // orientation scan of the fit
+  int n_points = 128;              // contour points
+  double redraw_quantile = 0.02;   // grains fitting worse than this quantile get new phases
+  int max_redraws = 20;            // ... up to this many times (the best draw is kept)
+  double thickness = 1.0;          // m (quasi-2D, equations.md)
+  double density = 2650.0;         // kg/m³
+};
+
+struct PackedGrain {
+  GrainShape shape;          // spectrum + this grain's phases
+  Vec2 seed{0, 0};           // Voronoi seed = polar centre, world (m)
+  double theta = 0.0;        // orientation of the grain frame (rad)
+  double r0 = 0.0;           // m
+  double r0_fit = 0.0;       // largest r0 that fitted its cell (r0 = min(r0_fit, r_max))
+  Vec2 centroid{0, 0};       // area centroid wrapped into [0,L)²
+  Polygon frame_contour;     // contour in the grain frame (origin at the centroid)
+  Polygon world_contour;     // R(theta)·frame_contour + centroid (not wrapped)
+  double area = 0, mass = 0, inertia = 0;
+  double cell_area = 0.0;    // m²
+  int redraws = 0;           // phase redraws this grain needed
+  std::vector<Circle> circles;  // ODEC circles, grain frame (filled by cluster_packing)
+};
+
+struct PackedSample {
+  double L = 0.0;  // square periodic box [0,L)²
+  double thickness = 1.0, density = 2650.0;  // as in PackParams
+  std::vector<PackedGrain> grains;
+};
+
+// Throws std::invalid_argument naming the parameter for impossible input: n < 1,
+// r_min <= 0 or r_max < r_min, a box too small for n grains of r0 >= r_min, a spectrum
+// whose random grains are not star-shaped. Deterministic for a given seed.
+PackedSample generate_packing(const PackParams& p);
+
+// ODEC circles for every grain (grain i uses ODEC seed p.seed + i).
+void cluster_packing(PackedSample& s, const OdecParams& p);
+
+}  // namespace fdem

@@ -1,0 +1,90 @@
+#include "liggghts_plugin/body_access.h"
+
+#include "error.h"
+#include "fix_multisphere.h"
+#include "lammps.h"
+#include "modify.h"
+#include "multisphere.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace fdem {
+
+using namespace LAMMPS_NS;
+
+FixMultisphere& find_fix_multisphere(LAMMPS* lmp, const char* caller) {
+  if (lmp->modify->n_fixes_style("multisphere") != 1)
+    lmp->error->all(FLERR, (std::string(caller) +
+                            " requires exactly one fix multisphere").c_str());
+  return *static_cast<FixMultisphere*>(lmp->modify->find_fix_style("multisphere", 0));
+}
+
+std::vector<BodyState> local_bodies(LAMMPS* lmp, const char* caller) {
+  Multisphere& ms = find_fix_multisphere(lmp, caller).data();
+  double** xcm = ms.extract_double_vector("xcm");
+  double** ex = ms.extract_double_vector("ex_space");
+  double** inertia = ms.extract_double_vector("inertia");
+  std::vector<BodyState> out(ms.n_body());
+  for (int b = 0; b < ms.n_body(); ++b) {
+    BodyState& s = out[b];
+    s.id = ms.tag(b);
+    s.xcm = {xcm[b][0], xcm[b][1]};
+    s.angle = std::atan2(ex[b][1], ex[b][0]);
+    s.mass = ms.mass(b);
+    // fdem/insert keeps the body z axis along the world z axis, so the third principal
+    // moment is the one about z.
+    s.inertia_z = inertia[b][2];
+  }
+  return out;
+}
+
+BodyTable::BodyTable(std::vector<BodyState> sorted_by_id) : bodies_(std::move(sorted_by_id)) {
+  std::int64_t max_id = 0;
+  for (const BodyState& b : bodies_) max_id = std::max(max_id, b.id);
+  index_of_id_.assign(max_id + 1, -1);
+  for (std::size_t i = 0; i < bodies_.size(); ++i)
+    if (bodies_[i].id >= 0) index_of_id_[bodies_[i].id] = static_cast<int>(i);
+}
+
+const BodyState* BodyTable::find(std::int64_t id) const {
+  if (id < 0 || id >= static_cast<std::int64_t>(index_of_id_.size())) return nullptr;
+  const int i = index_of_id_[id];
+  return i < 0 ? nullptr : &bodies_[i];
+}
+
+BodyTable all_bodies(LAMMPS* lmp, const char* caller) {
+  constexpr int kFields = 6;
+  const std::vector<BodyState> mine = local_bodies(lmp, caller);
+  std::vector<double> send;
+  send.reserve(mine.size() * kFields);
+  for (const BodyState& b : mine)
+    send.insert(send.end(), {static_cast<double>(b.id), b.xcm.x(), b.xcm.y(), b.angle,
+                             b.mass, b.inertia_z});
+  int nprocs = 1;
+  MPI_Comm_size(lmp->world, &nprocs);
+  int nsend = static_cast<int>(send.size());
+  std::vector<int> counts(nprocs), displs(nprocs, 0);
+  MPI_Allgather(&nsend, 1, MPI_INT, counts.data(), 1, MPI_INT, lmp->world);
+  for (int p = 1; p < nprocs; ++p) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<double> recv(displs.back() + counts.back());
+  MPI_Allgatherv(send.data(), nsend, MPI_DOUBLE, recv.data(), counts.data(), displs.data(),
+                 MPI_DOUBLE, lmp->world);
+  std::vector<BodyState> all(recv.size() / kFields);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const double* r = &recv[i * kFields];
+    all[i].id = static_cast<std::int64_t>(r[0]);
+    all[i].xcm = {r[1], r[2]};
+    all[i].angle = r[3];
+    all[i].mass = r[4];
+    all[i].inertia_z = r[5];
+  }
+  std::sort(all.begin(), all.end(),
+            [](const BodyState& a, const BodyState& b) { return a.id < b.id; });
+  return BodyTable(std::move(all));
+}
+
+}  // namespace fdem

@@ -1,0 +1,67 @@
+#include "liggghts_plugin/compute_fdem_dtcrit.h"
+
+#include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/contact_gather.h"
+#include "liggghts_plugin/critical_timestep.h"
+
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "update.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <unordered_map>
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr const char* kStyle = "compute fdem/dtcrit";
+}
+
+// compute ID group fdem/dtcrit kn KN [min_contacts N]
+ComputeFdemDtcrit::ComputeFdemDtcrit(LAMMPS* lmp, int& iarg, int narg, char** arg)
+    : Compute(lmp, iarg, narg, arg), gather_(new fdem::ContactGather(lmp, kStyle)) {
+  for (; iarg < narg; iarg += 2) {
+    if (iarg + 1 >= narg)
+      error->all(FLERR, fmt::format("Illegal {} command: '{}' needs a value", kStyle,
+                                    arg[iarg]).c_str());
+    if (!std::strcmp(arg[iarg], "kn")) kn_ = force->numeric(FLERR, arg[iarg + 1]);
+    else if (!std::strcmp(arg[iarg], "min_contacts"))
+      min_contacts_ = force->inumeric(FLERR, arg[iarg + 1]);
+    else
+      error->all(FLERR, fmt::format("Illegal {} command: unknown keyword '{}'", kStyle,
+                                    arg[iarg]).c_str());
+  }
+  if (!(kn_ > 0.0) || min_contacts_ < 0)
+    error->all(FLERR, fmt::format("Illegal {} command: 'kn K' > 0 is required, min_contacts "
+                                  ">= 0", kStyle).c_str());
+  scalar_flag = 1;
+  extscalar = 0;
+}
+
+ComputeFdemDtcrit::~ComputeFdemDtcrit() = default;
+
+double ComputeFdemDtcrit::compute_scalar() {
+  invoked_scalar = update->ntimestep;
+  const fdem::BodyTable bodies = fdem::all_bodies(lmp, kStyle);
+  const fdem::ContactList contacts = gather_->all_contacts();
+  std::unordered_map<std::int64_t, fdem::ClumpContacts> clumps;
+  for (const fdem::BodyState& b : bodies.bodies()) clumps[b.id] = {b.mass, b.inertia_z, {}};
+  for (const fdem::Contact& c : contacts) {
+    clumps[c.body_p].lever_arms.push_back(c.contact_point.norm());
+    clumps[c.body_q].lever_arms.push_back((c.contact_point - c.branch).norm());
+  }
+  double dt = std::numeric_limits<double>::infinity();
+  for (const fdem::BodyState& b : bodies.bodies())
+    dt = std::min(dt, fdem::clump_critical_timestep(clumps[b.id], kn_, min_contacts_));
+  scalar = dt;
+  if (update->dt > dt && comm->me == 0)
+    error->warning(FLERR, fmt::format("{}: time step {} exceeds the critical step {} of the "
+                                      "clumps (step {})", kStyle, update->dt, dt,
+                                      update->ntimestep).c_str());
+  return scalar;
+}

@@ -1,0 +1,114 @@
+#include "liggghts_plugin/compute_fdem_stress.h"
+
+#include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/contact_gather.h"
+
+#include "core/love_weber_stress.h"
+
+#include "domain.h"
+#include "error.h"
+#include "fix_multisphere.h"
+#include "force.h"
+#include "multisphere.h"
+#include "update.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr const char* kStyle = "compute fdem/stress";
+}
+
+// compute ID group fdem/stress thickness T [density RHO] [erate R] [ref LX0 LY0]
+ComputeFdemStress::ComputeFdemStress(LAMMPS* lmp, int& iarg, int narg, char** arg)
+    : Compute(lmp, iarg, narg, arg), gather_(new fdem::ContactGather(lmp, kStyle)) {
+  bool have_thickness = false, have_ref = false;
+  for (; iarg < narg; ++iarg) {
+    const auto need = [&](int n) {
+      if (iarg + n >= narg)
+        error->all(FLERR, fmt::format("Illegal {} command: '{}' needs {} value(s)", kStyle,
+                                      arg[iarg], n).c_str());
+    };
+    if (!std::strcmp(arg[iarg], "thickness")) {
+      need(1);
+      thickness_ = force->numeric(FLERR, arg[++iarg]);
+      have_thickness = true;
+    } else if (!std::strcmp(arg[iarg], "density")) {
+      need(1);
+      density_ = force->numeric(FLERR, arg[++iarg]);
+    } else if (!std::strcmp(arg[iarg], "erate")) {
+      need(1);
+      erate_ = force->numeric(FLERR, arg[++iarg]);
+    } else if (!std::strcmp(arg[iarg], "ref")) {
+      need(2);
+      lx0_ = force->numeric(FLERR, arg[++iarg]);
+      ly0_ = force->numeric(FLERR, arg[++iarg]);
+      have_ref = true;
+    } else {
+      error->all(FLERR, fmt::format("Illegal {} command: unknown keyword '{}'", kStyle,
+                                    arg[iarg]).c_str());
+    }
+  }
+  if (!have_thickness || !(thickness_ > 0.0) || !(density_ > 0.0))
+    error->all(FLERR, fmt::format("Illegal {} command: 'thickness T' (> 0) is required and "
+                                  "density must be > 0", kStyle).c_str());
+  if (!have_ref) {
+    lx0_ = domain->xprd;
+    ly0_ = domain->yprd;
+  }
+  if (!(lx0_ > 0.0) || !(ly0_ > 0.0))
+    error->all(FLERR, fmt::format("Illegal {} command: reference sizes {} {} must be > 0",
+                                  kStyle, lx0_, ly0_).c_str());
+  vector_flag = 1;
+  size_vector = NENTRIES;
+  extvector = 0;
+  vector = new double[NENTRIES];
+  for (int k = 0; k < NENTRIES; ++k) vector[k] = 0.0;
+}
+
+ComputeFdemStress::~ComputeFdemStress() { delete[] vector; }
+
+void ComputeFdemStress::init() {
+  // Mean diameter of the discs with the grains' areas (area = m / (ρ t)).
+  const fdem::BodyTable bodies = fdem::all_bodies(lmp, kStyle);
+  double sum = 0.0;
+  for (const fdem::BodyState& b : bodies.bodies())
+    sum += 2.0 * std::sqrt(b.mass / (density_ * thickness_ * M_PI));
+  mean_diameter_ = bodies.bodies().empty() ? 0.0 : sum / bodies.bodies().size();
+}
+
+void ComputeFdemStress::compute_vector() {
+  invoked_vector = update->ntimestep;
+  const fdem::ContactList contacts = gather_->all_contacts();
+  const double area = domain->xprd * domain->yprd;
+  const Eigen::Matrix2d s = fdem::love_weber_stress(contacts, area, thickness_);
+  const fdem::StressInvariants inv = fdem::stress_invariants(s);
+
+  // Unbalanced-force ratio: mean |net force| on a body over mean |contact force|.
+  Multisphere& ms = fdem::find_fix_multisphere(lmp, kStyle).data();
+  double** fcm = ms.extract_double_vector("fcm");
+  double local[2] = {0.0, static_cast<double>(ms.n_body())}, global[2];
+  for (int b = 0; b < ms.n_body(); ++b) local[0] += std::hypot(fcm[b][0], fcm[b][1]);
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  double fsum = 0.0;
+  for (const fdem::Contact& c : contacts) fsum += c.force.norm();
+  const double mean_contact = contacts.empty() ? 0.0 : fsum / contacts.size();
+  const double mean_net = global[1] > 0 ? global[0] / global[1] : 0.0;
+
+  vector[SXX - 1] = s(0, 0);
+  vector[SYY - 1] = s(1, 1);
+  vector[SXY - 1] = 0.5 * (s(0, 1) + s(1, 0));
+  vector[P - 1] = inv.p;
+  vector[Q - 1] = inv.q;
+  vector[Q_OVER_P - 1] = inv.p > 0.0 ? inv.q / inv.p : 0.0;
+  vector[INERTIAL - 1] =
+      inv.p > 0.0 ? std::fabs(erate_) * mean_diameter_ * std::sqrt(density_ / inv.p) : 0.0;
+  vector[EPS_A - 1] = 1.0 - domain->yprd / ly0_;
+  vector[EPS_V - 1] = 1.0 - area / (lx0_ * ly0_);
+  vector[NCONTACTS - 1] = static_cast<double>(contacts.size());
+  vector[UNBALANCED - 1] = mean_contact > 0.0 ? mean_net / mean_contact : 0.0;
+}

@@ -1,0 +1,57 @@
+#pragma once
+// ContactGather: THE place where sphere–sphere contacts between different multisphere
+// bodies are taken from LIGGGHTS into an fdem::ContactList (core/contact.h).
+//
+// For engineer D (fabric, anisotropy, blocking moment, rotation computes) and any other
+// style: this header is stable. Typical use inside a compute:
+//     fdem::ContactGather gather(lmp, "compute fdem/fabric");   // in the constructor
+//     fdem::ContactList all = gather.all_contacts();            // in compute_vector()
+// Each Contact holds (see core/contact.h):
+//   body_p < body_q            multisphere body tags (= packing grain id + 1)
+//   sphere_p, sphere_q         atom tags (fdem/insert numbers them in grain order, so they
+//                              are the same on any number of ranks)
+//   normal                     unit vector from sphere p's centre to sphere q's centre
+//   force                      total (normal + tangential) force on q exerted by p
+//   branch                     xcm(q) − xcm(p), minimum image
+//   contact_point              middle of the overlap, relative to xcm(p)
+// Both calls are collective (every rank must call them at the same point, e.g. from a
+// compute invoked on the same step) and re-run the pair style's force loop without
+// applying forces or updating contact history (PairGran::compute_pgl), so call them every
+// N steps, not every step.
+#include "core/contact.h"
+
+namespace LAMMPS_NS {
+class LAMMPS;
+}
+
+namespace fdem {
+
+class ContactCollector;  // internal: the hook into the pair style (contact_gather.cpp)
+
+class ContactGather {
+ public:
+  // `caller` names the style in error messages. Needs a granular pair style and exactly
+  // one fix multisphere when a gather is requested (not at construction).
+  ContactGather(LAMMPS_NS::LAMMPS* lmp, const char* caller);
+  ~ContactGather();
+  ContactGather(const ContactGather&) = delete;
+  ContactGather& operator=(const ContactGather&) = delete;
+
+  // Contacts computed by this rank; over all ranks each contact appears exactly once.
+  // Sorted canonically (body_p, body_q, sphere_p, sphere_q).
+  ContactList local_contacts();
+
+  // Every contact of the run on every rank, sorted canonically, so any reduction over
+  // it is independent of the number of ranks.
+  ContactList all_contacts();
+
+ private:
+  LAMMPS_NS::LAMMPS* lmp_;
+  const char* caller_;
+  ContactCollector* collector_ = nullptr;
+};
+
+// Canonical order used by both calls.
+void sort_contacts_canonically(ContactList& contacts);
+
+}  // namespace fdem

@@ -1,0 +1,171 @@
+#include "liggghts_plugin/fdem_insert.h"
+
+#include "liggghts_plugin/body_access.h"
+
+#include "core/packing_reader.h"
+
+#include "atom.h"
+#include "atom_vec.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_multisphere.h"
+#include "force.h"
+#include "modify.h"
+#include "multisphere.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+constexpr const char* kCmd = "fdem/insert";
+
+bool owns(const Domain* d, double x, double y) {
+  return x >= d->sublo[0] && x < d->subhi[0] && y >= d->sublo[1] && y < d->subhi[1];
+}
+
+}  // namespace
+
+// Syntax: fdem/insert DIR type T
+void FdemInsert::command(int narg, char** arg) {
+  if (narg != 3 || std::strcmp(arg[1], "type") != 0)
+    error->all(FLERR, "Illegal fdem/insert command: expected 'fdem/insert DIR type T'");
+  const std::string dir = arg[0];
+  const int type = force->inumeric(FLERR, arg[2]);
+  if (type < 1 || type > atom->ntypes)
+    error->all(FLERR, fmt::format("Illegal fdem/insert command: type {} out of range 1..{}",
+                                  type, atom->ntypes).c_str());
+  if (!domain->box_exist) error->all(FLERR, "fdem/insert: create the box first (create_box)");
+  if (atom->natoms != 0)
+    error->all(FLERR, "fdem/insert: the box must be empty (sphere tags follow grain order)");
+  if (!atom->tag_enable) error->all(FLERR, "fdem/insert: atoms need IDs (atom_modify id yes)");
+  if (domain->dimension != 3 || !domain->xperiodic || !domain->yperiodic)
+    error->all(FLERR, "fdem/insert: needs dimension 3 and a box periodic in x and y");
+  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kCmd);
+  Multisphere& ms = fms.data();
+
+  fdem::Packing pk;
+  try {
+    pk = fdem::read_packing(dir, {/*contours=*/false});
+  } catch (const std::exception& e) {
+    error->all(FLERR, fmt::format("fdem/insert: {}", e.what()).c_str());
+  }
+
+  // The packing defines the periodic cell: x in [0,Lx), y in [0,Ly); z is the script's.
+  double rmax = 0.0;
+  for (const auto& cs : pk.circles)
+    for (const auto& c : cs) rmax = std::max(rmax, c.r);
+  if (domain->boxlo[2] > -rmax || domain->boxhi[2] < rmax)
+    error->all(FLERR, fmt::format("fdem/insert: box z extent [{}, {}] must contain ±(largest "
+                                  "circle radius) {} around z = 0", domain->boxlo[2],
+                                  domain->boxhi[2], rmax).c_str());
+  domain->boxlo[0] = 0.0;
+  domain->boxhi[0] = pk.Lx;
+  domain->boxlo[1] = 0.0;
+  domain->boxhi[1] = pk.Ly;
+  domain->set_initial_box();
+  domain->set_global_box();
+  comm->setup();
+  domain->set_local_box();
+
+  // Sphere tags: 1.. in grain order, so they do not depend on the number of ranks.
+  bigint first_tag = 1;
+  bigint nspheres_all = 0;
+  for (const auto& cs : pk.circles) nspheres_all += static_cast<bigint>(cs.size());
+
+  int nbody_inserted = 0;
+  std::vector<int> local_body_tags;
+  for (const fdem::PackingGrain& g : pk.grains) {
+    const auto& circles = pk.circles[g.id];
+    const bigint tag0 = first_tag;
+    first_tag += static_cast<bigint>(circles.size());
+    if (!owns(domain, g.x, g.y)) continue;
+
+    const double c = std::cos(g.theta), s = std::sin(g.theta);
+    double ex[3] = {c, s, 0.0}, ey[3] = {-s, c, 0.0}, ez[3] = {0.0, 0.0, 1.0};
+    std::vector<double> disp(3 * circles.size());
+    std::vector<double*> disp_rows(circles.size());
+    double r_bound = 0.0;
+    for (std::size_t k = 0; k < circles.size(); ++k) {
+      const fdem::Vec2 b = fdem::circle_in_grain_frame(g, circles[k]);
+      disp[3 * k] = b.x();
+      disp[3 * k + 1] = b.y();
+      disp[3 * k + 2] = 0.0;
+      disp_rows[k] = &disp[3 * k];
+      r_bound = std::max(r_bound, std::hypot(b.x(), b.y()) + circles[k].r);
+    }
+
+    const int first_local = atom->nlocal;
+    for (std::size_t k = 0; k < circles.size(); ++k) {
+      // Exactly the position fix multisphere will regenerate: xcm + R(theta)·displace.
+      double x[3] = {g.x + c * disp[3 * k] - s * disp[3 * k + 1],
+                     g.y + s * disp[3 * k] + c * disp[3 * k + 1], 0.0};
+      atom->avec->create_atom(type, x);
+      const int m = atom->nlocal - 1;
+      atom->tag[m] = static_cast<int>(tag0 + static_cast<bigint>(k));
+      atom->radius[m] = circles[k].r;
+      atom->density[m] = pk.density;
+      atom->rmass[m] = g.mass;  // LIGGGHTS convention: every sphere carries the body mass
+      for (int d = 0; d < 3; ++d)
+        atom->v[m][d] = atom->omega[m][d] = atom->f[m][d] = atom->torque[m][d] = 0.0;
+      for (int f = 0; f < modify->nfix; ++f)
+        if (modify->fix[f]->create_attribute) modify->fix[f]->set_arrays(m);
+    }
+
+    // Quasi-2D: translation in x, y and rotation about z only; z is a principal axis by
+    // construction. The in-plane moments never act (tflag), they only need to be > 0.
+    double xcm[3] = {g.x, g.y, 0.0}, zero[3] = {0.0, 0.0, 0.0};
+    double inertia[3] = {0.5 * g.inertia, 0.5 * g.inertia, g.inertia};
+    bool fflag[3] = {true, true, false}, tflag[3] = {false, false, true};
+    ms.add_body(static_cast<int>(circles.size()), xcm, zero, r_bound, zero, zero, g.mass,
+                pk.density, type, 1, inertia, ex, ey, ez, disp_rows.data(), fflag, tflag);
+    const int body_tag = g.id + 1;
+    local_body_tags.push_back(body_tag);
+    for (std::size_t k = 0; k < circles.size(); ++k)
+      fms.set_body_displace(first_local + static_cast<int>(k), disp_rows[k], body_tag, 1.0);
+    ++nbody_inserted;
+  }
+
+  // Body tags are the grain ids + 1 (set before add_body_finalize so that it assigns none).
+  int len1 = 0, len2 = 0;
+  int* body_id = static_cast<int*>(ms.extract("id_multisphere", len1, len2));
+  if (!body_id) error->all(FLERR, "fdem/insert: multisphere body ids not accessible");
+  const int nbody = ms.n_body();
+  for (int k = 0; k < nbody_inserted; ++k)
+    body_id[nbody - nbody_inserted + k] = local_body_tags[k];
+
+  atom->natoms = nspheres_all;
+  if (atom->map_style) {
+    atom->nghost = 0;
+    atom->map_init();
+    atom->map_set();
+  }
+  fms.add_body_finalize();
+  // Modify::setup() would otherwise call set_arrays() on the first run and reset every
+  // sphere's body id to −1, turning the clumps into loose spheres (liggghts-notes.md).
+  fms.just_created = 0;
+
+  bigint nlocal = atom->nlocal, ncheck = 0;
+  MPI_Allreduce(&nlocal, &ncheck, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (ncheck != nspheres_all)
+    error->all(FLERR, fmt::format("fdem/insert: {} spheres created, expected {} (a grain "
+                                  "centroid outside every sub-domain?)", ncheck,
+                                  nspheres_all).c_str());
+  if (comm->me == 0) {
+    const std::string msg = fmt::format(
+        "fdem/insert: {} grains, {} spheres from {} (Lx = {} m, Ly = {} m, t = {} m)\n",
+        pk.grains.size(), nspheres_all, dir, pk.Lx, pk.Ly, pk.thickness);
+    if (screen) std::fputs(msg.c_str(), screen);
+    if (logfile) std::fputs(msg.c_str(), logfile);
+  }
+}

@@ -1,0 +1,25 @@
+// fdem/insert: creates one multisphere body per grain of a packing folder written by
+// `fourier_gen pack` (docs/fdem_insert.md). A LAMMPS command, like create_atoms.
+#ifdef COMMAND_CLASS
+
+CommandStyle(fdem/insert, FdemInsert)
+
+#else
+
+#ifndef FDEM_INSERT_H
+#define FDEM_INSERT_H
+
+#include "pointers.h"
+
+namespace LAMMPS_NS {
+
+class FdemInsert : protected Pointers {
+ public:
+  explicit FdemInsert(LAMMPS* lmp) : Pointers(lmp) {}
+  void command(int narg, char** arg);
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

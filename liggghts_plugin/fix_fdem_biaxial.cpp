@@ -1,0 +1,194 @@
+#include "liggghts_plugin/fix_fdem_biaxial.h"
+
+#include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/compute_fdem_stress.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "compute.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_multisphere.h"
+#include "force.h"
+#include "modify.h"
+#include "multisphere.h"
+#include "update.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+constexpr const char* kStyle = "fix fdem/biaxial";
+}
+
+// fix ID group fdem/biaxial stress CID x (stress S | erate R) y (stress S | erate R)
+//     [every N] [gain G] [max_rate R]
+FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  double gain = 10.0, max_rate = 0.1;
+  bool have_axis[2] = {false, false};
+  const auto fail = [&](const std::string& why) {
+    error->all(FLERR, fmt::format("Illegal {} command: {}", kStyle, why).c_str());
+  };
+  for (int iarg = 3; iarg < narg; ++iarg) {
+    const std::string key = arg[iarg];
+    const auto value = [&](int k) -> const char* {
+      if (iarg + k >= narg) fail("'" + key + "' needs more values");
+      return arg[iarg + k];
+    };
+    if (key == "x" || key == "y") {
+      const int a = key == "x" ? 0 : 1;
+      const std::string mode = value(1);
+      if (mode == "stress") {
+        axis_[a].stress_controlled = true;
+        axis_[a].servo.target = force->numeric(FLERR, const_cast<char*>(value(2)));
+        if (!(axis_[a].servo.target > 0.0)) fail("target stress of " + key + " must be > 0");
+      } else if (mode == "erate") {
+        axis_[a].rate = force->numeric(FLERR, const_cast<char*>(value(2)));
+      } else {
+        fail("axis " + key + ": expected 'stress S' or 'erate R', got '" + mode + "'");
+      }
+      have_axis[a] = true;
+      iarg += 2;
+    } else if (key == "stress") {
+      stress_id_ = value(1);
+      ++iarg;
+    } else if (key == "every") {
+      every_ = force->inumeric(FLERR, const_cast<char*>(value(1)));
+      if (every_ < 1) fail("every must be >= 1");
+      ++iarg;
+    } else if (key == "gain") {
+      gain = force->numeric(FLERR, const_cast<char*>(value(1)));
+      ++iarg;
+    } else if (key == "max_rate") {
+      max_rate = force->numeric(FLERR, const_cast<char*>(value(1)));
+      ++iarg;
+    } else {
+      fail("unknown keyword '" + key + "'");
+    }
+  }
+  if (!have_axis[0] || !have_axis[1]) fail("both 'x' and 'y' must be given");
+  if (stress_id_.empty()) fail("'stress CID' (a compute fdem/stress) is required");
+  if (!(gain > 0.0) || !(max_rate > 0.0)) fail("gain and max_rate must be > 0");
+  for (Axis& a : axis_) {
+    a.servo.gain = gain;
+    a.servo.max_rate = max_rate;
+  }
+  box_change_size = 1;
+  restart_global = 1;
+  vector_flag = 1;
+  size_vector = 5;
+  global_freq = 1;
+  extvector = 0;
+}
+
+int FixFdemBiaxial::setmask() { return END_OF_STEP; }
+
+void FixFdemBiaxial::init() {
+  stress_ = modify->find_compute_id(stress_id_.c_str());
+  if (!stress_ || std::strcmp(stress_->style, "fdem/stress") != 0)
+    error->all(FLERR, fmt::format("{}: '{}' is not a compute fdem/stress", kStyle,
+                                  stress_id_).c_str());
+  if (domain->triclinic || !domain->xperiodic || !domain->yperiodic)
+    error->all(FLERR, fmt::format("{}: needs an orthogonal box periodic in x and y",
+                                  kStyle).c_str());
+  fdem::find_fix_multisphere(lmp, kStyle);
+}
+
+void FixFdemBiaxial::setup(int) {
+  // A restarted run continues with the rates the original run was using, so that the
+  // result does not depend on where it was interrupted.
+  if (!rates_restored_) measure_and_servo();
+  rates_restored_ = false;
+}
+
+void FixFdemBiaxial::measure_and_servo() {
+  modify->clearstep_compute();
+  stress_->compute_vector();
+  modify->addstep_compute(update->ntimestep + every_);
+  axis_[0].sigma = stress_->vector[ComputeFdemStress::SXX - 1];
+  axis_[1].sigma = stress_->vector[ComputeFdemStress::SYY - 1];
+  for (Axis& a : axis_)
+    if (a.stress_controlled) a.rate = fdem::servo_strain_rate(a.servo, a.sigma);
+}
+
+void FixFdemBiaxial::end_of_step() {
+  if (update->ntimestep % every_ == 0) measure_and_servo();
+  const double dt = update->dt;
+  const double scale[2] = {1.0 + axis_[0].rate * dt, 1.0 + axis_[1].rate * dt};
+  change_box(scale);
+}
+
+void FixFdemBiaxial::change_box(const double scale[2]) {
+  Multisphere& ms = fdem::find_fix_multisphere(lmp, kStyle).data();
+  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
+  double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
+  double len[2] = {domain->xprd, domain->yprd};
+  double len_new[2] = {len[0] * scale[0], len[1] * scale[1]};
+
+  // Body centres keep their fractional coordinates; velocities, orientations and image
+  // flags are left alone (fix multisphere regenerates the atoms from xcm next step).
+  double** xcm = ms.extract_double_vector("xcm");
+  const int nbody = ms.n_body();
+  std::vector<double> shift(2 * nbody);
+  for (int b = 0; b < nbody; ++b)
+    for (int d = 0; d < 2; ++d) {
+      const double moved = fdem::affine_map(xcm[b][d], lo[d], len[d], lo[d], len_new[d]);
+      shift[2 * b + d] = moved - xcm[b][d];
+      xcm[b][d] = moved;
+    }
+  // Until then, move each atom rigidly with its body so dumps and the neighbour-list
+  // displacement check see consistent positions (affinely if its body is on another rank).
+  double** x = atom->x;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int tag = fms.belongs_to(i);
+    const int b = tag >= 0 ? ms.map(tag) : -1;
+    for (int d = 0; d < 2; ++d)
+      x[i][d] = (b >= 0 && b < nbody)
+                    ? x[i][d] + shift[2 * b + d]
+                    : fdem::affine_map(x[i][d], lo[d], len[d], lo[d], len_new[d]);
+  }
+  domain->boxhi[0] = lo[0] + len_new[0];
+  domain->boxhi[1] = lo[1] + len_new[1];
+  domain->set_global_box();
+  domain->set_local_box();
+}
+
+// 1: x strain rate, 2: y strain rate (1/s), 3: σxx, 4: σyy (Pa, last servo evaluation),
+// 5: largest relative error |σ/target − 1| over the stress-controlled axes.
+double FixFdemBiaxial::compute_vector(int i) {
+  if (i == 0) return axis_[0].rate;
+  if (i == 1) return axis_[1].rate;
+  if (i == 2) return axis_[0].sigma;
+  if (i == 3) return axis_[1].sigma;
+  double err = 0.0;
+  for (const Axis& a : axis_)
+    if (a.stress_controlled) err = std::max(err, std::fabs(a.sigma / a.servo.target - 1.0));
+  return err;
+}
+
+void FixFdemBiaxial::write_restart(FILE* fp) {
+  const double data[4] = {axis_[0].rate, axis_[1].rate, axis_[0].sigma, axis_[1].sigma};
+  if (comm->me == 0) {
+    int size = sizeof(data);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(data, sizeof(data), 1, fp);
+  }
+}
+
+void FixFdemBiaxial::restart(char* buf) {
+  const double* data = reinterpret_cast<const double*>(buf);
+  // Only the rates of stress-controlled axes are state; prescribed rates come from the
+  // (possibly changed) command of the restarted script.
+  for (int a = 0; a < 2; ++a) {
+    if (axis_[a].stress_controlled) axis_[a].rate = data[a];
+    axis_[a].sigma = data[2 + a];
+  }
+  rates_restored_ = true;
+}

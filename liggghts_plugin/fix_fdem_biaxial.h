@@ -1,0 +1,52 @@
+// fix fdem/biaxial: controls the periodic box in x and y, each axis at a constant strain
+// rate or at a target stress through a servo, remapping the multisphere bodies affinely
+// (docs/fix_fdem_biaxial.md).
+#ifdef FIX_CLASS
+
+FixStyle(fdem/biaxial, FixFdemBiaxial)
+
+#else
+
+#ifndef FDEM_FIX_FDEM_BIAXIAL_H
+#define FDEM_FIX_FDEM_BIAXIAL_H
+
+#include "fix.h"
+
+#include "liggghts_plugin/box_servo.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+class FixFdemBiaxial : public Fix {
+ public:
+  FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg);
+  int setmask() override;
+  void init() override;
+  void setup(int vflag) override;
+  void end_of_step() override;
+  double compute_vector(int i) override;
+  void write_restart(FILE* fp) override;
+  void restart(char* buf) override;
+
+ private:
+  struct Axis {
+    bool stress_controlled = false;
+    fdem::ServoSettings servo;
+    double rate = 0.0;   // current (dL/dt)/L, 1/s
+    double sigma = 0.0;  // last measured stress on this axis (Pa)
+  };
+  void measure_and_servo();
+  void change_box(const double scale[2]);
+
+  Axis axis_[2];
+  std::string stress_id_;
+  class Compute* stress_ = nullptr;
+  int every_ = 1;
+  bool rates_restored_ = false;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

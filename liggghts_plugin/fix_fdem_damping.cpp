@@ -1,0 +1,94 @@
+#include "liggghts_plugin/fix_fdem_damping.h"
+
+#include "liggghts_plugin/body_access.h"
+
+#include "error.h"
+#include "fix_multisphere.h"
+#include "force.h"
+#include "modify.h"
+#include "multisphere.h"
+#include "update.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+constexpr const char* kStyle = "fix fdem/damping";
+
+double damping_force(double alpha, double f, double v) {
+  return v > 0.0 ? -alpha * std::fabs(f) : (v < 0.0 ? alpha * std::fabs(f) : 0.0);
+}
+
+double parse_alpha(LAMMPS* lmp, char* s) {
+  const double a = lmp->force->numeric(FLERR, s);
+  if (!(a >= 0.0 && a < 1.0))
+    lmp->error->all(FLERR, fmt::format("Illegal {} command: alpha = {} must be in [0, 1)",
+                                       kStyle, a).c_str());
+  return a;
+}
+}  // namespace
+
+// fix ID group fdem/damping alpha A
+FixFdemDamping::FixFdemDamping(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  if (narg != 5 || std::strcmp(arg[3], "alpha") != 0)
+    error->all(FLERR, fmt::format("Illegal {} command: expected 'fix ID group fdem/damping "
+                                  "alpha A'", kStyle).c_str());
+  alpha_ = parse_alpha(lmp, arg[4]);
+}
+
+int FixFdemDamping::setmask() { return FINAL_INTEGRATE; }
+
+// fix_modify ID alpha A: change the damping between runs without redefining the fix.
+int FixFdemDamping::modify_param(int narg, char** arg) {
+  if (narg >= 2 && std::strcmp(arg[0], "alpha") == 0) {
+    alpha_ = parse_alpha(lmp, arg[1]);
+    return 2;
+  }
+  return 0;
+}
+
+void FixFdemDamping::init() {
+  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
+  // fix multisphere sums the atom forces into the body force and integrates in the same
+  // final_integrate(); this fix corrects that half-kick afterwards, so it must come later.
+  int me = -1, ms = -1;
+  for (int f = 0; f < modify->nfix; ++f) {
+    if (modify->fix[f] == this) me = f;
+    if (modify->fix[f] == &fms) ms = f;
+  }
+  if (me < ms)
+    error->all(FLERR, fmt::format("{} must be defined after fix multisphere", kStyle).c_str());
+}
+
+// Velocity Verlet gives half of each force to this step's closing half-kick (just done by
+// fix multisphere) and half to the next step's opening half-kick (from the stored body
+// force). Adding the damping force to both is the same as damping the force itself.
+void FixFdemDamping::final_integrate() {
+  if (alpha_ == 0.0) return;
+  Multisphere& ms = fdem::find_fix_multisphere(lmp, kStyle).data();
+  double** fcm = ms.extract_double_vector("fcm");
+  double** torquecm = ms.extract_double_vector("torque");
+  double** vcm = ms.extract_double_vector("vcm");
+  double** omega = ms.extract_double_vector("omega");
+  double** angmom = ms.extract_double_vector("angmom");
+  double** inertia = ms.extract_double_vector("inertia");
+  const double dtf = 0.5 * update->dt * force->ftm2v;
+  for (int b = 0; b < ms.n_body(); ++b) {
+    const double m = ms.mass(b);
+    for (int d = 0; d < 2; ++d) {
+      const double fd = damping_force(alpha_, fcm[b][d], vcm[b][d]);
+      vcm[b][d] += dtf * fd / m;
+      fcm[b][d] += fd;
+    }
+    // The body z axis is the world z axis (fdem/insert), so ω_z = L_z / I_z.
+    const double td = damping_force(alpha_, torquecm[b][2], omega[b][2]);
+    angmom[b][2] += dtf * td;
+    torquecm[b][2] += td;
+    omega[b][2] = angmom[b][2] / inertia[b][2];
+  }
+}

@@ -1,0 +1,109 @@
+// The one place where the project's styles are added to Debian's libliggghts.
+//
+// The packaged library has no plugin API: Modify::fix_map, Modify::compute_map and
+// Input::command_map are private std::map<std::string, Creator>* members. Standard C++
+// allows naming a private member in the template arguments of an *explicit
+// instantiation* (access checks do not apply there, [temp.spec]/6), so the template
+// below captures the member pointers once and hands them out through a friend function.
+// If LIGGGHTS ever changes the member types, this file stops compiling instead of
+// misbehaving at run time.
+//
+// The style headers follow the LAMMPS convention (FixStyle/ComputeStyle/CommandStyle
+// blocks under FIX_CLASS/COMPUTE_CLASS/COMMAND_CLASS), so they are included a second time
+// below to expand those blocks into map insertions, exactly as LAMMPS's style_*.h do.
+#include "liggghts_plugin/style_registration.h"
+
+#include "liggghts_plugin/compute_fdem_dtcrit.h"
+#include "liggghts_plugin/compute_fdem_stress.h"
+#include "liggghts_plugin/fdem_insert.h"
+#include "liggghts_plugin/fix_fdem_biaxial.h"
+#include "liggghts_plugin/fix_fdem_csv.h"
+#include "liggghts_plugin/fix_fdem_damping.h"
+
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+
+#include <map>
+#include <string>
+
+namespace {
+
+using namespace LAMMPS_NS;
+
+using FixCreator = Fix* (*)(LAMMPS*, int, char**);
+using ComputeCreator = Compute* (*)(LAMMPS*, int, int, char**);
+using CommandCreator = void (*)(LAMMPS*, int, char**);
+
+// Tag types naming the member pointer each private map needs.
+struct FixMapTag { using type = std::map<std::string, FixCreator>* Modify::*; };
+struct ComputeMapTag { using type = std::map<std::string, ComputeCreator>* Modify::*; };
+struct CommandMapTag { using type = std::map<std::string, CommandCreator>* Input::*; };
+
+template <class Tag>
+struct MemberPointer {
+  static typename Tag::type value;
+};
+template <class Tag>
+typename Tag::type MemberPointer<Tag>::value;
+
+// Explicit instantiation runs the constructor of a static object that stores the member
+// pointer before main() starts.
+template <class Tag, typename Tag::type Member>
+struct Capture {
+  Capture() { MemberPointer<Tag>::value = Member; }
+  static Capture instance;
+};
+template <class Tag, typename Tag::type Member>
+Capture<Tag, Member> Capture<Tag, Member>::instance;
+
+template struct Capture<FixMapTag, &Modify::fix_map>;
+template struct Capture<ComputeMapTag, &Modify::compute_map>;
+template struct Capture<CommandMapTag, &Input::command_map>;
+
+template <class T>
+Fix* make_fix(LAMMPS* lmp, int narg, char** arg) { return new T(lmp, narg, arg); }
+
+template <class T>
+Compute* make_compute(LAMMPS* lmp, int iarg, int narg, char** arg) {
+  return new T(lmp, iarg, narg, arg);  // LIGGGHTS computes take iarg by reference
+}
+
+template <class T>
+void run_command(LAMMPS* lmp, int narg, char** arg) {
+  T cmd(lmp);
+  cmd.command(narg, arg);
+}
+
+}  // namespace
+
+namespace fdem {
+
+void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
+  auto& fixes = *(lmp->modify->*MemberPointer<FixMapTag>::value);
+  auto& computes = *(lmp->modify->*MemberPointer<ComputeMapTag>::value);
+  auto& commands = *(lmp->input->*MemberPointer<CommandMapTag>::value);
+
+#define FIX_CLASS
+#define FixStyle(key, Class) fixes[#key] = &make_fix<Class>;
+#include "liggghts_plugin/fix_fdem_biaxial.h"
+#include "liggghts_plugin/fix_fdem_csv.h"
+#include "liggghts_plugin/fix_fdem_damping.h"
+#undef FixStyle
+#undef FIX_CLASS
+
+#define COMPUTE_CLASS
+#define ComputeStyle(key, Class) computes[#key] = &make_compute<Class>;
+#include "liggghts_plugin/compute_fdem_dtcrit.h"
+#include "liggghts_plugin/compute_fdem_stress.h"
+#undef ComputeStyle
+#undef COMPUTE_CLASS
+
+#define COMMAND_CLASS
+#define CommandStyle(key, Class) commands[#key] = &run_command<Class>;
+#include "liggghts_plugin/fdem_insert.h"
+#undef CommandStyle
+#undef COMMAND_CLASS
+}
+
+}  // namespace fdem

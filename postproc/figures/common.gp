@@ -1,0 +1,15 @@
+# Shared settings of the study figures. Every figure script is called by
+# fdem_study_report (or by hand) as
+#   gnuplot -e "figdir='postproc/figures'; cases='A/run/shear.csv B/run/shear.csv'; \
+#               titles='D3=0 D3=0.12'; out='docs/figures/x.png'" postproc/figures/x.gp
+# Each script sets w, h (image size in pixels) before loading this file. `cases` and
+# `titles` are space-separated word lists of equal length (no spaces inside a
+# path or title); the CSVs are read by column name, so extra columns do not matter.
+set datafile separator ','
+set terminal pngcairo size w,h enhanced font 'DejaVu Sans,11' linewidth 1.5
+set output out
+set grid lc rgb '#dddddd'
+set key top right samplen 2 spacing 1.1
+set xlabel 'axial strain {/Symbol e}_a'
+set style data lines
+n = words(cases)

@@ -1,0 +1,6 @@
+# Fig. 7: mean blocking moment M_b [14]-[15] (column m_b) vs axial strain.
+w = 700; h = 480
+load figdir.'/common.gp'
+set title 'mobilised average blocking moment'
+set ylabel 'M_b'
+plot for [i=1:n] word(cases,i) using 'eps_a':'m_b' title word(titles,i)

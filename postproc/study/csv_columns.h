@@ -1,0 +1,26 @@
+#pragma once
+// A numeric CSV read column by column, columns found by header name, so that the study
+// keeps working when other stages append columns (design.md: add columns, never rename).
+#include <string>
+#include <vector>
+
+namespace fdem::study {
+
+struct CsvColumns {
+  std::string path;                        // for error messages
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> values;  // values[j] = column names[j]
+
+  bool has(const std::string& name) const;
+  // Throws std::runtime_error naming the file and column if it is absent.
+  const std::vector<double>& col(const std::string& name) const;
+  std::size_t rows() const { return values.empty() ? 0 : values.front().size(); }
+};
+
+// Header line, then rows of numbers ("nan"/"inf" allowed, empty field = NaN).
+// Throws naming file:line and the field for a malformed number or a wrong field count.
+// A last line without newline that is incomplete (a file still being written by a run)
+// is dropped rather than rejected.
+CsvColumns read_csv_columns(const std::string& path);
+
+}  // namespace fdem::study

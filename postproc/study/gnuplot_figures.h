@@ -1,0 +1,37 @@
+#pragma once
+// The study figures: which gnuplot script (postproc/figures/*.gp) draws which cases, and
+// running it. gnuplot is started without a shell (argv only) and writes to a temporary
+// PNG that is renamed into place, so a failed plot leaves no half-drawn figure.
+#include "postproc/study/study_case.h"
+
+#include <string>
+#include <vector>
+
+namespace fdem::study {
+
+struct FigureSpec {
+  std::string script;               // file name inside the scripts folder
+  std::string png;                  // output path
+  std::string caption;              // for the report
+  std::vector<std::string> csvs;    // one shear.csv per curve
+  std::vector<std::string> titles;  // legend entries (gnuplot enhanced text)
+};
+
+// Legend title of a case, e.g. "D_3=0.12", "D_3=0.12(seed2)", "D_3=0.12(rate/4)".
+std::string legend_title(const StudyCase& c);
+
+// Figures 3, 4, 5, 7, 8 for the study (Fig. 3 also shows the scatter and rate cases
+// as extra curves; Fig. 5 uses the main case with D3 closest to 0.06).
+std::vector<FigureSpec> study_figures(const std::vector<StudyCase>& cases,
+                                      const std::string& figures_dir);
+
+// The gnuplot -e expression for a figure writing to `png_path`. Throws if a path or
+// title contains a space or a quote (gnuplot word lists cannot hold them).
+std::string gnuplot_expression(const FigureSpec& f, const std::string& scripts_dir,
+                               const std::string& png_path);
+
+// Runs gnuplot; throws std::runtime_error with the script name and exit status if it
+// fails or produces no file.
+void render_figure(const FigureSpec& f, const std::string& scripts_dir);
+
+}  // namespace fdem::study

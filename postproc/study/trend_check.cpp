@@ -1,0 +1,67 @@
+#include "postproc/study/trend_check.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fdem::study {
+
+const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::holds: return "holds";
+    case Verdict::does_not_hold: return "does not hold";
+    case Verdict::not_tested: return "not tested";
+  }
+  return "?";
+}
+
+Verdict combine(const std::vector<Verdict>& parts) {
+  if (parts.empty()) return Verdict::not_tested;
+  if (std::count(parts.begin(), parts.end(), Verdict::does_not_hold) > 0)
+    return Verdict::does_not_hold;
+  if (std::count(parts.begin(), parts.end(), Verdict::not_tested) > 0)
+    return Verdict::not_tested;
+  return Verdict::holds;
+}
+
+std::string fmt_num(double v) {
+  if (!std::isfinite(v)) return "n/a";
+  return fmt::format("{:.3g}", v);
+}
+
+TrendCheck check_trend(std::vector<TrendPoint> points, int direction, double spread) {
+  points.erase(std::remove_if(points.begin(), points.end(),
+                              [](const TrendPoint& p) { return !std::isfinite(p.value); }),
+               points.end());
+  std::sort(points.begin(), points.end(),
+            [](const TrendPoint& a, const TrendPoint& b) { return a.d3 < b.d3; });
+  TrendCheck r;
+  r.spread = std::isfinite(spread) ? std::fabs(spread) : 0.0;
+  std::string values;
+  for (const auto& p : points)
+    values += fmt::format("{}D3={}: {}", values.empty() ? "" : ", ", p.d3, fmt_num(p.value));
+  if (points.size() < 2) {
+    r.detail = fmt::format("fewer than two cases with data ({})", values);
+    return r;
+  }
+  r.change = direction * (points.back().value - points.front().value);
+  r.worst_step = direction * (points[1].value - points[0].value);
+  for (std::size_t i = 1; i < points.size(); ++i)
+    r.worst_step = std::min(r.worst_step, direction * (points[i].value - points[i - 1].value));
+  const bool ok = r.change > r.spread && r.worst_step >= -r.spread;
+  r.verdict = ok ? Verdict::holds : Verdict::does_not_hold;
+  r.detail = fmt::format("{}; change {} {}, worst step {}, scatter {}{}", values,
+                         direction > 0 ? "(increase)" : "(decrease)", fmt_num(r.change),
+                         fmt_num(r.worst_step), fmt_num(r.spread),
+                         std::isfinite(spread) ? "" : " (not measured)");
+  return r;
+}
+
+Verdict check_exceeds(double a, double b, double spread) {
+  if (!std::isfinite(a) || !std::isfinite(b)) return Verdict::not_tested;
+  const double s = std::isfinite(spread) ? std::fabs(spread) : 0.0;
+  return a - b > s ? Verdict::holds : Verdict::does_not_hold;
+}
+
+}  // namespace fdem::study

@@ -1,0 +1,64 @@
+#include "test_packing.h"
+
+#include "core/polygon.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+
+namespace fdem::test {
+
+namespace {
+
+// Outline of the union of the two discs, star-shaped about the centroid (the origin).
+Polygon dimer_outline(double r, double a) {
+  const int n = 720;
+  Polygon poly;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2.0 * M_PI * i / n;
+    const double s = std::sin(t), c = std::cos(t);
+    const double root = std::sqrt(r * r - a * a * s * s);
+    const double rho = std::max(a * c + root, -a * c + root);
+    poly.emplace_back(rho * c, rho * s);
+  }
+  return poly;
+}
+
+}  // namespace
+
+int write_dimer_packing(const std::string& dir, const DimerLattice& L) {
+  std::filesystem::create_directories(dir);
+  const PolygonProperties props = polygon_properties(dimer_outline(L.radius, L.half_gap));
+  const RigidBodyProperties body = prism_properties(props, L.thickness, L.density);
+  const double lx = L.nx * L.spacing, ly = L.ny * L.spacing;
+  std::mt19937_64 rng(L.seed);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+
+  std::ofstream grains(dir + "/grains.csv"), circles(dir + "/circles.csv");
+  grains.precision(17);
+  circles.precision(17);
+  grains << "id,x,y,theta,r0,area,mass,inertia\n";
+  circles << "id,x,y,r\n";
+  int id = 0;
+  for (int j = 0; j < L.ny; ++j)
+    for (int i = 0; i < L.nx; ++i, ++id) {
+      const double x = (i + 0.5) * L.spacing, y = (j + 0.5) * L.spacing, th = angle(rng);
+      grains << id << ',' << x << ',' << y << ',' << th << ',' << L.half_gap + L.radius
+             << ',' << props.area << ',' << body.mass << ',' << body.inertia_zz << '\n';
+      for (double sgn : {-1.0, 1.0})
+        circles << id << ',' << x + sgn * L.half_gap * std::cos(th) << ','
+                << y + sgn * L.half_gap * std::sin(th) << ',' << L.radius << '\n';
+    }
+  nlohmann::json meta = {{"Lx", lx}, {"Ly", ly}, {"thickness", L.thickness},
+                         {"density", L.density}, {"n_grains", id},
+                         {"generator", "tests/plugin dimer lattice"}};
+  std::ofstream(dir + "/packing.json") << meta.dump(2) << '\n';
+  if (!grains || !circles) throw std::runtime_error("write_dimer_packing: cannot write " + dir);
+  return id;
+}
+
+}  // namespace fdem::test

@@ -1,0 +1,22 @@
+#pragma once
+// Small packing folders for the plugin tests, written by the test code itself: a square
+// lattice of two-circle clumps ("dimers") with random orientations, in the format of
+// `fourier_gen pack` (docs/formats.md), so the tests do not depend on the generator.
+#include <string>
+
+namespace fdem::test {
+
+struct DimerLattice {
+  int nx = 10, ny = 10;         // grains per row / column
+  double radius = 3.25e-3;      // circle radius (m)
+  double half_gap = 2.0e-3;     // circle centre offset from the grain centroid (m)
+  double spacing = 11.5e-3;     // lattice spacing (m): > 2(half_gap + radius), no overlaps
+  double thickness = 1.0;
+  double density = 2650.0;
+  unsigned seed = 1;
+};
+
+// Writes DIR/packing.json, grains.csv, circles.csv. Returns the number of grains.
+int write_dimer_packing(const std::string& dir, const DimerLattice& lattice);
+
+}  // namespace fdem::test

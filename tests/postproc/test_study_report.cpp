@@ -1,0 +1,177 @@
+// Reading a study folder and the fdem_study_report executable end to end, on a
+// synthetic study written into a temporary folder.
+#include "postproc/study/csv_columns.h"
+#include "postproc/study/gnuplot_figures.h"
+#include "postproc/study/machine_info.h"
+#include "postproc/study/study_case.h"
+#include "postproc/study/summary_table.h"
+
+#include "test_study_synthetic.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace fdem::study;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / fmt::format("fdem_{}_{}", name, getpid());
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path write_default_study(const fs::path& root) {
+  const fs::path study = root / "study";
+  for (const auto& c : synthetic::default_study(synthetic::Law{}))
+    synthetic::write_case_folder(study.string(), c);
+  return study;
+}
+
+}  // namespace
+
+TEST(StudyCsv, ColumnsByNameAndErrorsNameTheLine) {
+  const fs::path d = fresh_dir("csv");
+  std::ofstream(d / "a.csv") << "step,eps_a,q\n0,0,1\n1,0.1,\n2,0.2,nan\n";
+  const auto t = read_csv_columns((d / "a.csv").string());
+  ASSERT_EQ(t.rows(), 3u);
+  EXPECT_DOUBLE_EQ(t.col("eps_a")[2], 0.2);
+  EXPECT_TRUE(std::isnan(t.col("q")[1]));
+  EXPECT_THROW(t.col("p"), std::runtime_error);
+
+  std::ofstream(d / "bad.csv") << "step,eps_a\n0,0\n1,x0.1\n";
+  try {
+    read_csv_columns((d / "bad.csv").string());
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("x0.1"), std::string::npos) << e.what();
+  }
+  fs::remove_all(d);
+}
+
+TEST(StudyCsv, IncompleteLastLineOfARunningCaseIsDropped) {
+  const fs::path d = fresh_dir("csv_partial");
+  std::ofstream(d / "a.csv") << "step,eps_a,q\n0,0,1\n1,0.1,2\n2,0.2";
+  EXPECT_EQ(read_csv_columns((d / "a.csv").string()).rows(), 2u);
+  fs::remove_all(d);
+}
+
+TEST(StudyFolder, LoadsCasesWithRolesTimingsAndSolidFraction) {
+  const fs::path root = fresh_dir("load");
+  const auto cases = load_study(write_default_study(root).string());
+  ASSERT_EQ(cases.size(), 7u);
+  EXPECT_EQ(cases.front().name, "d3_0.00");  // main series first, by D3
+  EXPECT_EQ(cases[5].role, CaseRole::scatter);
+  EXPECT_EQ(cases[6].role, CaseRole::rate);
+  EXPECT_EQ(cases[6].reference, "d3_0.12");
+  EXPECT_TRUE(cases[0].done);
+  EXPECT_DOUBLE_EQ(cases[0].stages.at("shear").wall_s, 100.0);
+  EXPECT_EQ(cases[0].stages.at("consolidate").steps, 20000);
+  EXPECT_NEAR(cases[0].metrics.solid_fraction_initial, 4 * 0.0425 / 0.2, 1e-12);
+  fs::remove_all(root);
+}
+
+TEST(StudyFolder, MalformedCaseJsonNamesTheFile) {
+  const fs::path root = fresh_dir("badjson");
+  const fs::path study = write_default_study(root);
+  std::ofstream(study / "d3_0.06" / "case.json") << "{\"name\": \"d3_0.06\"";
+  try {
+    load_study(study.string());
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("d3_0.06/case.json"), std::string::npos) << e.what();
+  }
+  fs::remove_all(root);
+}
+
+TEST(StudySummary, OneRowPerCaseWithEveryMetric) {
+  const auto csv = summary_csv(synthetic::default_study(synthetic::Law{}));
+  std::istringstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 7);
+  for (const auto& m : metric_columns())
+    EXPECT_NE(header.find(m.name), std::string::npos) << m.name;
+}
+
+TEST(StudyMachine, CpuinfoIsSummarised) {
+  EXPECT_EQ(describe_cpuinfo("processor\t: 0\nmodel name\t: Test CPU 9000\n\n"
+                             "processor\t: 1\nmodel name\t: Test CPU 9000\n"),
+            "Test CPU 9000 (2 logical CPUs)");
+  EXPECT_EQ(describe_cpuinfo(""), "unknown CPU");
+  EXPECT_NE(describe_this_machine().find("nproc = "), std::string::npos);
+}
+
+TEST(StudyFigures, GnuplotWordListsRejectSpaces) {
+  FigureSpec f{"fig3_stress_volume.gp", "x.png", "", {"a b/shear.csv"}, {"D_3=0"}};
+  EXPECT_THROW(gnuplot_expression(f, "/s", "x.png"), std::runtime_error);
+  f.csvs = {"a/shear.csv", "b/shear.csv"};
+  EXPECT_THROW(gnuplot_expression(f, "/s", "x.png"), std::runtime_error);  // 2 vs 1 title
+  f.titles = {"D_3=0", "D_3=0.12"};
+  EXPECT_EQ(gnuplot_expression(f, "/s", "x.png"),
+            "figdir='/s'; cases='a/shear.csv b/shear.csv'; titles='D_3=0 D_3=0.12'; "
+            "out='x.png'");
+}
+
+#ifdef FDEM_STUDY_REPORT_EXE
+TEST(StudyReportExe, WritesMarkdownSummaryAndFiguresDeterministically) {
+  if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  const fs::path root = fresh_dir("report");
+  const fs::path study = write_default_study(root);
+  const auto run = [&](const fs::path& docs) {
+    const std::string cmd =
+        fmt::format("'{}' '{}' --markdown '{}' --figures '{}' --summary '{}' > '{}' 2>&1",
+                    FDEM_STUDY_REPORT_EXE, study.string(), (docs / "study.md").string(),
+                    (docs / "figures").string(), (docs / "study_summary.csv").string(),
+                    (docs / "log.txt").string());
+    return std::system(cmd.c_str());
+  };
+  ASSERT_EQ(run(root / "docs"), 0) << slurp(root / "docs" / "log.txt");
+  const std::string md = slurp(root / "docs" / "study.md");
+  for (int n = 1; n <= 9; ++n)
+    EXPECT_NE(md.find(fmt::format("{}. **holds**", n)), std::string::npos) << n << "\n" << md;
+  EXPECT_NE(md.find("](figures/fig3_stress_volume.png)"), std::string::npos);
+  EXPECT_NE(md.find("nproc = "), std::string::npos);
+  EXPECT_NE(md.find("d3_0.12_slow"), std::string::npos);
+  for (const char* png : {"fig3_stress_volume.png", "fig4_anisotropy.png",
+                          "fig5_stress_force_fabric.png", "fig7_blocking_moment.png",
+                          "fig8_rotation_mobility.png"})
+    EXPECT_GT(fs::file_size(root / "docs" / "figures" / png), 5000u) << png;
+  // No temporary files left next to the outputs.
+  for (const auto& e : fs::directory_iterator(root / "docs" / "figures"))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+
+  ASSERT_EQ(run(root / "docs2"), 0);
+  EXPECT_EQ(md, slurp(root / "docs2" / "study.md"));
+  EXPECT_EQ(slurp(root / "docs" / "study_summary.csv"),
+            slurp(root / "docs2" / "study_summary.csv"));
+  fs::remove_all(root);
+}
+
+TEST(StudyReportExe, EmptyStudyFailsWithAMessage) {
+  const fs::path root = fresh_dir("report_empty");
+  const std::string cmd = fmt::format("'{}' '{}' --no-figures --markdown '{}' > '{}' 2>&1",
+                                      FDEM_STUDY_REPORT_EXE, root.string(),
+                                      (root / "study.md").string(), (root / "log").string());
+  EXPECT_NE(std::system(cmd.c_str()), 0);
+  EXPECT_NE(slurp(root / "log").find("no case folder"), std::string::npos);
+  EXPECT_FALSE(fs::exists(root / "study.md"));
+  fs::remove_all(root);
+}
+#endif
