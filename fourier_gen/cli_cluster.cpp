@@ -30,7 +30,6 @@ struct Opts {
   int count = 0;
   std::uint64_t seed = 1;
   OdecParams odec;
-  double r0_in = 0.0;
   double thickness = 1.0, density = 2650.0;
   bool quality = true;
 };
@@ -67,7 +66,7 @@ void run(const Opts& o) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!o.in.empty()) {
     Polygon c = read_contour_csv(o.in);
-    grains.push_back({c, o.r0_in > 0.0 ? o.r0_in : analyze_contour(c).r0});
+    grains.push_back({c, o.spec.r0_opt->count() > 0 ? o.spec.r0 : analyze_contour(c).r0});
   } else {
     const Spectrum s = o.spec.spectrum();
     std::mt19937_64 rng(o.seed);
@@ -128,9 +127,8 @@ void add_cluster_command(CLI::App& app) {
       "outside the contour, Hausdorff distance and largest protrusion (relative to r0)");
   auto* in = cmd->add_option("--in", o->in, "contour CSV (x,y)")->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "circles CSV (x,y,r) in the frame of the input contour");
-  cmd->add_option("--r0", o->r0_in, "r0 of the --in contour (default: its mean radius about the centroid)")
-      ->check(CLI::PositiveNumber)->needs(in);
   o->spec.add_to(cmd, false);
+  o->spec.r0_opt->description("mean radius r0 (m); for --in, default: the contour's mean radius about its centroid");
   auto* count = cmd->add_option("--count", o->count, "batch mode: generate and cluster this many grains")
                     ->check(CLI::PositiveNumber)->excludes(in);
   in->excludes(o->spec.d3_opt)->excludes(o->spec.file_opt);

@@ -117,7 +117,7 @@ void add_pack_command(CLI::App& app) {
   cmd->add_option("--n", o->pack.n, "number of grains")->check(CLI::PositiveNumber)->capture_default_str();
   o->spec.add_to(cmd, true);
   // A packing's r0 comes from the cells (--radius-min/--radius-max), not from --r0.
-  cmd->remove_option(cmd->get_option("--r0"));
+  cmd->remove_option(o->spec.r0_opt);
   cmd->add_option("--seed", o->pack.seed, "seed of seeds and phases")->capture_default_str();
   cmd->add_option("--out", o->out, "packing folder to create")->required();
   cmd->add_flag("--force", o->force, "replace an existing packing folder");

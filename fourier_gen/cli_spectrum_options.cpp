@@ -13,7 +13,7 @@ void SpectrumOptions::add_to(CLI::App* cmd, bool required) {
   cmd->add_option("--tail", tail, "roughness: D_n = tail (8/n)^2 for n >= 8 (with --d3)")
       ->check(CLI::Range(0.0, 1.0))->needs(d3_opt);
   cmd->add_option("--nmax", n_max, "highest harmonic")->check(CLI::Range(8, 64))->capture_default_str();
-  cmd->add_option("--r0", r0, "mean radius r0 (m)")->check(CLI::PositiveNumber)->capture_default_str();
+  r0_opt = cmd->add_option("--r0", r0, "mean radius r0 (m)")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--points", n_points, "contour points N")->check(CLI::Range(16, 4096))->capture_default_str();
   if (required) d3_opt->description(d3_opt->get_description() + " (this or --spectrum is required)");
 }

@@ -16,6 +16,7 @@ struct SpectrumOptions {
   int n_points = 128;
   CLI::Option* d3_opt = nullptr;
   CLI::Option* file_opt = nullptr;
+  CLI::Option* r0_opt = nullptr;
 
   // Adds the options to `cmd`; `required` only documents that spectrum() will be called.
   void add_to(CLI::App* cmd, bool required);

@@ -1,8 +1,10 @@
 // ODEC clustering. For every contour vertex P the largest circle tangent at P on the
-// inner side is computed once (it depends only on the geometry); circles are then taken
-// greedily, largest first, among the points not yet covered. Taking the largest first
-// (rather than Packing2D's random order) gives fewer circles for the same coverage, and
-// makes the result monotone: a smaller p_max or r_min only appends circles.
+// inner side is computed once (it depends only on the geometry), with the set of contour
+// points it would mark as covered. Circles are then taken greedily among the uncovered
+// points: the one that covers most still-uncovered points first (set-cover greedy), the
+// larger on ties. Measured on D3 = 0.12 grains this needs fewer circles for the same
+// area coverage than Packing2D's random order or a largest-first order, and is
+// deterministic. A smaller p_max only appends circles (the sequence is the same).
 #include "fourier_gen/odec.h"
 
 #include <algorithm>
@@ -83,34 +85,43 @@ std::vector<Circle> odec_cluster(const Polygon& contour, double r0, const OdecPa
     radius[i] = inscribed_radius(contour, i, normal[i]);
   }
 
-  // Largest radius first; equal radii in an order drawn from the seed.
-  std::vector<std::size_t> order(m);
-  std::iota(order.begin(), order.end(), 0);
-  std::mt19937_64 rng(p.seed);
-  std::shuffle(order.begin(), order.end(), rng);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return radius[a] > radius[b]; });
-
-  std::vector<char> covered(m, 0);
-  std::size_t n_uncovered = m;
+  // Contour points each candidate circle would mark as covered, as bit masks.
+  const std::size_t words = (m + 63) / 64;
   const double band = p.d_min * r0, r_floor = p.r_min * r0;
-  std::vector<Circle> circles;
-  for (std::size_t i : order) {
-    if (static_cast<double>(n_uncovered) <= p.p_max * static_cast<double>(m)) break;
-    if (covered[i]) continue;
-    if (radius[i] < r_floor) break;  // sorted: every remaining circle is smaller still
-    const Circle c{contour[i] + radius[i] * normal[i], radius[i]};
-    circles.push_back(c);
-    const double reach2 = (c.r + band) * (c.r + band);
+  std::vector<std::uint64_t> reach(m * words, 0);
+  for (std::size_t i = 0; i < m; ++i) {
+    if (radius[i] < r_floor) continue;  // never a candidate
+    const Vec2 c = contour[i] + radius[i] * normal[i];
+    const double r2 = (radius[i] + band) * (radius[i] + band);
     for (std::size_t j = 0; j < m; ++j)
-      if (!covered[j] && (contour[j] - c.c).squaredNorm() <= reach2) {
-        covered[j] = 1;
-        --n_uncovered;
+      if (j == i || (contour[j] - c).squaredNorm() <= r2) reach[i * words + j / 64] |= std::uint64_t{1} << (j % 64);
+  }
+  // Seeded order among exact ties (every point of a disc has the same circle).
+  std::vector<std::uint64_t> tie(m);
+  std::mt19937_64 rng(p.seed);
+  for (auto& t : tie) t = rng();
+
+  std::vector<std::uint64_t> covered(words, 0);
+  std::size_t n_uncovered = m;
+  std::vector<Circle> circles;
+  while (static_cast<double>(n_uncovered) > p.p_max * static_cast<double>(m)) {
+    std::size_t best = m;
+    int best_gain = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      if (radius[i] < r_floor || (covered[i / 64] >> (i % 64)) & 1u) continue;
+      int gain = 0;
+      for (std::size_t w = 0; w < words; ++w) gain += __builtin_popcountll(reach[i * words + w] & ~covered[w]);
+      if (gain > best_gain || (gain == best_gain && best < m &&
+                               (radius[i] > radius[best] || (radius[i] == radius[best] && tie[i] < tie[best])))) {
+        best = i;
+        best_gain = gain;
       }
-    if (!covered[i]) {  // P lies on its own circle; round-off must not leave it uncovered
-      covered[i] = 1;
-      --n_uncovered;
     }
+    if (best == m) break;  // every uncovered point is below r_min
+    circles.push_back({contour[best] + radius[best] * normal[best], radius[best]});
+    for (std::size_t w = 0; w < words; ++w) covered[w] |= reach[best * words + w];
+    n_uncovered = m;
+    for (std::size_t w = 0; w < words; ++w) n_uncovered -= __builtin_popcountll(covered[w]);
   }
   if (circles.empty())
     throw std::invalid_argument(fmt::format(

@@ -136,19 +136,37 @@ OdecQuality odec_quality(const Polygon& contour, double r0, const std::vector<Ci
   const int lines = std::max(1, static_cast<int>(std::ceil((yhi - ylo) / h)));
   const double dy = (yhi - ylo) / lines;
   const std::size_t m = contour.size();
-  std::vector<double> xs;
+  // Edge crossings bucketed by scanline (CSR layout), so each line sees only its own.
+  std::vector<int> first(lines + 1, 0);
+  auto line_range = [&](const Vec2& a, const Vec2& b) {
+    // Lines l with y_l in [min(ya,yb), max(ya,yb)): half-open, so a vertex counts once.
+    const double y0 = std::min(a.y(), b.y()), y1 = std::max(a.y(), b.y());
+    const int l0 = std::max(0, static_cast<int>(std::ceil((y0 - ylo) / dy - 0.5)));
+    const int l1 = std::min(lines, static_cast<int>(std::ceil((y1 - ylo) / dy - 0.5)));
+    return std::pair<int, int>(l0, l1);
+  };
+  for (std::size_t j = 0, k = m - 1; j < m; k = j++) {
+    const auto [l0, l1] = line_range(contour[k], contour[j]);
+    for (int l = l0; l < l1; ++l) ++first[l + 1];
+  }
+  for (int l = 0; l < lines; ++l) first[l + 1] += first[l];
+  std::vector<double> xs(first[lines]);
+  std::vector<int> fill(first.begin(), first.end() - 1);
+  for (std::size_t j = 0, k = m - 1; j < m; k = j++) {
+    const Vec2 &a = contour[k], &b = contour[j];
+    const auto [l0, l1] = line_range(a, b);
+    for (int l = l0; l < l1; ++l) {
+      const double y = ylo + (l + 0.5) * dy;
+      xs[fill[l]++] = a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+    }
+  }
   std::vector<Interval> poly_iv, circ_iv, merged;
   double a_poly = 0.0, a_both = 0.0, a_union = 0.0;
   for (int l = 0; l < lines; ++l) {
     const double y = ylo + (l + 0.5) * dy;
-    xs.clear();
-    for (std::size_t j = 0, k = m - 1; j < m; k = j++) {
-      const Vec2 &a = contour[k], &b = contour[j];
-      if ((a.y() > y) != (b.y() > y)) xs.push_back(a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
-    }
-    std::sort(xs.begin(), xs.end());
+    std::sort(xs.begin() + first[l], xs.begin() + first[l + 1]);
     poly_iv.clear();
-    for (std::size_t k = 0; k + 1 < xs.size(); k += 2) poly_iv.push_back({xs[k], xs[k + 1]});
+    for (int k = first[l]; k + 1 < first[l + 1]; k += 2) poly_iv.push_back({xs[k], xs[k + 1]});
     circ_iv.clear();
     for (const Circle& c : circles) {
       const double dyc = y - c.c.y();

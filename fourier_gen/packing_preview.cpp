@@ -46,7 +46,7 @@ void fill_polygon(Canvas& cv, const Polygon& poly, const Vec2& t, const Rgb& c) 
 }
 
 void outline_circle(Canvas& cv, const Circle& cir, const Vec2& t, const Rgb& c) {
-  const int steps = std::max(16, static_cast<int>(2 * M_PI * cir.r * cv.px * 2));
+  const int steps = std::max(16, static_cast<int>(2 * M_PI * cir.r * cv.px));
   for (int k = 0; k < steps; ++k) {
     const double a = 2 * M_PI * k / steps;
     const Vec2 p = cir.c + t + cir.r * Vec2(std::cos(a), std::sin(a));
@@ -65,11 +65,18 @@ void write_packing_preview(const std::string& path, const std::vector<Polygon>& 
     // Tan shades varying with the id so that neighbouring grains are told apart.
     const unsigned char shade = static_cast<unsigned char>(150 + (i * 37) % 70);
     const Rgb fill{shade, static_cast<unsigned char>(shade * 0.85), static_cast<unsigned char>(shade * 0.6)};
+    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+    for (const Vec2& v : contours[i]) {
+      x0 = std::min(x0, v.x()); y0 = std::min(y0, v.y()); x1 = std::max(x1, v.x()); y1 = std::max(y1, v.y());
+    }
+    // Circles only where they can be told apart (grain at least ~30 px across).
+    const bool circles = i < world_circles.size() && (x1 - x0) * cv.px >= 30;
     for (int kx = -1; kx <= 1; ++kx)
       for (int ky = -1; ky <= 1; ++ky) {
         const Vec2 t(kx * Lx, ky * Ly);
+        if (x1 + t.x() < 0 || x0 + t.x() > Lx || y1 + t.y() < 0 || y0 + t.y() > Ly) continue;  // image off the box
         fill_polygon(cv, contours[i], t, fill);
-        if (i < world_circles.size())
+        if (circles)
           for (const Circle& c : world_circles[i]) outline_circle(cv, c, t, {90, 60, 40});
       }
   }

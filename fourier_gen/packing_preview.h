@@ -1,6 +1,6 @@
 #pragma once
 // PNG preview of a periodic packing: grains filled (periodic images that cross the box
-// edge drawn on both sides), ODEC circles outlined, box [0,Lx)×[0,Ly) filling the image.
+// edge drawn on both sides), ODEC circles outlined when grains are large enough on the image, box [0,Lx)×[0,Ly) filling the image.
 #include "core/circle.h"
 #include "core/polygon.h"
 

@@ -4,9 +4,12 @@
 
 namespace fdem {
 
-double servo_strain_rate(const ServoSettings& s, double sigma) {
-  const double rate = s.gain * (sigma - s.target) / s.target;
-  return std::clamp(rate, -s.max_rate, s.max_rate);
+double StressServo::update(double sigma, double elapsed) {
+  const double error = (sigma - s_.target) / s_.target;
+  if (s_.integral_time > 0.0)
+    integral_ = std::clamp(integral_ + s_.gain * error * elapsed / s_.integral_time,
+                           -s_.max_rate, s_.max_rate);  // bounded: no wind-up
+  return std::clamp(s_.gain * error + integral_, -s_.max_rate, s_.max_rate);
 }
 
 double affine_map(double x, double lo, double L, double lo_new, double L_new) {

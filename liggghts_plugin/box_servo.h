@@ -4,14 +4,29 @@
 namespace fdem {
 
 struct ServoSettings {
-  double target = 0.0;    // target stress (Pa, compression positive), > 0
-  double gain = 0.0;      // strain rate per unit relative stress error (1/s)
-  double max_rate = 0.0;  // |strain rate| limit (1/s)
+  double target = 0.0;         // target stress (Pa, compression positive), > 0
+  double gain = 0.0;           // strain rate per unit relative stress error (1/s)
+  double max_rate = 0.0;       // |strain rate| limit (1/s)
+  double integral_time = 0.0;  // PI integral time (s); 0: proportional only
 };
 
-// Logarithmic strain rate (dL/dt)/L of a periodic axis that drives its compression-
-// positive stress `sigma` towards the target: too little stress shrinks the axis.
-double servo_strain_rate(const ServoSettings& s, double sigma);
+// Proportional–integral servo on the logarithmic strain rate (dL/dt)/L of a periodic
+// axis, driving its compression-positive stress towards the target: too little stress
+// shrinks the axis. The integral term removes the steady error a purely proportional
+// servo keeps while the sample dilates at a steady rate (biaxial shear).
+class StressServo {
+ public:
+  explicit StressServo(const ServoSettings& s = {}) : s_(s) {}
+  // Rate for the stress `sigma` measured now, `elapsed` seconds after the last call.
+  double update(double sigma, double elapsed);
+  double integral() const { return integral_; }
+  void set_integral(double value) { integral_ = value; }  // restart
+  const ServoSettings& settings() const { return s_; }
+
+ private:
+  ServoSettings s_;
+  double integral_ = 0.0;  // accumulated integral rate (1/s), bounded by max_rate
+};
 
 // Position of a point after the axis [lo, lo+L) becomes [lo_new, lo_new+L_new): the
 // point keeps its fractional coordinate.

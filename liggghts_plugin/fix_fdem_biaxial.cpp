@@ -29,9 +29,9 @@ constexpr const char* kStyle = "fix fdem/biaxial";
 }
 
 // fix ID group fdem/biaxial stress CID x (stress S | erate R) y (stress S | erate R)
-//     [every N] [gain G] [max_rate R]
+//     [every N] [gain G] [max_rate R] [integral_time T]
 FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
-  double gain = 10.0, max_rate = 0.1;
+  double gain = 10.0, max_rate = 0.1, integral_time = 0.0;
   bool have_axis[2] = {false, false};
   const auto fail = [&](const std::string& why) {
     error->all(FLERR, fmt::format("Illegal {} command: {}", kStyle, why).c_str());
@@ -47,8 +47,8 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
       const std::string mode = value(1);
       if (mode == "stress") {
         axis_[a].stress_controlled = true;
-        axis_[a].servo.target = force->numeric(FLERR, const_cast<char*>(value(2)));
-        if (!(axis_[a].servo.target > 0.0)) fail("target stress of " + key + " must be > 0");
+        axis_[a].settings.target = force->numeric(FLERR, const_cast<char*>(value(2)));
+        if (!(axis_[a].settings.target > 0.0)) fail("target stress of " + key + " must be > 0");
       } else if (mode == "erate") {
         axis_[a].rate = force->numeric(FLERR, const_cast<char*>(value(2)));
       } else {
@@ -66,6 +66,10 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
     } else if (key == "gain") {
       gain = force->numeric(FLERR, const_cast<char*>(value(1)));
       ++iarg;
+    } else if (key == "integral_time") {
+      integral_time = force->numeric(FLERR, const_cast<char*>(value(1)));
+      if (integral_time < 0.0) fail("integral_time must be >= 0");
+      ++iarg;
     } else if (key == "max_rate") {
       max_rate = force->numeric(FLERR, const_cast<char*>(value(1)));
       ++iarg;
@@ -77,13 +81,17 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
   if (stress_id_.empty()) fail("'stress CID' (a compute fdem/stress) is required");
   if (!(gain > 0.0) || !(max_rate > 0.0)) fail("gain and max_rate must be > 0");
   for (Axis& a : axis_) {
-    a.servo.gain = gain;
-    a.servo.max_rate = max_rate;
+    a.settings.gain = gain;
+    a.settings.max_rate = max_rate;
+    a.settings.integral_time = integral_time;
+    a.servo = fdem::StressServo(a.settings);
   }
+  len0_[0] = domain->xprd;
+  len0_[1] = domain->yprd;
   box_change_size = 1;
   restart_global = 1;
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = 7;
   global_freq = 1;
   extvector = 0;
 }
@@ -114,8 +122,10 @@ void FixFdemBiaxial::measure_and_servo() {
   modify->addstep_compute(update->ntimestep + every_);
   axis_[0].sigma = stress_->vector[ComputeFdemStress::SXX - 1];
   axis_[1].sigma = stress_->vector[ComputeFdemStress::SYY - 1];
+  const bigint since = last_servo_step_ < 0 ? 0 : update->ntimestep - last_servo_step_;
+  last_servo_step_ = update->ntimestep;
   for (Axis& a : axis_)
-    if (a.stress_controlled) a.rate = fdem::servo_strain_rate(a.servo, a.sigma);
+    if (a.stress_controlled) a.rate = a.servo.update(a.sigma, since * update->dt);
 }
 
 void FixFdemBiaxial::end_of_step() {
@@ -161,20 +171,26 @@ void FixFdemBiaxial::change_box(const double scale[2]) {
 }
 
 // 1: x strain rate, 2: y strain rate (1/s), 3: σxx, 4: σyy (Pa, last servo evaluation),
-// 5: largest relative error |σ/target − 1| over the stress-controlled axes.
+// 5: largest relative error |σ/target − 1| over the stress-controlled axes,
+// 6: ε_a = 1 − Ly/Ly0, 7: ε_v = 1 − Lx Ly/(Lx0 Ly0) (compression positive, box at the
+// fix's creation as reference, kept across restarts).
 double FixFdemBiaxial::compute_vector(int i) {
   if (i == 0) return axis_[0].rate;
   if (i == 1) return axis_[1].rate;
   if (i == 2) return axis_[0].sigma;
   if (i == 3) return axis_[1].sigma;
+  if (i == 5) return 1.0 - domain->yprd / len0_[1];
+  if (i == 6) return 1.0 - domain->xprd * domain->yprd / (len0_[0] * len0_[1]);
   double err = 0.0;
   for (const Axis& a : axis_)
-    if (a.stress_controlled) err = std::max(err, std::fabs(a.sigma / a.servo.target - 1.0));
+    if (a.stress_controlled) err = std::max(err, std::fabs(a.sigma / a.settings.target - 1.0));
   return err;
 }
 
 void FixFdemBiaxial::write_restart(FILE* fp) {
-  const double data[4] = {axis_[0].rate, axis_[1].rate, axis_[0].sigma, axis_[1].sigma};
+  const double data[9] = {axis_[0].rate, axis_[1].rate, axis_[0].sigma, axis_[1].sigma,
+                          len0_[0], len0_[1], axis_[0].servo.integral(),
+                          axis_[1].servo.integral(), static_cast<double>(last_servo_step_)};
   if (comm->me == 0) {
     int size = sizeof(data);
     fwrite(&size, sizeof(int), 1, fp);
@@ -189,6 +205,9 @@ void FixFdemBiaxial::restart(char* buf) {
   for (int a = 0; a < 2; ++a) {
     if (axis_[a].stress_controlled) axis_[a].rate = data[a];
     axis_[a].sigma = data[2 + a];
+    len0_[a] = data[4 + a];
+    axis_[a].servo.set_integral(data[6 + a]);
   }
+  last_servo_step_ = static_cast<bigint>(data[8]);
   rates_restored_ = true;
 }

@@ -32,7 +32,8 @@ class FixFdemBiaxial : public Fix {
  private:
   struct Axis {
     bool stress_controlled = false;
-    fdem::ServoSettings servo;
+    fdem::ServoSettings settings;
+    fdem::StressServo servo;
     double rate = 0.0;   // current (dL/dt)/L, 1/s
     double sigma = 0.0;  // last measured stress on this axis (Pa)
   };
@@ -44,6 +45,8 @@ class FixFdemBiaxial : public Fix {
   class Compute* stress_ = nullptr;
   int every_ = 1;
   bool rates_restored_ = false;
+  bigint last_servo_step_ = -1;
+  double len0_[2] = {0.0, 0.0};  // box size when the fix was created: strain reference
 };
 
 }  // namespace LAMMPS_NS

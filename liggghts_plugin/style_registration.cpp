@@ -14,11 +14,14 @@
 #include "liggghts_plugin/style_registration.h"
 
 #include "liggghts_plugin/compute_fdem_dtcrit.h"
+#include "liggghts_plugin/compute_fdem_micro.h"
 #include "liggghts_plugin/compute_fdem_stress.h"
 #include "liggghts_plugin/fdem_insert.h"
 #include "liggghts_plugin/fix_fdem_biaxial.h"
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/fix_fdem_damping.h"
+#include "liggghts_plugin/fix_fdem_dump.h"
+#include "liggghts_plugin/fix_fdem_rotation.h"
 
 #include "input.h"
 #include "lammps.h"
@@ -89,12 +92,15 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #include "liggghts_plugin/fix_fdem_biaxial.h"
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/fix_fdem_damping.h"
+#include "liggghts_plugin/fix_fdem_dump.h"
+#include "liggghts_plugin/fix_fdem_rotation.h"
 #undef FixStyle
 #undef FIX_CLASS
 
 #define COMPUTE_CLASS
 #define ComputeStyle(key, Class) computes[#key] = &make_compute<Class>;
 #include "liggghts_plugin/compute_fdem_dtcrit.h"
+#include "liggghts_plugin/compute_fdem_micro.h"
 #include "liggghts_plugin/compute_fdem_stress.h"
 #undef ComputeStyle
 #undef COMPUTE_CLASS

@@ -13,3 +13,12 @@ set key top right samplen 2 spacing 1.1
 set xlabel 'axial strain {/Symbol e}_a'
 set style data lines
 n = words(cases)
+# Colours readable on white, in D3 order (the report lists the main series first).
+set linetype 1 lc rgb '#000000'
+set linetype 2 lc rgb '#1f77b4'
+set linetype 3 lc rgb '#2ca02c'
+set linetype 4 lc rgb '#ff7f0e'
+set linetype 5 lc rgb '#d62728'
+set linetype 6 lc rgb '#9467bd' dt 2
+set linetype 7 lc rgb '#8c564b' dt 4
+set linetype 8 lc rgb '#e377c2' dt 3

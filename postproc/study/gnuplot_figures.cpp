@@ -40,31 +40,43 @@ std::string legend_title(const StudyCase& c) {
 
 std::vector<FigureSpec> study_figures(const std::vector<StudyCase>& cases,
                                       const std::string& figures_dir) {
-  std::vector<std::string> main_csv, main_title, all_csv, all_title;
-  const StudyCase* sff = nullptr;
-  for (const auto& c : cases) {
-    all_csv.push_back(shear_csv(c));
-    all_title.push_back(legend_title(c));
-    if (c.role != CaseRole::main) continue;
-    main_csv.push_back(shear_csv(c));
-    main_title.push_back(legend_title(c));
-    if (!sff || std::fabs(c.d3 - 0.06) < std::fabs(sff->d3 - 0.06)) sff = &c;
-  }
+  // A figure draws the cases whose shear.csv has its columns (gnuplot stops at a missing
+  // column), and is left out when none has them.
+  const auto with_columns = [&](std::initializer_list<const char*> columns, bool main_only) {
+    std::vector<const StudyCase*> out;
+    for (const auto& c : cases) {
+      bool ok = !(main_only && c.role != CaseRole::main);
+      for (const char* col : columns) ok = ok && c.shear.has(col);
+      if (ok) out.push_back(&c);
+    }
+    return out;
+  };
   std::vector<FigureSpec> figs;
-  if (main_csv.empty()) return figs;
-  const auto png = [&](const char* name) { return (fs::path(figures_dir) / name).string(); };
-  figs.push_back({"fig3_stress_volume.gp", png("fig3_stress_volume.png"),
-                  "Fig. 3: stress ratio q/p and volumetric strain ε_v vs axial strain",
-                  all_csv, all_title});
-  figs.push_back({"fig4_anisotropy.gp", png("fig4_anisotropy.png"),
-                  "Fig. 4: anisotropies a_c, a_n, a_t vs axial strain", main_csv, main_title});
-  figs.push_back({"fig5_stress_force_fabric.gp", png("fig5_stress_force_fabric.png"),
-                  fmt::format("Fig. 5: stress–force–fabric check, D3 = {}", sff->d3),
-                  {shear_csv(*sff)}, {legend_title(*sff)}});
-  figs.push_back({"fig7_blocking_moment.gp", png("fig7_blocking_moment.png"),
-                  "Fig. 7: mean blocking moment M_b vs axial strain", main_csv, main_title});
-  figs.push_back({"fig8_rotation_mobility.gp", png("fig8_rotation_mobility.png"),
-                  "Fig. 8: mean rotation mobility vs axial strain", main_csv, main_title});
+  const auto add = [&](const char* script, const std::string& caption,
+                       const std::vector<const StudyCase*>& drawn) {
+    if (drawn.empty()) return;
+    FigureSpec f{script, (fs::path(figures_dir) / script).replace_extension(".png").string(),
+                 caption, {}, {}};
+    for (const StudyCase* c : drawn) {
+      f.csvs.push_back(shear_csv(*c));
+      f.titles.push_back(legend_title(*c));
+    }
+    figs.push_back(f);
+  };
+  add("fig3_stress_volume.gp", "Fig. 3: stress ratio q/p and volumetric strain ε_v vs axial strain",
+      with_columns({"eps_a", "q_over_p", "eps_v"}, false));
+  add("fig4_anisotropy.gp", "Fig. 4: anisotropies a_c, a_n, a_t vs axial strain",
+      with_columns({"eps_a", "a_c", "a_n", "a_t"}, true));
+  const StudyCase* sff = nullptr;
+  for (const StudyCase* c : with_columns({"eps_a", "q_over_p", "a_c", "a_n", "a_t"}, true))
+    if (!sff || std::fabs(c->d3 - 0.06) < std::fabs(sff->d3 - 0.06)) sff = c;
+  if (sff)
+    add("fig5_stress_force_fabric.gp",
+        fmt::format("Fig. 5: stress–force–fabric check, D3 = {}", sff->d3), {sff});
+  add("fig7_blocking_moment.gp", "Fig. 7: mean blocking moment M_b vs axial strain",
+      with_columns({"eps_a", "m_b"}, true));
+  add("fig8_rotation_mobility.gp", "Fig. 8: mean rotation mobility vs axial strain",
+      with_columns({"eps_a", "rotation_mobility"}, true));
   return figs;
 }
 

@@ -21,7 +21,8 @@ struct FigureSpec {
 std::string legend_title(const StudyCase& c);
 
 // Figures 3, 4, 5, 7, 8 for the study (Fig. 3 also shows the scatter and rate cases
-// as extra curves; Fig. 5 uses the main case with D3 closest to 0.06).
+// as extra curves; Fig. 5 uses the main case with D3 closest to 0.06). Each figure
+// draws only the cases that have its columns and is omitted if none has.
 std::vector<FigureSpec> study_figures(const std::vector<StudyCase>& cases,
                                       const std::string& figures_dir);
 

@@ -34,12 +34,6 @@ CaseRole parse_role(const std::string& s, const std::string& path) {
       fmt::format("{}: role '{}' is not one of main, scatter, rate", path, s));
 }
 
-const char* first_present(const CsvColumns& t, std::initializer_list<const char*> names) {
-  for (const char* n : names)
-    if (t.has(n)) return n;
-  return nullptr;
-}
-
 }  // namespace
 
 const char* role_name(CaseRole r) {
@@ -56,16 +50,17 @@ double initial_solid_fraction(const std::string& case_dir) {
   if (!fs::exists(cons)) return kNaN;
   const CsvColumns c = read_csv_columns(cons.string());
   if (c.rows() == 0) return kNaN;
-  if (const char* phi = first_present(c, {"solid_fraction", "phi"}))
-    return c.col(phi).back();
-  const char* lx = first_present(c, {"lx", "Lx"});
-  const char* ly = first_present(c, {"ly", "Ly"});
-  const fs::path grains = fs::path(case_dir) / "packing" / "grains.csv";
-  if (!lx || !ly || !fs::exists(grains)) return kNaN;
-  const CsvColumns g = read_csv_columns(grains.string());
+  if (c.has("solid_fraction")) return c.col("solid_fraction").back();
+  // eps_v = 1 − A/A0 with A0 the packing's box (fix fdem/biaxial's reference).
+  const fs::path pack = fs::path(case_dir) / "packing";
+  if (!c.has("eps_v") || !fs::exists(pack / "packing.json") || !fs::exists(pack / "grains.csv"))
+    return kNaN;
+  const nlohmann::json meta = read_json((pack / "packing.json").string());
+  if (!meta.contains("Lx") || !meta.contains("Ly")) return kNaN;
+  const double box0 = meta.at("Lx").get<double>() * meta.at("Ly").get<double>();
   double area = 0;
-  for (double a : g.col("area")) area += a;
-  return area / (c.col(lx).back() * c.col(ly).back());
+  for (double a : read_csv_columns((pack / "grains.csv").string()).col("area")) area += a;
+  return area / (box0 * (1.0 - c.col("eps_v").back()));
 }
 
 StudyCase load_study_case(const std::string& dir, const MetricOptions& opt) {

@@ -46,8 +46,8 @@ StudyCase load_study_case(const std::string& dir, const MetricOptions& opt = {})
 std::vector<StudyCase> load_study(const std::string& study_dir, const MetricOptions& opt = {});
 
 // Solid fraction at the end of consolidation: consolidation.csv's solid_fraction column
-// if present, else (sum of grains.csv areas) / (lx · ly) from its last row. NaN if the
-// data are not there.
+// if present, else (sum of packing/grains.csv areas) / (Lx·Ly of packing.json ·
+// (1 − eps_v of the last consolidation row)). NaN if the data are not there.
 double initial_solid_fraction(const std::string& case_dir);
 
 const char* role_name(CaseRole r);

@@ -54,7 +54,7 @@ std::string scatter_table(const std::vector<StudyCase>& cases) {
   if (!any)
     return "No second-seed case in this study: the scatter is unknown and every trend was "
            "judged against a spread of 0.\n";
-  std::string s = "| metric | spread (|seed 2 − seed 1|) |\n|---|---|\n";
+  std::string s = "| metric | spread: abs(seed 2 − seed 1) |\n|---|---|\n";
   for (const auto& m : metric_columns())
     s += fmt::format("| {} | {} |\n", m.name, fmt_num(sample_spread(cases, m.field)));
   return s;

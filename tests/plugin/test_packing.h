@@ -10,7 +10,7 @@ struct DimerLattice {
   int nx = 10, ny = 10;         // grains per row / column
   double radius = 3.25e-3;      // circle radius (m)
   double half_gap = 2.0e-3;     // circle centre offset from the grain centroid (m)
-  double spacing = 11.5e-3;     // lattice spacing (m): > 2(half_gap + radius), no overlaps
+  double spacing = 10.6e-3;     // lattice spacing (m): > 2(half_gap + radius), no overlaps
   double thickness = 1.0;
   double density = 2650.0;
   unsigned seed = 1;

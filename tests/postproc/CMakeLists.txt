@@ -2,6 +2,9 @@
 file(GLOB FDEM_POSTPROC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${FDEM_POSTPROC_TESTS})
   get_filename_component(name ${src} NAME_WE)
+  if(name STREQUAL "test_in_run_equals_offline")
+    continue()  # needs the plugin: added below
+  endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE fdem_postproc GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
@@ -9,8 +12,23 @@ foreach(src ${FDEM_POSTPROC_TESTS})
   if(name MATCHES "^test_study_" AND TARGET fdem_study)
     target_link_libraries(${name} PRIVATE fdem_study)
     target_compile_definitions(${name} PRIVATE
-      FDEM_STUDY_REPORT_EXE="$<TARGET_FILE:fdem_study_report>")
+      FDEM_STUDY_REPORT_EXE="$<TARGET_FILE:fdem_study_report>"
+      FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_dependencies(${name} fdem_study_report)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# In-run compute fdem/micro against fdem_reduce: small LIGGGHTS runs of seconds each
+# (engineer D), one at a time.
+if(TARGET liggghts_fdem AND TARGET fdem_test_packing)
+  add_executable(test_in_run_equals_offline test_in_run_equals_offline.cpp)
+  target_link_libraries(test_in_run_equals_offline PRIVATE fdem_test_packing GTest::gtest_main)
+  target_compile_definitions(test_in_run_equals_offline PRIVATE
+    FDEM_DRIVER="$<TARGET_FILE:liggghts_fdem>"
+    FDEM_REDUCE="$<TARGET_FILE:fdem_reduce>"
+    FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_in_run_equals_offline liggghts_fdem fdem_reduce)
+  gtest_discover_tests(test_in_run_equals_offline PROPERTIES LABELS "long;plugin" RUN_SERIAL TRUE
+                       DISCOVERY_TIMEOUT 30 TIMEOUT 600)
+endif()

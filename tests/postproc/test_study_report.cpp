@@ -81,7 +81,7 @@ TEST(StudyFolder, LoadsCasesWithRolesTimingsAndSolidFraction) {
   EXPECT_TRUE(cases[0].done);
   EXPECT_DOUBLE_EQ(cases[0].stages.at("shear").wall_s, 100.0);
   EXPECT_EQ(cases[0].stages.at("consolidate").steps, 20000);
-  EXPECT_NEAR(cases[0].metrics.solid_fraction_initial, 4 * 0.0425 / 0.2, 1e-12);
+  EXPECT_NEAR(cases[0].metrics.solid_fraction_initial, 4 * 0.0425 / (0.25 * 0.8), 1e-12);
   fs::remove_all(root);
 }
 
@@ -135,6 +135,7 @@ TEST(StudyReportExe, WritesMarkdownSummaryAndFiguresDeterministically) {
   const fs::path root = fresh_dir("report");
   const fs::path study = write_default_study(root);
   const auto run = [&](const fs::path& docs) {
+    fs::create_directories(docs);
     const std::string cmd =
         fmt::format("'{}' '{}' --markdown '{}' --figures '{}' --summary '{}' > '{}' 2>&1",
                     FDEM_STUDY_REPORT_EXE, study.string(), (docs / "study.md").string(),

@@ -117,9 +117,10 @@ inline void write_case_folder(const std::string& study, const StudyCase& c) {
   fs::create_directories(dir / "run");
   fs::create_directories(dir / "packing");
   write_csv((dir / "run" / "shear.csv").string(), c.shear);
-  // 4 grains of 0.0425 m² in a 0.2 × 1 m cell: solid fraction 0.85.
+  // 4 grains of 0.0425 m² in a 0.25 × 1 m box, consolidated by 20 %: solid fraction 0.85.
   std::ofstream((dir / "run" / "consolidation.csv").string())
-      << "step,time,p,lx,ly\n0,0,0,0.25,1\n1000,0.1,1e6,0.2,1\n";
+      << "step,time,p,eps_v\n0,0,0,0\n1000,0.1,1e6,0.2\n";
+  std::ofstream((dir / "packing" / "packing.json").string()) << R"({"Lx": 0.25, "Ly": 1.0})";
   std::ofstream((dir / "packing" / "grains.csv").string())
       << "id,x,y,theta,r0,area,mass,inertia\n"
       << "0,0,0,0,0.1,0.0425,1,1\n1,0,0,0,0.1,0.0425,1,1\n"

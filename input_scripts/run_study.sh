@@ -1,0 +1,412 @@
+#!/usr/bin/env bash
+# The FourierDEM study in one command (docs/study_howto.md): for each case generate the
+# packing, consolidate and shear it (input_scripts/in.biaxial under mpirun), then write
+# docs/study.md with fdem_study_report.
+#
+# Cases (default list; `--list` prints it): d3_<D3> for each --d3 value (seed 1, default
+# rate), d3_<S>_seed2 (the same D3 with seed 2: sample scatter) and d3_<R>_slow4 (the
+# same packing as d3_<R>, 4× slower: rate sensitivity).
+#
+# Layout of the study folder, one subfolder per case:
+#   NAME/packing/    fourier_gen pack output
+#   NAME/run/        OUT_DIR of in.biaxial (consolidation.csv, shear.csv, restarts, ...)
+#   NAME/resume<k>/  OUT_DIR of in.biaxial_resume for attempt k (after an interruption)
+#   NAME/case.json   parameters, stage wall times and steps (read by the report and bench)
+#   NAME/timing.env  the same timings while running;  NAME/DONE  written last, atomically
+#   NAME/liggghts.log.attempt<k>, NAME/attempts.log
+# Resumable: a case with DONE is skipped; an unfinished one continues from its newest
+# restart file (shear.<step>.restart, else consolidated.restart) with in.biaxial_resume
+# into NAME/resume<k>/; when it finishes, NAME/run/shear.csv becomes the whole curve
+# (the first attempt's file is kept as NAME/run/shear.attempt1.csv). A run interrupted
+# before any restart file is moved to NAME/run.interrupted<k>/ and started again; an
+# unfinished packing is regenerated from scratch.
+set -euo pipefail
+
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+STUDY=out/study
+BUILD=$ROOT/build
+DOCS=$ROOT/docs
+D3_LIST="0 0.02 0.06 0.12 0.18"
+N_GRAINS=2000
+SEED=1
+TARGET=0.30
+INERTIAL=1e-3      # quasi-static target: I = rate · d · sqrt(rho / p)
+DIAMETER=0.013     # mean grain diameter d (m)
+DENSITY=2650       # rho (kg/m^3)
+PRESSURE=1e6       # confining p (Pa)
+RATE=""            # explicit strain rate (1/s) overrides the inertial-number choice
+RANKS=2
+JOBS=1
+SCATTER_D3=0.12
+RATE_D3=0.12
+RATE_FACTOR=0.25
+WITH_SCATTER=1
+WITH_RATE=1
+ONLY_CASE=""
+REPORT=1
+REPORT_ONLY=0
+LIST_ONLY=0
+POLL=10
+EXTRA_VARS=()
+LIGGGHTS=${FDEM_LIGGGHTS:-}   # override the solver (tests use a stand-in)
+FOURIER_GEN=${FDEM_FOURIER_GEN:-}
+REPORT_EXE=${FDEM_STUDY_REPORT:-}
+
+usage() {
+  cat <<EOF
+Usage: input_scripts/run_study.sh [options]
+  --study DIR          study folder (default $STUDY)
+  --build DIR          build tree with the executables (default $BUILD)
+  --docs DIR           where study.md, study_summary.csv, figures/ go (default $DOCS)
+  --d3 "LIST"          D3 values of the main series (default "$D3_LIST")
+  --n N                grains per packing (default $N_GRAINS)
+  --seed S             seed of the main series (default $SEED)
+  --target-strain E    axial strain to reach (default $TARGET)
+  --inertial I         inertial number the default rate is chosen for (default $INERTIAL)
+  --diameter D --density RHO --pressure P   inputs of that choice (default $DIAMETER $DENSITY $PRESSURE)
+  --strain-rate R      explicit strain rate (1/s), overrides --inertial
+  --ranks N            MPI ranks per case (default $RANKS)
+  --jobs N             cases run at the same time (default $JOBS)
+  --scatter-d3 X | --no-scatter     second-seed case (default D3 = $SCATTER_D3)
+  --rate-d3 X | --no-rate           4x slower case (default D3 = $RATE_D3)
+  --case NAME          run only this case (cluster array jobs), no report
+  --case-index K       run only case number K of --list (e.g. \$SLURM_ARRAY_TASK_ID)
+  --list               print the case names and exit
+  --var NAME VALUE     extra in.biaxial variable (repeatable), e.g. --var output_every 500
+  --poll S             progress interval in seconds (default $POLL)
+  --no-report | --report-only
+EOF
+}
+
+die() { echo "run_study.sh: $*" >&2; exit 2; }
+
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --study) STUDY=$2; shift 2 ;;
+    --build) BUILD=$2; shift 2 ;;
+    --docs) DOCS=$2; shift 2 ;;
+    --d3) D3_LIST=$2; shift 2 ;;
+    --n) N_GRAINS=$2; shift 2 ;;
+    --seed) SEED=$2; shift 2 ;;
+    --target-strain) TARGET=$2; shift 2 ;;
+    --inertial) INERTIAL=$2; shift 2 ;;
+    --diameter) DIAMETER=$2; shift 2 ;;
+    --density) DENSITY=$2; shift 2 ;;
+    --pressure) PRESSURE=$2; shift 2 ;;
+    --strain-rate) RATE=$2; shift 2 ;;
+    --ranks) RANKS=$2; shift 2 ;;
+    --jobs) JOBS=$2; shift 2 ;;
+    --scatter-d3) SCATTER_D3=$2; shift 2 ;;
+    --no-scatter) WITH_SCATTER=0; shift ;;
+    --rate-d3) RATE_D3=$2; shift 2 ;;
+    --no-rate) WITH_RATE=0; shift ;;
+    --case) ONLY_CASE=$2; REPORT=0; shift 2 ;;
+    --case-index) ONLY_CASE="#$2"; REPORT=0; shift 2 ;;
+    --list) LIST_ONLY=1; shift ;;
+    --var) EXTRA_VARS+=(-var "$2" "$3"); shift 3 ;;
+    --poll) POLL=$2; shift 2 ;;
+    --no-report) REPORT=0; shift ;;
+    --report-only) REPORT_ONLY=1; shift ;;
+    -h|--help) usage; exit 0 ;;
+    *) usage >&2; die "unknown option '$1'" ;;
+  esac
+done
+
+LIGGGHTS=${LIGGGHTS:-$BUILD/liggghts_plugin/liggghts_fdem}
+FOURIER_GEN=${FOURIER_GEN:-$BUILD/fourier_gen/fourier_gen}
+REPORT_EXE=${REPORT_EXE:-$BUILD/postproc/study/fdem_study_report}
+INPUT=$ROOT/input_scripts/in.biaxial
+
+# Default rate from I = rate · d · sqrt(rho/p).
+if [[ -z $RATE ]]; then
+  RATE=$(awk -v I="$INERTIAL" -v d="$DIAMETER" -v r="$DENSITY" -v p="$PRESSURE" \
+    'BEGIN { printf "%.6g", I / (d * sqrt(r / p)) }')
+fi
+
+d3_name() { awk -v x="$1" 'BEGIN { printf "d3_%.2f", x }'; }
+
+# One line per case: NAME D3 SEED ROLE REFERENCE RATE_FACTOR
+case_list() {
+  local d3
+  for d3 in $D3_LIST; do echo "$(d3_name "$d3") $d3 $SEED main - 1"; done
+  if [[ $WITH_SCATTER == 1 ]]; then
+    echo "$(d3_name "$SCATTER_D3")_seed$((SEED + 1)) $SCATTER_D3 $((SEED + 1)) scatter $(d3_name "$SCATTER_D3") 1"
+  fi
+  if [[ $WITH_RATE == 1 ]]; then
+    local slow; slow=$(awk -v f="$RATE_FACTOR" 'BEGIN { printf "%g", 1 / f }')
+    echo "$(d3_name "$RATE_D3")_slow$slow $RATE_D3 $SEED rate $(d3_name "$RATE_D3") $RATE_FACTOR"
+  fi
+}
+
+if [[ $LIST_ONLY == 1 ]]; then case_list | awk '{ print NR - 1, $1 }'; exit 0; fi
+
+now() { date +%s.%N; }
+# Atomic small-file write: content on stdin.
+write_atomically() { local tmp="$1.tmp$$"; cat > "$tmp"; mv -f "$tmp" "$1"; }
+
+# Last data row of a CSV as "field=value" lines for the named columns (empty if none).
+csv_last() {  # file col...
+  local f=$1; shift
+  [[ -s $f ]] || return 0
+  awk -F, -v want="$*" '
+    NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+    /^#/ { next }
+    { last = $0 }
+    END { if (last == "") exit; n = split(last, v, ","); m = split(want, w, " ")
+          for (k = 1; k <= m; k++) if (w[k] in col) print w[k] "=" v[col[w[k]]] }' "$f"
+}
+csv_field() { csv_last "$1" "$2" | sed -n "s/^$2=//p"; }
+csv_rows() { [[ -s $1 ]] && awk 'NR > 1 && !/^#/' "$1" | wc -l || echo 0; }
+
+# Timings survive interruptions in NAME/timing.env (sourced) and end up in case.json.
+load_timing() {
+  pack_s=0; consolidate_s=0; shear_s=0; consolidate_steps=0; shear_steps=0; attempts=0
+  [[ -f $1/timing.env ]] && source "$1/timing.env"
+  return 0
+}
+save_timing() {
+  printf 'pack_s=%s\nconsolidate_s=%s\nshear_s=%s\nconsolidate_steps=%s\nshear_steps=%s\nattempts=%s\n' \
+    "$pack_s" "$consolidate_s" "$shear_s" "$consolidate_steps" "$shear_steps" "$attempts" |
+    write_atomically "$1/timing.env"
+}
+add() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a + b }'; }
+
+write_case_json() {  # dir name d3 seed role reference rate_factor status
+  local ref=$6; [[ $ref == - ]] && ref=""
+  local rate; rate=$(awk -v r="$RATE" -v f="$7" 'BEGIN { printf "%.6g", r * f }')
+  cat <<EOF | write_atomically "$1/case.json"
+{
+  "name": "$2", "d3": $3, "seed": $4, "role": "$5", "reference": "$ref",
+  "n_grains": $N_GRAINS, "ranks": $RANKS, "strain_rate": $rate, "rate_factor": $7,
+  "target_strain": $TARGET, "inertial_target": $INERTIAL, "status": "$8",
+  "attempts": $attempts,
+  "stages": {
+    "pack": {"wall_s": $pack_s, "steps": 0},
+    "consolidate": {"wall_s": $consolidate_s, "steps": $consolidate_steps},
+    "shear": {"wall_s": $shear_s, "steps": $shear_steps}
+  }
+}
+EOF
+}
+
+mpirun_cmd() {
+  # FDEM_NO_MPI=1 runs the solver directly (the runner's tests use a stand-in solver).
+  if [[ ${FDEM_NO_MPI:-0} == 1 ]]; then MPI=(); return 0; fi
+  MPI=(mpirun -np "$RANKS")
+  [[ $(id -u) -eq 0 ]] && MPI+=(--allow-run-as-root)
+  [[ $RANKS -gt $(nproc) ]] && MPI+=(--oversubscribe)
+  return 0
+}
+
+# Newest restart of a case: the largest-step shear.<step>.restart of any attempt, else
+# the end-of-consolidation restart; nothing if the run never wrote one.
+newest_restart() {  # case dir
+  local best
+  best=$(ls -1 "$1"/run/shear.*.restart "$1"/resume*/shear.*.restart 2>/dev/null |
+    awk '{ n = $0; sub(/.*shear\./, "", n); sub(/\.restart$/, "", n)
+           if (n + 0 >= max) { max = n + 0; f = $0 } } END { if (f != "") print f }')
+  if [[ -n $best ]]; then echo "$best"; elif [[ -f $1/run/consolidated.restart ]]; then
+    echo "$1/run/consolidated.restart"; fi
+}
+
+# Progress of a running solver, one line per poll: stage, strain, steps/s, ETA.
+monitor() {  # case dir, solver OUT_DIR, name, pid
+  local dir=$1 run=$2 name=$3 pid=$4
+  local t_prev; t_prev=$(now)
+  local step_prev="" eps_prev="" t_eps_prev=$t_prev
+  while kill -0 "$pid" 2>/dev/null; do
+    sleep "$POLL" & wait $! || true
+    local t; t=$(now)
+    local dt; dt=$(awk -v a="$t" -v b="$t_prev" 'BEGIN { print a - b }')
+    t_prev=$t
+    load_timing "$dir"
+    local stage=consolidate step eps="" line
+    if [[ $(csv_rows "$run/shear.csv") -gt 0 ]]; then
+      stage=shear
+      step=$(csv_field "$run/shear.csv" step); eps=$(csv_field "$run/shear.csv" eps_a)
+      shear_s=$(add "$shear_s" "$dt")
+    else
+      step=$(csv_field "$run/consolidation.csv" step)
+      consolidate_s=$(add "$consolidate_s" "$dt")
+    fi
+    save_timing "$dir"
+    line=$(awk -v n="$name" -v s="$stage" -v st="${step:-0}" -v sp="${step_prev:-}" \
+      -v e="${eps:-}" -v ep="${eps_prev:-}" -v dt="$dt" -v te="$t" -v tep="$t_eps_prev" \
+      -v target="$TARGET" 'BEGIN {
+        rate = (sp != "" && dt > 0) ? (st - sp) / dt : 0
+        msg = sprintf("[%s] %-11s step %9d  %7.0f steps/s", n, s, st, rate)
+        if (s == "shear" && e != "") {
+          msg = msg sprintf("  eps_a %.4f / %.3f", e, target)
+          if (ep != "" && e > ep) {
+            eta = (target - e) / ((e - ep) / (te - tep))
+            msg = msg sprintf("  ETA %dh%02dm", eta / 3600, (eta % 3600) / 60)
+          }
+        }
+        print msg }')
+    echo "$line"
+    step_prev=${step:-}
+    if [[ -n $eps && $eps != "${eps_prev:-}" ]]; then eps_prev=$eps; t_eps_prev=$t; fi
+  done
+}
+
+# After a resumed run: the earlier attempts' rows, then the new ones; a row whose step is
+# not beyond the last kept one replaces the kept rows from that step on (a restarted run
+# repeats the steps after its restart file). Works whether the solver rewrote or appended.
+merge_attempts() {  # case dir
+  local dir=$1 run=$1/run
+  local parts=()
+  mapfile -t parts < <(ls -1d "$dir"/resume*/shear.csv 2>/dev/null | sort -V)
+  [[ ${#parts[@]} -gt 0 ]] || return 0
+  [[ -f $run/shear.attempt1.csv || ! -f $run/shear.csv ]] || cp -p "$run/shear.csv" "$run/shear.attempt1.csv"
+  [[ -f $run/shear.attempt1.csv ]] && parts=("$run/shear.attempt1.csv" "${parts[@]}")
+  awk -F, '
+    FNR == 1 { if (!header) { header = 1; print }; next }
+    /^#/ || NF == 0 { next }
+    { while (n > 0 && step[n] >= $1 + 0) n--; row[++n] = $0; step[n] = $1 + 0 }
+    END { for (i = 1; i <= n; i++) print row[i] }' "${parts[@]}" | write_atomically "$run/shear.csv"
+}
+
+run_case() {  # name d3 seed role reference rate_factor
+  local name=$1 d3=$2 seed=$3 role=$4 ref=$5 factor=$6
+  local dir=$STUDY/$name
+  if [[ -f $dir/DONE ]]; then echo "[$name] finished earlier: skipped"; return 0; fi
+  mkdir -p "$dir"
+  load_timing "$dir"
+  attempts=$((attempts + 1))
+  save_timing "$dir"
+  write_case_json "$dir" "$name" "$d3" "$seed" "$role" "$ref" "$factor" running
+
+  # The rate case shears the very same packing as its reference case.
+  local pack_seed=$seed
+  if [[ ! -f $dir/packing/packing.json ]]; then
+    echo "[$name] pack: n=$N_GRAINS d3=$d3 seed=$pack_seed"
+    rm -rf "$dir/packing.partial"
+    local t0; t0=$(now)
+    "$FOURIER_GEN" pack --n "$N_GRAINS" --d3 "$d3" --seed "$pack_seed" \
+      --out "$dir/packing.partial" > "$dir/pack.log" 2>&1 ||
+      { echo "[$name] fourier_gen pack failed, see $dir/pack.log" >&2; return 1; }
+    mv "$dir/packing.partial" "$dir/packing"
+    pack_s=$(add "$pack_s" "$(awk -v a="$(now)" -v b="$t0" 'BEGIN { print a - b }')")
+    save_timing "$dir"
+  fi
+
+  local out=$dir/run input=$INPUT resume=() restart
+  restart=$(newest_restart "$dir")
+  if [[ -n $restart ]]; then
+    out=$dir/resume$attempts
+    rm -rf "$out"
+    input=$ROOT/input_scripts/in.biaxial_resume
+    resume=(-var resume "$restart")
+    echo "[$name] resuming from $restart into $out"
+  elif [[ -d $out ]]; then
+    # Interrupted before the first restart file: nothing to resume from, start again.
+    mv "$out" "$dir/run.interrupted$attempts"
+    echo "[$name] no restart file yet: starting again (earlier run kept in $dir/run.interrupted$attempts)"
+  fi
+  mkdir -p "$out"
+  local rate; rate=$(awk -v r="$RATE" -v f="$factor" 'BEGIN { printf "%.6g", r * f }')
+  echo "[$name] biaxial: strain rate $rate 1/s, target eps_a $TARGET, $RANKS ranks"
+  echo "$(date -u +%FT%TZ) attempt $attempts ${resume[*]}" >> "$dir/attempts.log"
+  mpirun_cmd
+  "${MPI[@]}" "$LIGGGHTS" -in "$input" -var scripts "$ROOT/input_scripts" \
+    -var packing "$dir/packing" -var out "$out" -var target_strain "$TARGET" \
+    -var strain_rate "$rate" "${resume[@]}" "${EXTRA_VARS[@]}" \
+    -log "$dir/liggghts.log.attempt$attempts" -screen none > "$dir/mpirun.log.attempt$attempts" 2>&1 &
+  local pid=$!
+  trap 'kill -TERM $pid 2>/dev/null; wait $pid 2>/dev/null; exit 130' INT TERM
+  monitor "$dir" "$out" "$name" "$pid" &
+  local mon=$!
+  local rc=0
+  wait "$pid" || rc=$?
+  kill "$mon" 2>/dev/null || true; wait "$mon" 2>/dev/null || true
+  trap - INT TERM
+  if [[ $rc -ne 0 ]]; then
+    echo "[$name] solver failed (exit $rc), see $dir/mpirun.log.attempt$attempts and $dir/liggghts.log.attempt$attempts" >&2
+    return 1
+  fi
+  merge_attempts "$dir"
+  local run=$dir/run
+
+  load_timing "$dir"
+  local first last
+  first=$(awk -F, 'NR == 2 { print $1; exit }' "$run/shear.csv" 2>/dev/null || true)
+  last=$(csv_field "$run/shear.csv" step)
+  consolidate_steps=$(csv_field "$run/consolidation.csv" step); consolidate_steps=${consolidate_steps:-0}
+  shear_steps=$(( ${last:-0} - ${first:-0} ))
+  local eps; eps=$(csv_field "$run/shear.csv" eps_a)
+  if ! awk -v e="${eps:-0}" -v t="$TARGET" 'BEGIN { exit !(e >= 0.999 * t) }'; then
+    save_timing "$dir"
+    echo "[$name] solver stopped at eps_a=${eps:-none} < $TARGET: not finished" >&2
+    return 1
+  fi
+  save_timing "$dir"
+  write_case_json "$dir" "$name" "$d3" "$seed" "$role" "$ref" "$factor" done
+  date -u +%FT%TZ | write_atomically "$dir/DONE"
+  echo "[$name] done: eps_a=$eps, consolidate ${consolidate_s}s / $consolidate_steps steps, shear ${shear_s}s / $shear_steps steps"
+}
+
+# The rate case reuses its reference's packing (copied before it starts).
+prepare_rate_packing() {  # name reference
+  local dir=$STUDY/$1 src=$STUDY/$2/packing
+  [[ -f $dir/packing/packing.json || ! -f $src/packing.json ]] && return 0
+  mkdir -p "$dir"; rm -rf "$dir/packing.partial"
+  cp -r "$src" "$dir/packing.partial" && mv "$dir/packing.partial" "$dir/packing"
+}
+
+make_report() {
+  mkdir -p "$DOCS/figures"
+  if [[ ! -f $DOCS/figures/fig2_grains.png && -x $FOURIER_GEN ]]; then
+    echo "[report] Figure 2 (fourier_gen figure)"
+    if "$FOURIER_GEN" figure --out-dir "$STUDY/figure2" > "$STUDY/figure2.log" 2>&1; then
+      cp "$STUDY/figure2/figure2.png" "$DOCS/figures/.fig2_grains.tmp.png" &&
+        mv "$DOCS/figures/.fig2_grains.tmp.png" "$DOCS/figures/fig2_grains.png"
+    else
+      echo "[report] fourier_gen figure failed, see $STUDY/figure2.log" >&2
+    fi
+  fi
+  echo "[report] $REPORT_EXE $STUDY"
+  "$REPORT_EXE" "$STUDY" --markdown "$DOCS/study.md" --figures "$DOCS/figures" \
+    --summary "$DOCS/study_summary.csv"
+}
+
+mkdir -p "$STUDY"
+[[ $REPORT_ONLY == 1 ]] && { make_report; exit 0; }
+[[ -f $INPUT ]] || die "$INPUT not found"
+
+mapfile -t CASES < <(case_list)
+if [[ -n $ONLY_CASE ]]; then
+  sel=()
+  for i in "${!CASES[@]}"; do
+    read -r nm _ <<< "${CASES[$i]}"
+    [[ $ONLY_CASE == "#$i" || $ONLY_CASE == "$nm" ]] && sel+=("${CASES[$i]}")
+  done
+  [[ ${#sel[@]} -eq 1 ]] || die "no case '$ONLY_CASE' (see --list)"
+  CASES=("${sel[@]}")
+fi
+echo "study $STUDY: ${#CASES[@]} cases, n=$N_GRAINS, eps_a=$TARGET, rate $RATE 1/s (I=$INERTIAL at d=$DIAMETER m, p=$PRESSURE Pa), $RANKS ranks x $JOBS jobs"
+
+failed=0
+run_one() {
+  local name d3 seed role ref factor
+  read -r name d3 seed role ref factor <<< "$1"
+  [[ $role == rate ]] && prepare_rate_packing "$name" "$ref"
+  run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor"
+}
+# Rate cases wait for their reference's packing, so they go last.
+ordered=()
+for c in "${CASES[@]}"; do [[ $c == *" rate "* ]] || ordered+=("$c"); done
+for c in "${CASES[@]}"; do [[ $c == *" rate "* ]] && ordered+=("$c"); done
+running=0
+for c in "${ordered[@]}"; do
+  if [[ $JOBS -le 1 ]]; then
+    run_one "$c" || failed=$((failed + 1))
+  else
+    while [[ $running -ge $JOBS ]]; do wait -n || failed=$((failed + 1)); running=$((running - 1)); done
+    run_one "$c" &
+    running=$((running + 1))
+  fi
+done
+while [[ $running -gt 0 ]]; do wait -n || failed=$((failed + 1)); running=$((running - 1)); done
+
+[[ $REPORT == 1 ]] && make_report
+[[ $failed -eq 0 ]] || { echo "run_study.sh: $failed case(s) failed or unfinished; rerun to resume" >&2; exit 1; }

@@ -1,0 +1,68 @@
+#include "liggghts_plugin/compute_fdem_micro.h"
+
+#include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/contact_gather.h"
+#include "liggghts_plugin/fix_fdem_rotation.h"
+
+#include "core/micromechanics.h"
+
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "update.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr const char* kStyle = "compute fdem/micro";
+}
+
+// compute ID group fdem/micro rotation FIX_ID thickness T
+ComputeFdemMicro::ComputeFdemMicro(LAMMPS* lmp, int& iarg, int narg, char** arg)
+    : Compute(lmp, iarg, narg, arg), gather_(new fdem::ContactGather(lmp, kStyle)) {
+  for (; iarg < narg; ++iarg) {
+    if (iarg + 1 >= narg)
+      error->all(FLERR, fmt::format("Illegal {} command: '{}' needs a value", kStyle,
+                                    arg[iarg]).c_str());
+    if (!std::strcmp(arg[iarg], "rotation")) {
+      rotation_id_ = arg[++iarg];
+    } else if (!std::strcmp(arg[iarg], "thickness")) {
+      thickness_ = force->numeric(FLERR, arg[++iarg]);
+    } else {
+      error->all(FLERR, fmt::format("Illegal {} command: unknown keyword '{}'", kStyle,
+                                    arg[iarg]).c_str());
+    }
+  }
+  if (rotation_id_.empty() || !(thickness_ > 0.0))
+    error->all(FLERR, fmt::format("Illegal {} command: 'rotation FIX_ID' and 'thickness T' "
+                                  "(> 0) are required", kStyle).c_str());
+  vector_flag = 1;
+  size_vector = static_cast<int>(fdem::micromechanics_columns().size());
+  extvector = 0;
+  vector = new double[size_vector]();
+}
+
+ComputeFdemMicro::~ComputeFdemMicro() { delete[] vector; }
+
+void ComputeFdemMicro::init() { find_fix_fdem_rotation(lmp, rotation_id_.c_str(), kStyle); }
+
+void ComputeFdemMicro::compute_vector() {
+  invoked_vector = update->ntimestep;
+  FixFdemRotation& rotation = find_fix_fdem_rotation(lmp, rotation_id_.c_str(), kStyle);
+  rotation.update_now();
+  const fdem::ContactList contacts = gather_->all_contacts();
+  const fdem::BodyTable bodies = fdem::all_bodies(lmp, kStyle);
+  std::vector<fdem::BodyRotation> rotations;
+  rotations.reserve(bodies.bodies().size());
+  for (const fdem::BodyState& b : bodies.bodies())
+    rotations.push_back({b.id, rotation.tracker().accumulated(b.id)});
+  const fdem::Micromechanics m = fdem::compute_micromechanics(
+      contacts, rotations, domain->xprd * domain->yprd, thickness_);
+  const std::vector<double> values = fdem::micromechanics_values(m);
+  std::copy(values.begin(), values.end(), vector);
+}

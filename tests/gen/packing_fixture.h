@@ -1,0 +1,54 @@
+#pragma once
+// Small packings for the pack/check tests, generated into a fresh temporary folder.
+#include "core/fourier_spectrum.h"
+#include "fourier_gen/packing.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fdem::test {
+
+inline PackParams small_pack(int n, double d3, std::uint64_t seed) {
+  PackParams p;
+  p.n = n;
+  SpectrumLaw law;
+  law.d3 = d3;
+  p.spectrum = spectrum_from_law(law);
+  p.seed = seed;
+  return p;
+}
+
+// A unique empty folder under the system temp dir, removed when the object dies.
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& tag) {
+    path = std::filesystem::temp_directory_path() /
+           ("fdem_" + tag + "_" + std::to_string(getpid()) + "_" + std::to_string(std::rand()));
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+  std::string operator/(const std::string& name) const { return (path / name).string(); }
+};
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs fourier_gen with `args`; returns its exit status, stdout+stderr in `output`.
+inline int run_fourier_gen(const std::string& args, std::string& output, const TempDir& tmp) {
+  const std::string log = tmp / "cli.log";
+  const int rc = std::system((std::string(FOURIER_GEN_EXE) + " " + args + " > " + log + " 2>&1").c_str());
+  output = slurp(log);
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+}  // namespace fdem::test

@@ -1,0 +1,24 @@
+# Plugin tests: LIGGGHTS-free unit tests of the plugin's maths, and small LIGGGHTS runs
+# of liggghts_fdem on dimer-lattice packings written by the tests themselves.
+add_library(fdem_test_packing STATIC test_packing.cpp)
+target_link_libraries(fdem_test_packing PUBLIC fdem_core)
+target_include_directories(fdem_test_packing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(fdem_make_test_packing make_test_packing.cpp)
+target_link_libraries(fdem_make_test_packing PRIVATE fdem_test_packing)
+
+add_executable(test_plugin_math test_box_servo.cpp test_critical_timestep.cpp)
+target_link_libraries(test_plugin_math PRIVATE fdem_plugin_math GTest::gtest_main)
+gtest_discover_tests(test_plugin_math)
+
+if(TARGET liggghts_fdem)
+  add_executable(test_plugin_runs test_plugin_runs.cpp run_helpers.cpp)
+  target_link_libraries(test_plugin_runs PRIVATE fdem_test_packing fdem_core GTest::gtest_main)
+  target_compile_definitions(test_plugin_runs PRIVATE
+    FDEM_DRIVER="$<TARGET_FILE:liggghts_fdem>"
+    FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_plugin_runs liggghts_fdem)
+  # Each case is a LIGGGHTS run of seconds to a minute on 2 cores: run them one at a time.
+  gtest_discover_tests(test_plugin_runs PROPERTIES LABELS "long;plugin" RUN_SERIAL TRUE
+                       DISCOVERY_TIMEOUT 30 TIMEOUT 600)
+endif()

@@ -1,0 +1,139 @@
+// In-run compute fdem/micro (shear.csv) against fdem_reduce on the dumps of the same run,
+// and the rank independence of the computes, on a small dimer packing (C's test packing).
+// LIGGGHTS runs of a few seconds each: labelled "long".
+#include "test_packing.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Table = std::map<long long, std::map<std::string, double>>;  // step → column → value
+
+Table read_csv(const fs::path& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << "cannot open " << path;
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream hs(line);
+  for (std::string f; std::getline(hs, f, ',');) names.push_back(f);
+  Table table;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::map<std::string, double> row;
+    std::size_t k = 0;
+    for (std::string f; std::getline(ls, f, ',') && k < names.size(); ++k)
+      row[names[k]] = std::stod(f);
+    table[static_cast<long long>(row.at("step"))] = row;
+  }
+  return table;
+}
+
+int run(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(rc, 0) << cmd;
+  return rc;
+}
+
+std::string mpirun(int np) {
+  return "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(np) + " '" +
+         FDEM_DRIVER + "'";
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("fdem_test_in_run_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A short biaxial run of the 64-grain dimer packing with dumps at every output row.
+fs::path biaxial_run(int np) {
+  const fs::path dir = fresh("np" + std::to_string(np));
+  fdem::test::DimerLattice lattice;
+  lattice.nx = lattice.ny = 8;
+  lattice.seed = 3;
+  fdem::test::write_dimer_packing((dir / "pack").string(), lattice);
+  const std::string scripts = std::string(FDEM_SOURCE_DIR) + "/input_scripts";
+  run("cd '" + dir.string() + "' && " + mpirun(np) + " -in '" + scripts +
+      "/in.biaxial' -var scripts '" + scripts +
+      "' -var packing pack -var out out -var target_strain 0.003 -var output_every 200 "
+      "-var dump_every 200 -var thermo_every 100000 > log.txt 2>&1");
+  return dir;
+}
+
+const std::vector<std::string> kMicroColumns = {
+    "coordination", "a_c", "theta_c", "a_n", "theta_n", "a_t", "theta_t", "sff_q_over_p",
+    "m_b", "rotation_mobility", "mechanical_coordination", "n_rattlers",
+    "multi_contact_pair_fraction", "f0", "m_b_bounded", "n_contacts"};
+
+void expect_in_run_equals_offline(const fs::path& dir) {
+  run("'" + std::string(FDEM_REDUCE) + "' '" + (dir / "out/dumps").string() + "' -o '" +
+      (dir / "reduced").string() + "' > '" + (dir / "reduce.log").string() + "' 2>&1");
+  const Table in_run = read_csv(dir / "out/shear.csv");
+  const Table offline = read_csv(dir / "reduced/micro.csv");
+  std::size_t compared = 0;
+  for (const auto& [step, row] : in_run) {
+    const auto off = offline.find(step);
+    ASSERT_NE(off, offline.end()) << "no dump for shear.csv step " << step;
+    for (const std::string& col : kMicroColumns) {
+      const double a = row.at(col), b = off->second.at(col);
+      // shear.csv has 10 significant digits (rounding ≤ 5e-10 relative).
+      EXPECT_LE(std::abs(a - b), 1e-9 * std::max(std::abs(a), std::abs(b)))
+          << col << " at step " << step << ": in-run " << a << " offline " << b;
+    }
+    ++compared;
+  }
+  EXPECT_GE(compared, 10u);
+  EXPECT_GT(in_run.rbegin()->second.at("rotation_mobility"), 0.0);
+  EXPECT_GT(in_run.rbegin()->second.at("n_contacts"), 100.0);
+}
+
+}  // namespace
+
+TEST(InRunEqualsOffline, OneRank) { expect_in_run_equals_offline(biaxial_run(1)); }
+
+TEST(InRunEqualsOffline, TwoRanks) { expect_in_run_equals_offline(biaxial_run(2)); }
+
+TEST(InRunEqualsOffline, SameStateGivesSameContactNetworkOnOneAndTwoRanks) {
+  const fs::path base = biaxial_run(1);
+  const fs::path restart = base / "out/consolidated.restart";
+  ASSERT_TRUE(fs::exists(restart));
+  const std::string scripts = std::string(FDEM_SOURCE_DIR) + "/input_scripts";
+  {
+    std::ofstream in(base / "in.same_state");
+    in << "include ${scripts}/in.fdem_defaults\natom_modify map array\n"
+          "read_restart ${resume}\nnewton off\ninclude ${scripts}/in.fdem_contact_model\n"
+          "fix rot all fdem/rotation 1\n"
+          "fix mdump all fdem/dump 1 ${out} rotation rot thickness ${thickness}\nrun 0\n";
+  }
+  for (int np : {1, 2})
+    run("cd '" + base.string() + "' && " + mpirun(np) + " -in in.same_state -var scripts '" +
+        scripts + "' -var resume out/consolidated.restart -var out same" + std::to_string(np) +
+        " > same" + std::to_string(np) + ".log 2>&1 && '" + FDEM_REDUCE + "' same" +
+        std::to_string(np) + " -o red" + std::to_string(np) + " > /dev/null");
+  const Table one = read_csv(base / "red1/micro.csv"), two = read_csv(base / "red2/micro.csv");
+  ASSERT_EQ(one.size(), 1u);
+  ASSERT_EQ(two.size(), 1u);
+  const auto& a = one.begin()->second;
+  const auto& b = two.begin()->second;
+  // The contact network and its normals do not depend on the decomposition: bit-equal.
+  for (const char* col : {"n_contacts", "coordination", "a_c", "theta_c",
+                          "mechanical_coordination", "n_rattlers", "multi_contact_pair_fraction"})
+    EXPECT_EQ(a.at(col), b.at(col)) << col;
+  // Contact forces as gathered differ slightly between decompositions after a restart
+  // (reported to the plugin's contact gatherer): force-based columns to 1e-5.
+  for (const char* col : {"a_n", "f0", "sff_q_over_p", "p_lw", "q_lw"})
+    EXPECT_NEAR(a.at(col), b.at(col), 1e-5 * std::abs(a.at(col))) << col;
+}

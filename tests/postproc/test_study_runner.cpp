@@ -1,0 +1,149 @@
+// input_scripts/run_study.sh with stand-in generator and solver (shell scripts written
+// here, FDEM_NO_MPI=1): case list, skipping finished cases, resuming an interrupted case
+// from its restart file without losing or duplicating rows, and the final report.
+#include "postproc/study/csv_columns.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kRunner = std::string(FDEM_SOURCE_DIR) + "/input_scripts/run_study.sh";
+
+// Stand-in for `fourier_gen pack`: a packing folder with the files the report reads.
+const char* kFakeGen = R"(#!/usr/bin/env bash
+set -e
+while [[ $# -gt 0 ]]; do case $1 in --out) out=$2; shift 2;; --d3) d3=$2; shift 2;; *) shift;; esac; done
+mkdir -p "$out"
+echo "{\"n_grains\": 2, \"d3\": $d3}" > "$out/packing.json"
+printf 'id,x,y,theta,r0,area,mass,inertia\n0,0,0,0,1,0.4,1,1\n1,0,0,0,1,0.4,1,1\n' > "$out/grains.csv"
+)";
+
+// Stand-in for liggghts_fdem with in.biaxial / in.biaxial_resume: consolidation rows
+// and consolidated.restart, then one shear row (and shear.<step>.restart every 5 rows)
+// per 0.02 s; with FAKE_DIE_AT=K it is killed (SIGKILL) at row K, like a lost node. -var resume FILE continues from it into the new OUT_DIR, whose shear.csv
+// starts at the restart step, as in.biaxial_resume does.
+const char* kFakeSolver = R"(#!/usr/bin/env bash
+set -e
+while [[ $# -gt 0 ]]; do
+  case $1 in -var) eval "v_$2=\$3"; shift 3;; *) shift 2;; esac
+done
+mkdir -p "$v_out"
+start=0
+if [[ -n ${v_resume:-} ]]; then start=$(cat "$v_resume"); else
+  printf 'step,time,lx,eps_v,p\n' > "$v_out/consolidation.csv"
+  for s in 0 100 200; do printf '%d,0,0,%g,%d\n' $s 0.0$((s / 100)) $((s * 5000)) >> "$v_out/consolidation.csv"; done
+  echo 0 > "$v_out/consolidated.restart"
+fi
+printf 'step,time,eps_a,eps_v,p,q,q_over_p,inertial_number\n' > "$v_out/shear.csv"
+n=$(awk -v t="$v_target_strain" 'BEGIN { print int(t / 0.001 + 0.5) }')
+for ((i = start; i <= n; i++)); do
+  awk -v i=$i 'BEGIN { e = 0.001 * i; printf "%d,0,%g,%g,1e6,%g,%g,1e-4\n", 1000 + 10 * i, e, 0.1 * e, 4e5 * (1 - exp(-e / 0.002)), 0.4 * (1 - exp(-e / 0.002)) }' >> "$v_out/shear.csv"
+  if (( i % 5 == 0 && i > start )); then echo $i > "$v_out/tmp"; mv "$v_out/tmp" "$v_out/shear.$((1000 + 10 * i)).restart"; fi
+  if [[ -n ${FAKE_DIE_AT:-} && $i -eq $FAKE_DIE_AT ]]; then kill -9 $$; fi
+  sleep 0.02
+done
+)";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / fmt::format("fdem_{}_{}", name, getpid());
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write_exe(const fs::path& p, const char* text) {
+  std::ofstream(p) << text;
+  fs::permissions(p, fs::perms::owner_all);
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct RunnerFixture : ::testing::Test {
+  fs::path root;
+  void SetUp() override {
+    root = fresh_dir("runner");
+    write_exe(root / "fake_gen", kFakeGen);
+    write_exe(root / "fake_solver", kFakeSolver);
+  }
+  void TearDown() override { fs::remove_all(root); }
+  // Runs the runner; `prefix` goes before it (environment settings). Returns the exit status.
+  int run(const std::string& args, const std::string& prefix = "") {
+    const std::string cmd = fmt::format(
+        "FDEM_NO_MPI=1 FDEM_FOURIER_GEN='{0}/fake_gen' FDEM_LIGGGHTS='{0}/fake_solver' "
+        "FDEM_STUDY_REPORT='{1}' {2} bash '{3}' --study '{0}/study' --docs '{0}/docs' "
+        "--n 2 --poll 0.2 {4} >> '{0}/runner.log' 2>&1",
+        root.string(), FDEM_STUDY_REPORT_EXE, prefix, kRunner, args);
+    const int rc = std::system(cmd.c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  }
+};
+
+}  // namespace
+
+TEST_F(RunnerFixture, ListsTheDefaultStudyWithScatterAndRateCases) {
+  ASSERT_EQ(run("--list"), 0);
+  const std::string log = slurp(root / "runner.log");
+  for (const char* name : {"0 d3_0.00", "4 d3_0.18", "5 d3_0.12_seed2", "6 d3_0.12_slow4"})
+    EXPECT_NE(log.find(name), std::string::npos) << name << "\n" << log;
+}
+
+TEST_F(RunnerFixture, RunsCasesSkipsFinishedOnesAndReports) {
+  const std::string args =
+      "--d3 '0 0.12' --target-strain 0.01 --no-rate --scatter-d3 0.12 --jobs 2";
+  ASSERT_EQ(run(args), 0) << slurp(root / "runner.log");
+  for (const char* c : {"d3_0.00", "d3_0.12", "d3_0.12_seed2"}) {
+    EXPECT_TRUE(fs::exists(root / "study" / c / "DONE")) << c;
+    const std::string json = slurp(root / "study" / c / "case.json");
+    EXPECT_NE(json.find("\"status\": \"done\""), std::string::npos) << json;
+  }
+  EXPECT_NE(slurp(root / "study" / "d3_0.12_seed2" / "case.json").find("\"role\": \"scatter\""),
+            std::string::npos);
+  const std::string md = slurp(root / "docs" / "study.md");
+  EXPECT_NE(md.find("d3_0.12_seed2"), std::string::npos);
+  EXPECT_NE(md.find("1. **"), std::string::npos);
+  // A second run touches nothing finished.
+  const auto t = fs::last_write_time(root / "study" / "d3_0.00" / "run" / "shear.csv");
+  ASSERT_EQ(run(args + " --no-report"), 0);
+  EXPECT_EQ(fs::last_write_time(root / "study" / "d3_0.00" / "run" / "shear.csv"), t);
+  EXPECT_NE(slurp(root / "runner.log").find("[d3_0.00] finished earlier: skipped"),
+            std::string::npos);
+}
+
+TEST_F(RunnerFixture, InterruptedCaseResumesFromItsRestartWithoutLosingRows) {
+  const std::string args = "--case d3_0.06 --d3 0.06 --target-strain 0.05";
+  // The solver dies at row 23 of 51: the newest restart is the one of row 20.
+  EXPECT_NE(run(args, "FAKE_DIE_AT=23"), 0);
+  const fs::path c = root / "study" / "d3_0.06";
+  ASSERT_FALSE(fs::exists(c / "DONE"));
+  ASSERT_TRUE(fs::exists(c / "run" / "shear.1200.restart")) << slurp(root / "runner.log");
+  ASSERT_EQ(run(args), 0) << slurp(root / "runner.log");
+  EXPECT_TRUE(fs::exists(c / "DONE"));
+  EXPECT_NE(slurp(root / "runner.log").find("resuming from"), std::string::npos)
+      << slurp(root / "runner.log");
+  const auto shear = fdem::study::read_csv_columns((c / "run" / "shear.csv").string());
+  const auto& step = shear.col("step");
+  ASSERT_EQ(step.size(), 51u);  // every strain increment exactly once
+  for (std::size_t i = 0; i < step.size(); ++i) EXPECT_EQ(step[i], 1000 + 10.0 * i) << i;
+  EXPECT_EQ(fdem::study::read_csv_columns((c / "run" / "consolidation.csv").string()).rows(),
+            3u);
+  const std::string json = slurp(c / "case.json");
+  EXPECT_NE(json.find("\"attempts\": 2"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"steps\": 500"), std::string::npos) << json;  // shear steps
+  EXPECT_TRUE(fs::exists(c / "run" / "shear.attempt1.csv"));  // first attempt kept
+  EXPECT_TRUE(fs::exists(c / "resume2" / "shear.csv"));
+}
