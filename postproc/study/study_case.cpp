@@ -58,8 +58,9 @@ double initial_solid_fraction(const std::string& case_dir) {
   const nlohmann::json meta = read_json((pack / "packing.json").string());
   if (!meta.contains("Lx") || !meta.contains("Ly")) return kNaN;
   const double box0 = meta.at("Lx").get<double>() * meta.at("Ly").get<double>();
+  const CsvColumns grains = read_csv_columns((pack / "grains.csv").string());
   double area = 0;
-  for (double a : read_csv_columns((pack / "grains.csv").string()).col("area")) area += a;
+  for (double a : grains.col("area")) area += a;
   return area / (box0 * (1.0 - c.col("eps_v").back()));
 }
 
