@@ -26,8 +26,9 @@ include \${scripts}/in.fdem_setup
 # cost of the computes depends on the number of contacts, not on equilibrium).
 compute cstress all fdem/stress thickness \${thickness} density \${density}
 fix damp all fdem/damping alpha 0.7
+# The lattice has gaps: a fast servo closes them within the compression steps.
 fix press all fdem/biaxial stress cstress x stress \${pressure} y stress \${pressure} &
-    every \${stress_every} gain \${servo_gain} max_rate \${servo_max_rate}
+    every \${stress_every} gain 200 max_rate 20
 thermo_style custom step c_cstress[4] c_cstress[10]
 thermo $compress
 run $compress
@@ -47,7 +48,7 @@ mpirun --allow-run-as-root -np "$np" "$build/liggghts_plugin/liggghts_fdem" -in 
   tail -30 log.txt >&2; exit 1; }
 # Loop times of the last two runs: without, then with the computes every step.
 mapfile -t loops < <(grep -a '^Loop time' log.txt | awk '{print $4}' | tail -2)
-contacts=$(grep -a -B2 'BENCH_BASE_START' log.txt | awk 'NF==3 && $1 ~ /^[0-9]+$/ {print $3}' | tail -1)
+contacts=$(awk 'NF == 3 && $1 ~ /^[0-9]+$/ && $3 ~ /^[0-9]+$/ {n = $3} END {print n}' log.txt)
 python3 - "${loops[0]}" "${loops[1]}" "$steps" "$interval" "$contacts" "$np" <<'PY'
 import sys
 base, micro, steps, interval, contacts, np = map(float, sys.argv[1:7])

@@ -46,6 +46,14 @@ void run(const Opts& o) {
     axis.push_back(principal_axis(p.contours[i]).angle);
   }
   const auto overlaps = find_overlaps(p.contours, p.Lx, p.Ly);
+  std::vector<std::vector<Vec2>> cc(n);
+  std::vector<std::vector<double>> cr(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (const PackingCircle& c : p.circles[i]) {
+      cc[i].emplace_back(c.x, c.y);
+      cr[i].push_back(c.r);
+    }
+  const CircleOverlaps co = circle_overlaps(cc, cr, p.Lx, p.Ly);
   const double phi = area / (p.Lx * p.Ly);
   const auto [rmin, rmax] = std::minmax_element(r0.begin(), r0.end());
   const double lo = p.meta.value("/generator/radius_min"_json_pointer, *rmin);
@@ -59,7 +67,9 @@ void run(const Opts& o) {
   for (std::size_t k = 0; k < std::min<std::size_t>(overlaps.size(), 20); ++k)
     std::cout << fmt::format("  grains {} and {} (image of {} shifted by ({}, {}) box lengths)\n", overlaps[k].a,
                              overlaps[k].b, overlaps[k].b, overlaps[k].kx, overlaps[k].ky);
-  std::cout << fmt::format("solid fraction {:.4f}\n", phi)
+  std::cout << fmt::format("ODEC circles of different grains overlapping: {} pairs, deepest {:.3g} m "
+                           "(initial contacts in LIGGGHTS; contours are what must not overlap)\n", co.pairs, co.max_depth)
+            << fmt::format("solid fraction {:.4f}\n", phi)
             << fmt::format("r0 (mm): min {:.4f} mean {:.4f} max {:.4f} std {:.4f}\n", rd.min * 1e3, rd.mean * 1e3,
                            rd.max * 1e3, rd.std * 1e3)
             << histogram_text(rd, 1e3)
@@ -69,7 +79,8 @@ void run(const Opts& o) {
             << fmt::format("orientation isotropy, frame angle theta: a = {:.4f}, Rayleigh p = {:.3g}\n", iso_theta.a,
                            iso_theta.rayleigh_p);
   if (!o.json.empty()) {
-    nlohmann::json j = {{"n_grains", n}, {"overlaps", overlaps.size()}, {"solid_fraction", phi},
+    nlohmann::json j = {{"n_grains", n}, {"overlaps", overlaps.size()},
+                        {"circle_overlap_pairs", co.pairs}, {"circle_overlap_max_depth", co.max_depth}, {"solid_fraction", phi},
                         {"r0", to_json(rd)}, {"isotropy_major_axis", to_json(iso_axis)},
                         {"isotropy_theta", to_json(iso_theta)}};
     for (const Overlap& ov : overlaps) j["overlap_pairs"].push_back({ov.a, ov.b, ov.kx, ov.ky});

@@ -1,4 +1,4 @@
-// ODEC clustering. For every contour vertex P the largest circle tangent at P on the
+// ODEC clustering. For every contour point P (edge midpoint) the largest circle tangent at P on the
 // inner side is computed once (it depends only on the geometry), with the set of contour
 // points it would mark as covered. Circles are then taken greedily among the uncovered
 // points: the one that covers most still-uncovered points first (set-cover greedy), the
@@ -28,25 +28,25 @@ void check_odec_params(const OdecParams& p) {
 
 namespace {
 
-// Radius of the largest circle tangent at contour[i] with centre on the inward normal n
-// that contains no other vertex and crosses no edge not incident to i. Closed forms:
-// a vertex Q lies on the circle when R = |Q−P|² / (2 (Q−P)·n); the circle touches the
-// line of an edge (unit normal m towards P, P at distance s0) when R = s0 / (1 − n·m),
-// which counts only if the touching point is inside the edge (else a vertex limits it).
-double inscribed_radius(const Polygon& poly, std::size_t i, const Vec2& n) {
+// Radius of the largest circle tangent to edge i at its midpoint P (centre on the edge's
+// inward normal n) that contains no vertex and crosses no edge. Tangency at edge
+// midpoints rather than at vertices: a circle tangent at a convex vertex must cross one
+// of the two edges there, while one tangent to an edge can lie exactly inside (a
+// regular polygon then gets its inscribed circle). Closed forms: vertex Q lies on the
+// circle when R = |Q−P|² / (2 (Q−P)·n); the circle touches the line of edge j (unit
+// normal m towards P, P at distance s0) when R = s0 / (1 − n·m), which counts only if
+// the touching point is inside edge j (otherwise one of its vertices limits R first).
+double inscribed_radius(const Polygon& poly, std::size_t i, const Vec2& P, const Vec2& n) {
   const std::size_t m = poly.size();
-  const Vec2 P = poly[i];
   double R = INFINITY;
   for (std::size_t j = 0; j < m; ++j) {
-    if (j == i) continue;
     const Vec2 q = poly[j] - P;
     const double qn = q.dot(n);
-    if (qn > 0.0) R = std::min(R, q.squaredNorm() / (2.0 * qn));
+    if (qn > 0.0) R = std::min(R, q.squaredNorm() / (2.0 * qn));  // edge i's own ends: qn ≈ 0
   }
   for (std::size_t j = 0; j < m; ++j) {
-    const std::size_t k = (j + 1) % m;
-    if (j == i || k == i) continue;
-    const Vec2 A = poly[j], e = poly[k] - A;
+    if (j == i) continue;
+    const Vec2 A = poly[j], e = poly[(j + 1) % m] - A;
     const double len2 = e.squaredNorm();
     if (len2 == 0.0) continue;
     Vec2 mu(-e.y(), e.x());
@@ -77,12 +77,14 @@ std::vector<Circle> odec_cluster(const Polygon& contour, double r0, const OdecPa
   if (polygon_properties(contour).area <= 0.0)
     throw std::invalid_argument("ODEC: contour must be counter-clockwise (negative area)");
 
-  std::vector<Vec2> normal(m);
+  // The "contour points" of ODEC are the edge midpoints: candidates and coverage alike.
+  std::vector<Vec2> point(m), normal(m);
   std::vector<double> radius(m);
   for (std::size_t i = 0; i < m; ++i) {
-    const Vec2 t = (contour[(i + 1) % m] - contour[(i + m - 1) % m]).normalized();
-    normal[i] = Vec2(-t.y(), t.x());  // left of travel = interior for a CCW contour
-    radius[i] = inscribed_radius(contour, i, normal[i]);
+    const Vec2 e = contour[(i + 1) % m] - contour[i];
+    point[i] = contour[i] + 0.5 * e;
+    normal[i] = Vec2(-e.y(), e.x()).normalized();  // left of travel = interior for CCW
+    radius[i] = inscribed_radius(contour, i, point[i], normal[i]);
   }
 
   // Contour points each candidate circle would mark as covered, as bit masks.
@@ -91,10 +93,10 @@ std::vector<Circle> odec_cluster(const Polygon& contour, double r0, const OdecPa
   std::vector<std::uint64_t> reach(m * words, 0);
   for (std::size_t i = 0; i < m; ++i) {
     if (radius[i] < r_floor) continue;  // never a candidate
-    const Vec2 c = contour[i] + radius[i] * normal[i];
+    const Vec2 c = point[i] + radius[i] * normal[i];
     const double r2 = (radius[i] + band) * (radius[i] + band);
     for (std::size_t j = 0; j < m; ++j)
-      if (j == i || (contour[j] - c).squaredNorm() <= r2) reach[i * words + j / 64] |= std::uint64_t{1} << (j % 64);
+      if (j == i || (point[j] - c).squaredNorm() <= r2) reach[i * words + j / 64] |= std::uint64_t{1} << (j % 64);
   }
   // Seeded order among exact ties (every point of a disc has the same circle).
   std::vector<std::uint64_t> tie(m);
@@ -118,7 +120,7 @@ std::vector<Circle> odec_cluster(const Polygon& contour, double r0, const OdecPa
       }
     }
     if (best == m) break;  // every uncovered point is below r_min
-    circles.push_back({contour[best] + radius[best] * normal[best], radius[best]});
+    circles.push_back({point[best] + radius[best] * normal[best], radius[best]});
     for (std::size_t w = 0; w < words; ++w) covered[w] |= reach[best * words + w];
     n_uncovered = m;
     for (std::size_t w = 0; w < words; ++w) n_uncovered -= __builtin_popcountll(covered[w]);

@@ -150,3 +150,53 @@ std::vector<Overlap> find_overlaps(const std::vector<Polygon>& polygons, double 
 }
 
 }  // namespace fdem
+
+namespace fdem {
+
+CircleOverlaps circle_overlaps(const std::vector<std::vector<Vec2>>& centres,
+                               const std::vector<std::vector<double>>& radii, double Lx, double Ly) {
+  struct Item { Vec2 c; double r; int grain; };
+  std::vector<Item> items;
+  double rmax = 0;
+  for (std::size_t g = 0; g < centres.size(); ++g)
+    for (std::size_t k = 0; k < centres[g].size(); ++k) {
+      const Vec2 c(centres[g][k].x() - Lx * std::floor(centres[g][k].x() / Lx),
+                   centres[g][k].y() - Ly * std::floor(centres[g][k].y() / Ly));
+      items.push_back({c, radii[g][k], static_cast<int>(g)});
+      rmax = std::max(rmax, radii[g][k]);
+    }
+  if (4 * rmax >= std::min(Lx, Ly))
+    throw std::invalid_argument(fmt::format("circle_overlaps: box {} x {} too small for circles of radius {}", Lx, Ly, rmax));
+  const int bx = std::max(3, static_cast<int>(Lx / (2 * rmax))), by = std::max(3, static_cast<int>(Ly / (2 * rmax)));
+  std::vector<std::vector<int>> bins(static_cast<std::size_t>(bx) * by);
+  auto bin = [&](const Vec2& c, int& ix, int& iy) {
+    ix = std::min(bx - 1, static_cast<int>(c.x() / Lx * bx));
+    iy = std::min(by - 1, static_cast<int>(c.y() / Ly * by));
+  };
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    int ix, iy;
+    bin(items[i].c, ix, iy);
+    bins[ix * by + iy].push_back(static_cast<int>(i));
+  }
+  CircleOverlaps out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    int ix, iy;
+    bin(items[i].c, ix, iy);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int j : bins[((ix + dx + bx) % bx) * by + (iy + dy + by) % by]) {
+          if (j <= static_cast<int>(i) || items[j].grain == items[i].grain) continue;
+          Vec2 d = items[j].c - items[i].c;
+          d.x() -= Lx * std::round(d.x() / Lx);
+          d.y() -= Ly * std::round(d.y() / Ly);
+          const double depth = items[i].r + items[j].r - d.norm();
+          if (depth > 0) {
+            ++out.pairs;
+            out.max_depth = std::max(out.max_depth, depth);
+          }
+        }
+  }
+  return out;
+}
+
+}  // namespace fdem

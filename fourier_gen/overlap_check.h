@@ -21,3 +21,17 @@ struct Overlap {
 std::vector<Overlap> find_overlaps(const std::vector<Polygon>& polygons, double Lx, double Ly);
 
 }  // namespace fdem
+
+namespace fdem {
+
+// Overlaps between circles of different grains (minimum image; the box must be larger
+// than twice the largest circle diameter). The contours are the grains' true shape,
+// but LIGGGHTS sees the circles: any overlap here is an initial contact force.
+struct CircleOverlaps {
+  int pairs = 0;          // overlapping circle pairs of different grains
+  double max_depth = 0;   // largest r1 + r2 − distance (m)
+};
+CircleOverlaps circle_overlaps(const std::vector<std::vector<Vec2>>& centres,
+                               const std::vector<std::vector<double>>& radii, double Lx, double Ly);
+
+}  // namespace fdem

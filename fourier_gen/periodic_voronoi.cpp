@@ -38,6 +38,9 @@ std::vector<VoronoiCell> periodic_voronoi(const std::vector<Vec2>& seeds, double
   if (dt.number_of_vertices() != seeds.size())
     throw std::invalid_argument(fmt::format("periodic_voronoi: {} of {} seeds are duplicates",
                                             seeds.size() - dt.number_of_vertices(), seeds.size()));
+  // Removing the bulk-insertion helper points can leave a valid 1-sheeted triangulation
+  // stored as a 9-sheeted one; convert it when it is one.
+  if (!dt.is_1_cover() && dt.is_triangulation_in_1_sheet()) dt.convert_to_1_sheeted_covering();
   if (!dt.is_1_cover())
     throw std::invalid_argument(fmt::format(
         "periodic_voronoi: {} seeds are too few or too clustered for a periodic Voronoi tessellation "

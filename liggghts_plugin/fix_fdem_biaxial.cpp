@@ -188,9 +188,10 @@ double FixFdemBiaxial::compute_vector(int i) {
 }
 
 void FixFdemBiaxial::write_restart(FILE* fp) {
-  const double data[9] = {axis_[0].rate, axis_[1].rate, axis_[0].sigma, axis_[1].sigma,
+  const double data[10] = {axis_[0].rate, axis_[1].rate, axis_[0].sigma, axis_[1].sigma,
                           len0_[0], len0_[1], axis_[0].servo.integral(),
-                          axis_[1].servo.integral(), static_cast<double>(last_servo_step_)};
+                          axis_[1].servo.integral(), static_cast<double>(last_servo_step_),
+                          update->dt};
   if (comm->me == 0) {
     int size = sizeof(data);
     fwrite(&size, sizeof(int), 1, fp);
@@ -209,5 +210,10 @@ void FixFdemBiaxial::restart(char* buf) {
     axis_[a].servo.set_integral(data[6 + a]);
   }
   last_servo_step_ = static_cast<bigint>(data[8]);
+  // LAMMPS restart files do not hold the time step; the strain history depends on it, so
+  // the interrupted run's step is restored exactly (a later `timestep` command still wins).
+  update->dt = data[9];
+  if (comm->me == 0 && screen)
+    fprintf(screen, "%s %s: restored servo state and time step %.17g s\n", kStyle, id, data[9]);
   rates_restored_ = true;
 }

@@ -1,16 +1,13 @@
 #include "postproc/study/gnuplot_figures.h"
 
+#include "postproc/study/gnuplot_run.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-extern char** environ;
 
 namespace fdem::study {
 namespace fs = std::filesystem;
@@ -80,39 +77,17 @@ std::vector<FigureSpec> study_figures(const std::vector<StudyCase>& cases,
   return figs;
 }
 
-std::string gnuplot_expression(const FigureSpec& f, const std::string& scripts_dir,
-                               const std::string& png_path) {
+std::string gnuplot_expression(const FigureSpec& f, const std::string& scripts_dir) {
   if (f.csvs.size() != f.titles.size())
     throw std::runtime_error(fmt::format("{}: {} curves but {} titles", f.script,
                                          f.csvs.size(), f.titles.size()));
-  return fmt::format("figdir='{}'; cases='{}'; titles='{}'; out='{}'",
-                     word_list({scripts_dir}, "path"), word_list(f.csvs, "path"),
-                     word_list(f.titles, "title"), word_list({png_path}, "path"));
+  return fmt::format("figdir='{}'; cases='{}'; titles='{}'", word_list({scripts_dir}, "path"),
+                     word_list(f.csvs, "path"), word_list(f.titles, "title"));
 }
 
 void render_figure(const FigureSpec& f, const std::string& scripts_dir) {
-  const fs::path final_png(f.png);
-  if (final_png.has_parent_path()) fs::create_directories(final_png.parent_path());
-  const std::string tmp =
-      (final_png.parent_path() / fmt::format(".{}.tmp{}.png", final_png.stem().string(), getpid()))
-          .string();
-  const std::string expr = gnuplot_expression(f, scripts_dir, tmp);
-  const std::string script = (fs::path(scripts_dir) / f.script).string();
-  std::vector<std::string> args{"gnuplot", "-e", expr, script};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, "gnuplot", nullptr, nullptr, argv.data(), environ) != 0)
-    throw std::runtime_error("cannot start gnuplot (is gnuplot-nox installed?)");
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(tmp)) {
-    fs::remove(tmp);
-    throw std::runtime_error(fmt::format("gnuplot {} failed (status {}) for {}", script,
-                                         status, f.png));
-  }
-  fs::rename(tmp, final_png);
+  run_gnuplot((fs::path(scripts_dir) / f.script).string(), gnuplot_expression(f, scripts_dir),
+              f.png);
 }
 
 }  // namespace fdem::study

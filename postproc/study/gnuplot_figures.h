@@ -1,7 +1,5 @@
 #pragma once
-// The study figures: which gnuplot script (postproc/figures/*.gp) draws which cases, and
-// running it. gnuplot is started without a shell (argv only) and writes to a temporary
-// PNG that is renamed into place, so a failed plot leaves no half-drawn figure.
+// The study figures: which gnuplot script (postproc/figures/*.gp) draws which cases.
 #include "postproc/study/study_case.h"
 
 #include <string>
@@ -26,13 +24,11 @@ std::string legend_title(const StudyCase& c);
 std::vector<FigureSpec> study_figures(const std::vector<StudyCase>& cases,
                                       const std::string& figures_dir);
 
-// The gnuplot -e expression for a figure writing to `png_path`. Throws if a path or
+// The gnuplot -e variables of a figure (run_gnuplot adds `out`). Throws if a path or
 // title contains a space or a quote (gnuplot word lists cannot hold them).
-std::string gnuplot_expression(const FigureSpec& f, const std::string& scripts_dir,
-                               const std::string& png_path);
+std::string gnuplot_expression(const FigureSpec& f, const std::string& scripts_dir);
 
-// Runs gnuplot; throws std::runtime_error with the script name and exit status if it
-// fails or produces no file.
+// Draws f.png with run_gnuplot (gnuplot_run.h).
 void render_figure(const FigureSpec& f, const std::string& scripts_dir);
 
 }  // namespace fdem::study

@@ -4,6 +4,7 @@
 #include "postproc/study/gnuplot_figures.h"
 #include "postproc/study/machine_info.h"
 #include "postproc/study/paper_claims.h"
+#include "postproc/study/rotation_snapshot.h"
 #include "postproc/study/study_case.h"
 #include "postproc/study/study_markdown.h"
 #include "postproc/study/summary_table.h"
@@ -70,7 +71,18 @@ int main(int argc, char** argv) {
         in.figures.push_back(f);
       }
     }
-    // Images made by other tools of the batch (fourier_gen figure, the snapshot script).
+    // Rotation snapshot of the most irregular main case that has grain dumps, and a
+    // ParaView series for every case that has them.
+    const StudyCase* snap = nullptr;
+    for (const auto& c : cases) {
+      if (write_paraview_series(c.dir) == 0) continue;
+      fmt::print("ParaView series: {}/paraview/grains.pvd\n", c.dir);
+      if (c.role == CaseRole::main && (!snap || c.d3 > snap->d3)) snap = &c;
+    }
+    if (snap && !no_figures)
+      render_rotation_snapshot(snap->dir, fmt::format("{} (D_3 = {})", snap->name, snap->d3),
+                               scripts, (fs::path(figures_dir) / "snapshot_rotation.png").string());
+    // Images made by other tools of the batch (fourier_gen figure) or above.
     for (const auto& [name, caption] :
          {std::pair{"fig2_grains.png", "Fig. 2: grains generated for each D3"},
           std::pair{"snapshot_rotation.png",

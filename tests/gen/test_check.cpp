@@ -164,3 +164,16 @@ TEST(CheckCli, PassesAGeneratedPackingAndFindsAnInjectedOverlap) {
 
 }  // namespace
 }  // namespace fdem
+
+namespace fdem {
+namespace {
+TEST(CircleOverlaps, CountsOnlyDifferentGrainsAndImages) {
+  // Grain 0: two overlapping circles (same grain, not counted); grain 1 overlaps grain 0
+  // through the x boundary by 0.1.
+  const auto o = circle_overlaps({{{0.5, 5}, {0.8, 5}}, {{9.6, 5}}}, {{0.5, 0.5}, {0.5}}, 10, 10);
+  EXPECT_EQ(o.pairs, 1);
+  EXPECT_NEAR(o.max_depth, 0.1, 1e-12);
+  EXPECT_EQ(circle_overlaps({{{0.5, 5}}, {{9.4, 5}}}, {{0.5}, {0.5}}, 10, 10).pairs, 0);
+}
+}  // namespace
+}  // namespace fdem

@@ -16,9 +16,23 @@ if(TARGET liggghts_fdem)
   target_link_libraries(test_plugin_runs PRIVATE fdem_test_packing fdem_core GTest::gtest_main)
   target_compile_definitions(test_plugin_runs PRIVATE
     FDEM_DRIVER="$<TARGET_FILE:liggghts_fdem>"
-    FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FDEM_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/plugin_runs")
   add_dependencies(test_plugin_runs liggghts_fdem)
-  # Each case is a LIGGGHTS run of seconds to a minute on 2 cores: run them one at a time.
-  gtest_discover_tests(test_plugin_runs PROPERTIES LABELS "long;plugin" RUN_SERIAL TRUE
-                       DISCOVERY_TIMEOUT 30 TIMEOUT 600)
+  # Each case is a LIGGGHTS run of seconds to a minute on up to 2 ranks: run them one at
+  # a time. PluginMain produces the consolidated sample and restart files the others use.
+  set(cases PluginMain.ConsolidateAndShear PluginShear.FrictionlessShearIsMuchWeaker
+      PluginShear.SameCurveOnOneAndTwoRanks PluginRestart.ResumedShearContinuesTheCurve
+      PluginStress.EqualsOfflineReductionOfStockContactDump
+      PluginInsert.ExactPositionsOnOneRank PluginInsert.ExactPositionsOnTwoRanks
+      PluginInsert.MalformedFileNamesFileAndLine PluginBiaxial.AffineRemapIsExact)
+  foreach(case ${cases})
+    add_test(NAME ${case} COMMAND test_plugin_runs --gtest_filter=${case})
+    set_tests_properties(${case} PROPERTIES LABELS "long;plugin" RUN_SERIAL TRUE TIMEOUT 600)
+  endforeach()
+  set_tests_properties(PluginMain.ConsolidateAndShear PROPERTIES FIXTURES_SETUP plugin_main)
+  set_tests_properties(PluginShear.FrictionlessShearIsMuchWeaker
+      PluginShear.SameCurveOnOneAndTwoRanks PluginRestart.ResumedShearContinuesTheCurve
+      PluginStress.EqualsOfflineReductionOfStockContactDump
+      PROPERTIES FIXTURES_REQUIRED plugin_main)
 endif()

@@ -1,0 +1,107 @@
+#include "run_helpers.h"
+
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace fdem::test {
+
+std::string work_dir(const std::string& sub) {
+  const std::string dir = std::string(FDEM_TEST_WORKDIR) + "/" + sub;
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+RunResult run_driver(const std::string& script,
+                     const std::vector<std::pair<std::string, std::string>>& vars, int nprocs,
+                     const std::string& log_path) {
+  std::string cmd = "cd '" FDEM_SOURCE_DIR "' && ";
+  if (nprocs > 1) {
+    cmd += "mpirun -np " + std::to_string(nprocs) + " --oversubscribe ";
+    if (geteuid() == 0) cmd += "--allow-run-as-root ";
+  }
+  cmd += "'" FDEM_DRIVER "' -in '" + script + "' -log '" + log_path + "'";
+  for (const auto& [name, value] : vars) cmd += " -var " + name + " '" + value + "'";
+  cmd += " 2>&1";
+  RunResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) throw std::runtime_error("cannot run: " + cmd);
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+int Csv::column(const std::string& name) const {
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k] == name) return static_cast<int>(k);
+  throw std::runtime_error("CSV has no column " + name);
+}
+
+Csv read_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  Csv csv;
+  std::string line, cell;
+  std::getline(in, line);
+  std::stringstream header(line);
+  while (std::getline(header, cell, ',')) csv.names.push_back(cell);
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::stringstream ss(line);
+    std::vector<double> row;
+    while (std::getline(ss, cell, ',')) row.push_back(cell.empty() ? 0.0 : std::stod(cell));
+    csv.rows.push_back(row);
+  }
+  return csv;
+}
+
+std::vector<DumpSnapshot> read_dump(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::vector<DumpSnapshot> out;
+  std::string line;
+  long nrows = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("ITEM: TIMESTEP", 0) == 0) {
+      out.emplace_back();
+      std::getline(in, line);
+      out.back().step = std::stol(line);
+    } else if (line.rfind("ITEM: NUMBER OF", 0) == 0) {
+      std::getline(in, line);
+      nrows = std::stol(line);
+    } else if (line.rfind("ITEM: BOX BOUNDS", 0) == 0) {
+      for (int d = 0; d < 3; ++d) {
+        std::getline(in, line);
+        std::stringstream(line) >> out.back().lo[d] >> out.back().hi[d];
+      }
+    } else if (line.rfind("ITEM: ATOMS", 0) == 0 || line.rfind("ITEM: ENTRIES", 0) == 0) {
+      std::stringstream ss(line.substr(line.find(':') + 1));
+      std::string word;
+      ss >> word;  // ATOMS / ENTRIES
+      while (ss >> word) out.back().columns.push_back(word);
+      for (long k = 0; k < nrows && std::getline(in, line); ++k) {
+        std::stringstream rs(line);
+        std::vector<double> row;
+        double v;
+        while (rs >> v) row.push_back(v);
+        out.back().rows.push_back(row);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace fdem::test

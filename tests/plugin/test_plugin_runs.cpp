@@ -1,1 +1,351 @@
+// Integration tests of liggghts_fdem on small dimer-lattice packings (test_packing.h).
+// The cases share one consolidated sample: PluginMain.ConsolidateAndShear runs the
+// project's input_scripts/in.biaxial (CTest fixture "plugin_main"); the others resume
+// from its restart files. All runs are on 1 or 2 MPI ranks of this machine.
+#include "run_helpers.h"
+#include "test_packing.h"
+
+#include "core/packing_reader.h"
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+
+namespace {
+
+using fdem::test::Csv;
+using fdem::test::read_csv;
+using fdem::test::run_driver;
+using fdem::test::work_dir;
+
+const std::string kScripts = "input_scripts";
+constexpr double kPressure = 1e6;
+const std::string kShearStrain = "0.004";
+
+// Common -var settings of the test runs: a small strain and frequent output.
+std::vector<std::pair<std::string, std::string>> base_vars(const std::string& out) {
+  return {{"out", out}, {"target_strain", kShearStrain}, {"output_every", "200"},
+          {"thermo_every", "2000"}, {"restart_every", "1000"}};
+}
+
+std::string main_dir() { return work_dir("main"); }
+
+std::string packing_dir() {
+  const std::string dir = work_dir("packing");
+  if (!std::filesystem::exists(dir + "/packing.json"))
+    fdem::test::write_dimer_packing(dir, fdem::test::DimerLattice{});
+  return dir;
+}
+
+void expect_ok(const fdem::test::RunResult& r) {
+  ASSERT_EQ(r.exit_code, 0) << r.output.substr(r.output.size() > 4000 ? r.output.size() - 4000 : 0);
+  EXPECT_EQ(r.output.find("ERROR"), std::string::npos) << r.output;
+}
+
+// Time step the main run printed ("fdem: ... time step X s"), to resume from
+// consolidated.restart with the same step.
+std::string main_dt() {
+  std::ifstream in(main_dir() + "/log");
+  std::string line;
+  const std::regex re("time step ([0-9.eE+-]+) s \\(dt_safety");
+  std::smatch m;
+  while (std::getline(in, line))
+    if (std::regex_search(line, m, re)) return m[1];
+  return "";
+}
+
+TEST(PluginMain, ConsolidateAndShear) {
+  std::filesystem::remove_all(main_dir());
+  auto vars = base_vars(main_dir());
+  vars.push_back({"packing", packing_dir()});
+  const auto r = run_driver(kScripts + "/in.biaxial", vars, 2, main_dir() + "/log");
+  expect_ok(r);
+
+  // Consolidation: 1 MPa ± 0.5 % on both axes, small unbalanced force, both reported.
+  const Csv c = read_csv(main_dir() + "/consolidation.csv");
+  ASSERT_GT(c.rows.size(), 2u);
+  const std::size_t last = c.rows.size() - 1;
+  EXPECT_NEAR(c.at(last, "sxx"), kPressure, 0.005 * kPressure);
+  EXPECT_NEAR(c.at(last, "syy"), kPressure, 0.005 * kPressure);
+  EXPECT_NEAR(c.at(last, "p"), kPressure, 0.005 * kPressure);
+  EXPECT_LT(c.at(last, "unbalanced_ratio"), 0.01);
+  EXPECT_GT(c.at(last, "n_contacts"), 100);
+  EXPECT_NE(r.output.find("fdem: consolidated"), std::string::npos);
+
+  // Shear: sigma_xx held within 1 % of 1 MPa, axial strain reached, strength builds up.
+  const Csv s = read_csv(main_dir() + "/shear.csv");
+  ASSERT_GT(s.rows.size(), 5u);
+  for (const char* col : {"step", "time", "eps_a", "eps_v", "sxx", "syy", "sxy", "p", "q",
+                          "q_over_p", "inertial_number"})
+    EXPECT_NO_THROW(s.column(col)) << col;
+  double max_err = 0.0;
+  for (std::size_t k = 0; k < s.rows.size(); ++k)
+    max_err = std::max(max_err, std::fabs(s.at(k, "sxx") / kPressure - 1.0));
+  EXPECT_LT(max_err, 0.01);
+  const std::size_t end = s.rows.size() - 1;
+  EXPECT_NEAR(s.at(end, "eps_a"), std::stod(kShearStrain), 1e-4);
+  EXPECT_GT(s.at(end, "syy"), 1.5 * kPressure);
+  EXPECT_GT(s.at(end, "q_over_p"), 0.2);
+  EXPECT_GT(s.at(end, "inertial_number"), 0.0);
+  EXPECT_LT(s.at(end, "inertial_number"), 1e-3);
+  EXPECT_TRUE(std::filesystem::exists(main_dir() + "/consolidated.restart"));
+}
+
+// Resumes a shear from a restart of the main run into `out`.
+fdem::test::RunResult resume(const std::string& restart, const std::string& out, int nprocs,
+                             std::vector<std::pair<std::string, std::string>> extra = {}) {
+  std::filesystem::remove_all(out);
+  auto vars = base_vars(out);
+  vars.push_back({"resume", restart});
+  vars.push_back({"dt", main_dt()});
+  for (auto& e : extra) vars.push_back(e);
+  return run_driver(kScripts + "/in.biaxial_resume", vars, nprocs, out + ".log");
+}
+
+TEST(PluginShear, FrictionlessShearIsMuchWeaker) {
+  const std::string out = work_dir("mu0");
+  const auto r = resume(main_dir() + "/consolidated.restart", out, 2, {{"mu_shear", "0"}});
+  expect_ok(r);
+  const Csv s0 = read_csv(out + "/shear.csv"), s5 = read_csv(main_dir() + "/shear.csv");
+  const double qp0 = s0.rows.back()[s0.column("q_over_p")];
+  const double qp5 = s5.rows.back()[s5.column("q_over_p")];
+  EXPECT_LT(qp0, 0.6 * qp5) << "mu = 0: " << qp0 << ", mu = 0.5: " << qp5;
+}
+
+// The same shear on 1 rank (resumed from the consolidated sample) and on 2 ranks (the
+// main run): DEM is chaotic, so the curves agree to a tolerance, not bit for bit.
+TEST(PluginShear, SameCurveOnOneAndTwoRanks) {
+  const std::string out = work_dir("np1");
+  const auto r = resume(main_dir() + "/consolidated.restart", out, 1);
+  expect_ok(r);
+  const Csv a = read_csv(out + "/shear.csv"), b = read_csv(main_dir() + "/shear.csv");
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  double dqp = 0.0, dsyy = 0.0;
+  for (std::size_t k = 0; k < a.rows.size(); ++k) {
+    EXPECT_EQ(a.at(k, "step"), b.at(k, "step"));
+    dqp = std::max(dqp, std::fabs(a.at(k, "q_over_p") - b.at(k, "q_over_p")));
+    dsyy = std::max(dsyy, std::fabs(a.at(k, "syy") - b.at(k, "syy")) / kPressure);
+  }
+  RecordProperty("max_delta_q_over_p", std::to_string(dqp));
+  EXPECT_LT(dqp, 0.02);
+  EXPECT_LT(dsyy, 0.02);
+}
+
+// Resuming the shear from its restart file in the middle continues the same curve.
+TEST(PluginRestart, ResumedShearContinuesTheCurve) {
+  const Csv full = read_csv(main_dir() + "/shear.csv");
+  const long first = static_cast<long>(full.at(0, "step"));
+  long restart_step = -1;
+  for (std::size_t k = 0; k < full.rows.size(); ++k) {
+    const long st = static_cast<long>(full.at(k, "step"));
+    if (st > first && st % 1000 == 0 &&
+        std::filesystem::exists(main_dir() + "/shear." + std::to_string(st) + ".restart")) {
+      restart_step = st;
+      break;
+    }
+  }
+  ASSERT_GT(restart_step, 0) << "no shear restart file in " << main_dir();
+  const std::string out = work_dir("resumed");
+  const auto r = resume(main_dir() + "/shear." + std::to_string(restart_step) + ".restart",
+                        out, 2);
+  expect_ok(r);
+  const Csv part = read_csv(out + "/shear.csv");
+  ASSERT_GT(part.rows.size(), 2u);
+  std::map<long, std::size_t> row_of_step;
+  for (std::size_t k = 0; k < full.rows.size(); ++k)
+    row_of_step[static_cast<long>(full.at(k, "step"))] = k;
+  double worst = 0.0;
+  for (std::size_t k = 0; k < part.rows.size(); ++k) {
+    const long st = static_cast<long>(part.at(k, "step"));
+    ASSERT_TRUE(row_of_step.count(st)) << "step " << st << " not in the full run";
+    const std::size_t j = row_of_step[st];
+    for (const char* col : {"eps_a", "sxx", "syy", "q_over_p"}) {
+      const double ref = full.at(j, col), v = part.at(k, col);
+      worst = std::max(worst, std::fabs(v - ref) / std::max(std::fabs(ref), 1e-3));
+    }
+  }
+  EXPECT_EQ(part.rows.back()[part.column("step")], full.rows.back()[full.column("step")]);
+  EXPECT_LT(worst, 1e-6);
+}
+
+// compute fdem/stress against an offline reduction of a stock `compute pair/gran/local`
+// dump: branch vectors from the dimer centroids (midpoints of each body's two spheres).
+TEST(PluginStress, EqualsOfflineReductionOfStockContactDump) {
+  const std::string out = work_dir("stress");
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out);
+  const std::string script = out + "/in.stress";
+  fdem::test::write_file(script, R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+newton off
+atom_modify map array
+read_restart ${resume}
+# The stock compute must exist before the restarted fixes are restored.
+compute pgl all pair/gran/local pos id force ms_id
+include ${scripts}/in.fdem_contact_model
+timestep ${dt}
+compute s all fdem/stress thickness ${thickness}
+fix damp all fdem/damping alpha 0.7
+fix csv all fdem/csv 100 ${out}/stress.csv step step sxx c_s[1] syy c_s[2] sxy c_s[3]
+dump dc all local 100 ${out}/contacts.dump c_pgl[1] c_pgl[2] c_pgl[3] c_pgl[4] c_pgl[5] c_pgl[6] c_pgl[7] c_pgl[8] c_pgl[9] c_pgl[10] c_pgl[11] c_pgl[12] c_pgl[13] c_pgl[14]
+dump da all custom 100 ${out}/atoms.dump id x y
+run 300
+)");
+  const auto r = run_driver(script,
+                            {{"resume", main_dir() + "/consolidated.restart"}, {"dt", main_dt()},
+                             {"out", out}},
+                            2, out + "/log");
+  expect_ok(r);
+  const auto contacts = fdem::test::read_dump(out + "/contacts.dump");
+  const auto atoms = fdem::test::read_dump(out + "/atoms.dump");
+  const Csv csv = read_csv(out + "/stress.csv");
+  ASSERT_EQ(contacts.size(), atoms.size());
+  int compared = 0;
+  for (std::size_t s = 0; s < contacts.size(); ++s) {
+    const auto& cd = contacts[s];
+    const double lx = cd.hi[0] - cd.lo[0], ly = cd.hi[1] - cd.lo[1];
+    auto wrap = [](double d, double L) { return d - L * std::round(d / L); };
+    // Dimer centroid = midpoint of its spheres (tags 2k+1, 2k+2 form grain k).
+    std::map<long, std::pair<double, double>> pos;
+    for (const auto& row : atoms[s].rows) pos[static_cast<long>(row[0])] = {row[1], row[2]};
+    auto centroid = [&](long body) {
+      const auto a = pos.at(2 * body - 1), b = pos.at(2 * body);
+      return std::make_pair(a.first + 0.5 * wrap(b.first - a.first, lx),
+                            a.second + 0.5 * wrap(b.second - a.second, ly));
+    };
+    double sxx = 0, syy = 0, sxy = 0, syx = 0;
+    for (const auto& row : cd.rows) {
+      // columns: x1 y1 z1 x2 y2 z2 id1 id2 periodic fx fy fz ms_id1 ms_id2
+      const long b1 = static_cast<long>(row[12]), b2 = static_cast<long>(row[13]);
+      if (b1 == b2) continue;
+      const auto c1 = centroid(b1), c2 = centroid(b2);
+      const double lxb = wrap(c2.first - c1.first, lx), lyb = wrap(c2.second - c1.second, ly);
+      const double fx = -row[9], fy = -row[10];  // the dump holds the force on sphere 1
+      sxx += fx * lxb;
+      syy += fy * lyb;
+      sxy += fx * lyb;
+      syx += fy * lxb;
+    }
+    const double area = lx * ly;
+    std::size_t k = 0;
+    while (k < csv.rows.size() && csv.at(k, "step") != cd.step) ++k;
+    ASSERT_LT(k, csv.rows.size()) << "no stress row at step " << cd.step;
+    EXPECT_NEAR(sxx / area, csv.at(k, "sxx"), 1e-6 * kPressure);
+    EXPECT_NEAR(syy / area, csv.at(k, "syy"), 1e-6 * kPressure);
+    EXPECT_NEAR(0.5 * (sxy + syx) / area, csv.at(k, "sxy"), 1e-6 * kPressure);
+    EXPECT_GT(syy / area, 0.5 * kPressure);
+    ++compared;
+  }
+  EXPECT_GE(compared, 3);
+}
+
+// fdem/insert puts every sphere exactly where the packing says, on 1 and 2 ranks.
+void check_insertion(int nprocs) {
+  const std::string out = work_dir("insert_np" + std::to_string(nprocs));
+  std::filesystem::remove_all(out);
+  const std::string script = work_dir("insert") + "/in.insert";
+  fdem::test::write_file(script, R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+include ${scripts}/in.fdem_setup
+write_dump all custom ${out}/atoms.dump id x y z vx vy vz
+)");
+  const auto r = run_driver(script, {{"packing", packing_dir()}, {"out", out}}, nprocs,
+                            out + ".log");
+  expect_ok(r);
+  const fdem::Packing pk = fdem::read_packing(packing_dir(), {false});
+  const auto snaps = fdem::test::read_dump(out + "/atoms.dump");
+  ASSERT_EQ(snaps.size(), 1u);
+  std::vector<fdem::PackingCircle> circles;
+  for (const auto& cs : pk.circles) circles.insert(circles.end(), cs.begin(), cs.end());
+  ASSERT_EQ(snaps[0].rows.size(), circles.size());
+  double worst = 0.0;
+  for (const auto& row : snaps[0].rows) {
+    const auto& c = circles.at(static_cast<std::size_t>(row[0]) - 1);
+    const double dx = std::remainder(row[1] - c.x, pk.Lx), dy = std::remainder(row[2] - c.y, pk.Ly);
+    worst = std::max({worst, std::fabs(dx), std::fabs(dy), std::fabs(row[3])});
+    EXPECT_EQ(row[4], 0.0);
+    EXPECT_EQ(row[5], 0.0);
+    EXPECT_EQ(row[6], 0.0);
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_NE(r.output.find("fdem: critical time step"), std::string::npos);
+}
+
+TEST(PluginInsert, ExactPositionsOnOneRank) { check_insertion(1); }
+TEST(PluginInsert, ExactPositionsOnTwoRanks) { check_insertion(2); }
+
+TEST(PluginInsert, MalformedFileNamesFileAndLine) {
+  const std::string bad = work_dir("bad_packing");
+  fdem::test::write_dimer_packing(bad, fdem::test::DimerLattice{});
+  std::ifstream in(bad + "/grains.csv");
+  std::string text, line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    if (++n == 3) line = "1,abc" + line.substr(line.find(',', 2));
+    text += line + "\n";
+  }
+  in.close();
+  fdem::test::write_file(bad + "/grains.csv", text);
+  const std::string out = work_dir("bad_out");
+  const auto r = run_driver(work_dir("insert") + "/in.insert", {{"packing", bad}, {"out", out}},
+                            1, out + "/log");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("grains.csv:3"), std::string::npos) << r.output;
+}
+
+// Box deformation without contacts: every body centre keeps its fractional coordinates.
+TEST(PluginBiaxial, AffineRemapIsExact) {
+  const std::string pk = work_dir("loose_packing");
+  fdem::test::DimerLattice loose;
+  loose.spacing = 16e-3;  // far apart: no contact during the deformation
+  fdem::test::write_dimer_packing(pk, loose);
+  const std::string out = work_dir("affine");
+  std::filesystem::remove_all(out);
+  const std::string script = out + ".in";
+  fdem::test::write_file(script, R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+include ${scripts}/in.fdem_setup
+compute s all fdem/stress thickness 1
+fix bx all fdem/biaxial stress s x erate 0.3 y erate -0.2 every 10
+write_dump all custom ${out}/before.dump id x y
+run 2000
+write_dump all custom ${out}/after.dump id x y
+)");
+  for (int np : {1, 2}) {
+    std::filesystem::remove_all(out);
+    const auto r = run_driver(script, {{"packing", pk}, {"out", out}}, np, out + ".log");
+    expect_ok(r);
+    const auto b = fdem::test::read_dump(out + "/before.dump")[0];
+    const auto a = fdem::test::read_dump(out + "/after.dump")[0];
+    const double lx0 = b.hi[0] - b.lo[0], ly0 = b.hi[1] - b.lo[1];
+    const double lx1 = a.hi[0] - a.lo[0], ly1 = a.hi[1] - a.lo[1];
+    EXPECT_GT(lx1, lx0);
+    EXPECT_LT(ly1, ly0);
+    auto centroids = [](const fdem::test::DumpSnapshot& s) {
+      const double lx = s.hi[0] - s.lo[0], ly = s.hi[1] - s.lo[1];
+      std::map<long, std::pair<double, double>> p, c;
+      for (const auto& row : s.rows) p[static_cast<long>(row[0])] = {row[1], row[2]};
+      for (long g = 1; 2 * g <= static_cast<long>(p.size()); ++g) {
+        const auto u = p[2 * g - 1], v = p[2 * g];
+        c[g] = {u.first + 0.5 * std::remainder(v.first - u.first, lx),
+                u.second + 0.5 * std::remainder(v.second - u.second, ly)};
+      }
+      return c;
+    };
+    const auto c0 = centroids(b), c1 = centroids(a);
+    double worst = 0.0;
+    for (const auto& [g, p0] : c0) {
+      const auto p1 = c1.at(g);
+      worst = std::max({worst, std::fabs(std::remainder(p1.first - p0.first * lx1 / lx0, lx1)),
+                        std::fabs(std::remainder(p1.second - p0.second * ly1 / ly0, ly1))});
+    }
+    EXPECT_LT(worst, 1e-12) << "on " << np << " ranks";
+  }
+}
+
+}  // namespace

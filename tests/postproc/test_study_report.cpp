@@ -120,13 +120,12 @@ TEST(StudyMachine, CpuinfoIsSummarised) {
 
 TEST(StudyFigures, GnuplotWordListsRejectSpaces) {
   FigureSpec f{"fig3_stress_volume.gp", "x.png", "", {"a b/shear.csv"}, {"D_3=0"}};
-  EXPECT_THROW(gnuplot_expression(f, "/s", "x.png"), std::runtime_error);
+  EXPECT_THROW(gnuplot_expression(f, "/s"), std::runtime_error);
   f.csvs = {"a/shear.csv", "b/shear.csv"};
-  EXPECT_THROW(gnuplot_expression(f, "/s", "x.png"), std::runtime_error);  // 2 vs 1 title
+  EXPECT_THROW(gnuplot_expression(f, "/s"), std::runtime_error);  // 2 vs 1 title
   f.titles = {"D_3=0", "D_3=0.12"};
-  EXPECT_EQ(gnuplot_expression(f, "/s", "x.png"),
-            "figdir='/s'; cases='a/shear.csv b/shear.csv'; titles='D_3=0 D_3=0.12'; "
-            "out='x.png'");
+  EXPECT_EQ(gnuplot_expression(f, "/s"),
+            "figdir='/s'; cases='a/shear.csv b/shear.csv'; titles='D_3=0 D_3=0.12'");
 }
 
 #ifdef FDEM_STUDY_REPORT_EXE

@@ -1,0 +1,50 @@
+#pragma once
+// The sheared sample as the grains' true contours, each coloured by its accumulated
+// rotation since the start of shear: a PNG snapshot (gnuplot) and a ParaView time series
+// (one .vtp per grain dump, indexed by a .pvd). Inputs: the packing folder (contours at
+// insertion) and the per-grain dumps of fix fdem/dump (core/micro_dump.h).
+//
+// A body's current contour is R(angle − θ0)·(p − c0) + (x, y): fdem/insert gives body
+// id+1 the packing orientation θ0 about its centroid c0 (liggghts_plugin/fdem_insert.cpp),
+// and the dump gives the body's current angle and centroid.
+#include "core/micro_dump.h"
+#include "core/packing_reader.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fdem::study {
+
+struct PlacedGrain {
+  Polygon contour;       // world coordinates (centroid inside the current cell)
+  double rotation = 0;   // accumulated rotation since the start of shear (rad)
+};
+
+// Throws std::runtime_error naming the body id if the dump has a body the packing
+// lacks (body id − 1 is the grain id).
+std::vector<PlacedGrain> place_grains(const Packing& packing, const GrainDump& dump);
+
+// gnuplot data: "x y rotation" per vertex, the polygon closed, blank line between grains.
+std::string gnuplot_polygons(const std::vector<PlacedGrain>& grains);
+
+// VTK XML PolyData (ASCII): one polygon per grain, cell data "rotation" and "grain_id".
+std::string vtp_polygons(const std::vector<PlacedGrain>& grains);
+
+// ParaView collection: (time value, file relative to the .pvd) per entry.
+std::string pvd_collection(const std::vector<std::pair<double, std::string>>& entries);
+
+// Grain dumps of a case: every grains.<step>.csv under CASE/run/dumps and
+// CASE/resume*/dumps, sorted by step (later attempts win for a repeated step).
+std::vector<std::pair<long long, std::string>> find_grain_dumps(const std::string& case_dir);
+
+// Writes CASE/paraview/grains.<step>.vtp for every grain dump and CASE/paraview/grains.pvd
+// (time value = step). Returns the number of dumps (0: nothing written).
+std::size_t write_paraview_series(const std::string& case_dir);
+
+// PNG of the case's last grain dump via postproc/figures/snapshot_rotation.gp; false if
+// the case has no grain dump. Throws if gnuplot fails.
+bool render_rotation_snapshot(const std::string& case_dir, const std::string& label,
+                              const std::string& scripts_dir, const std::string& png);
+
+}  // namespace fdem::study

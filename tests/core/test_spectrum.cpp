@@ -1,0 +1,63 @@
+// The study's spectrum law and the spectrum-file reader.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "core/fourier_spectrum.h"
+
+using namespace fdem;
+
+namespace {
+std::string write_temp(const std::string& text) {
+  static int k = 0;
+  const auto p = std::filesystem::temp_directory_path() /
+                 ("fdem_spec_" + std::to_string(getpid()) + "_" + std::to_string(k++) + ".txt");
+  std::ofstream(p) << text;
+  return p.string();
+}
+std::string error_of(const std::string& text) {
+  try {
+    read_spectrum_file(write_temp(text));
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Spectrum, StudyLaw) {
+  SpectrumLaw law;
+  law.d3 = 0.12;
+  law.d2 = 0.03;
+  law.tail = 0.01;
+  const Spectrum s = spectrum_from_law(law);
+  ASSERT_EQ(s.n_max(), 64);
+  EXPECT_EQ(s.D[0], 1.0);
+  EXPECT_EQ(s.D[1], 0.0);
+  EXPECT_DOUBLE_EQ(s.D[2], 0.03);
+  for (int n = 3; n <= 7; ++n) EXPECT_NEAR(s.D[n], std::pow(2.0, -2 * std::log2(n / 3.0) + std::log2(0.12)), 1e-15);
+  EXPECT_DOUBLE_EQ(s.D[8], 0.01);
+  EXPECT_DOUBLE_EQ(s.D[16], 0.01 / 4);
+  law.d3 = -0.1;
+  EXPECT_THROW(spectrum_from_law(law), std::invalid_argument);
+}
+
+TEST(Spectrum, FileRoundTrip) {
+  const Spectrum s = read_spectrum_file(write_temp("# measured\n0 1\n3 0.1   # comment\n\n5 0.02\n"));
+  EXPECT_DOUBLE_EQ(s.D[3], 0.1);
+  EXPECT_DOUBLE_EQ(s.D[5], 0.02);
+  EXPECT_EQ(s.D[4], 0.0);
+}
+
+TEST(Spectrum, MalformedFilesNameLineAndValue) {
+  EXPECT_NE(error_of("3 0.1\n4 abc\n").find(":2:"), std::string::npos);
+  EXPECT_NE(error_of("3 0.1 7\n").find(":1:"), std::string::npos);
+  EXPECT_NE(error_of("99 0.1\n").find("n = 99"), std::string::npos);
+  EXPECT_NE(error_of("3 -0.1\n").find("D_3"), std::string::npos);
+  EXPECT_NE(error_of("0 2\n").find("D_0"), std::string::npos);
+  EXPECT_NE(error_of("# nothing\n").find("no 'n D_n'"), std::string::npos);
+  EXPECT_THROW(read_spectrum_file("/nonexistent/spectrum.txt"), std::runtime_error);
+}

@@ -1,0 +1,45 @@
+#pragma once
+// Helpers of the plugin integration tests: run liggghts_fdem (optionally under mpirun)
+// on a script, read the CSV files and LAMMPS dumps it writes.
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fdem::test {
+
+// Directory of the test runs (build tree), created on demand.
+std::string work_dir(const std::string& sub);
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // screen output (stdout + stderr)
+};
+
+// Runs FDEM_DRIVER -in script with -var NAME VALUE for every entry, in FDEM_SOURCE_DIR so
+// that the project's input_scripts/ includes resolve. nprocs > 1 uses mpirun.
+RunResult run_driver(const std::string& script, const std::vector<std::pair<std::string, std::string>>& vars,
+                     int nprocs, const std::string& log_path);
+
+// Writes `text` to `path` (a small test script).
+void write_file(const std::string& path, const std::string& text);
+
+// A CSV file with a header: columns by name.
+struct Csv {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  int column(const std::string& name) const;  // throws if absent
+  double at(std::size_t row, const std::string& name) const { return rows[row][column(name)]; }
+};
+Csv read_csv(const std::string& path);
+
+// One snapshot of a LAMMPS text dump (dump custom / dump local): box and rows.
+struct DumpSnapshot {
+  long step = 0;
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+std::vector<DumpSnapshot> read_dump(const std::string& path);
+
+}  // namespace fdem::test

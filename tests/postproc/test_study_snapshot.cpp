@@ -1,0 +1,83 @@
+// Placing the packing's contours at a grain dump (rotation about the centroid, new
+// centroid), and the gnuplot / VTK / ParaView texts made from them.
+#include "postproc/study/rotation_snapshot.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+using namespace fdem;
+using namespace fdem::study;
+namespace fs = std::filesystem;
+
+namespace {
+
+// One unit square grain centred at (1, 1) with orientation 0.3 rad.
+Packing one_square() {
+  Packing p;
+  p.Lx = p.Ly = 4;
+  PackingGrain g;
+  g.id = 0;
+  g.x = g.y = 1;
+  g.theta = 0.3;
+  p.grains.push_back(g);
+  p.contours.push_back({{0.5, 0.5}, {1.5, 0.5}, {1.5, 1.5}, {0.5, 1.5}});
+  return p;
+}
+
+}  // namespace
+
+TEST(StudySnapshot, ContourTurnsByTheChangeOfAngleAndFollowsTheCentroid) {
+  GrainDump d;
+  d.cell.step = 7;
+  d.grains.push_back({1, 3.0, 2.0, 0.3 + M_PI / 2, 1.25});  // body 1 = grain 0
+  const auto placed = place_grains(one_square(), d);
+  ASSERT_EQ(placed.size(), 1u);
+  EXPECT_DOUBLE_EQ(placed[0].rotation, 1.25);
+  // (0.5, 0.5) is (−0.5, −0.5) from the centroid; a quarter turn maps it to (0.5, −0.5).
+  EXPECT_NEAR(placed[0].contour[0].x(), 3.5, 1e-12);
+  EXPECT_NEAR(placed[0].contour[0].y(), 1.5, 1e-12);
+  EXPECT_NEAR(placed[0].contour[2].x(), 2.5, 1e-12);
+  EXPECT_NEAR(placed[0].contour[2].y(), 2.5, 1e-12);
+}
+
+TEST(StudySnapshot, UnknownBodyIsAnError) {
+  GrainDump d;
+  d.grains.push_back({5, 0, 0, 0, 0});
+  EXPECT_THROW(place_grains(one_square(), d), std::runtime_error);
+}
+
+TEST(StudySnapshot, TextsHaveOnePolygonPerGrain) {
+  GrainDump d;
+  d.grains.push_back({1, 1, 1, 0.3, -0.5});
+  const auto placed = place_grains(one_square(), d);
+  const std::string gp = gnuplot_polygons(placed);
+  EXPECT_EQ(std::count(gp.begin(), gp.end(), '\n'), 6);  // 4 vertices + closing + blank
+  EXPECT_NE(gp.find("-0.5"), std::string::npos);
+  const std::string vtp = vtp_polygons(placed);
+  EXPECT_NE(vtp.find("NumberOfPoints=\"4\" NumberOfPolys=\"1\""), std::string::npos) << vtp;
+  EXPECT_NE(vtp.find("Name=\"rotation\""), std::string::npos);
+  const std::string pvd = pvd_collection({{100, "grains.100.vtp"}, {200, "grains.200.vtp"}});
+  EXPECT_NE(pvd.find("timestep=\"200\" part=\"0\" file=\"grains.200.vtp\""), std::string::npos);
+}
+
+TEST(StudySnapshot, DumpsOfAllAttemptsAreFoundInStepOrder) {
+  const fs::path c = fs::temp_directory_path() / ("fdem_snapshot_" + std::to_string(getpid()));
+  fs::remove_all(c);
+  fs::create_directories(c / "run" / "dumps");
+  fs::create_directories(c / "resume2" / "dumps");
+  for (const char* f : {"run/dumps/grains.100.csv", "run/dumps/grains.200.csv",
+                        "run/dumps/contacts.100.csv", "resume2/dumps/grains.200.csv",
+                        "resume2/dumps/grains.300.csv"})
+    std::ofstream(c / f) << "x\n";
+  const auto dumps = find_grain_dumps(c.string());
+  ASSERT_EQ(dumps.size(), 3u);
+  EXPECT_EQ(dumps[0].first, 100);
+  EXPECT_EQ(dumps[2].first, 300);
+  EXPECT_NE(dumps[1].second.find("resume2"), std::string::npos);  // the later attempt wins
+  fs::remove_all(c);
+}
