@@ -12,7 +12,7 @@ namespace fdem {
 // Parameters relative to the grain's mean radius r0. The defaults are the project's
 // recommended trade-off (bench/bench_shapes.sh: D3 = 0.12 grains).
 struct OdecParams {
-  double d_min = 0.02;  // covered-band width added to R when marking contour points (× r0)
+  double d_min = 0.015; // covered-band width added to R when marking contour points (× r0)
   double r_min = 0.05;  // smallest circle kept (× r0)
   double p_max = 0.0;   // stop when the uncovered fraction of contour points <= p_max
   std::uint64_t seed = 0;  // breaks ties between equal radii (e.g. every point of a disc)

@@ -47,6 +47,7 @@ REPORT=1
 REPORT_ONLY=0
 LIST_ONLY=0
 POLL=10
+DUMP_EVERY=20000   # per-grain/contact dumps (snapshot, ParaView series); 0: none
 EXTRA_VARS=()
 LIGGGHTS=${FDEM_LIGGGHTS:-}   # override the solver (tests use a stand-in)
 FOURIER_GEN=${FDEM_FOURIER_GEN:-}
@@ -73,6 +74,7 @@ Usage: input_scripts/run_study.sh [options]
   --case-index K       run only case number K of --list (e.g. \$SLURM_ARRAY_TASK_ID)
   --list               print the case names and exit
   --var NAME VALUE     extra in.biaxial variable (repeatable), e.g. --var output_every 500
+  --dump-every N       micromechanics dumps every N steps, 0 = none (default $DUMP_EVERY)
   --poll S             progress interval in seconds (default $POLL)
   --no-report | --report-only
 EOF
@@ -105,6 +107,7 @@ while [[ $# -gt 0 ]]; do
     --list) LIST_ONLY=1; shift ;;
     --var) EXTRA_VARS+=(-var "$2" "$3"); shift 3 ;;
     --poll) POLL=$2; shift 2 ;;
+    --dump-every) DUMP_EVERY=$2; shift 2 ;;
     --no-report) REPORT=0; shift ;;
     --report-only) REPORT_ONLY=1; shift ;;
     -h|--help) usage; exit 0 ;;
@@ -310,7 +313,7 @@ run_case() {  # name d3 seed role reference rate_factor
   mpirun_cmd
   "${MPI[@]}" "$LIGGGHTS" -in "$input" -var scripts "$ROOT/input_scripts" \
     -var packing "$dir/packing" -var out "$out" -var target_strain "$TARGET" \
-    -var strain_rate "$rate" "${resume[@]}" "${EXTRA_VARS[@]}" \
+    -var strain_rate "$rate" -var dump_every "$DUMP_EVERY" "${resume[@]}" "${EXTRA_VARS[@]}" \
     -log "$dir/liggghts.log.attempt$attempts" -screen none > "$dir/mpirun.log.attempt$attempts" 2>&1 &
   local pid=$!
   trap 'kill -TERM $pid 2>/dev/null; wait $pid 2>/dev/null; exit 130' INT TERM

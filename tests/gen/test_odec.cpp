@@ -42,8 +42,8 @@ TEST(Odec, DiscGivesOneCircle) {
   const auto cs = odec_cluster(p, 0.0065);
   ASSERT_EQ(cs.size(), 1u);
   EXPECT_LT(cs[0].c.norm(), 1e-9);
-  // The largest circle tangent at a vertex of the regular 128-gon touches its neighbours.
-  EXPECT_NEAR(cs[0].r, 0.0065, 0.0065 * 1e-3);
+  // Tangent to an edge of the regular 128-gon: its inscribed circle, r0 cos(π/128).
+  EXPECT_NEAR(cs[0].r, 0.0065 * std::cos(M_PI / 128), 1e-15);
   const OdecQuality q = odec_quality(p, 0.0065, cs);
   EXPECT_GT(q.coverage, 0.999);
   EXPECT_LT(q.hausdorff, 1e-3);
@@ -74,10 +74,10 @@ TEST(Odec, CoverageMeetsPmaxAndCirclesStayInside) {
       op.p_max = p_max;
       const auto cs = odec_cluster(p, 1.0, op);
       EXPECT_LE(uncovered_fraction(p, cs, op.d_min), p_max + 1e-12) << "seed " << seed;
-      // Stated tolerance: a circle may cross the two edges next to its tangent vertex by a
-      // sliver (the chord sagitta), < 0.003 r0 for 128-point contours.
-      for (const Circle& c : cs) EXPECT_GE(distance_to_contour(c.c, p) - c.r, -0.003) << "seed " << seed;
-      EXPECT_LT(odec_quality(p, 1.0, cs).max_protrusion, 0.003);
+      // Circles are tangent to edges and limited by every vertex and edge, so they stay
+      // inside up to round-off: stated tolerance 1e-9 r0.
+      for (const Circle& c : cs) EXPECT_GE(distance_to_contour(c.c, p) - c.r, -1e-9) << "seed " << seed;
+      EXPECT_LT(odec_quality(p, 1.0, cs).max_protrusion, 1e-9);
     }
   }
 }
@@ -122,8 +122,8 @@ TEST(Odec, DefaultsGiveAGoodGrain) {
     EXPECT_LE(q.n_circles, 20);
     EXPECT_GT(q.coverage, 0.98);
   }
-  EXPECT_LT(circles / 100, 12.0);
-  EXPECT_GT(coverage / 100, 0.985);
+  EXPECT_LT(circles / 100, 14.0);
+  EXPECT_GT(coverage / 100, 0.988);
   EXPECT_LT(outside / 100, 1e-3);
 }
 
