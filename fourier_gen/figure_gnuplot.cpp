@@ -41,7 +41,7 @@ void plot_grains_png(const std::string& png_path, const std::vector<FigureGrain>
   for (std::size_t k = 0; k < grains.size(); ++k)
     gp << fmt::format("set title '{}  ({} circles)'\n", grains[k].label, grains[k].circles.size())
        << fmt::format("plot '{}' using 1:2:3 with circles lc rgb '#3b75af', \\\n"
-                      "     '{}' using 1:2:3 with circles lc rgb '#1f3f66' fs empty border lw 0.6, \\\n"
+                      "     '{}' using 1:2:3 with circles lc rgb '#1f3f66' lw 0.6 fs empty, \\\n"
                       "     '{}' using 1:2 with lines lc rgb 'black' lw 2\n",
                       (dir / fmt::format("circles{}.dat", k)).string(), (dir / fmt::format("circles{}.dat", k)).string(),
                       (dir / fmt::format("contour{}.dat", k)).string());

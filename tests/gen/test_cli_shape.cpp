@@ -85,7 +85,9 @@ TEST(CliCluster, CirclesTemplatesAndLibrary) {
     std::string a(f), b(f);
     a.replace(a.find('%'), 1, "1");
     b.replace(b.find('%'), 1, "2");
-    EXPECT_EQ(slurp(t / a), slurp(t / b)) << f;
+    std::string sb = slurp(t / b);
+    for (auto at = sb.find("tpl2"); at != std::string::npos; at = sb.find("tpl2")) sb.replace(at, 4, "tpl1");
+    EXPECT_EQ(slurp(t / a), sb) << f;  // identical but for the spheres file named in tpl.fix
   }
   const auto circles = read_circles_csv(t / "c1.csv");
   EXPECT_EQ(slurp(t / "c1.csv").substr(0, 6), "x,y,r\n");

@@ -25,10 +25,11 @@ double distance_to_contour(const Vec2& x, const Polygon& p) {
   }
   return d;
 }
-// Fraction of contour points farther than R + d_min from every circle (ODEC's criterion).
+// Fraction of contour points (edge midpoints) farther than R + d_min from every circle.
 double uncovered_fraction(const Polygon& p, const std::vector<Circle>& cs, double band) {
   int n = 0;
-  for (const Vec2& v : p) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2 v = 0.5 * (p[i] + p[(i + 1) % p.size()]);
     bool cov = false;
     for (const Circle& c : cs) cov = cov || (v - c.c).norm() <= c.r + band + 1e-12;
     n += !cov;
