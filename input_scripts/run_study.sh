@@ -311,6 +311,7 @@ run_case() {  # name d3 seed role reference rate_factor
   echo "[$name] biaxial: strain rate $rate 1/s, target eps_a $TARGET, $RANKS ranks"
   echo "$(date -u +%FT%TZ) attempt $attempts ${resume[*]}" >> "$dir/attempts.log"
   mpirun_cmd
+  local cons_before=$consolidate_s shear_before=$shear_s t_start; t_start=$(now)
   "${MPI[@]}" "$LIGGGHTS" -in "$input" -var scripts "$ROOT/input_scripts" \
     -var packing "$dir/packing" -var out "$out" -var target_strain "$TARGET" \
     -var strain_rate "$rate" -var dump_every "$DUMP_EVERY" "${resume[@]}" "${EXTRA_VARS[@]}" \
@@ -323,6 +324,17 @@ run_case() {  # name d3 seed role reference rate_factor
   wait "$pid" || rc=$?
   kill "$mon" 2>/dev/null || true; wait "$mon" 2>/dev/null || true
   trap - INT TERM
+  # The monitor split the attempt between the stages at poll resolution; make the two
+  # add up to the attempt's wall time (the remainder is shear once shear.csv has rows).
+  load_timing "$dir"
+  local wall; wall=$(awk -v a="$(now)" -v b="$t_start" 'BEGIN { print a - b }')
+  if [[ $(csv_rows "$out/shear.csv") -gt 0 ]]; then
+    shear_s=$(awk -v s="$shear_before" -v w="$wall" -v c1="$consolidate_s" -v c0="$cons_before" \
+      'BEGIN { printf "%.3f", s + w - (c1 - c0) }')
+  else
+    consolidate_s=$(add "$cons_before" "$wall")
+  fi
+  save_timing "$dir"
   if [[ $rc -ne 0 ]]; then
     echo "[$name] solver failed (exit $rc), see $dir/mpirun.log.attempt$attempts and $dir/liggghts.log.attempt$attempts" >&2
     return 1
@@ -357,6 +369,7 @@ prepare_rate_packing() {  # name reference
 }
 
 make_report() {
+  [[ -x $REPORT_EXE ]] || die "$REPORT_EXE not found (build first: bash scripts/build.sh, or --build DIR)"
   mkdir -p "$DOCS/figures"
   if [[ ! -f $DOCS/figures/fig2_grains.png && -x $FOURIER_GEN ]]; then
     echo "[report] Figure 2 (fourier_gen figure)"
@@ -375,6 +388,9 @@ make_report() {
 mkdir -p "$STUDY"
 [[ $REPORT_ONLY == 1 ]] && { make_report; exit 0; }
 [[ -f $INPUT ]] || die "$INPUT not found"
+for exe in "$FOURIER_GEN" "$LIGGGHTS"; do
+  [[ -x $exe ]] || die "$exe not found or not executable (build first: bash scripts/build.sh, or --build DIR)"
+done
 
 mapfile -t CASES < <(case_list)
 if [[ -n $ONLY_CASE ]]; then

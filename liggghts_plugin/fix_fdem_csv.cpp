@@ -121,6 +121,10 @@ void FixFdemCsv::setup(int) {
 
 void FixFdemCsv::end_of_step() { write_row(); }
 
+// The state a run ends in is a row too (e.g. the final strain of a shear whose length is
+// not a multiple of N).
+void FixFdemCsv::post_run() { write_row(); }
+
 double FixFdemCsv::value(Column& c) {
   switch (c.source) {
     case Source::STEP: return static_cast<double>(update->ntimestep);

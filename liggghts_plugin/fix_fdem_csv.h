@@ -26,6 +26,7 @@ class FixFdemCsv : public Fix {
   void init() override;
   void setup(int) override;
   void end_of_step() override;
+  void post_run() override;
 
  private:
   enum class Source { STEP, TIME, VARIABLE, COMPUTE, FIX };

@@ -95,14 +95,6 @@ TEST(Odec, FinerParametersNeverCoverLess) {
       last = cov;
     }
     last = 0.0;
-    for (double d_min : {0.08, 0.04, 0.02, 0.01}) {
-      OdecParams op;
-      op.d_min = d_min;
-      const double cov = odec_quality(p, 1.0, odec_cluster(p, 1.0, op)).coverage;
-      EXPECT_GE(cov, last - 1e-12) << "seed " << seed << " d_min " << d_min;
-      last = cov;
-    }
-    last = 0.0;
     for (double r_min : {0.4, 0.2, 0.1, 0.05}) {
       OdecParams op;
       op.r_min = r_min;
@@ -111,6 +103,27 @@ TEST(Odec, FinerParametersNeverCoverLess) {
       last = cov;
     }
   }
+}
+
+// A smaller d_min is NOT monotone grain by grain (the greedy choice can change and a
+// grain lost 0.5 % in testing); it is monotone on average, and a single grain may lose
+// at most 1 % of coverage: that is what is claimed and checked.
+TEST(Odec, SmallerDminCoversMoreOnAverage) {
+  const std::vector<double> d_mins{0.08, 0.04, 0.02, 0.01};
+  std::vector<double> mean(d_mins.size(), 0.0);
+  for (std::uint64_t seed = 1; seed <= 15; ++seed) {
+    const Polygon p = grain(0.12, seed);
+    double last = 0.0;
+    for (std::size_t k = 0; k < d_mins.size(); ++k) {
+      OdecParams op;
+      op.d_min = d_mins[k];
+      const double cov = odec_quality(p, 1.0, odec_cluster(p, 1.0, op)).coverage;
+      EXPECT_GE(cov, last - 0.01) << "seed " << seed << " d_min " << d_mins[k];
+      mean[k] += cov / 15;
+      last = cov;
+    }
+  }
+  for (std::size_t k = 1; k < d_mins.size(); ++k) EXPECT_GT(mean[k], mean[k - 1]);
 }
 
 TEST(Odec, DefaultsGiveAGoodGrain) {

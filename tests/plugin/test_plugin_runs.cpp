@@ -193,7 +193,9 @@ compute s all fdem/stress thickness ${thickness}
 fix damp all fdem/damping alpha 0.7
 fix csv all fdem/csv 100 ${out}/stress.csv step step sxx c_s[1] syy c_s[2] sxy c_s[3]
 dump dc all local 100 ${out}/contacts.dump c_pgl[1] c_pgl[2] c_pgl[3] c_pgl[4] c_pgl[5] c_pgl[6] c_pgl[7] c_pgl[8] c_pgl[9] c_pgl[10] c_pgl[11] c_pgl[12] c_pgl[13] c_pgl[14]
+dump_modify dc format "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g"
 dump da all custom 100 ${out}/atoms.dump id x y
+dump_modify da format "%d %.17g %.17g"
 run 300
 )");
   const auto r = run_driver(script,
@@ -252,7 +254,7 @@ void check_insertion(int nprocs) {
   fdem::test::write_file(script, R"(variable scripts index input_scripts
 include ${scripts}/in.fdem_defaults
 include ${scripts}/in.fdem_setup
-write_dump all custom ${out}/atoms.dump id x y z vx vy vz
+write_dump all custom ${out}/atoms.dump id x y z vx vy vz modify format "%d %.17g %.17g %.17g %.17g %.17g %.17g"
 )");
   const auto r = run_driver(script, {{"packing", packing_dir()}, {"out", out}}, nprocs,
                             out + ".log");
@@ -312,9 +314,9 @@ include ${scripts}/in.fdem_defaults
 include ${scripts}/in.fdem_setup
 compute s all fdem/stress thickness 1
 fix bx all fdem/biaxial stress s x erate 0.3 y erate -0.2 every 10
-write_dump all custom ${out}/before.dump id x y
+write_dump all custom ${out}/before.dump id x y modify format "%d %.17g %.17g"
 run 2000
-write_dump all custom ${out}/after.dump id x y
+write_dump all custom ${out}/after.dump id x y modify format "%d %.17g %.17g"
 )");
   for (int np : {1, 2}) {
     std::filesystem::remove_all(out);
