@@ -158,6 +158,8 @@ csv_last() {  # file col...
     END { if (last == "") exit; n = split(last, v, ","); m = split(want, w, " ")
           for (k = 1; k <= m; k++) if (w[k] in col) print w[k] "=" v[col[w[k]]] }' "$f"
 }
+# fix fdem/csv writes NAME.part while running and renames it to NAME at the end.
+live_csv() { if [[ -s $1 ]]; then echo "$1"; elif [[ -s $1.part ]]; then echo "$1.part"; else echo "$1"; fi; }
 csv_field() { csv_last "$1" "$2" | sed -n "s/^$2=//p"; }
 csv_rows() { [[ -s $1 ]] && awk 'NR > 1 && !/^#/' "$1" | wc -l || echo 0; }
 
@@ -224,12 +226,13 @@ monitor() {  # case dir, solver OUT_DIR, name, pid
     t_prev=$t
     load_timing "$dir"
     local stage=consolidate step eps="" line
-    if [[ $(csv_rows "$run/shear.csv") -gt 0 ]]; then
+    local shear_csv; shear_csv=$(live_csv "$run/shear.csv")
+    if [[ $(csv_rows "$shear_csv") -gt 0 ]]; then
       stage=shear
-      step=$(csv_field "$run/shear.csv" step); eps=$(csv_field "$run/shear.csv" eps_a)
+      step=$(csv_field "$shear_csv" step); eps=$(csv_field "$shear_csv" eps_a)
       shear_s=$(add "$shear_s" "$dt")
     else
-      step=$(csv_field "$run/consolidation.csv" step)
+      step=$(csv_field "$(live_csv "$run/consolidation.csv")" step)
       consolidate_s=$(add "$consolidate_s" "$dt")
     fi
     save_timing "$dir"
@@ -256,15 +259,20 @@ monitor() {  # case dir, solver OUT_DIR, name, pid
 # not beyond the last kept one replaces the kept rows from that step on (a restarted run
 # repeats the steps after its restart file). Works whether the solver rewrote or appended.
 merge_attempts() {  # case dir
-  local dir=$1 run=$1/run
+  local dir=$1 run=$1/run d
   local parts=()
-  mapfile -t parts < <(ls -1d "$dir"/resume*/shear.csv 2>/dev/null | sort -V)
+  for d in $(ls -1d "$dir"/resume* 2>/dev/null | sort -V); do
+    [[ -s $d/shear.csv || -s $d/shear.csv.part ]] && parts+=("$(live_csv "$d/shear.csv")")
+  done
   [[ ${#parts[@]} -gt 0 ]] || return 0
-  [[ -f $run/shear.attempt1.csv || ! -f $run/shear.csv ]] || cp -p "$run/shear.csv" "$run/shear.attempt1.csv"
+  # An interrupted first attempt left only shear.csv.part (rows up to the interruption).
+  [[ -f $run/shear.attempt1.csv ]] || { [[ -s $(live_csv "$run/shear.csv") ]] &&
+    cp -p "$(live_csv "$run/shear.csv")" "$run/shear.attempt1.csv"; } || true
   [[ -f $run/shear.attempt1.csv ]] && parts=("$run/shear.attempt1.csv" "${parts[@]}")
+  # Rows cut short by the interruption (fewer fields than the header) are dropped.
   awk -F, '
-    FNR == 1 { if (!header) { header = 1; print }; next }
-    /^#/ || NF == 0 { next }
+    FNR == 1 { if (!header) { header = 1; nf = NF; print }; next }
+    /^#/ || NF != nf { next }
     { while (n > 0 && step[n] >= $1 + 0) n--; row[++n] = $0; step[n] = $1 + 0 }
     END { for (i = 1; i <= n; i++) print row[i] }' "${parts[@]}" | write_atomically "$run/shear.csv"
 }
@@ -328,7 +336,7 @@ run_case() {  # name d3 seed role reference rate_factor
   # add up to the attempt's wall time (the remainder is shear once shear.csv has rows).
   load_timing "$dir"
   local wall; wall=$(awk -v a="$(now)" -v b="$t_start" 'BEGIN { print a - b }')
-  if [[ $(csv_rows "$out/shear.csv") -gt 0 ]]; then
+  if [[ $(csv_rows "$(live_csv "$out/shear.csv")") -gt 0 ]]; then
     shear_s=$(awk -v s="$shear_before" -v w="$wall" -v c1="$consolidate_s" -v c0="$cons_before" \
       'BEGIN { printf "%.3f", s + w - (c1 - c0) }')
   else

@@ -19,7 +19,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -128,46 +127,56 @@ void FixFdemBiaxial::measure_and_servo() {
     if (a.stress_controlled) a.rate = a.servo.update(a.sigma, since * update->dt);
 }
 
+// The box moves first and the stress is measured on the moved state, so every output of
+// step n (CSV rows, restart files) describes one and the same configuration, and a run
+// resumed from the restart of step n measures exactly what the original run measured.
 void FixFdemBiaxial::end_of_step() {
-  if (update->ntimestep % every_ == 0) measure_and_servo();
   const double dt = update->dt;
   const double scale[2] = {1.0 + axis_[0].rate * dt, 1.0 + axis_[1].rate * dt};
   change_box(scale);
+  if (update->ntimestep % every_ == 0) measure_and_servo();
 }
 
 void FixFdemBiaxial::change_box(const double scale[2]) {
   Multisphere& ms = fdem::find_fix_multisphere(lmp, kStyle).data();
   FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
-  double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
-  double len[2] = {domain->xprd, domain->yprd};
-  double len_new[2] = {len[0] * scale[0], len[1] * scale[1]};
+  const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
+  const double len[2] = {domain->xprd, domain->yprd};
+  const double len_new[2] = {len[0] * scale[0], len[1] * scale[1]};
+  // Centres before the change of every body, also those owned by another rank: a local
+  // sphere may belong to a body whose centre lies in the other sub-domain.
+  const fdem::BodyTable before = fdem::all_bodies(lmp, kStyle);
 
   // Body centres keep their fractional coordinates; velocities, orientations and image
   // flags are left alone (fix multisphere regenerates the atoms from xcm next step).
   double** xcm = ms.extract_double_vector("xcm");
-  const int nbody = ms.n_body();
-  std::vector<double> shift(2 * nbody);
-  for (int b = 0; b < nbody; ++b)
-    for (int d = 0; d < 2; ++d) {
-      const double moved = fdem::affine_map(xcm[b][d], lo[d], len[d], lo[d], len_new[d]);
-      shift[2 * b + d] = moved - xcm[b][d];
-      xcm[b][d] = moved;
-    }
-  // Until then, move each atom rigidly with its body so dumps and the neighbour-list
-  // displacement check see consistent positions (affinely if its body is on another rank).
-  double** x = atom->x;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    const int tag = fms.belongs_to(i);
-    const int b = tag >= 0 ? ms.map(tag) : -1;
+  for (int b = 0; b < ms.n_body(); ++b)
     for (int d = 0; d < 2; ++d)
-      x[i][d] = (b >= 0 && b < nbody)
-                    ? x[i][d] + shift[2 * b + d]
-                    : fdem::affine_map(x[i][d], lo[d], len[d], lo[d], len_new[d]);
+      xcm[b][d] = fdem::affine_map(xcm[b][d], lo[d], len[d], lo[d], len_new[d]);
+
+  // Move each sphere now to where fix multisphere will put it, x = xcm + R·displace −
+  // image·L, so that this step's outputs (stress, dumps, restart files) and the
+  // neighbour-list displacement check see the configuration the next step starts from.
+  double** x = atom->x;
+  const tagint* image = atom->image;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const fdem::BodyState* body = before.find(fms.belongs_to(i));
+    if (!body) continue;
+    const int img[2] = {static_cast<int>((image[i] & IMGMASK) - IMGMAX),
+                        static_cast<int>((image[i] >> IMGBITS & IMGMASK) - IMGMAX)};
+    for (int d = 0; d < 2; ++d) {
+      const double rel = x[i][d] + img[d] * len[d] - body->xcm[d];  // R·displace
+      x[i][d] = fdem::affine_map(body->xcm[d], lo[d], len[d], lo[d], len_new[d]) + rel -
+                img[d] * len_new[d];
+    }
   }
   domain->boxhi[0] = lo[0] + len_new[0];
   domain->boxhi[1] = lo[1] + len_new[1];
   domain->set_global_box();
   domain->set_local_box();
+  // Ghost spheres are periodic images shifted by the old box lengths: refresh them, or
+  // contacts across the boundary would be measured on stale positions this step.
+  comm->forward_comm();
 }
 
 // 1: x strain rate, 2: y strain rate (1/s), 3: σxx, 4: σyy (Pa, last servo evaluation),
@@ -188,10 +197,11 @@ double FixFdemBiaxial::compute_vector(int i) {
 }
 
 void FixFdemBiaxial::write_restart(FILE* fp) {
-  const double data[10] = {axis_[0].rate, axis_[1].rate, axis_[0].sigma, axis_[1].sigma,
+  const double data[12] = {axis_[0].rate, axis_[1].rate, axis_[0].sigma, axis_[1].sigma,
                           len0_[0], len0_[1], axis_[0].servo.integral(),
                           axis_[1].servo.integral(), static_cast<double>(last_servo_step_),
-                          update->dt};
+                          update->dt, update->get_cur_time(),
+                          static_cast<double>(update->ntimestep)};
   if (comm->me == 0) {
     int size = sizeof(data);
     fwrite(&size, sizeof(int), 1, fp);
@@ -213,7 +223,10 @@ void FixFdemBiaxial::restart(char* buf) {
   // LAMMPS restart files do not hold the time step; the strain history depends on it, so
   // the interrupted run's step is restored exactly (a later `timestep` command still wins).
   update->dt = data[9];
+  // ... nor the simulation time: keep the time column continuous.
+  update->atime = data[10];
+  update->atimestep = static_cast<bigint>(data[11]);
   if (comm->me == 0 && screen)
-    fprintf(screen, "%s %s: restored servo state and time step %.17g s\n", kStyle, id, data[9]);
+    fprintf(screen, "%s %s: restored servo state, time and time step %.17g s\n", kStyle, id, data[9]);
   rates_restored_ = true;
 }

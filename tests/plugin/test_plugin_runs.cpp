@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -114,6 +115,7 @@ TEST(PluginShear, FrictionlessShearIsMuchWeaker) {
   const Csv s0 = read_csv(out + "/shear.csv"), s5 = read_csv(main_dir() + "/shear.csv");
   const double qp0 = s0.rows.back()[s0.column("q_over_p")];
   const double qp5 = s5.rows.back()[s5.column("q_over_p")];
+  std::printf("q/p at the end: mu = 0: %.4g, mu = 0.5: %.4g\n", qp0, qp5);
   EXPECT_LT(qp0, 0.6 * qp5) << "mu = 0: " << qp0 << ", mu = 0.5: " << qp5;
 }
 
@@ -132,6 +134,7 @@ TEST(PluginShear, SameCurveOnOneAndTwoRanks) {
     dsyy = std::max(dsyy, std::fabs(a.at(k, "syy") - b.at(k, "syy")) / kPressure);
   }
   RecordProperty("max_delta_q_over_p", std::to_string(dqp));
+  std::printf("1 vs 2 ranks: max |d(q/p)| %.3g, max |d(syy)|/p0 %.3g\n", dqp, dsyy);
   EXPECT_LT(dqp, 0.02);
   EXPECT_LT(dsyy, 0.02);
 }
@@ -170,7 +173,12 @@ TEST(PluginRestart, ResumedShearContinuesTheCurve) {
     }
   }
   EXPECT_EQ(part.rows.back()[part.column("step")], full.rows.back()[full.column("step")]);
-  EXPECT_LT(worst, 1e-6);
+  // Not bit for bit: a LAMMPS restart re-evaluates the forces of its first step with
+  // full-step instead of half-step velocities (contact dashpot), and DEM amplifies any
+  // difference. Measured: ~1e-4 relative over 2500 steps.
+  RecordProperty("worst_relative_difference", std::to_string(worst));
+  std::printf("resumed vs uninterrupted: worst relative difference %.3g\n", worst);
+  EXPECT_LT(worst, 1e-3);
 }
 
 // compute fdem/stress against an offline reduction of a stock `compute pair/gran/local`
@@ -191,7 +199,9 @@ include ${scripts}/in.fdem_contact_model
 timestep ${dt}
 compute s all fdem/stress thickness ${thickness}
 fix damp all fdem/damping alpha 0.7
-fix csv all fdem/csv 100 ${out}/stress.csv step step sxx c_s[1] syy c_s[2] sxy c_s[3]
+variable lx equal lx
+variable ly equal ly
+fix csv all fdem/csv 100 ${out}/stress.csv step step sxx c_s[1] syy c_s[2] sxy c_s[3] lx v_lx ly v_ly
 dump dc all local 100 ${out}/contacts.dump c_pgl[1] c_pgl[2] c_pgl[3] c_pgl[4] c_pgl[5] c_pgl[6] c_pgl[7] c_pgl[8] c_pgl[9] c_pgl[10] c_pgl[11] c_pgl[12] c_pgl[13] c_pgl[14]
 dump_modify dc format "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g"
 dump da all custom 100 ${out}/atoms.dump id x y
@@ -210,7 +220,11 @@ run 300
   int compared = 0;
   for (std::size_t s = 0; s < contacts.size(); ++s) {
     const auto& cd = contacts[s];
-    const double lx = cd.hi[0] - cd.lo[0], ly = cd.hi[1] - cd.lo[1];
+    std::size_t k = 0;
+    while (k < csv.rows.size() && csv.at(k, "step") != cd.step) ++k;
+    ASSERT_LT(k, csv.rows.size()) << "no stress row at step " << cd.step;
+    // Dump headers print the box with 6 digits: take the lengths from the CSV.
+    const double lx = csv.at(k, "lx"), ly = csv.at(k, "ly");
     auto wrap = [](double d, double L) { return d - L * std::round(d / L); };
     // Dimer centroid = midpoint of its spheres (tags 2k+1, 2k+2 form grain k).
     std::map<long, std::pair<double, double>> pos;
@@ -234,9 +248,6 @@ run 300
       syx += fy * lxb;
     }
     const double area = lx * ly;
-    std::size_t k = 0;
-    while (k < csv.rows.size() && csv.at(k, "step") != cd.step) ++k;
-    ASSERT_LT(k, csv.rows.size()) << "no stress row at step " << cd.step;
     EXPECT_NEAR(sxx / area, csv.at(k, "sxx"), 1e-6 * kPressure);
     EXPECT_NEAR(syy / area, csv.at(k, "syy"), 1e-6 * kPressure);
     EXPECT_NEAR(0.5 * (sxy + syx) / area, csv.at(k, "sxy"), 1e-6 * kPressure);
@@ -314,18 +325,30 @@ include ${scripts}/in.fdem_defaults
 include ${scripts}/in.fdem_setup
 compute s all fdem/stress thickness 1
 fix bx all fdem/biaxial stress s x erate 0.3 y erate -0.2 every 10
+variable lx equal lx
+variable ly equal ly
 write_dump all custom ${out}/before.dump id x y modify format "%d %.17g %.17g"
+print "BOX0 ${lx} ${ly}"
 run 2000
 write_dump all custom ${out}/after.dump id x y modify format "%d %.17g %.17g"
+print "BOX1 ${lx} ${ly}"
 )");
   for (int np : {1, 2}) {
     std::filesystem::remove_all(out);
     const auto r = run_driver(script, {{"packing", pk}, {"out", out}}, np, out + ".log");
     expect_ok(r);
-    const auto b = fdem::test::read_dump(out + "/before.dump")[0];
-    const auto a = fdem::test::read_dump(out + "/after.dump")[0];
-    const double lx0 = b.hi[0] - b.lo[0], ly0 = b.hi[1] - b.lo[1];
-    const double lx1 = a.hi[0] - a.lo[0], ly1 = a.hi[1] - a.lo[1];
+    auto b = fdem::test::read_dump(out + "/before.dump")[0];
+    auto a = fdem::test::read_dump(out + "/after.dump")[0];
+    // Dump headers print the box with 6 digits: take the lengths from `print`.
+    std::smatch m0, m1;
+    ASSERT_TRUE(std::regex_search(r.output, m0, std::regex("BOX0 (\\S+) (\\S+)")));
+    ASSERT_TRUE(std::regex_search(r.output, m1, std::regex("BOX1 (\\S+) (\\S+)")));
+    const double lx0 = std::stod(m0[1]), ly0 = std::stod(m0[2]);
+    const double lx1 = std::stod(m1[1]), ly1 = std::stod(m1[2]);
+    b.hi[0] = b.lo[0] + lx0;
+    b.hi[1] = b.lo[1] + ly0;
+    a.hi[0] = a.lo[0] + lx1;
+    a.hi[1] = a.lo[1] + ly1;
     EXPECT_GT(lx1, lx0);
     EXPECT_LT(ly1, ly0);
     auto centroids = [](const fdem::test::DumpSnapshot& s) {
