@@ -30,7 +30,11 @@ D3_LIST="0 0.02 0.06 0.12 0.18"
 N_GRAINS=2000
 SEED=1
 TARGET=0.30
-INERTIAL=1e-3      # quasi-static target: I = rate · d · sqrt(rho / p)
+# Default rate from the inertial number I = rate · d · sqrt(rho / p). Quasi-static needs
+# I <= 1e-3 (rate 1.49 /s), but at that rate the sigma_xx servo (in.fdem_defaults gain 2,
+# max 1 /s) cannot keep up: sigma_xx drifted to 12-21 MPa on a 100-grain test. At
+# I = 2e-4 (0.30 /s) it held 1 MPa within 1.2 % on average (measured); see study_howto.md.
+INERTIAL=2e-4
 DIAMETER=0.013     # mean grain diameter d (m)
 DENSITY=2650       # rho (kg/m^3)
 PRESSURE=1e6       # confining p (Pa)

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
       if (c.role == CaseRole::main && (!snap || c.d3 > snap->d3)) snap = &c;
     }
     if (snap && !no_figures)
-      render_rotation_snapshot(snap->dir, fmt::format("{} (D_3 = {})", snap->name, snap->d3),
+      render_rotation_snapshot(snap->dir, fmt::format("D_3 = {}", snap->d3),
                                scripts, (fs::path(figures_dir) / "snapshot_rotation.png").string());
     // Images made by other tools of the batch (fourier_gen figure) or above.
     for (const auto& [name, caption] :
