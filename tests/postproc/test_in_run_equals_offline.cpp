@@ -24,7 +24,7 @@ Table read_csv(const fs::path& path) {
   std::ifstream in(path);
   EXPECT_TRUE(in.good()) << "cannot open " << path;
   std::string line;
-  std::getline(in, line);
+  if (!std::getline(in, line)) return {};
   std::vector<std::string> names;
   std::stringstream hs(line);
   for (std::string f; std::getline(hs, f, ',');) names.push_back(f);
@@ -59,8 +59,9 @@ fs::path fresh(const std::string& name) {
 }
 
 // A short biaxial run of the 64-grain dimer packing with dumps at every output row.
-fs::path biaxial_run(int np) {
-  const fs::path dir = fresh("np" + std::to_string(np));
+// `name` keeps the folders of tests that CTest runs in parallel apart.
+fs::path biaxial_run(int np, const std::string& name) {
+  const fs::path dir = fresh(name + "_np" + std::to_string(np));
   fdem::test::DimerLattice lattice;
   lattice.nx = lattice.ny = 8;
   lattice.seed = 3;
@@ -86,6 +87,8 @@ void expect_in_run_equals_offline(const fs::path& dir) {
   std::size_t compared = 0;
   for (const auto& [step, row] : in_run) {
     const auto off = offline.find(step);
+    // fdem/csv also writes the state the run ends in, which is off the dump interval.
+    if (off == offline.end() && step == in_run.rbegin()->first) continue;
     ASSERT_NE(off, offline.end()) << "no dump for shear.csv step " << step;
     for (const std::string& col : kMicroColumns) {
       const double a = row.at(col), b = off->second.at(col);
@@ -95,19 +98,19 @@ void expect_in_run_equals_offline(const fs::path& dir) {
     }
     ++compared;
   }
-  EXPECT_GE(compared, 10u);
+  ASSERT_GE(compared, 10u);
   EXPECT_GT(in_run.rbegin()->second.at("rotation_mobility"), 0.0);
   EXPECT_GT(in_run.rbegin()->second.at("n_contacts"), 100.0);
 }
 
 }  // namespace
 
-TEST(InRunEqualsOffline, OneRank) { expect_in_run_equals_offline(biaxial_run(1)); }
+TEST(InRunEqualsOffline, OneRank) { expect_in_run_equals_offline(biaxial_run(1, "in_run")); }
 
-TEST(InRunEqualsOffline, TwoRanks) { expect_in_run_equals_offline(biaxial_run(2)); }
+TEST(InRunEqualsOffline, TwoRanks) { expect_in_run_equals_offline(biaxial_run(2, "in_run")); }
 
 TEST(InRunEqualsOffline, SameStateGivesSameContactNetworkOnOneAndTwoRanks) {
-  const fs::path base = biaxial_run(1);
+  const fs::path base = biaxial_run(1, "same_state");
   const fs::path restart = base / "out/consolidated.restart";
   ASSERT_TRUE(fs::exists(restart));
   const std::string scripts = std::string(FDEM_SOURCE_DIR) + "/input_scripts";
