@@ -31,10 +31,11 @@ N_GRAINS=2000
 SEED=1
 TARGET=0.30
 # Default rate from the inertial number I = rate · d · sqrt(rho / p). Quasi-static needs
-# I <= 1e-3 (rate 1.49 /s), but at that rate the sigma_xx servo (in.fdem_defaults gain 2,
-# max 1 /s) cannot keep up: sigma_xx drifted to 12-21 MPa on a 100-grain test. At
-# I = 2e-4 (0.30 /s) it held 1 MPa within 1.2 % on average (measured); see study_howto.md.
-INERTIAL=2e-4
+# I <= 1e-3 (rate 1.49 /s). I = 6.7e-4 gives 1.0 /s: on a 200-grain D3 = 0.12 sample
+# the shear servo (in.fdem_defaults: gain 30, PI, max 5 /s) held sigma_xx at 1 MPa
+# within 1-2 % (7.7 % at worst, in slip events) to eps_a = 0.15, and the measured
+# inertial number stayed below 6e-4. The d3_*_slow4 case checks the rate sensitivity.
+INERTIAL=6.7e-4
 DIAMETER=0.013     # mean grain diameter d (m)
 DENSITY=2650       # rho (kg/m^3)
 PRESSURE=1e6       # confining p (Pa)
@@ -369,7 +370,19 @@ run_case() {  # name d3 seed role reference rate_factor
   save_timing "$dir"
   write_case_json "$dir" "$name" "$d3" "$seed" "$role" "$ref" "$factor" done
   date -u +%FT%TZ | write_atomically "$dir/DONE"
+  publish_case "$dir" "$name"
   echo "[$name] done: eps_a=$eps, consolidate ${consolidate_s}s / $consolidate_steps steps, shear ${shear_s}s / $shear_steps steps"
+}
+
+# The small results of a finished case (curves, parameters, timings) go to
+# DOCS/study_data/NAME/ so they can be committed as soon as the case ends; the packing
+# itself is reproducible from packing.json (same seed => same packing).
+publish_case() {  # dir name
+  local dst=$DOCS/study_data/$2 tmp=$DOCS/study_data/.$2.partial
+  rm -rf "$tmp"; mkdir -p "$tmp"
+  cp "$1/run/shear.csv" "$1/run/consolidation.csv" "$1/case.json" "$tmp/"
+  cp "$1/packing/packing.json" "$tmp/"
+  rm -rf "$dst"; mv "$tmp" "$dst"
 }
 
 # The rate case reuses its reference's packing (copied before it starts).
