@@ -2,6 +2,7 @@
 
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/contact_gather.h"
+#include "liggghts_plugin/micro_style_args.h"
 #include "liggghts_plugin/fix_fdem_rotation.h"
 
 #include "core/micromechanics.h"
@@ -25,22 +26,11 @@ constexpr const char* kStyle = "compute fdem/micro";
 // compute ID group fdem/micro rotation FIX_ID thickness T
 ComputeFdemMicro::ComputeFdemMicro(LAMMPS* lmp, int& iarg, int narg, char** arg)
     : Compute(lmp, iarg, narg, arg), gather_(new fdem::ContactGather(lmp, kStyle)) {
-  for (; iarg < narg; ++iarg) {
-    if (iarg + 1 >= narg)
-      error->all(FLERR, fmt::format("Illegal {} command: '{}' needs a value", kStyle,
-                                    arg[iarg]).c_str());
-    if (!std::strcmp(arg[iarg], "rotation")) {
-      rotation_id_ = arg[++iarg];
-    } else if (!std::strcmp(arg[iarg], "thickness")) {
-      thickness_ = force->numeric(FLERR, arg[++iarg]);
-    } else {
-      error->all(FLERR, fmt::format("Illegal {} command: unknown keyword '{}'", kStyle,
-                                    arg[iarg]).c_str());
-    }
-  }
-  if (rotation_id_.empty() || !(thickness_ > 0.0))
-    error->all(FLERR, fmt::format("Illegal {} command: 'rotation FIX_ID' and 'thickness T' "
-                                  "(> 0) are required", kStyle).c_str());
+  const fdem::MicroStyleArgs args =
+      fdem::parse_micro_style_args(error, force, kStyle, iarg, narg, arg);
+  rotation_id_ = args.rotation_id;
+  thickness_ = args.thickness;
+  iarg = narg;  // LIGGGHTS computes report how far they parsed through iarg
   vector_flag = 1;
   size_vector = static_cast<int>(fdem::micromechanics_columns().size());
   extvector = 0;

@@ -2,6 +2,7 @@
 
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/contact_gather.h"
+#include "liggghts_plugin/micro_style_args.h"
 #include "liggghts_plugin/fix_fdem_rotation.h"
 
 #include "core/micro_dump.h"
@@ -35,22 +36,10 @@ FixFdemDump::FixFdemDump(LAMMPS* lmp, int narg, char** arg)
     error->all(FLERR, fmt::format("Illegal {} command: N = {} must be >= 1", kStyle, arg[3])
                           .c_str());
   dir_ = arg[4];
-  for (int iarg = 5; iarg < narg; ++iarg) {
-    if (iarg + 1 >= narg)
-      error->all(FLERR, fmt::format("Illegal {} command: '{}' needs a value", kStyle,
-                                    arg[iarg]).c_str());
-    if (!std::strcmp(arg[iarg], "rotation")) {
-      rotation_id_ = arg[++iarg];
-    } else if (!std::strcmp(arg[iarg], "thickness")) {
-      thickness_ = force->numeric(FLERR, arg[++iarg]);
-    } else {
-      error->all(FLERR, fmt::format("Illegal {} command: unknown keyword '{}'", kStyle,
-                                    arg[iarg]).c_str());
-    }
-  }
-  if (rotation_id_.empty() || !(thickness_ > 0.0))
-    error->all(FLERR, fmt::format("Illegal {} command: 'rotation FIX_ID' and 'thickness T' "
-                                  "(> 0) are required", kStyle).c_str());
+  const fdem::MicroStyleArgs args =
+      fdem::parse_micro_style_args(error, force, kStyle, 5, narg, arg);
+  rotation_id_ = args.rotation_id;
+  thickness_ = args.thickness;
   if (comm->me == 0) {
     std::error_code ec;
     std::filesystem::create_directories(dir_, ec);
