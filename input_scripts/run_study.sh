@@ -41,6 +41,7 @@ DENSITY=2650       # rho (kg/m^3)
 PRESSURE=1e6       # confining p (Pa)
 RATE=""            # explicit strain rate (1/s) overrides the inertial-number choice
 RANKS=2
+RETRY_RANKS=1      # ranks of the one retry of a case whose solver failed (0: no retry)
 JOBS=1
 SCATTER_D3=0.12
 RATE_D3=0.12
@@ -72,6 +73,7 @@ Usage: input_scripts/run_study.sh [options]
   --diameter D --density RHO --pressure P   inputs of that choice (default $DIAMETER $DENSITY $PRESSURE)
   --strain-rate R      explicit strain rate (1/s), overrides --inertial
   --ranks N            MPI ranks per case (default $RANKS)
+  --retry-ranks N      retry a failed case once from its newest restart on N ranks (default $RETRY_RANKS; 0: off)
   --jobs N             cases run at the same time (default $JOBS)
   --scatter-d3 X | --no-scatter     second-seed case (default D3 = $SCATTER_D3)
   --rate-d3 X | --no-rate           4x slower case (default D3 = $RATE_D3)
@@ -102,6 +104,7 @@ while [[ $# -gt 0 ]]; do
     --pressure) PRESSURE=$2; shift 2 ;;
     --strain-rate) RATE=$2; shift 2 ;;
     --ranks) RANKS=$2; shift 2 ;;
+    --retry-ranks) RETRY_RANKS=$2; shift 2 ;;
     --jobs) JOBS=$2; shift 2 ;;
     --scatter-d3) SCATTER_D3=$2; shift 2 ;;
     --no-scatter) WITH_SCATTER=0; shift ;;
@@ -434,7 +437,12 @@ run_one() {
   local name d3 seed role ref factor
   read -r name d3 seed role ref factor <<< "$1"
   [[ $role == rate ]] && prepare_rate_packing "$name" "$ref"
-  run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor"
+  run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor" && return 0
+  # A multisphere body can be lost in LIGGGHTS's body exchange between ranks
+  # (docs/known_issues.md): continue such a case from its newest restart on fewer ranks.
+  [[ $RETRY_RANKS -gt 0 && $RETRY_RANKS -lt $RANKS ]] || return 1
+  echo "[$name] retrying from its newest restart on $RETRY_RANKS rank(s), see docs/known_issues.md" >&2
+  RANKS=$RETRY_RANKS run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor"
 }
 # Rate cases wait for their reference's packing, so they go last.
 ordered=()

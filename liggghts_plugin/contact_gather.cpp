@@ -1,5 +1,7 @@
 #include "liggghts_plugin/contact_gather.h"
 
+#include <fmt/format.h>
+
 #include "liggghts_plugin/body_access.h"
 
 #include "atom.h"
@@ -52,7 +54,17 @@ class ContactCollector : public ComputePairGranLocal {
     if (bi < 0 || bj < 0 || bi == bj) return;  // loose spheres or intra-body overlaps
     const BodyState* p = bodies_->find(bi);
     const BodyState* q = bodies_->find(bj);
-    if (!p || !q) error->one(FLERR, "fdem contact gather: sphere belongs to an unknown body");
+    if (!p || !q)
+      error->one(FLERR, fmt::format("fdem contact gather: sphere {} (local {}, body {}{}) or {} "
+                                    "(local {}, body {}{}) belongs to an unknown body "
+                                    "({} bodies known); x_i ({:.6g}, {:.6g}) x_j ({:.6g}, "
+                                    "{:.6g}), box x [{:.6g}, {:.6g}) y [{:.6g}, {:.6g})",
+                                    atom->tag[i], i, bi, p ? "" : " unknown", atom->tag[j], j,
+                                    bj, q ? "" : " unknown", bodies_->bodies().size(),
+                                    atom->x[i][0], atom->x[i][1], atom->x[j][0], atom->x[j][1],
+                                    domain->boxlo[0], domain->boxhi[0], domain->boxlo[1],
+                                    domain->boxhi[1])
+                            .c_str());
 
     double** x = atom->x;
     const Eigen::Vector2d xi(x[i][0], x[i][1]), xj(x[j][0], x[j][1]);
