@@ -316,6 +316,15 @@ run_case() {  # name d3 seed role reference rate_factor
     rm -rf "$out"
     input=$ROOT/input_scripts/in.biaxial_resume
     resume=(-var resume "$restart")
+    # Restart files hold no time step: shear restarts restore it through fix fdem/biaxial,
+    # consolidated.restart does not, so pass the step the first attempt printed.
+    if [[ $restart == */consolidated.restart ]]; then
+      local dt_first
+      dt_first=$(sed -n 's/^fdem: critical time step .* s, time step \([^ ]*\) s.*/\1/p' \
+        "$dir/liggghts.log.attempt1" 2>/dev/null | head -1)
+      [[ -n $dt_first ]] || { echo "[$name] no time step in $dir/liggghts.log.attempt1" >&2; return 1; }
+      resume+=(-var dt "$dt_first")
+    fi
     echo "[$name] resuming from $restart into $out"
   elif [[ -d $out ]]; then
     # Interrupted before the first restart file: nothing to resume from, start again.
