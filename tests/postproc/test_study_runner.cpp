@@ -125,7 +125,8 @@ TEST_F(RunnerFixture, RunsCasesSkipsFinishedOnesAndReports) {
 }
 
 TEST_F(RunnerFixture, InterruptedCaseResumesFromItsRestartWithoutLosingRows) {
-  const std::string args = "--case d3_0.06 --d3 0.06 --target-strain 0.05";
+  // --retry-ranks 0: this test is about resuming in a later invocation, not the retry.
+  const std::string args = "--case d3_0.06 --d3 0.06 --target-strain 0.05 --retry-ranks 0";
   // The solver dies at row 23 of 51: the newest restart is the one of row 20.
   EXPECT_NE(run(args, "FAKE_DIE_AT=23"), 0);
   const fs::path c = root / "study" / "d3_0.06";
