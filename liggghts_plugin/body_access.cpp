@@ -1,5 +1,7 @@
 #include "liggghts_plugin/body_access.h"
 
+#include "liggghts_plugin/allgather_doubles.h"
+
 #include "error.h"
 #include "fix_multisphere.h"
 #include "lammps.h"
@@ -64,15 +66,7 @@ BodyTable all_bodies(LAMMPS* lmp, const char* caller) {
   for (const BodyState& b : mine)
     send.insert(send.end(), {static_cast<double>(b.id), b.xcm.x(), b.xcm.y(), b.angle,
                              b.mass, b.inertia_z});
-  int nprocs = 1;
-  MPI_Comm_size(lmp->world, &nprocs);
-  int nsend = static_cast<int>(send.size());
-  std::vector<int> counts(nprocs), displs(nprocs, 0);
-  MPI_Allgather(&nsend, 1, MPI_INT, counts.data(), 1, MPI_INT, lmp->world);
-  for (int p = 1; p < nprocs; ++p) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<double> recv(displs.back() + counts.back());
-  MPI_Allgatherv(send.data(), nsend, MPI_DOUBLE, recv.data(), counts.data(), displs.data(),
-                 MPI_DOUBLE, lmp->world);
+  const std::vector<double> recv = allgather_doubles(send, lmp->world);
   std::vector<BodyState> all(recv.size() / kFields);
   for (std::size_t i = 0; i < all.size(); ++i) {
     const double* r = &recv[i * kFields];

@@ -1,5 +1,7 @@
 #include "liggghts_plugin/contact_gather.h"
 
+#include "liggghts_plugin/allgather_doubles.h"
+
 #include <fmt/format.h>
 
 #include "liggghts_plugin/body_access.h"
@@ -186,15 +188,7 @@ ContactList ContactGather::all_contacts() {
   const ContactList mine = local_contacts();
   std::vector<double> send(mine.size() * kPacked);
   for (std::size_t k = 0; k < mine.size(); ++k) pack(mine[k], &send[k * kPacked]);
-  int nprocs = 1;
-  MPI_Comm_size(lmp_->world, &nprocs);
-  int nsend = static_cast<int>(send.size());
-  std::vector<int> counts(nprocs), displs(nprocs, 0);
-  MPI_Allgather(&nsend, 1, MPI_INT, counts.data(), 1, MPI_INT, lmp_->world);
-  for (int p = 1; p < nprocs; ++p) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<double> recv(displs.back() + counts.back());
-  MPI_Allgatherv(send.data(), nsend, MPI_DOUBLE, recv.data(), counts.data(), displs.data(),
-                 MPI_DOUBLE, lmp_->world);
+  const std::vector<double> recv = allgather_doubles(send, lmp_->world);
   ContactList all(recv.size() / kPacked);
   for (std::size_t k = 0; k < all.size(); ++k) all[k] = unpack(&recv[k * kPacked]);
   sort_contacts_canonically(all);
