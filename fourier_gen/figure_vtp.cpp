@@ -14,6 +14,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include "fourier_gen/figure_grains.h"
+#include "fourier_gen/vtp_file.h"
 
 namespace fdem {
 
@@ -25,18 +26,6 @@ void add_loop(vtkPoints* points, vtkCellArray* lines, const std::vector<Vec2>& p
   lines->InsertNextCell(static_cast<vtkIdType>(pts.size() + 1));
   for (const Vec2& p : pts) lines->InsertCellPoint(points->InsertNextPoint(p.x(), p.y(), 0.0));
   lines->InsertCellPoint(first);
-}
-
-void write_polydata(const std::string& path, vtkPolyData* pd) {
-  const std::string tmp = fmt::format("{}.tmp{}.vtp", path, static_cast<long>(getpid()));
-  vtkNew<vtkXMLPolyDataWriter> w;
-  w->SetFileName(tmp.c_str());
-  w->SetInputData(pd);
-  w->SetDataModeToAscii();  // readable and byte-reproducible
-  if (w->Write() != 1 || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(fmt::format("{}: cannot write VTK PolyData file", path));
-  }
 }
 
 }  // namespace
@@ -76,8 +65,8 @@ void write_grains_vtp(const std::string& contours_path, const std::string& circl
   circles->SetLines(sl);
   circles->GetCellData()->AddArray(sg);
   circles->GetCellData()->AddArray(sr);
-  write_polydata(contours_path, contours);
-  write_polydata(circles_path, circles);
+  write_polydata(contours_path, contours, VtpEncoding::Ascii);  // readable, byte-reproducible
+  write_polydata(circles_path, circles, VtpEncoding::Ascii);
 }
 
 }  // namespace fdem

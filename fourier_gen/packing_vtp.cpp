@@ -13,17 +13,10 @@
 
 #include <stdexcept>
 
+#include "fourier_gen/vtp_file.h"
+
 namespace fdem {
 
-namespace {
-void write_polydata(const std::string& path, vtkPolyData* pd) {
-  vtkNew<vtkXMLPolyDataWriter> w;
-  w->SetFileName(path.c_str());
-  w->SetInputData(pd);
-  w->SetDataModeToBinary();
-  if (w->Write() != 1) throw std::runtime_error(fmt::format("{}: cannot write VTK file", path));
-}
-}  // namespace
 
 void write_contours_vtp(const std::string& path, const std::vector<Polygon>& contours,
                         const std::vector<double>& r0) {
@@ -45,7 +38,7 @@ void write_contours_vtp(const std::string& path, const std::vector<Polygon>& con
   pd->SetPolys(polys);
   pd->GetCellData()->AddArray(id);
   pd->GetCellData()->AddArray(rad);
-  write_polydata(path, pd);
+  write_polydata(path, pd, VtpEncoding::Binary);
 }
 
 void write_circles_vtp(const std::string& path, const std::vector<std::vector<Circle>>& circles) {
@@ -68,7 +61,7 @@ void write_circles_vtp(const std::string& path, const std::vector<std::vector<Ci
   pd->SetVerts(verts);
   pd->GetPointData()->AddArray(id);
   pd->GetPointData()->AddArray(rad);
-  write_polydata(path, pd);
+  write_polydata(path, pd, VtpEncoding::Binary);
 }
 
 }  // namespace fdem
