@@ -21,6 +21,7 @@ add_library(fdem_styles STATIC
   micro_style_args.cpp
   fdem_insert.cpp
   fix_fdem_biaxial.cpp
+  fix_fdem_corner_ghost_reset.cpp
   fix_fdem_damping.cpp
   fix_fdem_csv.cpp
   compute_fdem_stress.cpp

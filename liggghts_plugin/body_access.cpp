@@ -25,6 +25,17 @@ FixMultisphere& find_fix_multisphere(LAMMPS* lmp, const char* caller) {
   return *static_cast<FixMultisphere*>(lmp->modify->find_fix_style("multisphere", 0));
 }
 
+void require_after_fix_multisphere(LAMMPS* lmp, const Fix* fix, const char* caller) {
+  const FixMultisphere& fms = find_fix_multisphere(lmp, caller);
+  int me = -1, ms = -1;
+  for (int f = 0; f < lmp->modify->nfix; ++f) {
+    if (lmp->modify->fix[f] == fix) me = f;
+    if (lmp->modify->fix[f] == &fms) ms = f;
+  }
+  if (me < ms)
+    lmp->error->all(FLERR, (std::string(caller) + " must be defined after fix multisphere").c_str());
+}
+
 std::vector<BodyState> local_bodies(LAMMPS* lmp, const char* caller) {
   Multisphere& ms = find_fix_multisphere(lmp, caller).data();
   double** xcm = ms.extract_double_vector("xcm");

@@ -12,6 +12,7 @@
 namespace LAMMPS_NS {
 class LAMMPS;
 class FixMultisphere;
+class Fix;
 }  // namespace LAMMPS_NS
 
 namespace fdem {
@@ -27,6 +28,11 @@ struct BodyState {
 // The one fix multisphere of the run; error->all naming `caller` if there is none or
 // more than one.
 LAMMPS_NS::FixMultisphere& find_fix_multisphere(LAMMPS_NS::LAMMPS* lmp, const char* caller);
+
+// error->all naming `caller` unless `fix` comes after the fix multisphere in the fix list,
+// for fixes that must act on what fix multisphere did in the same hook.
+void require_after_fix_multisphere(LAMMPS_NS::LAMMPS* lmp, const LAMMPS_NS::Fix* fix,
+                                   const char* caller);
 
 // Bodies owned by this rank (each body is owned by exactly one rank), in local order.
 std::vector<BodyState> local_bodies(LAMMPS_NS::LAMMPS* lmp, const char* caller);

@@ -107,6 +107,11 @@ void FixFdemBiaxial::init() {
     error->all(FLERR, fmt::format("{}: needs an orthogonal box periodic in x and y",
                                   kStyle).c_str());
   fdem::find_fix_multisphere(lmp, kStyle);
+  // Long shears on several ranks lose bodies to a fix multisphere bug without it.
+  if (comm->nprocs > 1 && modify->n_fixes_style("fdem/corner_ghost_reset") == 0)
+    error->all(FLERR, fmt::format("{} on more than one MPI rank needs 'fix ID all "
+                                  "fdem/corner_ghost_reset' after fix multisphere "
+                                  "(docs/fix_fdem_corner_ghost_reset.md)", kStyle).c_str());
 }
 
 void FixFdemBiaxial::setup(int) {

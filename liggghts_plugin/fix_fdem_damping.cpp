@@ -53,16 +53,9 @@ int FixFdemDamping::modify_param(int narg, char** arg) {
 }
 
 void FixFdemDamping::init() {
-  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
   // fix multisphere sums the atom forces into the body force and integrates in the same
   // final_integrate(); this fix corrects that half-kick afterwards, so it must come later.
-  int me = -1, ms = -1;
-  for (int f = 0; f < modify->nfix; ++f) {
-    if (modify->fix[f] == this) me = f;
-    if (modify->fix[f] == &fms) ms = f;
-  }
-  if (me < ms)
-    error->all(FLERR, fmt::format("{} must be defined after fix multisphere", kStyle).c_str());
+  fdem::require_after_fix_multisphere(lmp, this, kStyle);
 }
 
 // Velocity Verlet gives half of each force to this step's closing half-kick (just done by

@@ -18,6 +18,7 @@
 #include "liggghts_plugin/compute_fdem_stress.h"
 #include "liggghts_plugin/fdem_insert.h"
 #include "liggghts_plugin/fix_fdem_biaxial.h"
+#include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/fix_fdem_damping.h"
 #include "liggghts_plugin/fix_fdem_dump.h"
@@ -90,6 +91,7 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #define FIX_CLASS
 #define FixStyle(key, Class) fixes[#key] = &make_fix<Class>;
 #include "liggghts_plugin/fix_fdem_biaxial.h"
+#include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/fix_fdem_damping.h"
 #include "liggghts_plugin/fix_fdem_dump.h"

@@ -25,7 +25,8 @@ if(TARGET liggghts_fdem)
       PluginShear.SameCurveOnOneAndTwoRanks PluginRestart.ResumedShearContinuesTheCurve
       PluginStress.EqualsOfflineReductionOfStockContactDump
       PluginInsert.ExactPositionsOnOneRank PluginInsert.ExactPositionsOnTwoRanks
-      PluginInsert.MalformedFileNamesFileAndLine PluginBiaxial.AffineRemapIsExact)
+      PluginInsert.MalformedFileNamesFileAndLine PluginBiaxial.AffineRemapIsExact
+      PluginMultisphere.BodyMigratingAtPeriodicCornerKeepsItsSpheres)
   foreach(case ${cases})
     add_test(NAME ${case} COMMAND test_plugin_runs --gtest_filter=${case})
     set_tests_properties(${case} PROPERTIES LABELS "long;plugin" RUN_SERIAL TRUE TIMEOUT 600)

@@ -30,35 +30,40 @@ Polygon dimer_outline(double r, double a) {
 
 }  // namespace
 
-int write_dimer_packing(const std::string& dir, const DimerLattice& L) {
+void write_dimer_packing(const std::string& dir, const DimerLattice& L, double lx, double ly,
+                         const std::vector<PlacedDimer>& placed) {
   std::filesystem::create_directories(dir);
   const PolygonProperties props = polygon_properties(dimer_outline(L.radius, L.half_gap));
   const RigidBodyProperties body = prism_properties(props, L.thickness, L.density);
-  const double lx = L.nx * L.spacing, ly = L.ny * L.spacing;
-  std::mt19937_64 rng(L.seed);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-
   std::ofstream grains(dir + "/grains.csv"), circles(dir + "/circles.csv");
   grains.precision(17);
   circles.precision(17);
   grains << "id,x,y,theta,r0,area,mass,inertia\n";
   circles << "id,x,y,r\n";
-  int id = 0;
-  for (int j = 0; j < L.ny; ++j)
-    for (int i = 0; i < L.nx; ++i, ++id) {
-      const double x = (i + 0.5) * L.spacing, y = (j + 0.5) * L.spacing, th = angle(rng);
-      grains << id << ',' << x << ',' << y << ',' << th << ',' << L.half_gap + L.radius
-             << ',' << props.area << ',' << body.mass << ',' << body.inertia_zz << '\n';
-      for (double sgn : {-1.0, 1.0})
-        circles << id << ',' << x + sgn * L.half_gap * std::cos(th) << ','
-                << y + sgn * L.half_gap * std::sin(th) << ',' << L.radius << '\n';
-    }
+  for (std::size_t id = 0; id < placed.size(); ++id) {
+    const PlacedDimer& g = placed[id];
+    grains << id << ',' << g.x << ',' << g.y << ',' << g.theta << ',' << L.half_gap + L.radius
+           << ',' << props.area << ',' << body.mass << ',' << body.inertia_zz << '\n';
+    for (double sgn : {-1.0, 1.0})
+      circles << id << ',' << g.x + sgn * L.half_gap * std::cos(g.theta) << ','
+              << g.y + sgn * L.half_gap * std::sin(g.theta) << ',' << L.radius << '\n';
+  }
   nlohmann::json meta = {{"Lx", lx}, {"Ly", ly}, {"thickness", L.thickness},
-                         {"density", L.density}, {"n_grains", id},
+                         {"density", L.density}, {"n_grains", placed.size()},
                          {"generator", "tests/plugin dimer lattice"}};
   std::ofstream(dir + "/packing.json") << meta.dump(2) << '\n';
   if (!grains || !circles) throw std::runtime_error("write_dimer_packing: cannot write " + dir);
-  return id;
+}
+
+int write_dimer_packing(const std::string& dir, const DimerLattice& L) {
+  std::mt19937_64 rng(L.seed);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::vector<PlacedDimer> placed;
+  for (int j = 0; j < L.ny; ++j)
+    for (int i = 0; i < L.nx; ++i)
+      placed.push_back({(i + 0.5) * L.spacing, (j + 0.5) * L.spacing, angle(rng)});
+  write_dimer_packing(dir, L, L.nx * L.spacing, L.ny * L.spacing, placed);
+  return static_cast<int>(placed.size());
 }
 
 }  // namespace fdem::test

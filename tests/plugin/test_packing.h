@@ -3,6 +3,7 @@
 // lattice of two-circle clumps ("dimers") with random orientations, in the format of
 // `fourier_gen pack` (docs/formats.md), so the tests do not depend on the generator.
 #include <string>
+#include <vector>
 
 namespace fdem::test {
 
@@ -18,5 +19,14 @@ struct DimerLattice {
 
 // Writes DIR/packing.json, grains.csv, circles.csv. Returns the number of grains.
 int write_dimer_packing(const std::string& dir, const DimerLattice& lattice);
+
+// One dimer of the lattice's shape (radius, half_gap, thickness, density) at a chosen
+// centroid and orientation, in an Lx × Ly cell: for runs that need a grain at a given
+// place, e.g. at a corner of the periodic cell.
+struct PlacedDimer {
+  double x = 0.0, y = 0.0, theta = 0.0;
+};
+void write_dimer_packing(const std::string& dir, const DimerLattice& shape, double lx,
+                         double ly, const std::vector<PlacedDimer>& grains);
 
 }  // namespace fdem::test

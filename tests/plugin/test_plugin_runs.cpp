@@ -373,4 +373,59 @@ print "BOX1 ${lx} ${ly}"
   }
 }
 
+// A body that moves to the other rank through the periodic x boundary while it sits at
+// the y boundary (its spheres have ghosts of ghosts there) must keep its spheres where
+// the body puts them. LIGGGHTS 3.8.0's fix multisphere, at the step after the move,
+// overwrites a sphere with a stale periodic image from the old rank, so that its image
+// flag is one box length off (and the sphere is lost for good if it then crosses the
+// boundary, as in the study's d3_0.02 case), unless fix fdem/corner_ghost_reset runs after
+// it (docs/fix_fdem_corner_ghost_reset.md). The run without the reset shows that this
+// case reaches the bug; the run with it tests the cure. The unwrapped distance between
+// the dimer's two spheres (xu = x + ix·Lx) must stay the dimer's length.
+TEST(PluginMultisphere, BodyMigratingAtPeriodicCornerKeepsItsSpheres) {
+  const std::string pk = work_dir("corner_packing");
+  const double lx = 0.1, ly = 0.05;  // 2 ranks split x: sub-domains [0, lx/2), [lx/2, lx)
+  const fdem::test::DimerLattice shape;
+  fdem::test::write_dimer_packing(pk, shape, lx, ly, {{1e-4, ly - 1e-3, 0.0}});
+  const std::string out = work_dir("corner");
+  const std::string script = out + ".in";
+  fdem::test::write_file(script, R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+include ${scripts}/in.fdem_setup
+if "${reset} == 0" then "unfix msghost"
+fix pull all gravity 100 vector -1 0 0
+neigh_modify every 1 delay 0 check no
+dump d all custom 1 ${out}/xu.dump id x xu
+dump_modify d sort id format "%d %.17g %.17g"
+variable natoms equal atoms
+run 300
+print "AFTER ${natoms}"
+)");
+  for (int reset : {1, 0}) {
+    std::filesystem::remove_all(out);
+    const auto r = run_driver(script, {{"packing", pk}, {"out", out}, {"dt", "1e-5"},
+                                       {"reset", std::to_string(reset)}}, 2, out + ".log");
+    expect_ok(r);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.output, m, std::regex("AFTER (\\S+)"))) << r.output;
+    EXPECT_EQ(std::stod(m[1]), 2.0);
+    const auto snaps = fdem::test::read_dump(out + "/xu.dump");
+    ASSERT_EQ(snaps.size(), 301u);
+    double worst = 0.0, last_x1 = 0.0;
+    for (const auto& s : snaps) {
+      ASSERT_EQ(s.rows.size(), 2u);
+      worst = std::max(worst, std::fabs(s.rows[1][2] - s.rows[0][2] - 2.0 * shape.half_gap));
+      last_x1 = s.rows[0][1];
+    }
+    // The body did cross x = 0: its centroid (atom 1 + half_gap) started at 1e-4.
+    EXPECT_GT(last_x1 + shape.half_gap, lx / 2) << "reset " << reset;
+    EXPECT_LT(last_x1 + shape.half_gap, lx) << "reset " << reset;
+    if (reset)
+      EXPECT_LT(worst, 1e-9);
+    else
+      EXPECT_GT(worst, lx / 2) << "fix multisphere no longer misplaces this sphere: is the "
+                                  "reset still needed?";
+  }
+}
+
 }  // namespace
