@@ -18,6 +18,7 @@ add_library(fdem_styles STATIC
   style_registration.cpp
   body_access.cpp
   contact_gather.cpp
+  sphere_offsets.cpp
   micro_style_args.cpp
   fdem_insert.cpp
   fix_fdem_biaxial.cpp

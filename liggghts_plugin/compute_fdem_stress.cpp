@@ -83,21 +83,29 @@ void ComputeFdemStress::init() {
 
 void ComputeFdemStress::compute_vector() {
   invoked_vector = update->ntimestep;
-  const fdem::ContactList contacts = gather_->all_contacts();
+  // Every quantity here is a sum over contacts or bodies: reduce each rank's share with
+  // one MPI_Allreduce instead of gathering the contacts (compute fdem/micro does that).
+  const fdem::ContactList contacts = gather_->local_contacts();
   const double area = domain->xprd * domain->yprd;
-  const Eigen::Matrix2d s = fdem::love_weber_stress(contacts, area, thickness_);
+  const Eigen::Matrix2d s_local = fdem::love_weber_stress(contacts, area, thickness_);
+  Multisphere& ms = fdem::find_fix_multisphere(lmp, kStyle).data();
+  double** fcm = ms.extract_double_vector("fcm");
+  // sxx, syx, sxy, syy, n_contacts, sum |f_contact|, sum |F_body|, n_bodies
+  double local[8] = {s_local(0, 0), s_local(1, 0), s_local(0, 1), s_local(1, 1),
+                     static_cast<double>(contacts.size()), 0.0, 0.0,
+                     static_cast<double>(ms.n_body())};
+  for (const fdem::Contact& c : contacts) local[5] += c.force.norm();
+  for (int b = 0; b < ms.n_body(); ++b) local[6] += std::hypot(fcm[b][0], fcm[b][1]);
+  double global[8];
+  MPI_Allreduce(local, global, 8, MPI_DOUBLE, MPI_SUM, world);
+  Eigen::Matrix2d s;
+  s << global[0], global[2], global[1], global[3];
   const fdem::StressInvariants inv = fdem::stress_invariants(s);
 
   // Unbalanced-force ratio: mean |net force| on a body over mean |contact force|.
-  Multisphere& ms = fdem::find_fix_multisphere(lmp, kStyle).data();
-  double** fcm = ms.extract_double_vector("fcm");
-  double local[2] = {0.0, static_cast<double>(ms.n_body())}, global[2];
-  for (int b = 0; b < ms.n_body(); ++b) local[0] += std::hypot(fcm[b][0], fcm[b][1]);
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
-  double fsum = 0.0;
-  for (const fdem::Contact& c : contacts) fsum += c.force.norm();
-  const double mean_contact = contacts.empty() ? 0.0 : fsum / contacts.size();
-  const double mean_net = global[1] > 0 ? global[0] / global[1] : 0.0;
+  const double n_contacts = global[4];
+  const double mean_contact = n_contacts > 0 ? global[5] / n_contacts : 0.0;
+  const double mean_net = global[7] > 0 ? global[6] / global[7] : 0.0;
 
   vector[SXX - 1] = s(0, 0);
   vector[SYY - 1] = s(1, 1);
@@ -109,6 +117,6 @@ void ComputeFdemStress::compute_vector() {
       inv.p > 0.0 ? std::fabs(erate_) * mean_diameter_ * std::sqrt(density_ / inv.p) : 0.0;
   vector[EPS_A - 1] = 1.0 - domain->yprd / ly0_;
   vector[EPS_V - 1] = 1.0 - area / (lx0_ * ly0_);
-  vector[NCONTACTS - 1] = static_cast<double>(contacts.size());
+  vector[NCONTACTS - 1] = n_contacts;
   vector[UNBALANCED - 1] = mean_contact > 0.0 ? mean_net / mean_contact : 0.0;
 }

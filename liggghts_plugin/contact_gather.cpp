@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/sphere_offsets.h"
 
 #include "atom.h"
 #include "compute_pair_gran_local.h"
@@ -41,9 +42,9 @@ class ContactCollector : public ComputePairGranLocal {
   ContactCollector(LAMMPS* lmp, int& iarg, int narg, char** arg)
       : ComputePairGranLocal(lmp, iarg, narg, arg) {}
 
-  void begin(FixMultisphere* ms, const BodyTable* bodies, ContactList* out) {
+  void begin(FixMultisphere* ms, const SphereOffsets* offsets, ContactList* out) {
     ms_ = ms;
-    bodies_ = bodies;
+    offsets_ = offsets;
     out_ = out;
   }
 
@@ -54,20 +55,6 @@ class ContactCollector : public ComputePairGranLocal {
     if (j >= nlocal && atom->tag[i] <= atom->tag[j]) return;
     const int bi = ms_->belongs_to(i), bj = ms_->belongs_to(j);
     if (bi < 0 || bj < 0 || bi == bj) return;  // loose spheres or intra-body overlaps
-    const BodyState* p = bodies_->find(bi);
-    const BodyState* q = bodies_->find(bj);
-    if (!p || !q)
-      error->one(FLERR, fmt::format("fdem contact gather: sphere {} (local {}, body {}{}) or {} "
-                                    "(local {}, body {}{}) belongs to an unknown body "
-                                    "({} bodies known); x_i ({:.6g}, {:.6g}) x_j ({:.6g}, "
-                                    "{:.6g}), box x [{:.6g}, {:.6g}) y [{:.6g}, {:.6g})",
-                                    atom->tag[i], i, bi, p ? "" : " unknown", atom->tag[j], j,
-                                    bj, q ? "" : " unknown", bodies_->bodies().size(),
-                                    atom->x[i][0], atom->x[i][1], atom->x[j][0], atom->x[j][1],
-                                    domain->boxlo[0], domain->boxhi[0], domain->boxlo[1],
-                                    domain->boxhi[1])
-                            .c_str());
-
     double** x = atom->x;
     const Eigen::Vector2d xi(x[i][0], x[i][1]), xj(x[j][0], x[j][1]);
     const Eigen::Vector2d d = xj - xi;
@@ -79,9 +66,8 @@ class ContactCollector : public ComputePairGranLocal {
     c.sphere_q = atom->tag[j];
     c.normal = d / dist;
     c.force = -Eigen::Vector2d(fx, fy);  // the pair style reports the force on i (in p)
-    // Each sphere lies within its own body, so the sphere→centroid offsets are short and
-    // their minimum images are exact; the branch follows the sphere path p→i→j→q.
-    const Eigen::Vector2d off_p = min_image(p->xcm - xi), off_q = min_image(q->xcm - xj);
+    // The branch follows the sphere path p→i→j→q (offsets: sphere minus body centre).
+    const Eigen::Vector2d off_p = -offsets_->offset(i), off_q = -offsets_->offset(j);
     c.branch = d + off_q - off_p;
     const double overlap = atom->radius[i] + atom->radius[j] - dist;
     c.contact_point = -off_p + c.normal * (atom->radius[i] - 0.5 * overlap);
@@ -91,14 +77,8 @@ class ContactCollector : public ComputePairGranLocal {
   void pair_finalize() override {}
 
  private:
-  Eigen::Vector2d min_image(Eigen::Vector2d v) const {
-    double dz = 0.0;
-    domain->minimum_image(v.x(), v.y(), dz);
-    return v;
-  }
-
   FixMultisphere* ms_ = nullptr;
-  const BodyTable* bodies_ = nullptr;
+  const SphereOffsets* offsets_ = nullptr;
   ContactList* out_ = nullptr;
 };
 
@@ -148,7 +128,8 @@ void sort_contacts_canonically(ContactList& contacts) {
   });
 }
 
-ContactGather::ContactGather(LAMMPS* lmp, const char* caller) : lmp_(lmp), caller_(caller) {
+ContactGather::ContactGather(LAMMPS* lmp, const char* caller)
+    : lmp_(lmp), caller_(caller), offsets_(std::make_unique<SphereOffsets>(lmp, caller)) {
   const char* args[] = {"fdem_contact_gather", "all", "fdem/contact_gather", "id"};
   int iarg = 3;
   // ComputePairGranLocal refuses to be created after the first run unless a restart is in
@@ -167,20 +148,19 @@ ContactList ContactGather::local_contacts() {
   if (!pair)
     lmp_->error->all(FLERR, (std::string(caller_) + " needs a granular pair style").c_str());
   FixMultisphere& ms = find_fix_multisphere(lmp_, caller_);
-  const BodyTable bodies = all_bodies(lmp_, caller_);
+  offsets_->update(true);
 
   ContactList out;
   ComputePairGranLocal* users = pair->cpl();
   int dnum = 0;
   if (users) pair->unregister_compute_pair_local(users);
   pair->register_compute_pair_local(collector_, dnum);
-  collector_->begin(&ms, &bodies, &out);
+  collector_->begin(&ms, offsets_.get(), &out);
   pair->compute_pgl(0, 0);
   pair->unregister_compute_pair_local(collector_);
   if (users) pair->register_compute_pair_local(users, dnum);
 
   for (Contact& c : out) orient_canonically(c);
-  sort_contacts_canonically(out);
   return out;
 }
 

@@ -20,6 +20,8 @@
 // N steps, not every step.
 #include "core/contact.h"
 
+#include <memory>
+
 namespace LAMMPS_NS {
 class LAMMPS;
 }
@@ -27,6 +29,7 @@ class LAMMPS;
 namespace fdem {
 
 class ContactCollector;  // internal: the hook into the pair style (contact_gather.cpp)
+class SphereOffsets;
 
 class ContactGather {
  public:
@@ -38,7 +41,8 @@ class ContactGather {
   ContactGather& operator=(const ContactGather&) = delete;
 
   // Contacts computed by this rank; over all ranks each contact appears exactly once.
-  // Sorted canonically (body_p, body_q, sphere_p, sphere_q).
+  // Oriented canonically (body_p < body_q), in the pair style's order: for reductions
+  // that are summed over the ranks afterwards.
   ContactList local_contacts();
 
   // Every contact of the run on every rank, sorted canonically, so any reduction over
@@ -49,6 +53,7 @@ class ContactGather {
   LAMMPS_NS::LAMMPS* lmp_;
   const char* caller_;
   ContactCollector* collector_ = nullptr;
+  std::unique_ptr<SphereOffsets> offsets_;  // sphere → body-centre offsets (branches)
 };
 
 // Canonical order used by both calls.

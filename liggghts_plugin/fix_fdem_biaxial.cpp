@@ -19,7 +19,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -30,7 +29,8 @@ constexpr const char* kStyle = "fix fdem/biaxial";
 
 // fix ID group fdem/biaxial stress CID x (stress S | erate R) y (stress S | erate R)
 //     [every N] [gain G] [max_rate R] [integral_time T]
-FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
+    : Fix(lmp, narg, arg), offsets_(lmp, kStyle) {
   double gain = 10.0, max_rate = 0.1, integral_time = 0.0;
   bool have_axis[2] = {false, false};
   const auto fail = [&](const std::string& why) {
@@ -149,61 +149,28 @@ void FixFdemBiaxial::change_box(const double scale[2]) {
   const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
   const double len[2] = {domain->xprd, domain->yprd};
   const double len_new[2] = {len[0] * scale[0], len[1] * scale[1]};
-  // Sphere position relative to its body centre, R·displace = x + image·L − xcm, taken
-  // before the centres move. A local sphere may belong to a body owned by another rank;
-  // only then are all centres gathered (collective, so every rank must agree).
-  double** x = atom->x;
-  const tagint* image = atom->image;
-  double** xcm = ms.extract_double_vector("xcm");
-  const int nlocal = atom->nlocal;
-  std::vector<double> rel(2 * nlocal, 0.0);
-  std::vector<const double*> centre(nlocal, nullptr);
-  int remote = 0;
-  for (int i = 0; i < nlocal; ++i) {
-    const int tag = fms.belongs_to(i);
-    const int b = tag >= 0 ? ms.map(tag) : -1;
-    if (b >= 0 && b < ms.n_body()) centre[i] = xcm[b];
-    else if (tag >= 0) ++remote;
-  }
-  int remote_any = 0;
-  MPI_Allreduce(&remote, &remote_any, 1, MPI_INT, MPI_SUM, world);
-  fdem::BodyTable others;
-  if (remote_any > 0) others = fdem::all_bodies(lmp, kStyle);
-  std::vector<double> remote_xcm(2 * nlocal);
-  for (int i = 0; i < nlocal; ++i) {
-    if (!centre[i]) {
-      const fdem::BodyState* body = others.find(fms.belongs_to(i));
-      if (!body) continue;
-      remote_xcm[2 * i] = body->xcm[0];
-      remote_xcm[2 * i + 1] = body->xcm[1];
-      centre[i] = &remote_xcm[2 * i];
-    }
-    const int img[2] = {static_cast<int>((image[i] & IMGMASK) - IMGMAX),
-                        static_cast<int>((image[i] >> IMGBITS & IMGMASK) - IMGMAX)};
-    for (int d = 0; d < 2; ++d) rel[2 * i + d] = x[i][d] + img[d] * len[d] - centre[i][d];
-  }
+  // Each sphere's offset from its body centre, taken before the centres move; a local
+  // sphere's body may be owned by another rank.
+  offsets_.update(false);
 
   // Body centres keep their fractional coordinates; velocities, orientations and image
   // flags are left alone (fix multisphere regenerates the atoms from xcm next step).
+  double** xcm = ms.extract_double_vector("xcm");
   for (int b = 0; b < ms.n_body(); ++b)
     for (int d = 0; d < 2; ++d)
       xcm[b][d] = fdem::affine_map(xcm[b][d], lo[d], len[d], lo[d], len_new[d]);
 
-  // Move each sphere now to where fix multisphere will put it, x = xcm + R·displace −
-  // image·L, so that this step's outputs (stress, dumps, restart files) and the
-  // neighbour-list displacement check see the configuration the next step starts from.
-  for (int i = 0; i < nlocal; ++i) {
-    if (!centre[i]) continue;
-    const int img[2] = {static_cast<int>((image[i] & IMGMASK) - IMGMAX),
-                        static_cast<int>((image[i] >> IMGBITS & IMGMASK) - IMGMAX)};
-    for (int d = 0; d < 2; ++d) {
-      // centre[i] of a local body now holds the moved centre; a remote one the old one.
-      const bool local_body = centre[i] != &remote_xcm[2 * i];
-      const double moved = local_body ? centre[i][d]
-                                      : fdem::affine_map(centre[i][d], lo[d], len[d], lo[d],
-                                                         len_new[d]);
-      x[i][d] = moved + rel[2 * i + d] - img[d] * len_new[d];
-    }
+  // Move each sphere now to where fix multisphere will put it, so that this step's
+  // outputs (stress, dumps, restart files) and the neighbour-list displacement check see
+  // the configuration the next step starts from: its centre x − offset (in the sphere's
+  // periodic frame: the affine map commutes with shifts by a box length) moves with the
+  // body, the offset stays.
+  double** x = atom->x;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (fms.belongs_to(i) < 0) continue;
+    const Eigen::Vector2d off = offsets_.offset(i);
+    for (int d = 0; d < 2; ++d)
+      x[i][d] = fdem::affine_map(x[i][d] - off[d], lo[d], len[d], lo[d], len_new[d]) + off[d];
   }
   domain->boxhi[0] = lo[0] + len_new[0];
   domain->boxhi[1] = lo[1] + len_new[1];

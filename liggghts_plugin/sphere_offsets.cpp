@@ -1,0 +1,124 @@
+#include "liggghts_plugin/sphere_offsets.h"
+
+#include "liggghts_plugin/body_access.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_multisphere.h"
+#include "multisphere.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <string>
+
+namespace fdem {
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr int kForward = 2;  // offset
+constexpr int kReverse = 3;  // known flag + offset
+}  // namespace
+
+// LAMMPS moves per-atom data between neighbour ranks only through a Fix's pack/unpack
+// hooks. This Fix is never added to Modify (like ContactGather's collector): it only lends
+// its hooks to comm->forward_comm_fix / reverse_comm_fix. Those use the buffers sized for
+// the registered fixes, which is safe because fix multisphere communicates more values
+// per atom (checked in update()).
+class SphereOffsetComm : public Fix {
+ public:
+  SphereOffsetComm(LAMMPS* lmp, SphereOffsets* owner)
+      : Fix(lmp, 3, const_cast<char**>(kArgs)), owner_(owner) {
+    comm_forward = kForward;
+    comm_reverse = kReverse;
+  }
+  int setmask() override { return 0; }
+
+  // Ghost → owner. A copy that knows the offset passes it on; swaps are unpacked in
+  // reverse order, so a ghost of a ghost always delivers before the ghost relays it.
+  int pack_reverse_comm(int n, int first, double* buf) override {
+    for (int i = first, m = 0; i < first + n; ++i) {
+      buf[m++] = owner_->known_[i];
+      buf[m++] = owner_->offset_[2 * i];
+      buf[m++] = owner_->offset_[2 * i + 1];
+    }
+    return kReverse;
+  }
+  void unpack_reverse_comm(int n, int* list, double* buf) override {
+    for (int k = 0, m = 0; k < n; ++k, m += kReverse) {
+      const int j = list[k];
+      if (buf[m] == 0.0 || owner_->known_[j]) continue;
+      owner_->known_[j] = 1;
+      owner_->offset_[2 * j] = buf[m + 1];
+      owner_->offset_[2 * j + 1] = buf[m + 2];
+    }
+  }
+
+  // Owner → ghosts (the offset of a periodic image is the owner's).
+  int pack_comm(int n, int* list, double* buf, int, int*) override {
+    for (int k = 0, m = 0; k < n; ++k) {
+      buf[m++] = owner_->offset_[2 * list[k]];
+      buf[m++] = owner_->offset_[2 * list[k] + 1];
+    }
+    return kForward;
+  }
+  void unpack_comm(int n, int first, double* buf) override {
+    for (int i = first, m = 0; i < first + n; ++i) {
+      owner_->offset_[2 * i] = buf[m++];
+      owner_->offset_[2 * i + 1] = buf[m++];
+      owner_->known_[i] = 1;
+    }
+  }
+
+ private:
+  static constexpr const char* kArgs[3] = {"fdem_sphere_offsets", "all", "fdem/sphere_offsets"};
+  SphereOffsets* owner_;
+};
+
+SphereOffsets::SphereOffsets(LAMMPS* lmp, const char* caller)
+    : lmp_(lmp), caller_(caller), comm_(std::make_unique<SphereOffsetComm>(lmp, this)) {}
+
+SphereOffsets::~SphereOffsets() = default;
+
+void SphereOffsets::update(bool with_ghosts) {
+  FixMultisphere& fms = find_fix_multisphere(lmp_, caller_);
+  if (fms.comm_forward < kForward || fms.comm_reverse < kReverse)
+    lmp_->error->all(FLERR, fmt::format("{}: fix multisphere communicates fewer values per "
+                                        "atom than expected (not LIGGGHTS 3.8.0?)",
+                                        caller_).c_str());
+  Multisphere& ms = fms.data();
+  double** xcm = ms.extract_double_vector("xcm");
+  double** x = lmp_->atom->x;
+  const int nlocal = lmp_->atom->nlocal, nall = nlocal + lmp_->atom->nghost;
+  offset_.assign(2 * nall, 0.0);
+  known_.assign(nall, 0);
+  for (int i = 0; i < nall; ++i) {
+    const int tag = fms.belongs_to(i);
+    const int b = tag >= 0 ? ms.map(tag) : -1;
+    if (b < 0 || b >= ms.n_body()) continue;
+    double d[3] = {x[i][0] - xcm[b][0], x[i][1] - xcm[b][1], 0.0};
+    lmp_->domain->minimum_image(d);
+    offset_[2 * i] = d[0];
+    offset_[2 * i + 1] = d[1];
+    known_[i] = 1;
+  }
+  lmp_->comm->reverse_comm_fix(comm_.get());
+  for (int i = 0; i < nlocal; ++i) {
+    const int tag = fms.belongs_to(i);
+    if (tag >= 0 && !known_[i])
+      lmp_->error->one(FLERR, fmt::format("{}: sphere {} at ({:.9g}, {:.9g}) belongs to body {}, "
+                                          "which no rank owns (a lost multisphere body); box "
+                                          "x [{:.9g}, {:.9g}) y [{:.9g}, {:.9g})",
+                                          caller_, lmp_->atom->tag[i], x[i][0], x[i][1], tag,
+                                          lmp_->domain->boxlo[0], lmp_->domain->boxhi[0],
+                                          lmp_->domain->boxlo[1], lmp_->domain->boxhi[1])
+                                  .c_str());
+  }
+  if (with_ghosts) lmp_->comm->forward_comm_fix(comm_.get());
+}
+
+}  // namespace fdem
