@@ -131,10 +131,14 @@ TEST(InRunEqualsOffline, SameStateGivesSameContactNetworkOnOneAndTwoRanks) {
   ASSERT_EQ(two.size(), 1u);
   const auto& a = one.begin()->second;
   const auto& b = two.begin()->second;
-  // The contact network and its normals do not depend on the decomposition: bit-equal.
-  for (const char* col : {"n_contacts", "coordination", "a_c", "theta_c",
-                          "mechanical_coordination", "n_rattlers", "multi_contact_pair_fraction"})
+  // The contact network does not depend on the decomposition: counts are equal. Normals
+  // agree to rounding only (a sphere's position on 2 ranks may come from a periodic image,
+  // x ± L, measured: 1e-15), so the fabric to 1e-12.
+  for (const char* col : {"n_contacts", "coordination", "mechanical_coordination", "n_rattlers",
+                          "multi_contact_pair_fraction"})
     EXPECT_EQ(a.at(col), b.at(col)) << col;
+  for (const char* col : {"a_c", "theta_c"})
+    EXPECT_NEAR(a.at(col), b.at(col), 1e-12 * std::max(1.0, std::abs(a.at(col)))) << col;
   // Contact forces as gathered differ slightly between decompositions after a restart
   // (reported to the plugin's contact gatherer): force-based columns to 1e-5.
   for (const char* col : {"a_n", "f0", "sff_q_over_p", "p_lw", "q_lw"})
