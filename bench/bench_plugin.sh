@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Benchmark of the LIGGGHTS plugin: consolidation and shear of a D3 = 0.12 packing
-# (default 2000 grains) for a fixed number of steps on 1 and 2 ranks. Prints steps/s,
-# sphere-steps/s, and the share of the step time spent in the pair style (LIGGGHTS's
-# "Pair time"), in the project's styles (time with them minus the time of the same steps
-# with only pair style + fix multisphere) and in the rest (fix multisphere, comm, neigh).
+# (default 2000 grains) for a fixed number of steps on 1 and 2 ranks, each against a
+# baseline run of the same steps with only LIGGGHTS (pair style + fix multisphere, same
+# friction, fixed box). Prints steps/s, sphere-steps/s, the baseline's steps/s, the share
+# of the step in the pair style (LIGGGHTS's "Pair time") and in the project's styles
+# (their own wall time, FDEM_STYLE_TIMES, largest rank, over the loop time; target < 10 %),
+# then the per-style times of the 2-rank shear. Medians over REPEAT runs (default 3).
 # Usage: bench/bench_plugin.sh [BUILD_DIR] [N_GRAINS] [STEPS]   (run from anywhere;
 # FOURIER_GEN=path overrides the generator; KEEP=1 keeps the work directory). Every case
 # starts from the same sample consolidated to 1 MPa (bench/in.bench_prepare).
@@ -12,6 +14,7 @@ cd "$(dirname "$0")/.."
 BUILD=${1:-build}
 NGRAINS=${2:-2000}
 STEPS=${3:-2000}
+REPEAT=${REPEAT:-3}
 DRIVER="$BUILD/liggghts_plugin/liggghts_fdem"
 GEN=${FOURIER_GEN:-$BUILD/fourier_gen/fourier_gen}
 WORK=$(mktemp -d /tmp/fdem_bench.XXXXXX)
@@ -24,32 +27,40 @@ MPI=(mpirun --oversubscribe)
   -var out "$WORK" -log "$WORK/prepare.log" -screen none > /dev/null
 DT=$(grep -m1 '^BENCH dt' "$WORK/prepare.log" | awk '{print $3}')
 NSPHERES=$(($(wc -l < "$WORK/packing/circles.csv") - 1))
-echo "packing: $NGRAINS grains, $NSPHERES spheres; dt = $DT s; $STEPS steps per case"
+echo "packing: $NGRAINS grains, $NSPHERES spheres; dt = $DT s; $STEPS steps per case, median of $REPEAT runs"
 
-loop_time() { grep 'Loop time' "$1" | tail -1 | awk '{print $4}'; }
-pair_share() { grep 'Pair  time' "$1" | tail -1 | sed 's/.*(\(.*\))/\1/'; }
-builds() { grep 'Neighbor list builds' "$1" | tail -1 | awk '{print $5}'; }
-run_case() {  # np mode -> log path
-  local log="$WORK/np$1_mode$2.log"
-  "${MPI[@]}" -np "$1" "$DRIVER" -in bench/in.bench_plugin -var resume "$WORK/consolidated.restart" \
-    -var out "$WORK" -var dt "$DT" -var mode "$2" -var steps "$STEPS" -log "$log" -screen none \
-    > /dev/null
-  echo "$log"
+median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : 0.5 * (a[NR / 2] + a[NR / 2 + 1])}'; }
+# run_case NP STAGE STYLES K -> prints "loop_time pair_time style_time" of run K
+run_case() {
+  local tag="np$1_$2_styles$3_$4"
+  FDEM_STYLE_TIMES=1 "${MPI[@]}" -np "$1" "$DRIVER" -in bench/in.bench_plugin \
+    -var resume "$WORK/consolidated.restart" -var out "$WORK" -var dt "$DT" -var stage "$2" \
+    -var styles "$3" -var steps "$STEPS" -log "$WORK/$tag.log" -screen none > "$WORK/$tag.out"
+  local loop pair styles
+  loop=$(grep 'Loop time' "$WORK/$tag.log" | tail -1 | awk '{print $4}')
+  pair=$(grep 'Pair  time' "$WORK/$tag.log" | tail -1 | awk '{print $5}')
+  styles=$(awk '/^fdem style time total/ {print $5}' "$WORK/$tag.out")
+  echo "$loop $pair ${styles:-0}"
 }
-printf '%-14s %4s %10s %16s %8s %16s %8s %12s\n' stage ranks steps/s sphere-steps/s pair% project-styles%* other% neigh-builds
+printf '%-14s %5s %9s %15s %14s %7s %16s\n' stage ranks steps/s sphere-steps/s baseline-st/s pair% project-styles%
 for np in 1 2; do
-  baselog=$(run_case "$np" 0)
-  base=$(loop_time "$baselog")
-  echo "baseline (pair + fix multisphere only, fixed box), $np rank(s): $(awk -v s="$STEPS" -v t="$base" 'BEGIN{printf "%.0f", s/t}') steps/s, $(builds "$baselog") neighbour builds" 
-  for mode in 1 2; do
-    log=$(run_case "$np" "$mode")
-    t=$(loop_time "$log")
-    pair=$(pair_share "$log")
-    stage=$([[ $mode -eq 1 ]] && echo consolidation || echo shear)
-    awk -v s="$STEPS" -v n="$NSPHERES" -v t="$t" -v b="$base" -v p="$pair" -v st="$stage" -v np="$np" -v nb="$(builds "$log")" \
-      'BEGIN { proj = 100 * (t - b) / t; if (proj < 0) proj = 0;
-               printf "%-14s %4d %10.0f %16.3g %8.1f %16.1f %8.1f %12d\n", st, np, s / t, s * n / t, p, proj, 100 - p - proj, nb }'
+  for stage in consolidation shear; do
+    : > "$WORK/base.txt"; : > "$WORK/with.txt"
+    for k in $(seq "$REPEAT"); do
+      run_case "$np" "$stage" 0 "$k" >> "$WORK/base.txt"
+      run_case "$np" "$stage" 1 "$k" >> "$WORK/with.txt"
+    done
+    base=$(awk '{print $1}' "$WORK/base.txt" | median)
+    t=$(awk '{print $1}' "$WORK/with.txt" | median)
+    pair=$(awk '{print 100 * $2 / $1}' "$WORK/with.txt" | median)
+    share=$(awk '{print 100 * $3 / $1}' "$WORK/with.txt" | median)
+    awk -v s="$STEPS" -v n="$NSPHERES" -v t="$t" -v b="$base" -v p="$pair" -v f="$share" \
+        -v st="$stage" -v np="$np" \
+      'BEGIN { printf "%-14s %5d %9.0f %15.3g %14.0f %7.1f %16.1f\n", st, np, s / t, s * n / t, s / b, p, f }'
   done
 done
-echo "* project-styles% = (time with the project's styles − baseline time) / time: it includes"
-echo "  the extra neighbour-list builds and communication that a deforming box causes."
+echo "project-styles% = wall time inside the fdem styles (largest rank) / loop time: it"
+echo "includes their MPI waits. The run with the styles also deforms the box, which the"
+echo "baseline does not (more neighbour-list builds)."
+echo "per-style seconds of the 2-rank shear run 1 (largest rank, mean over ranks):"
+sed -n 's/^fdem style time /  /p' "$WORK/np2_shear_styles1_1.out"

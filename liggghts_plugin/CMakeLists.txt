@@ -19,6 +19,7 @@ add_library(fdem_styles STATIC
   body_access.cpp
   contact_gather.cpp
   sphere_offsets.cpp
+  style_timer.cpp
   micro_style_args.cpp
   fdem_insert.cpp
   fix_fdem_biaxial.cpp

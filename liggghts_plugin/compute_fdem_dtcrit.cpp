@@ -1,4 +1,5 @@
 #include "liggghts_plugin/compute_fdem_dtcrit.h"
+#include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/contact_gather.h"
@@ -46,6 +47,7 @@ ComputeFdemDtcrit::ComputeFdemDtcrit(LAMMPS* lmp, int& iarg, int narg, char** ar
 ComputeFdemDtcrit::~ComputeFdemDtcrit() = default;
 
 double ComputeFdemDtcrit::compute_scalar() {
+  const fdem::ScopedStyleTime timer(kStyle);
   invoked_scalar = update->ntimestep;
   const fdem::BodyTable bodies = fdem::all_bodies(lmp, kStyle);
   const fdem::ContactList contacts = gather_->all_contacts();

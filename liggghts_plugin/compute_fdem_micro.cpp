@@ -1,4 +1,5 @@
 #include "liggghts_plugin/compute_fdem_micro.h"
+#include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/contact_gather.h"
@@ -42,6 +43,7 @@ ComputeFdemMicro::~ComputeFdemMicro() { delete[] vector; }
 void ComputeFdemMicro::init() { find_fix_fdem_rotation(lmp, rotation_id_.c_str(), kStyle); }
 
 void ComputeFdemMicro::compute_vector() {
+  const fdem::ScopedStyleTime timer(kStyle);
   invoked_vector = update->ntimestep;
   FixFdemRotation& rotation = find_fix_fdem_rotation(lmp, rotation_id_.c_str(), kStyle);
   rotation.update_now();

@@ -1,4 +1,5 @@
 #include "liggghts_plugin/compute_fdem_stress.h"
+#include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/contact_gather.h"
@@ -82,6 +83,7 @@ void ComputeFdemStress::init() {
 }
 
 void ComputeFdemStress::compute_vector() {
+  const fdem::ScopedStyleTime timer(kStyle);
   invoked_vector = update->ntimestep;
   // Every quantity here is a sum over contacts or bodies: reduce each rank's share with
   // one MPI_Allreduce instead of gathering the contacts (compute fdem/micro does that).

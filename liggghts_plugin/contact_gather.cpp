@@ -8,6 +8,7 @@
 #include "liggghts_plugin/sphere_offsets.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "compute_pair_gran_local.h"
 #include "domain.h"
 #include "error.h"
@@ -148,6 +149,10 @@ ContactList ContactGather::local_contacts() {
   if (!pair)
     lmp_->error->all(FLERR, (std::string(caller_) + " needs a granular pair style").c_str());
   FixMultisphere& ms = find_fix_multisphere(lmp_, caller_);
+  // fix fdem/biaxial moves the spheres at the end of a step without refreshing their
+  // ghosts unless LAMMPS writes output: refresh them here so that contacts across
+  // sub-domain and periodic boundaries are measured on the current positions.
+  lmp_->comm->forward_comm();
   offsets_->update(true);
 
   ContactList out;

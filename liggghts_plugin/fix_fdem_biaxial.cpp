@@ -1,4 +1,5 @@
 #include "liggghts_plugin/fix_fdem_biaxial.h"
+#include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/compute_fdem_stress.h"
@@ -12,6 +13,7 @@
 #include "force.h"
 #include "modify.h"
 #include "multisphere.h"
+#include "output.h"
 #include "update.h"
 
 #include <fmt/format.h>
@@ -137,6 +139,7 @@ void FixFdemBiaxial::measure_and_servo() {
 // step n (CSV rows, restart files) describes one and the same configuration, and a run
 // resumed from the restart of step n measures exactly what the original run measured.
 void FixFdemBiaxial::end_of_step() {
+  const fdem::ScopedStyleTime timer(kStyle);
   const double dt = update->dt;
   const double scale[2] = {1.0 + axis_[0].rate * dt, 1.0 + axis_[1].rate * dt};
   change_box(scale);
@@ -176,9 +179,11 @@ void FixFdemBiaxial::change_box(const double scale[2]) {
   domain->boxhi[1] = lo[1] + len_new[1];
   domain->set_global_box();
   domain->set_local_box();
-  // Ghost spheres are periodic images shifted by the old box lengths: refresh them, or
-  // contacts across the boundary would be measured on stale positions this step.
-  comm->forward_comm();
+  // Ghost spheres still sit where the old box put them. The next step refreshes them
+  // before any force is computed; until then only this step's outputs could see them:
+  // LAMMPS's own (thermo, dumps) are refreshed here, and every contact gather of the
+  // project refreshes them itself (ContactGather), so the other steps skip a communication.
+  if (update->ntimestep == output->next) comm->forward_comm();
 }
 
 // 1: x strain rate, 2: y strain rate (1/s), 3: σxx, 4: σyy (Pa, last servo evaluation),

@@ -1,4 +1,5 @@
 #include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
+#include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
 
@@ -58,6 +59,7 @@ void FixFdemCornerGhostReset::init() {
 void FixFdemCornerGhostReset::setup_pre_neighbor() { pre_neighbor(); }
 
 void FixFdemCornerGhostReset::pre_neighbor() {
+  const fdem::ScopedStyleTime timer(kStyle);
   double* flag = corner_ghost_->vector_atom;
   std::fill(flag, flag + atom->nlocal + atom->nghost, 0.0);
 }

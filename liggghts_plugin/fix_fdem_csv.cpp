@@ -1,4 +1,5 @@
 #include "liggghts_plugin/fix_fdem_csv.h"
+#include "liggghts_plugin/style_timer.h"
 
 #include "comm.h"
 #include "compute.h"
@@ -119,7 +120,10 @@ void FixFdemCsv::setup(int) {
   if (update->ntimestep % nevery == 0) write_row();
 }
 
-void FixFdemCsv::end_of_step() { write_row(); }
+void FixFdemCsv::end_of_step() {
+  const fdem::ScopedStyleTime timer(kStyle);
+  write_row();
+}
 
 // The state a run ends in is a row too (e.g. the final strain of a shear whose length is
 // not a multiple of N).

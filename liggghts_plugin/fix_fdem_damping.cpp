@@ -1,4 +1,5 @@
 #include "liggghts_plugin/fix_fdem_damping.h"
+#include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
 
@@ -62,6 +63,7 @@ void FixFdemDamping::init() {
 // fix multisphere) and half to the next step's opening half-kick (from the stored body
 // force). Adding the damping force to both is the same as damping the force itself.
 void FixFdemDamping::final_integrate() {
+  const fdem::ScopedStyleTime timer(kStyle);
   if (alpha_ == 0.0) return;
   Multisphere& ms = fdem::find_fix_multisphere(lmp, kStyle).data();
   double** fcm = ms.extract_double_vector("fcm");

@@ -1,4 +1,5 @@
 #include "liggghts_plugin/fix_fdem_dump.h"
+#include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/contact_gather.h"
@@ -59,7 +60,10 @@ void FixFdemDump::setup(int) {
   if (update->ntimestep % nevery == 0) write_dumps();
 }
 
-void FixFdemDump::end_of_step() { write_dumps(); }
+void FixFdemDump::end_of_step() {
+  const fdem::ScopedStyleTime timer(kStyle);
+  write_dumps();
+}
 
 void FixFdemDump::write_dumps() {
   if (last_written_ == update->ntimestep) return;

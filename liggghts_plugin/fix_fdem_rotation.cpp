@@ -1,4 +1,5 @@
 #include "liggghts_plugin/fix_fdem_rotation.h"
+#include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
 
@@ -31,7 +32,10 @@ int FixFdemRotation::setmask() { return END_OF_STEP; }
 
 void FixFdemRotation::setup(int) { update_now(); }
 
-void FixFdemRotation::end_of_step() { update_now(); }
+void FixFdemRotation::end_of_step() {
+  const fdem::ScopedStyleTime timer(kStyle);
+  update_now();
+}
 
 void FixFdemRotation::update_now() {
   if (last_update_ == update->ntimestep) return;
