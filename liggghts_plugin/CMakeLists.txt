@@ -18,7 +18,7 @@ add_library(fdem_styles STATIC
   style_registration.cpp
   body_access.cpp
   contact_gather.cpp
-  sphere_offsets.cpp
+  sphere_body_centres.cpp
   style_timer.cpp
   micro_style_args.cpp
   fdem_insert.cpp

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "liggghts_plugin/body_access.h"
-#include "liggghts_plugin/sphere_offsets.h"
+#include "liggghts_plugin/sphere_body_centres.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -43,9 +43,9 @@ class ContactCollector : public ComputePairGranLocal {
   ContactCollector(LAMMPS* lmp, int& iarg, int narg, char** arg)
       : ComputePairGranLocal(lmp, iarg, narg, arg) {}
 
-  void begin(FixMultisphere* ms, const SphereOffsets* offsets, ContactList* out) {
+  void begin(FixMultisphere* ms, const SphereBodyCentres* centres, ContactList* out) {
     ms_ = ms;
-    offsets_ = offsets;
+    centres_ = centres;
     out_ = out;
   }
 
@@ -67,8 +67,10 @@ class ContactCollector : public ComputePairGranLocal {
     c.sphere_q = atom->tag[j];
     c.normal = d / dist;
     c.force = -Eigen::Vector2d(fx, fy);  // the pair style reports the force on i (in p)
-    // The branch follows the sphere path p→i→j→q (offsets: sphere minus body centre).
-    const Eigen::Vector2d off_p = -offsets_->offset(i), off_q = -offsets_->offset(j);
+    // Each sphere lies within its own body, so the sphere→centroid offsets are short and
+    // their minimum images are exact; the branch follows the sphere path p→i→j→q.
+    const Eigen::Vector2d off_p = min_image(centres_->centre(i) - xi);
+    const Eigen::Vector2d off_q = min_image(centres_->centre(j) - xj);
     c.branch = d + off_q - off_p;
     const double overlap = atom->radius[i] + atom->radius[j] - dist;
     c.contact_point = -off_p + c.normal * (atom->radius[i] - 0.5 * overlap);
@@ -78,8 +80,14 @@ class ContactCollector : public ComputePairGranLocal {
   void pair_finalize() override {}
 
  private:
+  Eigen::Vector2d min_image(Eigen::Vector2d v) const {
+    double dz = 0.0;
+    domain->minimum_image(v.x(), v.y(), dz);
+    return v;
+  }
+
   FixMultisphere* ms_ = nullptr;
-  const SphereOffsets* offsets_ = nullptr;
+  const SphereBodyCentres* centres_ = nullptr;
   ContactList* out_ = nullptr;
 };
 
@@ -130,7 +138,7 @@ void sort_contacts_canonically(ContactList& contacts) {
 }
 
 ContactGather::ContactGather(LAMMPS* lmp, const char* caller)
-    : lmp_(lmp), caller_(caller), offsets_(std::make_unique<SphereOffsets>(lmp, caller)) {
+    : lmp_(lmp), caller_(caller), centres_(std::make_unique<SphereBodyCentres>(lmp, caller)) {
   const char* args[] = {"fdem_contact_gather", "all", "fdem/contact_gather", "id"};
   int iarg = 3;
   // ComputePairGranLocal refuses to be created after the first run unless a restart is in
@@ -153,14 +161,14 @@ ContactList ContactGather::local_contacts() {
   // ghosts unless LAMMPS writes output: refresh them here so that contacts across
   // sub-domain and periodic boundaries are measured on the current positions.
   lmp_->comm->forward_comm();
-  offsets_->update(true);
+  centres_->update(true);
 
   ContactList out;
   ComputePairGranLocal* users = pair->cpl();
   int dnum = 0;
   if (users) pair->unregister_compute_pair_local(users);
   pair->register_compute_pair_local(collector_, dnum);
-  collector_->begin(&ms, offsets_.get(), &out);
+  collector_->begin(&ms, centres_.get(), &out);
   pair->compute_pgl(0, 0);
   pair->unregister_compute_pair_local(collector_);
   if (users) pair->register_compute_pair_local(users, dnum);

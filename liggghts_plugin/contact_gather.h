@@ -29,7 +29,7 @@ class LAMMPS;
 namespace fdem {
 
 class ContactCollector;  // internal: the hook into the pair style (contact_gather.cpp)
-class SphereOffsets;
+class SphereBodyCentres;
 
 class ContactGather {
  public:
@@ -53,7 +53,7 @@ class ContactGather {
   LAMMPS_NS::LAMMPS* lmp_;
   const char* caller_;
   ContactCollector* collector_ = nullptr;
-  std::unique_ptr<SphereOffsets> offsets_;  // sphere → body-centre offsets (branches)
+  std::unique_ptr<SphereBodyCentres> centres_;  // body centre of every sphere (branches)
 };
 
 // Canonical order used by both calls.

@@ -32,7 +32,7 @@ constexpr const char* kStyle = "fix fdem/biaxial";
 // fix ID group fdem/biaxial stress CID x (stress S | erate R) y (stress S | erate R)
 //     [every N] [gain G] [max_rate R] [integral_time T]
 FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
-    : Fix(lmp, narg, arg), offsets_(lmp, kStyle) {
+    : Fix(lmp, narg, arg), centres_(lmp, kStyle) {
   double gain = 10.0, max_rate = 0.1, integral_time = 0.0;
   bool have_axis[2] = {false, false};
   const auto fail = [&](const std::string& why) {
@@ -152,9 +152,9 @@ void FixFdemBiaxial::change_box(const double scale[2]) {
   const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
   const double len[2] = {domain->xprd, domain->yprd};
   const double len_new[2] = {len[0] * scale[0], len[1] * scale[1]};
-  // Each sphere's offset from its body centre, taken before the centres move; a local
-  // sphere's body may be owned by another rank.
-  offsets_.update(false);
+  // Each sphere's body centre before the centres move (a local sphere's body may be
+  // owned by another rank).
+  centres_.update(false);
 
   // Body centres keep their fractional coordinates; velocities, orientations and image
   // flags are left alone (fix multisphere regenerates the atoms from xcm next step).
@@ -163,17 +163,19 @@ void FixFdemBiaxial::change_box(const double scale[2]) {
     for (int d = 0; d < 2; ++d)
       xcm[b][d] = fdem::affine_map(xcm[b][d], lo[d], len[d], lo[d], len_new[d]);
 
-  // Move each sphere now to where fix multisphere will put it, so that this step's
-  // outputs (stress, dumps, restart files) and the neighbour-list displacement check see
-  // the configuration the next step starts from: its centre x − offset (in the sphere's
-  // periodic frame: the affine map commutes with shifts by a box length) moves with the
-  // body, the offset stays.
+  // Move each sphere now to where fix multisphere will put it, so that this step's outputs
+  // (stress, dumps, restart files) see the configuration the next step starts from. A
+  // sphere sits k box lengths from its body's periodic frame, x = c + R·d + k L (|R·d| is
+  // far below L/2), and stays so in the new box: x' = c' + R·d + k L'.
   double** x = atom->x;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (fms.belongs_to(i) < 0) continue;
-    const Eigen::Vector2d off = offsets_.offset(i);
-    for (int d = 0; d < 2; ++d)
-      x[i][d] = fdem::affine_map(x[i][d] - off[d], lo[d], len[d], lo[d], len_new[d]) + off[d];
+    const Eigen::Vector2d c = centres_.centre(i);
+    for (int d = 0; d < 2; ++d) {
+      const double k = std::nearbyint((x[i][d] - c[d]) / len[d]);
+      x[i][d] += fdem::affine_map(c[d], lo[d], len[d], lo[d], len_new[d]) - c[d] +
+                 k * (len_new[d] - len[d]);
+    }
   }
   domain->boxhi[0] = lo[0] + len_new[0];
   domain->boxhi[1] = lo[1] + len_new[1];

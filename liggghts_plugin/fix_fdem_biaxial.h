@@ -13,7 +13,7 @@ FixStyle(fdem/biaxial, FixFdemBiaxial)
 #include "fix.h"
 
 #include "liggghts_plugin/box_servo.h"
-#include "liggghts_plugin/sphere_offsets.h"
+#include "liggghts_plugin/sphere_body_centres.h"
 
 #include <string>
 
@@ -48,7 +48,7 @@ class FixFdemBiaxial : public Fix {
   bool rates_restored_ = false;
   bigint last_servo_step_ = -1;
   double len0_[2] = {0.0, 0.0};  // box size when the fix was created: strain reference
-  fdem::SphereOffsets offsets_;
+  fdem::SphereBodyCentres centres_;
 };
 
 }  // namespace LAMMPS_NS

@@ -316,7 +316,14 @@ TEST(PluginBiaxial, AffineRemapIsExact) {
   const std::string pk = work_dir("loose_packing");
   fdem::test::DimerLattice loose;
   loose.spacing = 16e-3;  // far apart: no contact during the deformation
-  fdem::test::write_dimer_packing(pk, loose);
+  // Centroids on the lattice points, so the first row and column straddle the periodic
+  // boundaries: their spheres sit a box length away from their body's frame.
+  std::vector<fdem::test::PlacedDimer> grains;
+  for (int j = 0; j < loose.ny; ++j)
+    for (int i = 0; i < loose.nx; ++i)
+      grains.push_back({i * loose.spacing, j * loose.spacing, 0.7 * (i + 3 * j)});
+  fdem::test::write_dimer_packing(pk, loose, loose.nx * loose.spacing, loose.ny * loose.spacing,
+                                  grains);
   const std::string out = work_dir("affine");
   std::filesystem::remove_all(out);
   const std::string script = out + ".in";

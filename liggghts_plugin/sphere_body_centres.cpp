@@ -1,4 +1,4 @@
-#include "liggghts_plugin/sphere_offsets.h"
+#include "liggghts_plugin/sphere_body_centres.h"
 
 #include "liggghts_plugin/body_access.h"
 
@@ -20,8 +20,8 @@ namespace fdem {
 using namespace LAMMPS_NS;
 
 namespace {
-constexpr int kForward = 2;  // offset
-constexpr int kReverse = 3;  // known flag + offset
+constexpr int kForward = 2;  // centre
+constexpr int kReverse = 3;  // known flag + centre
 }  // namespace
 
 // LAMMPS moves per-atom data between neighbour ranks only through a Fix's pack/unpack
@@ -29,22 +29,22 @@ constexpr int kReverse = 3;  // known flag + offset
 // its hooks to comm->forward_comm_fix / reverse_comm_fix. Those use the buffers sized for
 // the registered fixes, which is safe because fix multisphere communicates more values
 // per atom (checked in update()).
-class SphereOffsetComm : public Fix {
+class SphereBodyCentreComm : public Fix {
  public:
-  SphereOffsetComm(LAMMPS* lmp, SphereOffsets* owner)
+  SphereBodyCentreComm(LAMMPS* lmp, SphereBodyCentres* owner)
       : Fix(lmp, 3, const_cast<char**>(kArgs)), owner_(owner) {
     comm_forward = kForward;
     comm_reverse = kReverse;
   }
   int setmask() override { return 0; }
 
-  // Ghost → owner. A copy that knows the offset passes it on; swaps are unpacked in
+  // Ghost → owner. A copy that knows the centre passes it on; swaps are unpacked in
   // reverse order, so a ghost of a ghost always delivers before the ghost relays it.
   int pack_reverse_comm(int n, int first, double* buf) override {
     for (int i = first, m = 0; i < first + n; ++i) {
       buf[m++] = owner_->known_[i];
-      buf[m++] = owner_->offset_[2 * i];
-      buf[m++] = owner_->offset_[2 * i + 1];
+      buf[m++] = owner_->centre_[2 * i];
+      buf[m++] = owner_->centre_[2 * i + 1];
     }
     return kReverse;
   }
@@ -53,38 +53,38 @@ class SphereOffsetComm : public Fix {
       const int j = list[k];
       if (buf[m] == 0.0 || owner_->known_[j]) continue;
       owner_->known_[j] = 1;
-      owner_->offset_[2 * j] = buf[m + 1];
-      owner_->offset_[2 * j + 1] = buf[m + 2];
+      owner_->centre_[2 * j] = buf[m + 1];
+      owner_->centre_[2 * j + 1] = buf[m + 2];
     }
   }
 
-  // Owner → ghosts (the offset of a periodic image is the owner's).
+  // Owner → ghosts (a periodic image has the same body, so the same centre).
   int pack_comm(int n, int* list, double* buf, int, int*) override {
     for (int k = 0, m = 0; k < n; ++k) {
-      buf[m++] = owner_->offset_[2 * list[k]];
-      buf[m++] = owner_->offset_[2 * list[k] + 1];
+      buf[m++] = owner_->centre_[2 * list[k]];
+      buf[m++] = owner_->centre_[2 * list[k] + 1];
     }
     return kForward;
   }
   void unpack_comm(int n, int first, double* buf) override {
     for (int i = first, m = 0; i < first + n; ++i) {
-      owner_->offset_[2 * i] = buf[m++];
-      owner_->offset_[2 * i + 1] = buf[m++];
+      owner_->centre_[2 * i] = buf[m++];
+      owner_->centre_[2 * i + 1] = buf[m++];
       owner_->known_[i] = 1;
     }
   }
 
  private:
-  static constexpr const char* kArgs[3] = {"fdem_sphere_offsets", "all", "fdem/sphere_offsets"};
-  SphereOffsets* owner_;
+  static constexpr const char* kArgs[3] = {"fdem_sphere_body_centres", "all", "fdem/sphere_body_centres"};
+  SphereBodyCentres* owner_;
 };
 
-SphereOffsets::SphereOffsets(LAMMPS* lmp, const char* caller)
-    : lmp_(lmp), caller_(caller), comm_(std::make_unique<SphereOffsetComm>(lmp, this)) {}
+SphereBodyCentres::SphereBodyCentres(LAMMPS* lmp, const char* caller)
+    : lmp_(lmp), caller_(caller), comm_(std::make_unique<SphereBodyCentreComm>(lmp, this)) {}
 
-SphereOffsets::~SphereOffsets() = default;
+SphereBodyCentres::~SphereBodyCentres() = default;
 
-void SphereOffsets::update(bool with_ghosts) {
+void SphereBodyCentres::update(bool with_ghosts) {
   FixMultisphere& fms = find_fix_multisphere(lmp_, caller_);
   if (fms.comm_forward < kForward || fms.comm_reverse < kReverse)
     lmp_->error->all(FLERR, fmt::format("{}: fix multisphere communicates fewer values per "
@@ -94,16 +94,14 @@ void SphereOffsets::update(bool with_ghosts) {
   double** xcm = ms.extract_double_vector("xcm");
   double** x = lmp_->atom->x;
   const int nlocal = lmp_->atom->nlocal, nall = nlocal + lmp_->atom->nghost;
-  offset_.assign(2 * nall, 0.0);
+  centre_.assign(2 * nall, 0.0);
   known_.assign(nall, 0);
   for (int i = 0; i < nall; ++i) {
     const int tag = fms.belongs_to(i);
     const int b = tag >= 0 ? ms.map(tag) : -1;
     if (b < 0 || b >= ms.n_body()) continue;
-    double d[3] = {x[i][0] - xcm[b][0], x[i][1] - xcm[b][1], 0.0};
-    lmp_->domain->minimum_image(d);
-    offset_[2 * i] = d[0];
-    offset_[2 * i + 1] = d[1];
+    centre_[2 * i] = xcm[b][0];
+    centre_[2 * i + 1] = xcm[b][1];
     known_[i] = 1;
   }
   lmp_->comm->reverse_comm_fix(comm_.get());
