@@ -27,6 +27,7 @@ add_library(fdem_styles STATIC
   fix_fdem_damping.cpp
   fix_fdem_csv.cpp
   compute_fdem_stress.cpp
+  compute_fdem_stress_virial.cpp
   compute_fdem_dtcrit.cpp
   compute_fdem_micro.cpp
   fix_fdem_rotation.cpp

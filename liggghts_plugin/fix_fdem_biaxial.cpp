@@ -3,6 +3,7 @@
 
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/compute_fdem_stress.h"
+#include "liggghts_plugin/compute_fdem_stress_virial.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -80,7 +81,8 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
     }
   }
   if (!have_axis[0] || !have_axis[1]) fail("both 'x' and 'y' must be given");
-  if (stress_id_.empty()) fail("'stress CID' (a compute fdem/stress) is required");
+  if (stress_id_.empty())
+    fail("'stress CID' (a compute fdem/stress or fdem/stress/virial) is required");
   if (!(gain > 0.0) || !(max_rate > 0.0)) fail("gain and max_rate must be > 0");
   for (Axis& a : axis_) {
     a.settings.gain = gain;
@@ -102,8 +104,9 @@ int FixFdemBiaxial::setmask() { return END_OF_STEP; }
 
 void FixFdemBiaxial::init() {
   stress_ = modify->find_compute_id(stress_id_.c_str());
-  if (!stress_ || std::strcmp(stress_->style, "fdem/stress") != 0)
-    error->all(FLERR, fmt::format("{}: '{}' is not a compute fdem/stress", kStyle,
+  if (!stress_ || (std::strcmp(stress_->style, "fdem/stress") != 0 &&
+                   std::strcmp(stress_->style, "fdem/stress/virial") != 0))
+    error->all(FLERR, fmt::format("{}: '{}' is not a compute fdem/stress or fdem/stress/virial", kStyle,
                                   stress_id_).c_str());
   if (domain->triclinic || !domain->xperiodic || !domain->yperiodic)
     error->all(FLERR, fmt::format("{}: needs an orthogonal box periodic in x and y",
@@ -118,15 +121,28 @@ void FixFdemBiaxial::init() {
 
 void FixFdemBiaxial::setup(int) {
   // A restarted run continues with the rates the original run was using, so that the
-  // result does not depend on where it was interrupted.
-  if (!rates_restored_) measure_and_servo();
+  // result does not depend on where it was interrupted. compute fdem/stress/virial can
+  // only be read on steps for which the pair virial was requested beforehand: the first
+  // evaluation then waits for the next servo step.
+  const bool readable = !stress_->pressflag || update->vflag_global == update->ntimestep;
+  if (!rates_restored_ && readable) measure_and_servo();
+  else schedule_next_measurement();
   rates_restored_ = false;
+}
+
+// Servo steps are the multiples of `every`; the stress compute must know them in advance
+// (Modify::addstep_compute would skip a compute not invoked on this step).
+void FixFdemBiaxial::schedule_next_measurement() {
+  stress_->addstep((update->ntimestep / every_ + 1) * every_);
 }
 
 void FixFdemBiaxial::measure_and_servo() {
   modify->clearstep_compute();
   stress_->compute_vector();
-  modify->addstep_compute(update->ntimestep + every_);
+  schedule_next_measurement();
+  // Both computes put σxx, σyy first.
+  static_assert(ComputeFdemStress::SXX == ComputeFdemStressVirial::SXX &&
+                ComputeFdemStress::SYY == ComputeFdemStressVirial::SYY);
   axis_[0].sigma = stress_->vector[ComputeFdemStress::SXX - 1];
   axis_[1].sigma = stress_->vector[ComputeFdemStress::SYY - 1];
   const bigint since = last_servo_step_ < 0 ? 0 : update->ntimestep - last_servo_step_;
@@ -135,15 +151,16 @@ void FixFdemBiaxial::measure_and_servo() {
     if (a.stress_controlled) a.rate = a.servo.update(a.sigma, since * update->dt);
 }
 
-// The box moves first and the stress is measured on the moved state, so every output of
-// step n (CSV rows, restart files) describes one and the same configuration, and a run
-// resumed from the restart of step n measures exactly what the original run measured.
+// The stress is measured before the box moves, on the state whose contact forces this
+// step computed (positions, centres and forces of one configuration), and the new rate
+// moves the box at once. A run resumed from the restart of step n continues with the
+// rates the original run had after step n, so it measures what the original measured.
 void FixFdemBiaxial::end_of_step() {
   const fdem::ScopedStyleTime timer(kStyle);
+  if (update->ntimestep % every_ == 0) measure_and_servo();
   const double dt = update->dt;
   const double scale[2] = {1.0 + axis_[0].rate * dt, 1.0 + axis_[1].rate * dt};
   change_box(scale);
-  if (update->ntimestep % every_ == 0) measure_and_servo();
 }
 
 void FixFdemBiaxial::change_box(const double scale[2]) {

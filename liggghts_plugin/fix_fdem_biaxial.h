@@ -39,6 +39,7 @@ class FixFdemBiaxial : public Fix {
     double sigma = 0.0;  // last measured stress on this axis (Pa)
   };
   void measure_and_servo();
+  void schedule_next_measurement();
   void change_box(const double scale[2]);
 
   Axis axis_[2];

@@ -16,6 +16,7 @@
 #include "liggghts_plugin/compute_fdem_dtcrit.h"
 #include "liggghts_plugin/compute_fdem_micro.h"
 #include "liggghts_plugin/compute_fdem_stress.h"
+#include "liggghts_plugin/compute_fdem_stress_virial.h"
 #include "liggghts_plugin/fdem_insert.h"
 #include "liggghts_plugin/fix_fdem_biaxial.h"
 #include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
@@ -104,6 +105,7 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #include "liggghts_plugin/compute_fdem_dtcrit.h"
 #include "liggghts_plugin/compute_fdem_micro.h"
 #include "liggghts_plugin/compute_fdem_stress.h"
+#include "liggghts_plugin/compute_fdem_stress_virial.h"
 #undef ComputeStyle
 #undef COMPUTE_CLASS
 

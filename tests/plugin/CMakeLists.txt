@@ -23,7 +23,7 @@ if(TARGET liggghts_fdem)
   # a time. PluginMain produces the consolidated sample and restart files the others use.
   set(cases PluginMain.ConsolidateAndShear PluginShear.FrictionlessShearIsMuchWeaker
       PluginShear.SameCurveOnOneAndTwoRanks PluginRestart.ResumedShearContinuesTheCurve
-      PluginStress.EqualsOfflineReductionOfStockContactDump
+      PluginStress.EqualsOfflineReductionOfStockContactDump PluginStress.VirialFormEqualsContactSum
       PluginInsert.ExactPositionsOnOneRank PluginInsert.ExactPositionsOnTwoRanks
       PluginInsert.MalformedFileNamesFileAndLine PluginBiaxial.AffineRemapIsExact
       PluginMultisphere.BodyMigratingAtPeriodicCornerKeepsItsSpheres)
@@ -34,6 +34,6 @@ if(TARGET liggghts_fdem)
   set_tests_properties(PluginMain.ConsolidateAndShear PROPERTIES FIXTURES_SETUP plugin_main)
   set_tests_properties(PluginShear.FrictionlessShearIsMuchWeaker
       PluginShear.SameCurveOnOneAndTwoRanks PluginRestart.ResumedShearContinuesTheCurve
-      PluginStress.EqualsOfflineReductionOfStockContactDump
+      PluginStress.EqualsOfflineReductionOfStockContactDump PluginStress.VirialFormEqualsContactSum
       PROPERTIES FIXTURES_REQUIRED plugin_main)
 endif()

@@ -289,6 +289,51 @@ write_dump all custom ${out}/atoms.dump id x y z vx vy vz modify format "%d %.17
   EXPECT_NE(r.output.find("fdem: critical time step"), std::string::npos);
 }
 
+// compute fdem/stress/virial (pair virial minus the per-body correction) is the same
+// Love–Weber stress as compute fdem/stress (sum over the gathered contacts): equal in the
+// state read from a restart, on 1 and 2 ranks. During the run they differ by the contact
+// dashpot: the pair virial has the forces as applied (half-step velocities), the gather
+// recomputes them with the end-of-step velocities.
+TEST(PluginStress, VirialFormEqualsContactSum) {
+  const std::string out = work_dir("stress_virial");
+  std::filesystem::create_directories(out);
+  const std::string script = out + "/in.virial";
+  fdem::test::write_file(script, R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+newton off
+atom_modify map array
+read_restart ${resume}
+include ${scripts}/in.fdem_contact_model
+timestep ${dt}
+compute full all fdem/stress thickness ${thickness}
+compute fast all fdem/stress/virial thickness ${thickness}
+thermo_style custom step c_full[1] c_fast[1] c_full[2] c_fast[2]
+thermo_modify format float %.15g
+thermo 50
+run 200
+)");
+  for (int np : {1, 2}) {
+    const auto r = run_driver(script,
+                              {{"resume", main_dir() + "/consolidated.restart"},
+                               {"dt", main_dt()}, {"out", out}},
+                              np, out + "/log");
+    expect_ok(r);
+    const std::string num = "\\s+([-+0-9.eE]+)";
+    const std::regex row("\\n\\s*(\\d+)" + num + num + num + num + "(?=\\s*\\n)");
+    int rows = 0;
+    for (auto it = std::sregex_iterator(r.output.begin(), r.output.end(), row);
+         it != std::sregex_iterator(); ++it, ++rows) {
+      const double sxx = std::stod((*it)[2]), fxx = std::stod((*it)[3]);
+      const double syy = std::stod((*it)[4]), fyy = std::stod((*it)[5]);
+      const double tol = rows == 0 ? 1e-10 : 1e-3;  // first row: the restart's state
+      EXPECT_NEAR(fxx, sxx, tol * sxx) << "np " << np << " row " << rows;
+      EXPECT_NEAR(fyy, syy, tol * syy) << "np " << np << " row " << rows;
+      EXPECT_GT(sxx, 0.5 * kPressure);
+    }
+    EXPECT_EQ(rows, 5) << r.output;
+  }
+}
+
 TEST(PluginInsert, ExactPositionsOnOneRank) { check_insertion(1); }
 TEST(PluginInsert, ExactPositionsOnTwoRanks) { check_insertion(2); }
 
