@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -80,15 +81,20 @@ void ComputeFdemStressVirial::compute_vector() {
   double** f = atom->f;
   const double* w = force->pair->virial;  // this rank's share: xx, yy, zz, xy, xz, yz
   double local[2] = {w[0], w[1]};
-  const int nall = atom->nlocal + atom->nghost;
+  const int nall = atom->nlocal + atom->nghost, nbody = ms.n_body();
+  const double len[2] = {domain->xprd, domain->yprd};
+  const double inv_len[2] = {1.0 / len[0], 1.0 / len[1]};
+  const tagint* tag = atom->tag;
   for (int i = 0; i < nall; ++i) {
-    const int tag = fms.belongs_to(i);
-    const int b = tag >= 0 ? ms.map(tag) : -1;
-    if (b < 0 || b >= ms.n_body() || !domain->is_owned_or_first_ghost(i)) continue;
-    double off[3] = {x[i][0] - xcm[b][0], x[i][1] - xcm[b][1], 0.0};
-    domain->minimum_image(off);
-    local[0] -= f[i][0] * off[0];
-    local[1] -= f[i][1] * off[1];
+    const int body = fms.belongs_to(i);
+    const int b = body >= 0 ? ms.map(body) : -1;
+    // Each sphere once: in its local atom or first ghost (Domain::is_owned_or_first_ghost).
+    if (b < 0 || b >= nbody || atom->map(tag[i]) != i) continue;
+    for (int d = 0; d < 2; ++d) {
+      double off = x[i][d] - xcm[b][d];
+      off -= len[d] * std::nearbyint(off * inv_len[d]);  // minimum image
+      local[d] -= f[i][d] * off;
+    }
   }
   double global[2];
   MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);

@@ -184,14 +184,17 @@ void FixFdemBiaxial::change_box(const double scale[2]) {
   // (stress, dumps, restart files) see the configuration the next step starts from. A
   // sphere sits k box lengths from its body's periodic frame, x = c + R·d + k L (|R·d| is
   // far below L/2), and stays so in the new box: x' = c' + R·d + k L'.
+  // Per axis: the centre moves by (c − lo)(s − 1), s = L'/L (fdem::affine_map).
   double** x = atom->x;
+  const double stretch[2] = {scale[0] - 1.0, scale[1] - 1.0};
+  const double inv_len[2] = {1.0 / len[0], 1.0 / len[1]};
+  const double dlen[2] = {len_new[0] - len[0], len_new[1] - len[1]};
   for (int i = 0; i < atom->nlocal; ++i) {
     if (fms.belongs_to(i) < 0) continue;
     const Eigen::Vector2d c = centres_.centre(i);
     for (int d = 0; d < 2; ++d) {
-      const double k = std::nearbyint((x[i][d] - c[d]) / len[d]);
-      x[i][d] += fdem::affine_map(c[d], lo[d], len[d], lo[d], len_new[d]) - c[d] +
-                 k * (len_new[d] - len[d]);
+      const double k = std::nearbyint((x[i][d] - c[d]) * inv_len[d]);
+      x[i][d] += (c[d] - lo[d]) * stretch[d] + k * dlen[d];
     }
   }
   domain->boxhi[0] = lo[0] + len_new[0];

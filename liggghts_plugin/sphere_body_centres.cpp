@@ -104,7 +104,9 @@ void SphereBodyCentres::update(bool with_ghosts) {
     centre_[2 * i + 1] = xcm[b][1];
     known_[i] = 1;
   }
-  lmp_->comm->reverse_comm_fix(comm_.get());
+  // On one rank every body is local, so every copy is labelled already.
+  const bool one_rank = lmp_->comm->nprocs == 1;
+  if (!one_rank) lmp_->comm->reverse_comm_fix(comm_.get());
   for (int i = 0; i < nlocal; ++i) {
     const int tag = fms.belongs_to(i);
     if (tag >= 0 && !known_[i])
@@ -116,7 +118,7 @@ void SphereBodyCentres::update(bool with_ghosts) {
                                           lmp_->domain->boxlo[1], lmp_->domain->boxhi[1])
                                   .c_str());
   }
-  if (with_ghosts) lmp_->comm->forward_comm_fix(comm_.get());
+  if (with_ghosts && !one_rank) lmp_->comm->forward_comm_fix(comm_.get());
 }
 
 }  // namespace fdem
