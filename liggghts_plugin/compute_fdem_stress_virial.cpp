@@ -8,7 +8,6 @@
 #include "error.h"
 #include "fix_multisphere.h"
 #include "force.h"
-#include "modify.h"
 #include "multisphere.h"
 #include "pair.h"
 #include "update.h"

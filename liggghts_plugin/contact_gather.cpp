@@ -1,9 +1,6 @@
 #include "liggghts_plugin/contact_gather.h"
 
 #include "liggghts_plugin/allgather_doubles.h"
-
-#include <fmt/format.h>
-
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/sphere_body_centres.h"
 

@@ -28,6 +28,9 @@ using namespace FixConst;
 
 namespace {
 constexpr const char* kStyle = "fix fdem/biaxial";
+// The servo reads σxx, σyy from either compute at the same positions.
+static_assert(int{ComputeFdemStress::SXX} == int{ComputeFdemStressVirial::SXX} &&
+              int{ComputeFdemStress::SYY} == int{ComputeFdemStressVirial::SYY});
 }
 
 // fix ID group fdem/biaxial stress CID x (stress S | erate R) y (stress S | erate R)
@@ -140,9 +143,6 @@ void FixFdemBiaxial::measure_and_servo() {
   modify->clearstep_compute();
   stress_->compute_vector();
   schedule_next_measurement();
-  // Both computes put σxx, σyy first.
-  static_assert(ComputeFdemStress::SXX == ComputeFdemStressVirial::SXX &&
-                ComputeFdemStress::SYY == ComputeFdemStressVirial::SYY);
   axis_[0].sigma = stress_->vector[ComputeFdemStress::SXX - 1];
   axis_[1].sigma = stress_->vector[ComputeFdemStress::SYY - 1];
   const bigint since = last_servo_step_ < 0 ? 0 : update->ntimestep - last_servo_step_;
@@ -164,8 +164,8 @@ void FixFdemBiaxial::end_of_step() {
 }
 
 void FixFdemBiaxial::change_box(const double scale[2]) {
-  Multisphere& ms = fdem::find_fix_multisphere(lmp, kStyle).data();
   FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
+  Multisphere& ms = fms.data();
   const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
   const double len[2] = {domain->xprd, domain->yprd};
   const double len_new[2] = {len[0] * scale[0], len[1] * scale[1]};
@@ -184,7 +184,7 @@ void FixFdemBiaxial::change_box(const double scale[2]) {
   // (stress, dumps, restart files) see the configuration the next step starts from. A
   // sphere sits k box lengths from its body's periodic frame, x = c + R·d + k L (|R·d| is
   // far below L/2), and stays so in the new box: x' = c' + R·d + k L'.
-  // Per axis: the centre moves by (c − lo)(s − 1), s = L'/L (fdem::affine_map).
+  // Per axis the centre moves by (c − lo)(s − 1), s = L'/L (as fdem::affine_map).
   double** x = atom->x;
   const double stretch[2] = {scale[0] - 1.0, scale[1] - 1.0};
   const double inv_len[2] = {1.0 / len[0], 1.0 / len[1]};

@@ -12,9 +12,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <string>
-
 namespace fdem {
 
 using namespace LAMMPS_NS;

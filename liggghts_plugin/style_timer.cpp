@@ -2,6 +2,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fdem {
@@ -13,13 +14,29 @@ struct OpenScope {
   double since;  // start of the part not yet booked
 };
 
-// LAMMPS runs styles on one thread per rank: plain statics suffice.
+// LAMMPS runs styles on one thread per rank: plain statics suffice. The hooks run every
+// step, so they book by the style's string constant (a handful of entries, searched
+// linearly) and allocate nothing once every style has been seen.
 std::vector<OpenScope>& open_scopes() {
   static std::vector<OpenScope> scopes;
   return scopes;
 }
-std::map<std::string, double>& totals() {
-  static std::map<std::string, double> t;
+std::vector<std::pair<const char*, double>>& booked() {
+  static std::vector<std::pair<const char*, double>> b;
+  return b;
+}
+void book(const char* style, double seconds) {
+  for (auto& [name, t] : booked())
+    if (name == style) {
+      t += seconds;
+      return;
+    }
+  booked().emplace_back(style, seconds);
+}
+// Totals by style name, for the report.
+std::map<std::string, double> totals() {
+  std::map<std::string, double> t;
+  for (const auto& [name, seconds] : booked()) t[name] += seconds;
   return t;
 }
 
@@ -28,14 +45,14 @@ std::map<std::string, double>& totals() {
 ScopedStyleTime::ScopedStyleTime(const char* style) {
   const double now = MPI_Wtime();
   auto& scopes = open_scopes();
-  if (!scopes.empty()) totals()[scopes.back().style] += now - scopes.back().since;
+  if (!scopes.empty()) book(scopes.back().style, now - scopes.back().since);
   scopes.push_back({style, now});
 }
 
 ScopedStyleTime::~ScopedStyleTime() {
   const double now = MPI_Wtime();
   auto& scopes = open_scopes();
-  totals()[scopes.back().style] += now - scopes.back().since;
+  book(scopes.back().style, now - scopes.back().since);
   scopes.pop_back();
   if (!scopes.empty()) scopes.back().since = now;
 }
@@ -45,9 +62,10 @@ void report_style_times(MPI_Comm world, std::FILE* out) {
   MPI_Comm_rank(world, &me);
   MPI_Comm_size(world, &nprocs);
   // Ranks may have timed different sets of styles: agree on rank 0's names plus a total.
+  const std::map<std::string, double> mine_by_name = totals();
   std::string names;
   if (me == 0)
-    for (const auto& [name, t] : totals()) names += name + '\n';
+    for (const auto& [name, t] : mine_by_name) names += name + '\n';
   int len = static_cast<int>(names.size());
   MPI_Bcast(&len, 1, MPI_INT, 0, world);
   names.resize(len);
@@ -59,8 +77,11 @@ void report_style_times(MPI_Comm world, std::FILE* out) {
   }
   std::vector<double> mine;
   double total = 0.0;
-  for (const auto& [name, t] : totals()) total += t;
-  for (const std::string& name : list) mine.push_back(totals().count(name) ? totals()[name] : 0.0);
+  for (const auto& [name, t] : mine_by_name) total += t;
+  for (const std::string& name : list) {
+    const auto it = mine_by_name.find(name);
+    mine.push_back(it == mine_by_name.end() ? 0.0 : it->second);
+  }
   mine.push_back(total);
   std::vector<double> max(mine.size()), sum(mine.size());
   MPI_Reduce(mine.data(), max.data(), static_cast<int>(mine.size()), MPI_DOUBLE, MPI_MAX, 0, world);
