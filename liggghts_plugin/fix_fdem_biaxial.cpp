@@ -6,6 +6,7 @@
 #include "liggghts_plugin/compute_fdem_stress_virial.h"
 
 #include "atom.h"
+#include "atom_vec.h"
 #include "comm.h"
 #include "compute.h"
 #include "domain.h"
@@ -103,7 +104,7 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
   extvector = 0;
 }
 
-int FixFdemBiaxial::setmask() { return END_OF_STEP; }
+int FixFdemBiaxial::setmask() { return POST_INTEGRATE | POST_FORCE | END_OF_STEP; }
 
 void FixFdemBiaxial::init() {
   stress_ = modify->find_compute_id(stress_id_.c_str());
@@ -115,6 +116,17 @@ void FixFdemBiaxial::init() {
     error->all(FLERR, fmt::format("{}: needs an orthogonal box periodic in x and y",
                                   kStyle).c_str());
   fdem::find_fix_multisphere(lmp, kStyle);
+  if (modify->n_fixes_style("fdem/biaxial") > 1)
+    error->all(FLERR, fmt::format("{}: only one fix fdem/biaxial may control the box",
+                                  kStyle).c_str());
+  // Ghost images across a periodic boundary must move with the box: velocity communication
+  // and the pbc wrap add the box-length rate h_rate to an image's velocity when
+  // deform_vremap is set (as for LAMMPS's `fix deform ... remap v`). Domain::init clears the
+  // flag every run and AtomVec keeps a copy, so both are set again here, after them.
+  domain->deform_vremap = 1;
+  domain->deform_groupbit = groupbit;
+  atom->avec->init();
+  set_box_velocity(false);
   // Long shears on several ranks lose bodies to a fix multisphere bug without it.
   if (comm->nprocs > 1 && modify->n_fixes_style("fdem/corner_ghost_reset") == 0)
     error->all(FLERR, fmt::format("{} on more than one MPI rank needs 'fix ID all "
@@ -131,6 +143,16 @@ void FixFdemBiaxial::setup(int) {
   if (!rates_restored_ && readable) measure_and_servo();
   else schedule_next_measurement();
   rates_restored_ = false;
+  // Setup has re-sorted and exchanged the atoms: the streaming velocities of the first
+  // step come from the current centres and rates (the last box move of the previous run,
+  // or of the run a restart file ends, differs from them by O(rate·dt) relative). Before
+  // the fix has ever moved the box there was no such move.
+  centres_.update(false);
+  streaming_velocities();
+  if (!box_moved_) {
+    std::fill(stream_.begin(), stream_.end(), 0.0);
+    box_rate_[0] = box_rate_[1] = 0.0;
+  }
 }
 
 // Servo steps are the multiples of `every`; the stress compute must know them in advance
@@ -163,6 +185,70 @@ void FixFdemBiaxial::end_of_step() {
   change_box(scale);
 }
 
+// The homogeneous velocity field of the box motion, u(c) = rate ⊙ (c − lo), at each local
+// sphere's body centre c, taken in the periodic image nearest the sphere: a sphere sits
+// k box lengths from its body's frame, x = c + R·d + k L (|R·d| is far below L/2), so its
+// streaming velocity is rate ⊙ (c + k L − lo). An image of the sphere one box length away
+// then streams with u + rate·L = u + h_rate, which is what deform_vremap gives it. The
+// body moves rigidly, so every sphere of it streams with the field at the body centre
+// (not at the sphere): the remap moves centres affinely and spheres rigidly with them.
+// Needs centres_ up to date.
+void FixFdemBiaxial::streaming_velocities() {
+  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
+  const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
+  const double len[2] = {domain->xprd, domain->yprd};
+  const double inv_len[2] = {1.0 / len[0], 1.0 / len[1]};
+  const double rate[2] = {axis_[0].rate, axis_[1].rate};
+  double** x = atom->x;
+  stream_.assign(2 * static_cast<std::size_t>(atom->nlocal), 0.0);
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (fms.belongs_to(i) < 0) continue;
+    const Eigen::Vector2d c = centres_.centre(i);
+    for (int d = 0; d < 2; ++d) {
+      const double k = std::nearbyint((x[i][d] - c[d]) * inv_len[d]);
+      stream_[2 * i + d] = rate[d] * (c[d] + k * len[d] - lo[d]);
+    }
+  }
+  box_rate_[0] = rate[0] * len[0];
+  box_rate_[1] = rate[1] * len[1];
+  stream_step_ = update->ntimestep;
+}
+
+// The contact forces of a step see the relative velocity of the two spheres. The affine
+// remap at the end of the previous step moved every sphere by stream_·dt without touching
+// its velocity, so that motion is added here to the velocities fix multisphere has just
+// set from the (peculiar) body velocities, for the force computation only: the tangential
+// springs and the dashpots then see the whole relative motion, ε̇·(c_q − c_p) included,
+// and periodic images get the box rate. Fix multisphere's final_integrate sets the sphere
+// velocities from the bodies again, so body velocities stay peculiar.
+void FixFdemBiaxial::post_integrate() {
+  const fdem::ScopedStyleTime timer(kStyle);
+  if (stream_step_ != update->ntimestep - 1 ||
+      stream_.size() != 2 * static_cast<std::size_t>(atom->nlocal))
+    error->one(FLERR, fmt::format("{}: streaming velocities of step {} missing at step {} "
+                                  "({} values for {} local atoms)", kStyle, stream_step_,
+                                  update->ntimestep, stream_.size(), atom->nlocal).c_str());
+  double** v = atom->v;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    v[i][0] += stream_[2 * i];
+    v[i][1] += stream_[2 * i + 1];
+  }
+  set_box_velocity(true);
+}
+
+// Images get the box rate only while this step's contact forces are computed: at any
+// other time (fix multisphere's own communication, contact gathers of the computes,
+// output) sphere velocities are the bodies' peculiar ones, and so must their images' be.
+void FixFdemBiaxial::post_force(int) { set_box_velocity(false); }
+
+void FixFdemBiaxial::set_box_velocity(bool on) {
+  for (double& h : domain->h_rate) h = 0.0;
+  if (on) {
+    domain->h_rate[0] = box_rate_[0];
+    domain->h_rate[1] = box_rate_[1];
+  }
+}
+
 void FixFdemBiaxial::change_box(const double scale[2]) {
   FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
   Multisphere& ms = fms.data();
@@ -170,8 +256,9 @@ void FixFdemBiaxial::change_box(const double scale[2]) {
   const double len[2] = {domain->xprd, domain->yprd};
   const double len_new[2] = {len[0] * scale[0], len[1] * scale[1]};
   // Each sphere's body centre before the centres move (a local sphere's body may be
-  // owned by another rank).
+  // owned by another rank), and from it the motion the remap gives every sphere.
   centres_.update(false);
+  streaming_velocities();
 
   // Body centres keep their fractional coordinates; velocities, orientations and image
   // flags are left alone (fix multisphere regenerates the atoms from xcm next step).
@@ -181,22 +268,16 @@ void FixFdemBiaxial::change_box(const double scale[2]) {
       xcm[b][d] = fdem::affine_map(xcm[b][d], lo[d], len[d], lo[d], len_new[d]);
 
   // Move each sphere now to where fix multisphere will put it, so that this step's outputs
-  // (stress, dumps, restart files) see the configuration the next step starts from. A
-  // sphere sits k box lengths from its body's periodic frame, x = c + R·d + k L (|R·d| is
-  // far below L/2), and stays so in the new box: x' = c' + R·d + k L'.
-  // Per axis the centre moves by (c − lo)(s − 1), s = L'/L (as fdem::affine_map).
+  // (stress, dumps, restart files) see the configuration the next step starts from: it
+  // keeps its offset from its body, x' = c' + R·d + k L', i.e. it moves by
+  // (c + k L − lo)(s − 1) = stream_·dt with s − 1 = rate·dt.
   double** x = atom->x;
-  const double stretch[2] = {scale[0] - 1.0, scale[1] - 1.0};
-  const double inv_len[2] = {1.0 / len[0], 1.0 / len[1]};
-  const double dlen[2] = {len_new[0] - len[0], len_new[1] - len[1]};
+  const double dt = update->dt;
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (fms.belongs_to(i) < 0) continue;
-    const Eigen::Vector2d c = centres_.centre(i);
-    for (int d = 0; d < 2; ++d) {
-      const double k = std::nearbyint((x[i][d] - c[d]) * inv_len[d]);
-      x[i][d] += (c[d] - lo[d]) * stretch[d] + k * dlen[d];
-    }
+    x[i][0] += stream_[2 * i] * dt;
+    x[i][1] += stream_[2 * i + 1] * dt;
   }
+  box_moved_ = true;
   domain->boxhi[0] = lo[0] + len_new[0];
   domain->boxhi[1] = lo[1] + len_new[1];
   domain->set_global_box();
@@ -258,4 +339,5 @@ void FixFdemBiaxial::restart(char* buf) {
   if (comm->me == 0 && screen)
     fprintf(screen, "%s %s: restored servo state, time and time step %.17g s\n", kStyle, id, data[9]);
   rates_restored_ = true;
+  box_moved_ = true;
 }

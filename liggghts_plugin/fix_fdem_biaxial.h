@@ -16,6 +16,7 @@ FixStyle(fdem/biaxial, FixFdemBiaxial)
 #include "liggghts_plugin/sphere_body_centres.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -25,6 +26,8 @@ class FixFdemBiaxial : public Fix {
   int setmask() override;
   void init() override;
   void setup(int vflag) override;
+  void post_integrate() override;
+  void post_force(int vflag) override;
   void end_of_step() override;
   double compute_vector(int i) override;
   void write_restart(FILE* fp) override;
@@ -41,6 +44,8 @@ class FixFdemBiaxial : public Fix {
   void measure_and_servo();
   void schedule_next_measurement();
   void change_box(const double scale[2]);
+  void streaming_velocities();
+  void set_box_velocity(bool on);
 
   Axis axis_[2];
   std::string stress_id_;
@@ -50,6 +55,12 @@ class FixFdemBiaxial : public Fix {
   bigint last_servo_step_ = -1;
   double len0_[2] = {0.0, 0.0};  // box size when the fix was created: strain reference
   fdem::SphereBodyCentres centres_;
+  // Velocity of each local sphere in the box's homogeneous field (2 per atom, m/s), from
+  // the box move of step stream_step_, and the rates of the box lengths (m/s).
+  std::vector<double> stream_;
+  bigint stream_step_ = -1;
+  bool box_moved_ = false;  // by this fix, or by the run its restart data comes from
+  double box_rate_[2] = {0.0, 0.0};
 };
 
 }  // namespace LAMMPS_NS

@@ -55,6 +55,28 @@ void write_dimer_packing(const std::string& dir, const DimerLattice& L, double l
   if (!grains || !circles) throw std::runtime_error("write_dimer_packing: cannot write " + dir);
 }
 
+void write_disc_packing(const std::string& dir, double lx, double ly,
+                        const std::vector<PlacedDisc>& discs, double thickness, double density) {
+  std::filesystem::create_directories(dir);
+  std::ofstream grains(dir + "/grains.csv"), circles(dir + "/circles.csv");
+  grains.precision(17);
+  circles.precision(17);
+  grains << "id,x,y,theta,r0,area,mass,inertia\n";
+  circles << "id,x,y,r\n";
+  for (std::size_t id = 0; id < discs.size(); ++id) {
+    const PlacedDisc& d = discs[id];
+    const double area = M_PI * d.r * d.r, mass = area * thickness * density;
+    grains << id << ',' << d.x << ',' << d.y << ",0," << d.r << ',' << area << ',' << mass << ','
+           << 0.5 * mass * d.r * d.r << '\n';
+    circles << id << ',' << d.x << ',' << d.y << ',' << d.r << '\n';
+  }
+  nlohmann::json meta = {{"Lx", lx}, {"Ly", ly}, {"thickness", thickness},
+                         {"density", density}, {"n_grains", discs.size()},
+                         {"generator", "tests/plugin discs"}};
+  std::ofstream(dir + "/packing.json") << meta.dump(2) << '\n';
+  if (!grains || !circles) throw std::runtime_error("write_disc_packing: cannot write " + dir);
+}
+
 int write_dimer_packing(const std::string& dir, const DimerLattice& L) {
   std::mt19937_64 rng(L.seed);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);

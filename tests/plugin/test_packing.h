@@ -29,4 +29,14 @@ struct PlacedDimer {
 void write_dimer_packing(const std::string& dir, const DimerLattice& shape, double lx,
                          double ly, const std::vector<PlacedDimer>& grains);
 
+// Discs (one circle per grain, mass π r² t ρ, polar inertia m r²/2) at given centres, in
+// an Lx × Ly cell: for runs whose answer is known analytically (two-grain contacts,
+// collisions, lattices).
+struct PlacedDisc {
+  double x = 0.0, y = 0.0, r = 0.0;
+};
+void write_disc_packing(const std::string& dir, double lx, double ly,
+                        const std::vector<PlacedDisc>& discs, double thickness = 1.0,
+                        double density = 2650.0);
+
 }  // namespace fdem::test

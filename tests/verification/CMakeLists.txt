@@ -1,0 +1,19 @@
+# Verification of the DEM physics against answers known in advance (CTest label
+# "verification"): small liggghts_fdem runs on packings the tests write themselves, each
+# compared with an analytic result. One test source per physical question.
+if(TARGET liggghts_fdem)
+  set(verification_sources
+      test_affine_kinematics.cpp)
+  add_executable(test_verification ${verification_sources}
+                 ${PROJECT_SOURCE_DIR}/tests/plugin/run_helpers.cpp)
+  target_include_directories(test_verification PRIVATE ${PROJECT_SOURCE_DIR}/tests/plugin)
+  target_link_libraries(test_verification PRIVATE fdem_test_packing fdem_core GTest::gtest_main)
+  target_compile_definitions(test_verification PRIVATE
+    FDEM_DRIVER="$<TARGET_FILE:liggghts_fdem>"
+    FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FDEM_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/verification_runs")
+  add_dependencies(test_verification liggghts_fdem)
+  # Each case is a LIGGGHTS run of a few seconds: one at a time, as the plugin runs.
+  gtest_discover_tests(test_verification PROPERTIES LABELS "verification;long" RUN_SERIAL TRUE
+                       TIMEOUT 600)
+endif()
