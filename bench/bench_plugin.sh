@@ -7,8 +7,11 @@
 # (their own wall time, FDEM_STYLE_TIMES, largest rank, over the loop time; target < 10 %),
 # then the per-style times of the 2-rank shear. Medians over REPEAT runs (default 3).
 # Usage: bench/bench_plugin.sh [BUILD_DIR] [N_GRAINS] [STEPS]   (run from anywhere;
-# FOURIER_GEN=path overrides the generator; KEEP=1 keeps the work directory). Every case
-# starts from the same sample consolidated to 1 MPa (bench/in.bench_prepare).
+# FOURIER_GEN=path overrides the generator; KEEP=1 keeps the work directory;
+# AGAINST=path/to/liggghts_fdem also runs every case with that solver, interleaved with
+# the others, and prints its steps/s and the ratio: a change of the plugin measured
+# against the previous build in one invocation). Every case starts from the same sample
+# consolidated to 1 MPa (bench/in.bench_prepare).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
@@ -32,8 +35,8 @@ echo "packing: $NGRAINS grains, $NSPHERES spheres; dt = $DT s; $STEPS steps per 
 median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : 0.5 * (a[NR / 2] + a[NR / 2 + 1])}'; }
 # run_case NP STAGE STYLES K -> prints "loop_time pair_time style_time" of run K
 run_case() {
-  local tag="np$1_$2_styles$3_$4"
-  FDEM_STYLE_TIMES=1 "${MPI[@]}" -np "$1" "$DRIVER" -in bench/in.bench_plugin \
+  local tag="np$1_$2_styles$3_$4" driver=${5:-$DRIVER}
+  FDEM_STYLE_TIMES=1 "${MPI[@]}" -np "$1" "$driver" -in bench/in.bench_plugin \
     -var resume "$WORK/consolidated.restart" -var out "$WORK" -var dt "$DT" -var stage "$2" \
     -var styles "$3" -var steps "$STEPS" -log "$WORK/$tag.log" -screen none > "$WORK/$tag.out"
   local loop pair styles
@@ -42,13 +45,17 @@ run_case() {
   styles=$(awk '/^fdem style time total/ {print $5}' "$WORK/$tag.out")
   echo "$loop $pair ${styles:-0}"
 }
-printf '%-14s %5s %9s %15s %14s %7s %16s\n' stage ranks steps/s sphere-steps/s baseline-st/s pair% project-styles%
+AGAINST=${AGAINST:-}
+printf '%-14s %5s %9s %15s %14s %7s %16s' stage ranks steps/s sphere-steps/s baseline-st/s pair% project-styles%
+[[ -n $AGAINST ]] && printf ' %12s %7s' against-st/s ratio
+echo
 for np in 1 2; do
   for stage in consolidation shear; do
-    : > "$WORK/base.txt"; : > "$WORK/with.txt"
+    : > "$WORK/base.txt"; : > "$WORK/with.txt"; : > "$WORK/against.txt"
     for k in $(seq "$REPEAT"); do
       run_case "$np" "$stage" 0 "$k" >> "$WORK/base.txt"
       run_case "$np" "$stage" 1 "$k" >> "$WORK/with.txt"
+      [[ -n $AGAINST ]] && run_case "$np" "$stage" 1 "against$k" "$AGAINST" >> "$WORK/against.txt"
     done
     base=$(awk '{print $1}' "$WORK/base.txt" | median)
     t=$(awk '{print $1}' "$WORK/with.txt" | median)
@@ -56,7 +63,12 @@ for np in 1 2; do
     share=$(awk '{print 100 * $3 / $1}' "$WORK/with.txt" | median)
     awk -v s="$STEPS" -v n="$NSPHERES" -v t="$t" -v b="$base" -v p="$pair" -v f="$share" \
         -v st="$stage" -v np="$np" \
-      'BEGIN { printf "%-14s %5d %9.0f %15.3g %14.0f %7.1f %16.1f\n", st, np, s / t, s * n / t, s / b, p, f }'
+      'BEGIN { printf "%-14s %5d %9.0f %15.3g %14.0f %7.1f %16.1f", st, np, s / t, s * n / t, s / b, p, f }'
+    if [[ -n $AGAINST ]]; then
+      a=$(awk '{print $1}' "$WORK/against.txt" | median)
+      awk -v s="$STEPS" -v t="$t" -v a="$a" 'BEGIN { printf " %12.0f %7.3f", s / a, a / t }'
+    fi
+    echo
   done
 done
 echo "project-styles% = wall time inside the fdem styles (largest rank) / loop time: it"

@@ -135,6 +135,16 @@ void FixFdemBiaxial::init() {
 }
 
 void FixFdemBiaxial::setup(int) {
+  // Images across a boundary get the box rate (deform_vremap): a sphere outside every
+  // body would carry no streaming velocity to match it.
+  const FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
+  bigint loose_local = 0, loose = 0;
+  for (int i = 0; i < atom->nlocal; ++i) loose_local += fms.belongs_to(i) < 0;
+  MPI_Allreduce(&loose_local, &loose, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (loose > 0)
+    error->all(FLERR, fmt::format("{}: {} atoms belong to no multisphere body (insert the "
+                                  "sample with fdem/insert)", kStyle, loose).c_str());
+
   // A restarted run continues with the rates the original run was using, so that the
   // result does not depend on where it was interrupted. compute fdem/stress/virial can
   // only be read on steps for which the pair virial was requested beforehand: the first

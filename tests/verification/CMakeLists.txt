@@ -3,7 +3,12 @@
 # compared with an analytic result. One test source per physical question.
 if(TARGET liggghts_fdem)
   set(verification_sources
-      test_affine_kinematics.cpp)
+      test_affine_kinematics.cpp
+      test_normal_restitution.cpp
+      test_coulomb_friction.cpp
+      test_energy_conservation.cpp
+      test_clump_rigid_body.cpp
+      test_love_weber_static.cpp)
   add_executable(test_verification ${verification_sources}
                  ${PROJECT_SOURCE_DIR}/tests/plugin/run_helpers.cpp)
   target_include_directories(test_verification PRIVATE ${PROJECT_SOURCE_DIR}/tests/plugin)
