@@ -158,7 +158,7 @@ void FixFdemBiaxial::setup(int) {
   // or of the run a restart file ends, differs from them by O(rate·dt) relative). Before
   // the fix has ever moved the box there was no such move.
   centres_.update(false);
-  streaming_velocities();
+  streaming_velocities(0.0);
   if (!box_moved_) {
     std::fill(stream_.begin(), stream_.end(), 0.0);
     box_rate_[0] = box_rate_[1] = 0.0;
@@ -202,8 +202,9 @@ void FixFdemBiaxial::end_of_step() {
 // then streams with u + rate·L = u + h_rate, which is what deform_vremap gives it. The
 // body moves rigidly, so every sphere of it streams with the field at the body centre
 // (not at the sphere): the remap moves centres affinely and spheres rigidly with them.
-// Needs centres_ up to date.
-void FixFdemBiaxial::streaming_velocities() {
+// Needs centres_ up to date. With move_dt > 0 each sphere is also moved by u·move_dt in
+// the same pass (the box move).
+void FixFdemBiaxial::streaming_velocities(double move_dt) {
   FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
   const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
   const double len[2] = {domain->xprd, domain->yprd};
@@ -216,7 +217,9 @@ void FixFdemBiaxial::streaming_velocities() {
     const Eigen::Vector2d c = centres_.centre(i);
     for (int d = 0; d < 2; ++d) {
       const double k = std::nearbyint((x[i][d] - c[d]) * inv_len[d]);
-      stream_[2 * i + d] = rate[d] * (c[d] + k * len[d] - lo[d]);
+      const double u = rate[d] * (c[d] + k * len[d] - lo[d]);
+      stream_[2 * i + d] = u;
+      x[i][d] += u * move_dt;
     }
   }
   box_rate_[0] = rate[0] * len[0];
@@ -266,9 +269,13 @@ void FixFdemBiaxial::change_box(const double scale[2]) {
   const double len[2] = {domain->xprd, domain->yprd};
   const double len_new[2] = {len[0] * scale[0], len[1] * scale[1]};
   // Each sphere's body centre before the centres move (a local sphere's body may be
-  // owned by another rank), and from it the motion the remap gives every sphere.
+  // owned by another rank), and from it the motion the remap gives every sphere. The
+  // spheres are moved now to where fix multisphere will put them, so that this step's
+  // outputs (stress, dumps, restart files) see the configuration the next step starts
+  // from: a sphere keeps its offset from its body, x' = c' + R·d + k L', i.e. it moves by
+  // (c + k L − lo)(s − 1) = u·dt with s − 1 = rate·dt.
   centres_.update(false);
-  streaming_velocities();
+  streaming_velocities(update->dt);
 
   // Body centres keep their fractional coordinates; velocities, orientations and image
   // flags are left alone (fix multisphere regenerates the atoms from xcm next step).
@@ -276,17 +283,6 @@ void FixFdemBiaxial::change_box(const double scale[2]) {
   for (int b = 0; b < ms.n_body(); ++b)
     for (int d = 0; d < 2; ++d)
       xcm[b][d] = fdem::affine_map(xcm[b][d], lo[d], len[d], lo[d], len_new[d]);
-
-  // Move each sphere now to where fix multisphere will put it, so that this step's outputs
-  // (stress, dumps, restart files) see the configuration the next step starts from: it
-  // keeps its offset from its body, x' = c' + R·d + k L', i.e. it moves by
-  // (c + k L − lo)(s − 1) = stream_·dt with s − 1 = rate·dt.
-  double** x = atom->x;
-  const double dt = update->dt;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    x[i][0] += stream_[2 * i] * dt;
-    x[i][1] += stream_[2 * i + 1] * dt;
-  }
   box_moved_ = true;
   domain->boxhi[0] = lo[0] + len_new[0];
   domain->boxhi[1] = lo[1] + len_new[1];

@@ -44,7 +44,7 @@ class FixFdemBiaxial : public Fix {
   void measure_and_servo();
   void schedule_next_measurement();
   void change_box(const double scale[2]);
-  void streaming_velocities();
+  void streaming_velocities(double move_dt);
   void set_box_velocity(bool on);
 
   Axis axis_[2];
