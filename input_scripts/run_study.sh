@@ -309,7 +309,14 @@ run_case() {  # name d3 seed role reference rate_factor
     save_timing "$dir"
   fi
 
-  local out=$dir/run input=$INPUT resume=() restart
+  local out=$dir/run input=$INPUT resume=() restart partial
+  # Restart files are written as FILE.tmp and renamed when complete (fix fdem/restart):
+  # a .tmp left behind is a run killed while writing it, never a file to resume from.
+  for partial in "$dir"/run/*.restart.tmp "$dir"/resume*/*.restart.tmp; do
+    [[ -e $partial ]] || continue
+    echo "[$name] removing the incomplete restart file $partial (killed while writing it)"
+    rm -f "$partial"
+  done
   restart=$(newest_restart "$dir")
   if [[ -n $restart ]]; then
     out=$dir/resume$attempts

@@ -3,13 +3,14 @@
 #
 # Compile only against the installed 3.8.0 headers, with the defines the library was
 # built with (LAMMPS_VTK, LAMMPS_JPEG); never SUPERQUADRIC_ACTIVE_FLAG or
-# NONSPHERICAL_ACTIVE_FLAG, which change class layouts (liggghts-notes.md).
+# NONSPHERICAL_ACTIVE_FLAG, which change class layouts (docs/liggghts_facts.md "Building
+# against the packaged library").
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATHS /usr/include/liggghts NO_DEFAULT_PATH REQUIRED)
 find_library(LIGGGHTS_LIBRARY NAMES liggghts REQUIRED)
 
 # LIGGGHTS-free helpers of the plugin (unit-tested without LIGGGHTS).
-add_library(fdem_plugin_math STATIC critical_timestep.cpp box_servo.cpp)
+add_library(fdem_plugin_math STATIC critical_timestep.cpp box_servo.cpp sample_values.cpp)
 target_link_libraries(fdem_plugin_math PUBLIC fdem_core)
 target_include_directories(fdem_plugin_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
@@ -22,6 +23,7 @@ add_library(fdem_styles STATIC
   style_timer.cpp
   micro_style_args.cpp
   fdem_insert.cpp
+  fix_fdem_packing.cpp
   fix_fdem_biaxial.cpp
   fix_fdem_corner_ghost_reset.cpp
   fix_fdem_damping.cpp
@@ -31,7 +33,8 @@ add_library(fdem_styles STATIC
   compute_fdem_dtcrit.cpp
   compute_fdem_micro.cpp
   fix_fdem_rotation.cpp
-  fix_fdem_dump.cpp)
+  fix_fdem_dump.cpp
+  fix_fdem_restart.cpp)
 target_include_directories(fdem_styles PUBLIC ${LIGGGHTS_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(fdem_styles PUBLIC LAMMPS_VTK LAMMPS_JPEG)
 target_link_libraries(fdem_styles PUBLIC fdem_plugin_math fdem_core ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)

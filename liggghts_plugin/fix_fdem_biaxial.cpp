@@ -154,14 +154,22 @@ void FixFdemBiaxial::setup(int) {
   else schedule_next_measurement();
   rates_restored_ = false;
   // Setup has re-sorted and exchanged the atoms: the streaming velocities of the first
-  // step come from the current centres and rates (the last box move of the previous run,
-  // or of the run a restart file ends, differs from them by O(rate·dt) relative). Before
-  // the fix has ever moved the box there was no such move.
+  // step follow from the current centres and rates (those of the last box move, of the
+  // previous run or of the run a restart file ends). Before the fix has ever moved the
+  // box there was no such move.
   centres_.update(false);
   streaming_velocities(0.0);
   if (!box_moved_) {
     std::fill(stream_.begin(), stream_.end(), 0.0);
     box_rate_[0] = box_rate_[1] = 0.0;
+  } else {
+    // The last move, made with these rates, scaled centres and box by s = 1 + rate·dt:
+    // its velocities were those of the centres before it, rate·(c' + kL' − lo)/s.
+    for (int d = 0; d < 2; ++d) {
+      const double s = 1.0 + axis_[d].rate * update->dt;
+      for (std::size_t i = d; i < stream_.size(); i += 2) stream_[i] /= s;
+      box_rate_[d] /= s;
+    }
   }
 }
 
@@ -312,12 +320,33 @@ double FixFdemBiaxial::compute_vector(int i) {
   return err;
 }
 
+// Restart data: a layout tag, the number of values, then the values in kRestartFields
+// order. A file of another layout is refused rather than misread.
+namespace {
+constexpr double kRestartLayout = 2.0e9 + 2;  // "fdem/biaxial restart, layout 2"
+enum RestartField {
+  RATE_X, RATE_Y, SIGMA_X, SIGMA_Y, LEN0_X, LEN0_Y, INTEGRAL_X, INTEGRAL_Y, LAST_SERVO_STEP,
+  TIME_STEP, TIME, TIME_AT_STEP, kRestartFields
+};
+}  // namespace
+
 void FixFdemBiaxial::write_restart(FILE* fp) {
-  const double data[12] = {axis_[0].rate, axis_[1].rate, axis_[0].sigma, axis_[1].sigma,
-                          len0_[0], len0_[1], axis_[0].servo.integral(),
-                          axis_[1].servo.integral(), static_cast<double>(last_servo_step_),
-                          update->dt, update->get_cur_time(),
-                          static_cast<double>(update->ntimestep)};
+  double data[2 + kRestartFields];
+  data[0] = kRestartLayout;
+  data[1] = kRestartFields;
+  double* v = data + 2;
+  v[RATE_X] = axis_[0].rate;
+  v[RATE_Y] = axis_[1].rate;
+  v[SIGMA_X] = axis_[0].sigma;
+  v[SIGMA_Y] = axis_[1].sigma;
+  v[LEN0_X] = len0_[0];
+  v[LEN0_Y] = len0_[1];
+  v[INTEGRAL_X] = axis_[0].servo.integral();
+  v[INTEGRAL_Y] = axis_[1].servo.integral();
+  v[LAST_SERVO_STEP] = static_cast<double>(last_servo_step_);
+  v[TIME_STEP] = update->dt;
+  v[TIME] = update->get_cur_time();
+  v[TIME_AT_STEP] = static_cast<double>(update->ntimestep);
   if (comm->me == 0) {
     int size = sizeof(data);
     fwrite(&size, sizeof(int), 1, fp);
@@ -327,23 +356,29 @@ void FixFdemBiaxial::write_restart(FILE* fp) {
 
 void FixFdemBiaxial::restart(char* buf) {
   const double* data = reinterpret_cast<const double*>(buf);
+  if (data[0] != kRestartLayout || data[1] != kRestartFields)
+    error->all(FLERR, fmt::format("{} {}: the restart file holds fix data of another layout "
+                                  "(written by another version of the plugin); resume it with "
+                                  "that version", kStyle, id).c_str());
+  const double* v = data + 2;
   // Only the rates of stress-controlled axes are state; prescribed rates come from the
   // (possibly changed) command of the restarted script.
   for (int a = 0; a < 2; ++a) {
-    if (axis_[a].stress_controlled) axis_[a].rate = data[a];
-    axis_[a].sigma = data[2 + a];
-    len0_[a] = data[4 + a];
-    axis_[a].servo.set_integral(data[6 + a]);
+    if (axis_[a].stress_controlled) axis_[a].rate = v[RATE_X + a];
+    axis_[a].sigma = v[SIGMA_X + a];
+    len0_[a] = v[LEN0_X + a];
+    axis_[a].servo.set_integral(v[INTEGRAL_X + a]);
   }
-  last_servo_step_ = static_cast<bigint>(data[8]);
+  last_servo_step_ = static_cast<bigint>(v[LAST_SERVO_STEP]);
   // LAMMPS restart files do not hold the time step; the strain history depends on it, so
   // the interrupted run's step is restored exactly (a later `timestep` command still wins).
-  update->dt = data[9];
+  update->dt = v[TIME_STEP];
   // ... nor the simulation time: keep the time column continuous.
-  update->atime = data[10];
-  update->atimestep = static_cast<bigint>(data[11]);
+  update->atime = v[TIME];
+  update->atimestep = static_cast<bigint>(v[TIME_AT_STEP]);
   if (comm->me == 0 && screen)
-    fprintf(screen, "%s %s: restored servo state, time and time step %.17g s\n", kStyle, id, data[9]);
+    fprintf(screen, "%s %s: restored servo state, time and time step %.17g s\n", kStyle, id,
+            v[TIME_STEP]);
   rates_restored_ = true;
   box_moved_ = true;
 }

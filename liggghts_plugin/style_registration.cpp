@@ -23,6 +23,8 @@
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/fix_fdem_damping.h"
 #include "liggghts_plugin/fix_fdem_dump.h"
+#include "liggghts_plugin/fix_fdem_packing.h"
+#include "liggghts_plugin/fix_fdem_restart.h"
 #include "liggghts_plugin/fix_fdem_rotation.h"
 
 #include "input.h"
@@ -96,6 +98,8 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/fix_fdem_damping.h"
 #include "liggghts_plugin/fix_fdem_dump.h"
+#include "liggghts_plugin/fix_fdem_packing.h"
+#include "liggghts_plugin/fix_fdem_restart.h"
 #include "liggghts_plugin/fix_fdem_rotation.h"
 #undef FixStyle
 #undef FIX_CLASS

@@ -6,6 +6,7 @@
 #include "test_packing.h"
 
 #include "core/packing_reader.h"
+#include "core/periodic.h"
 
 #include <gtest/gtest.h>
 
@@ -173,12 +174,15 @@ TEST(PluginRestart, ResumedShearContinuesTheCurve) {
     }
   }
   EXPECT_EQ(part.rows.back()[part.column("step")], full.rows.back()[full.column("step")]);
-  // Not bit for bit: a LAMMPS restart re-evaluates the forces of its first step with
-  // full-step instead of half-step velocities (contact dashpot), and DEM amplifies any
-  // difference. Measured: ~1e-4 relative over 2500 steps.
+  // fix fdem/restart stores the body forces of the step (the next half kick) and the
+  // current contact history, and fix fdem/biaxial the streaming velocities' rates: the
+  // resumed run repeats the uninterrupted one. Only the summation order of the forces
+  // may differ (neighbour lists rebuilt at the restart step), which chaos amplifies from
+  // 1e-16; measured: identical to the CSV's 10 digits over 2500 steps on 2 ranks (with a
+  // LAMMPS `restart` file, which recomputes the forces of the first step, 1e-4).
   RecordProperty("worst_relative_difference", std::to_string(worst));
   std::printf("resumed vs uninterrupted: worst relative difference %.3g\n", worst);
-  EXPECT_LT(worst, 1e-3);
+  EXPECT_LT(worst, 1e-8);
 }
 
 // compute fdem/stress against an offline reduction of a stock `compute pair/gran/local`
@@ -197,7 +201,7 @@ read_restart ${resume}
 compute pgl all pair/gran/local pos id force ms_id
 include ${scripts}/in.fdem_contact_model
 timestep ${dt}
-compute s all fdem/stress thickness ${thickness}
+compute s all fdem/stress
 fix damp all fdem/damping alpha 0.7
 variable lx equal lx
 variable ly equal ly
@@ -225,14 +229,14 @@ run 300
     ASSERT_LT(k, csv.rows.size()) << "no stress row at step " << cd.step;
     // Dump headers print the box with 6 digits: take the lengths from the CSV.
     const double lx = csv.at(k, "lx"), ly = csv.at(k, "ly");
-    auto wrap = [](double d, double L) { return d - L * std::round(d / L); };
+    using fdem::minimum_image;
     // Dimer centroid = midpoint of its spheres (tags 2k+1, 2k+2 form grain k).
     std::map<long, std::pair<double, double>> pos;
     for (const auto& row : atoms[s].rows) pos[static_cast<long>(row[0])] = {row[1], row[2]};
     auto centroid = [&](long body) {
       const auto a = pos.at(2 * body - 1), b = pos.at(2 * body);
-      return std::make_pair(a.first + 0.5 * wrap(b.first - a.first, lx),
-                            a.second + 0.5 * wrap(b.second - a.second, ly));
+      return std::make_pair(a.first + 0.5 * minimum_image(b.first - a.first, lx),
+                            a.second + 0.5 * minimum_image(b.second - a.second, ly));
     };
     double sxx = 0, syy = 0, sxy = 0, syx = 0;
     for (const auto& row : cd.rows) {
@@ -240,7 +244,8 @@ run 300
       const long b1 = static_cast<long>(row[12]), b2 = static_cast<long>(row[13]);
       if (b1 == b2) continue;
       const auto c1 = centroid(b1), c2 = centroid(b2);
-      const double lxb = wrap(c2.first - c1.first, lx), lyb = wrap(c2.second - c1.second, ly);
+      const double lxb = minimum_image(c2.first - c1.first, lx);
+      const double lyb = minimum_image(c2.second - c1.second, ly);
       const double fx = -row[9], fy = -row[10];  // the dump holds the force on sphere 1
       sxx += fx * lxb;
       syy += fy * lyb;
@@ -305,8 +310,8 @@ atom_modify map array
 read_restart ${resume}
 include ${scripts}/in.fdem_contact_model
 timestep ${dt}
-compute full all fdem/stress thickness ${thickness}
-compute fast all fdem/stress/virial thickness ${thickness}
+compute full all fdem/stress
+compute fast all fdem/stress/virial
 thermo_style custom step c_full[1] c_fast[1] c_full[2] c_fast[2]
 thermo_modify format float %.15g
 thermo 50
@@ -478,6 +483,72 @@ print "AFTER ${natoms}"
       EXPECT_GT(worst, lx / 2) << "fix multisphere no longer misplaces this sphere: is the "
                                   "reset still needed?";
   }
+}
+
+// The sample's thickness and density come from the packing: fdem/insert records them,
+// the styles default to them, keep them through a restart file, and refuse a value that
+// contradicts them (docs/fix_fdem_packing.md). A packing with t = 0.5 m and ρ = 2000
+// kg/m³, so that no old default (1 m, 2650) can pass for it.
+TEST(PluginPacking, ThicknessAndDensityComeFromThePacking) {
+  const std::string dir = work_dir("sample_values");
+  std::filesystem::remove_all(dir);
+  fdem::test::write_disc_packing(dir + "/pk", 0.05, 0.05,
+                                 {{0.0125, 0.025, 4e-3}, {0.0375, 0.025, 4e-3}}, 0.5, 2000.0);
+  const std::string inserted = dir + "/in.inserted", resumed = dir + "/in.resumed";
+  fdem::test::write_file(inserted, R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+include ${scripts}/in.fdem_setup
+compute s all fdem/stress erate 1
+compute sv all fdem/stress/virial thickness 0.5
+compute bad all fdem/stress ${bad_keyword} ${bad_value}
+fix rot all fdem/rotation 1
+fix d all fdem/dump 1 ${out}/dumps_inserted rotation rot
+run 0
+write_restart ${out}/sample.restart
+)");
+  fdem::test::write_file(resumed, R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+newton off
+atom_modify map array
+read_restart ${out}/sample.restart
+include ${scripts}/in.fdem_contact_model
+timestep 1e-6
+compute s all fdem/stress erate 1
+fix rot all fdem/rotation 1
+fix d all fdem/dump 1 ${out}/dumps_resumed rotation rot
+run 0
+compute bad all fdem/stress/virial thickness ${bad_value}
+)");
+  const auto header_thickness = [&](const std::string& dumps) {
+    std::ifstream in(dumps + "/grains.0.csv");
+    std::string line;
+    std::getline(in, line);
+    std::smatch m;
+    return std::regex_search(line, m, std::regex("thickness=(\\S+)")) ? std::stod(m[1]) : -1.0;
+  };
+  const std::vector<std::pair<std::string, std::string>> vars = {{"packing", dir + "/pk"},
+                                                                 {"out", dir}};
+  auto with = [&](std::vector<std::pair<std::string, std::string>> more) {
+    more.insert(more.begin(), vars.begin(), vars.end());
+    return more;
+  };
+  // A value that contradicts the packing is refused, naming both values.
+  auto r = run_driver(inserted, with({{"bad_keyword", "density"}, {"bad_value", "2650"}}), 1,
+                      dir + "/bad_density.log");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("density 2650 contradicts the packing's density 2000"),
+            std::string::npos) << r.output;
+  // Agreeing values are accepted; the dump headers carry the packing's thickness.
+  r = run_driver(inserted, with({{"bad_keyword", "thickness"}, {"bad_value", "0.5"}}), 1,
+                 dir + "/inserted.log");
+  expect_ok(r);
+  EXPECT_EQ(header_thickness(dir + "/dumps_inserted"), 0.5);
+  // After read_restart, without fdem/insert: the same values, and the same refusal.
+  r = run_driver(resumed, with({{"bad_value", "1"}}), 1, dir + "/resumed.log");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("thickness 1 contradicts the packing's thickness 0.5"),
+            std::string::npos) << r.output;
+  EXPECT_EQ(header_thickness(dir + "/dumps_resumed"), 0.5);
 }
 
 }  // namespace

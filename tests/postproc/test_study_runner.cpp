@@ -30,8 +30,10 @@ printf 'id,x,y,theta,r0,area,mass,inertia\n0,0,0,0,1,0.4,1,1\n1,0,0,0,1,0.4,1,1\
 
 // Stand-in for liggghts_fdem with in.biaxial / in.biaxial_resume: consolidation rows
 // and consolidated.restart, then one shear row (and shear.<step>.restart every 5 rows)
-// per 0.02 s; with FAKE_DIE_AT=K it is killed (SIGKILL) at row K, like a lost node. -var resume FILE continues from it into the new OUT_DIR, whose shear.csv
-// starts at the restart step, as in.biaxial_resume does.
+// per 0.02 s; with FAKE_DIE_AT=K it is killed (SIGKILL) at row K, like a lost node (with
+// FAKE_DIE_WRITING=1 while writing a restart file: a partial FILE.tmp is left). -var
+// resume FILE continues from it into the new OUT_DIR, whose shear.csv starts at the
+// restart step, as in.biaxial_resume does.
 const char* kFakeSolver = R"(#!/usr/bin/env bash
 set -e
 while [[ $# -gt 0 ]]; do
@@ -49,7 +51,11 @@ n=$(awk -v t="$v_target_strain" 'BEGIN { print int(t / 0.001 + 0.5) }')
 for ((i = start; i <= n; i++)); do
   awk -v i=$i 'BEGIN { e = 0.001 * i; printf "%d,0,%g,%g,1e6,%g,%g,1e-4\n", 1000 + 10 * i, e, 0.1 * e, 4e5 * (1 - exp(-e / 0.002)), 0.4 * (1 - exp(-e / 0.002)) }' >> "$v_out/shear.csv"
   if (( i % 5 == 0 && i > start )); then echo $i > "$v_out/tmp"; mv "$v_out/tmp" "$v_out/shear.$((1000 + 10 * i)).restart"; fi
-  if [[ -n ${FAKE_DIE_AT:-} && $i -eq $FAKE_DIE_AT ]]; then kill -9 $$; fi
+  if [[ -n ${FAKE_DIE_AT:-} && $i -eq $FAKE_DIE_AT ]]; then
+    # Killed while writing the next restart file: a partial FILE.tmp stays behind.
+    [[ -n ${FAKE_DIE_WRITING:-} ]] && printf 'partial' > "$v_out/shear.$((1000 + 10 * i)).restart.tmp"
+    kill -9 $$
+  fi
   sleep 0.02
 done
 )";
@@ -147,4 +153,19 @@ TEST_F(RunnerFixture, InterruptedCaseResumesFromItsRestartWithoutLosingRows) {
   EXPECT_NE(json.find("\"steps\": 500"), std::string::npos) << json;  // shear steps
   EXPECT_TRUE(fs::exists(c / "run" / "shear.attempt1.csv"));  // first attempt kept
   EXPECT_TRUE(fs::exists(c / "resume2" / "shear.csv"));
+}
+
+TEST_F(RunnerFixture, RestartFileKilledWhileWritingIsRemovedAndNotResumedFrom) {
+  const std::string args = "--case d3_0.06 --d3 0.06 --target-strain 0.05 --retry-ranks 0";
+  EXPECT_NE(run(args, "FAKE_DIE_AT=23 FAKE_DIE_WRITING=1"), 0);
+  const fs::path c = root / "study" / "d3_0.06";
+  ASSERT_TRUE(fs::exists(c / "run" / "shear.1230.restart.tmp")) << slurp(root / "runner.log");
+  ASSERT_EQ(run(args), 0) << slurp(root / "runner.log");
+  const std::string log = slurp(root / "runner.log");
+  EXPECT_NE(log.find("removing the incomplete restart file"), std::string::npos) << log;
+  EXPECT_NE(log.find("resuming from " + (c / "run" / "shear.1200.restart").string()),
+            std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(c / "run" / "shear.1230.restart.tmp"));
+  const auto shear = fdem::study::read_csv_columns((c / "run" / "shear.csv").string());
+  ASSERT_EQ(shear.col("step").size(), 51u);
 }

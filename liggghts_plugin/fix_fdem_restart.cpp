@@ -1,0 +1,148 @@
+#include "liggghts_plugin/fix_fdem_restart.h"
+
+#include "liggghts_plugin/allgather_doubles.h"
+#include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/style_timer.h"
+
+#include "comm.h"
+#include "error.h"
+#include "fix_multisphere.h"
+#include "force.h"
+#include "modify.h"
+#include "multisphere.h"
+#include "update.h"
+#include "write_restart.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <cstring>
+#include <map>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+constexpr const char* kStyle = "fix fdem/restart";
+// Layout of this fix's data in a restart file; a file of another layout is refused.
+constexpr double kLayoutVersion = 1.0;
+constexpr int kPerBody = 4;  // id, fx, fy, tz
+}  // namespace
+
+// fix ID group fdem/restart N FILE   ('*' in FILE = the step)
+FixFdemRestart::FixFdemRestart(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  if (narg != 5)
+    error->all(FLERR, fmt::format("Illegal {} command: expected 'fix ID group fdem/restart N "
+                                  "FILE'", kStyle).c_str());
+  nevery = force->inumeric(FLERR, arg[3]);
+  if (nevery < 1)
+    error->all(FLERR, fmt::format("Illegal {} command: N = {} must be >= 1", kStyle,
+                                  arg[3]).c_str());
+  pattern_ = arg[4];
+  if (pattern_.find('*') == std::string::npos)
+    error->all(FLERR, fmt::format("Illegal {} command: FILE '{}' needs a '*' for the step",
+                                  kStyle, pattern_).c_str());
+  restart_global = 1;
+}
+
+int FixFdemRestart::setmask() { return END_OF_STEP; }
+
+void FixFdemRestart::init() {
+  // The file must hold the state the next step starts from: every other fix's end of
+  // step (the box move, the servo) must have happened before it is written.
+  bool after_me = false;
+  for (int i = 0; i < modify->nfix; ++i) {
+    if (modify->fix[i] == this) {
+      after_me = true;
+      continue;
+    }
+    if (after_me && (modify->fmask[i] & END_OF_STEP) && modify->fix[i]->nevery > 0)
+      error->all(FLERR, fmt::format("{}: fix '{}' ({}) acts at the end of a step and is defined "
+                                    "after fix '{}': define {} last", kStyle, modify->fix[i]->id,
+                                    modify->fix[i]->style, id, kStyle).c_str());
+  }
+  fdem::find_fix_multisphere(lmp, kStyle);
+}
+
+// Written under a temporary name and renamed when every rank has finished, so that a
+// file under its final name is complete (a run killed while writing leaves FILE.tmp).
+void FixFdemRestart::end_of_step() {
+  std::string name = pattern_;
+  name.replace(name.find('*'), 1, std::to_string(update->ntimestep));
+  const std::string tmp = name + ".tmp";
+  // The pair style keeps the contact history of the step in its neighbour lists; the
+  // per-atom copy that a restart file stores is refreshed only when atoms are exchanged.
+  // Refresh it now (the write_restart command does the same through setup_pre_exchange).
+  for (int i = 0; i < modify->nfix; ++i)
+    if (std::strcmp(modify->fix[i]->style, "contacthistory") == 0)
+      modify->fix[i]->setup_pre_exchange();
+  WriteRestart writer(lmp);
+  writer.write(const_cast<char*>(tmp.c_str()));
+  MPI_Barrier(world);
+  if (comm->me == 0 && std::rename(tmp.c_str(), name.c_str()) != 0)
+    error->one(FLERR, fmt::format("{}: cannot rename {} to {}", kStyle, tmp, name).c_str());
+}
+
+// Velocity Verlet opens every step with a half kick from the body forces of the step
+// before. A run started from a restart file would recompute them at the positions the box
+// move has already changed and with the end-of-step velocities in the dashpots; storing
+// them makes the resumed run take the same first half kick as the uninterrupted one.
+void FixFdemRestart::write_restart(FILE* fp) {
+  Multisphere& ms = fdem::find_fix_multisphere(lmp, kStyle).data();
+  double** fcm = ms.extract_double_vector("fcm");
+  double** torque = ms.extract_double_vector("torque");
+  std::vector<double> mine;
+  mine.reserve(kPerBody * ms.n_body());
+  for (int b = 0; b < ms.n_body(); ++b)
+    mine.insert(mine.end(), {double(ms.tag(b)), fcm[b][0], fcm[b][1], torque[b][2]});
+  const std::vector<double> all = fdem::allgather_doubles(mine, world);
+  if (comm->me != 0) return;
+  const double head[3] = {kLayoutVersion, double(update->ntimestep),
+                          double(all.size() / kPerBody)};
+  const int size = static_cast<int>(sizeof(head) + all.size() * sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(head, sizeof(head), 1, fp);
+  fwrite(all.data(), sizeof(double), all.size(), fp);
+}
+
+void FixFdemRestart::restart(char* buf) {
+  // LAMMPS hands a fix its bytes without their count: the layout version comes first,
+  // then the step and the number of bodies.
+  const double* d = reinterpret_cast<const double*>(buf);
+  if (d[0] != kLayoutVersion || !(d[2] >= 0))
+    error->all(FLERR, fmt::format("{}: the restart file holds fix data of another layout "
+                                  "(version {}; this build reads version {})", kStyle, d[0],
+                                  kLayoutVersion).c_str());
+  restored_step_ = static_cast<bigint>(d[1]);
+  restored_.assign(d + 3, d + 3 + kPerBody * static_cast<std::size_t>(d[2]));
+}
+
+void FixFdemRestart::setup(int) {
+  if (restored_step_ < 0) return;
+  if (restored_step_ != update->ntimestep)
+    error->all(FLERR, fmt::format("{}: body forces of step {} restored at step {}", kStyle,
+                                  restored_step_, update->ntimestep).c_str());
+  // fix multisphere's setup has just summed the recomputed sphere forces into its bodies;
+  // replace them with the stored ones of the interrupted run.
+  Multisphere& ms = fdem::find_fix_multisphere(lmp, kStyle).data();
+  double** fcm = ms.extract_double_vector("fcm");
+  double** torque = ms.extract_double_vector("torque");
+  std::map<int, int> local;
+  for (int b = 0; b < ms.n_body(); ++b) local[ms.tag(b)] = b;
+  bigint found_local = 0, found = 0;
+  for (std::size_t k = 0; k < restored_.size(); k += kPerBody) {
+    const auto it = local.find(static_cast<int>(restored_[k]));
+    if (it == local.end()) continue;
+    fcm[it->second][0] = restored_[k + 1];
+    fcm[it->second][1] = restored_[k + 2];
+    torque[it->second][2] = restored_[k + 3];
+    ++found_local;
+  }
+  MPI_Allreduce(&found_local, &found, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  const bigint stored = static_cast<bigint>(restored_.size() / kPerBody);
+  if (found != stored || found != ms.n_body_all())
+    error->all(FLERR, fmt::format("{}: restart holds the forces of {} bodies, the run has {} "
+                                  "({} matched)", kStyle, stored, ms.n_body_all(), found).c_str());
+  restored_step_ = -1;
+  restored_.clear();
+}
