@@ -1,5 +1,5 @@
 #pragma once
-// Blocking moment (equations.md [14]-[15]): how far the normal contact forces on a grain
+// Blocking moment (docs/method.md §12): how far the normal contact forces on a grain
 // fail to pass through its centroid, relative to the load the grain carries.
 //   b_i = |Σ_c r^c × f_n^c| / |Σ_c r^c · f_n^c|           (paper, column m_b)
 //   b_i^bounded = |Σ_c r^c × f_n^c| / Σ_c |r^c| |f_n^c|    (in [0, 1], m_b_bounded)

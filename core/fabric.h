@@ -1,5 +1,5 @@
 #pragma once
-// Contact-normal fabric (equations.md "Micromechanics" [7]-[9]) and the second-order
+// Contact-normal fabric (docs/method.md §9) and the second-order
 // anisotropy (magnitude, principal direction) of a symmetric 2D deviator, which the
 // force anisotropies (force_anisotropy.h) share.
 #include "core/contact.h"

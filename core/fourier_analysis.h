@@ -1,6 +1,6 @@
 #pragma once
-// Fourier analysis of a closed contour, the inverse of grain_contour (equations.md,
-// "Analysis"): resample r(θ) by ray intersection at N angles about an origin, then
+// Fourier analysis of a closed contour, the inverse of grain_contour (docs/method.md
+// §2.3): resample r(θ) by ray intersection at N angles about an origin, then
 // A_n = (2/N) Σ r_i cos nθ_i, B_n = (2/N) Σ r_i sin nθ_i, r0 = (1/N) Σ r_i,
 // D_n = sqrt(A_n² + B_n²)/r0 and δ_n = atan2(B_n, A_n).
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Grain contour from a spectrum and phases (equations.md [3]-[5]):
+// Grain contour from a spectrum and phases (docs/method.md §2.1):
 //   r(θ) = r0 [1 + Σ_{n≥1} D_n cos(nθ − δ_n)].
 #include "core/fourier_spectrum.h"
 #include "core/polygon.h"

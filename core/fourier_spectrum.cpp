@@ -1,6 +1,8 @@
 #include "core/fourier_spectrum.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -29,27 +31,39 @@ Spectrum read_spectrum_file(const std::string& path, int n_max) {
   Spectrum s;
   s.D.assign(n_max + 1, 0.0);
   s.D[0] = 1.0;
+  std::vector<int> line_of(n_max + 1, 0);  // where each mode was given, 0 = not yet
   std::string line;
   int lineno = 0, count = 0;
   while (std::getline(in, line)) {
     ++lineno;
     const auto hash = line.find('#');
     if (hash != std::string::npos) line.erase(hash);
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF
     std::istringstream ls(line);
-    std::string first;
-    if (!(ls >> first)) continue;
-    int n = 0;
-    double d = 0.0;
-    std::istringstream ls2(line);
-    std::string extra;
-    if (!(ls2 >> n >> d) || (ls2 >> extra))
+    std::string n_text, d_text, extra;
+    if (!(ls >> n_text)) continue;
+    if (!(ls >> d_text) || (ls >> extra))
       throw std::runtime_error(fmt::format("{}:{}: expected 'n D_n', got '{}'", path, lineno, line));
+    // Whole tokens only: "3.5" is not a mode, "0.1x" not a value.
+    char* end = nullptr;
+    errno = 0;
+    const long n = std::strtol(n_text.c_str(), &end, 10);
+    if (*end != '\0' || errno == ERANGE)
+      throw std::runtime_error(fmt::format("{}:{}: mode '{}' is not a whole number", path, lineno, n_text));
+    errno = 0;
+    const double d = std::strtod(d_text.c_str(), &end);
+    if (*end != '\0')
+      throw std::runtime_error(fmt::format("{}:{}: D_n '{}' is not a number", path, lineno, d_text));
     if (n < 0 || n > n_max)
       throw std::runtime_error(fmt::format("{}:{}: mode n = {} outside 0..{}", path, lineno, n, n_max));
-    if (!std::isfinite(d) || d < 0.0)
-      throw std::runtime_error(fmt::format("{}:{}: D_{} = {} must be finite and >= 0", path, lineno, n, d));
+    if (!std::isfinite(d) || d < 0.0 || errno == ERANGE)
+      throw std::runtime_error(fmt::format("{}:{}: D_{} = {} must be finite and >= 0", path, lineno, n, d_text));
     if (n == 0 && std::abs(d - 1.0) > 1e-12)
       throw std::runtime_error(fmt::format("{}:{}: D_0 must be 1 (normalised), got {}", path, lineno, d));
+    if (line_of[n] != 0)
+      throw std::runtime_error(fmt::format("{}:{}: mode n = {} given twice (D_{} = {} here, {} on line {})", path,
+                                           lineno, n, n, d_text, s.D[n], line_of[n]));
+    line_of[n] = lineno;
     s.D[n] = d;
     ++count;
   }

@@ -1,5 +1,5 @@
 #pragma once
-// Fourier shape spectrum D_n (equations.md "Shape"): normalised amplitudes of the
+// Fourier shape spectrum D_n (docs/method.md §2.1–2.2): normalised amplitudes of the
 // polar radius r(θ)/r0, n = 0..n_max (D_0 = 1 by normalisation).
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // Love–Weber stress of a periodic cell with body-centroid branch vectors
-// (equations.md "Stress"): σ_ij = (1/(A t)) Σ_c f_i^c l_j^c.
+// (docs/method.md §8): σ_ij = (1/(A t)) Σ_c f_i^c l_j^c.
 #include "core/contact.h"
 #include <Eigen/Core>
 

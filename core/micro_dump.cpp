@@ -4,10 +4,14 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <cinttypes>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
+#include <utility>
+#include <vector>
 #include <stdexcept>
 
 namespace fdem {
@@ -23,39 +27,73 @@ std::string header_line(const char* kind, const CellHeader& c) {
                      c.step, c.lx, c.ly, c.thickness);
 }
 
-// Reads a dump's header and column line, then hands each data line to `row`.
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return fields;
+    start = comma + 1;
+  }
+}
+
+// Reads a dump's header and column line, then hands each data line's values to `row`:
+// the first `n_int` columns as integers, the others as finite doubles. Every problem
+// is reported as "path:line: what".
 template <class Row>
-CellHeader read_dump(const std::string& path, const char* kind, const char* columns,
-                     std::size_t n_fields, Row row) {
+CellHeader read_dump(const std::string& path, const char* kind, const char* columns, std::size_t n_int, Row row,
+                     std::vector<std::size_t>* lines) {
+  if (lines) lines->clear();
   std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open micromechanics dump " + path);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open micromechanics dump", path));
   const auto fail = [&](std::size_t line, const std::string& what) {
     throw std::runtime_error(fmt::format("{}:{}: {}", path, line, what));
   };
+  const auto next_line = [&](std::string& line) {
+    if (!std::getline(in, line)) return false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF
+    return true;
+  };
   std::string line;
   CellHeader cell;
-  std::getline(in, line);
+  if (!next_line(line)) fail(1, fmt::format("empty file, expected '# fdem {} step=S lx=LX ly=LY thickness=T'", kind));
   char tag[32] = {0};
-  if (std::sscanf(line.c_str(), "# fdem %31s step=%" SCNd64 " lx=%lf ly=%lf thickness=%lf", tag,
-                  &cell.step, &cell.lx, &cell.ly, &cell.thickness) != 5 ||
-      std::string(tag) != kind)
-    fail(1, fmt::format("expected '# fdem {} step=S lx=LX ly=LY thickness=T', got '{}'",
-                        kind, line));
-  std::getline(in, line);
-  if (line != columns) fail(2, fmt::format("expected columns '{}', got '{}'", columns, line));
-  std::vector<std::string> fields;
-  for (std::size_t number = 3; std::getline(in, line); ++number) {
+  int consumed = 0;
+  if (std::sscanf(line.c_str(), "# fdem %31s step=%" SCNd64 " lx=%lf ly=%lf thickness=%lf%n", tag, &cell.step,
+                  &cell.lx, &cell.ly, &cell.thickness, &consumed) != 5 ||
+      std::string(tag) != kind || line.find_first_not_of(" \t", consumed) != std::string::npos)
+    fail(1, fmt::format("expected '# fdem {} step=S lx=LX ly=LY thickness=T', got '{}'", kind, line));
+  if (cell.step < 0) fail(1, fmt::format("step = {} must be >= 0", cell.step));
+  for (const auto& [name, v] : {std::pair<const char*, double>{"lx", cell.lx}, {"ly", cell.ly}, {"thickness", cell.thickness}})
+    if (!std::isfinite(v) || !(v > 0.0)) fail(1, fmt::format("{} = {} must be finite and > 0", name, v));
+  if (!next_line(line) || line != columns) fail(2, fmt::format("expected columns '{}', got '{}'", columns, line));
+  const std::vector<std::string> names = split(columns);
+  std::vector<std::int64_t> ints(n_int);
+  std::vector<double> reals(names.size() - n_int);
+  for (std::size_t number = 3; next_line(line); ++number) {
     if (line.empty()) continue;
-    fields.clear();
-    std::stringstream ss(line);
-    for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
-    if (fields.size() != n_fields)
-      fail(number, fmt::format("{} fields instead of {} in '{}'", fields.size(), n_fields, line));
-    try {
-      row(fields);
-    } catch (const std::logic_error&) {  // std::stod / std::stoll on a non-number
-      fail(number, fmt::format("not a number in '{}'", line));
+    const std::vector<std::string> fields = split(line);
+    if (fields.size() != names.size())
+      fail(number, fmt::format("{} fields instead of {} in '{}'", fields.size(), names.size(), line));
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      const std::string& f = fields[k];
+      char* end = nullptr;
+      errno = 0;
+      if (k < n_int) {
+        const long long v = std::strtoll(f.c_str(), &end, 10);
+        if (f.empty() || *end != '\0' || errno == ERANGE)
+          fail(number, fmt::format("column '{}': '{}' is not an integer", names[k], f));
+        ints[k] = v;
+      } else {
+        const double v = std::strtod(f.c_str(), &end);
+        if (f.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+          fail(number, fmt::format("column '{}': '{}' is not a finite number", names[k], f));
+        reals[k - n_int] = v;
+      }
     }
+    row(ints, reals);
+    if (lines) lines->push_back(number);
   }
   return cell;
 }
@@ -83,29 +121,28 @@ void write_grain_dump(const std::string& path, const GrainDump& dump) {
   write_file_atomically(path, [&](std::ostream& out) { out << text; });
 }
 
-ContactDump read_contact_dump(const std::string& path) {
+ContactDump read_contact_dump(const std::string& path, std::vector<std::size_t>* lines) {
   ContactDump dump;
-  dump.cell = read_dump(path, "contacts", kContactColumns, 12, [&](const auto& f) {
+  dump.cell = read_dump(path, "contacts", kContactColumns, 4, [&](const auto& i, const auto& r) {
     Contact c;
-    c.body_p = std::stoll(f[0]);
-    c.body_q = std::stoll(f[1]);
-    c.sphere_p = std::stoll(f[2]);
-    c.sphere_q = std::stoll(f[3]);
-    c.normal = {std::stod(f[4]), std::stod(f[5])};
-    c.force = {std::stod(f[6]), std::stod(f[7])};
-    c.branch = {std::stod(f[8]), std::stod(f[9])};
-    c.contact_point = {std::stod(f[10]), std::stod(f[11])};
+    c.body_p = i[0];
+    c.body_q = i[1];
+    c.sphere_p = i[2];
+    c.sphere_q = i[3];
+    c.normal = {r[0], r[1]};
+    c.force = {r[2], r[3]};
+    c.branch = {r[4], r[5]};
+    c.contact_point = {r[6], r[7]};
     dump.contacts.push_back(c);
-  });
+  }, lines);
   return dump;
 }
 
-GrainDump read_grain_dump(const std::string& path) {
+GrainDump read_grain_dump(const std::string& path, std::vector<std::size_t>* lines) {
   GrainDump dump;
-  dump.cell = read_dump(path, "grains", kGrainColumns, 5, [&](const auto& f) {
-    dump.grains.push_back({std::stoll(f[0]), std::stod(f[1]), std::stod(f[2]),
-                           std::stod(f[3]), std::stod(f[4])});
-  });
+  dump.cell = read_dump(path, "grains", kGrainColumns, 1, [&](const auto& i, const auto& r) {
+    dump.grains.push_back({i[0], r[0], r[1], r[2], r[3]});
+  }, lines);
   return dump;
 }
 

@@ -42,12 +42,16 @@ struct GrainDump {
 std::string contact_dump_name(std::int64_t step);  // "contacts.<step>.csv"
 std::string grain_dump_name(std::int64_t step);    // "grains.<step>.csv"
 
-// Write to path + ".tmp", then rename. Throw std::runtime_error naming the path.
+// Written atomically (core/atomic_file.h). Throw std::runtime_error naming the path.
 void write_contact_dump(const std::string& path, const ContactDump& dump);
 void write_grain_dump(const std::string& path, const GrainDump& dump);
 
-// Throw std::runtime_error naming path, line and offending text.
-ContactDump read_contact_dump(const std::string& path);
-GrainDump read_grain_dump(const std::string& path);
+// Throw std::runtime_error "path:line: problem" naming the offending text: a malformed
+// header (lx, ly, thickness must be finite and > 0), wrong columns, a row with the wrong
+// number of fields, an id that is not an integer, a value that is not a finite number
+// (NaN and infinities are refused). CRLF line ends are accepted.
+// `lines`, if given, receives the file's line number of each record (for messages).
+ContactDump read_contact_dump(const std::string& path, std::vector<std::size_t>* lines = nullptr);
+GrainDump read_grain_dump(const std::string& path, std::vector<std::size_t>* lines = nullptr);
 
 }  // namespace fdem

@@ -42,8 +42,8 @@ struct PackingCircle {
 
 struct Packing {
   double Lx = 0, Ly = 0;       // periodic box [0,Lx)×[0,Ly) (m)
-  double thickness = 1.0;      // quasi-2D thickness t (m)
-  double density = 2650.0;     // kg/m³
+  double thickness = 0;        // quasi-2D thickness t (m), from packing.json (required)
+  double density = 0;          // grain density ρ (kg/m³), from packing.json (required)
   std::vector<PackingGrain> grains;                 // grains[i].id == i
   std::vector<std::vector<PackingCircle>> circles;  // circles[i]: the circles of grain i
   std::vector<Polygon> contours;  // contours[i], world, CCW; empty if not read

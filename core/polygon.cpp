@@ -79,4 +79,16 @@ bool polygon_is_simple(const Polygon& poly) {
   return true;
 }
 
+bool polygon_contains(const Polygon& poly, const Vec2& x) {
+  bool inside = false;
+  for (std::size_t j = 0, k = poly.size() - 1; j < poly.size(); k = j++) {
+    const Vec2& a = poly[k];
+    const Vec2& b = poly[j];
+    if ((b.y() > x.y()) != (a.y() > x.y()) &&
+        x.x() < a.x() + (x.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+      inside = !inside;
+  }
+  return inside;
+}
+
 }  // namespace fdem

@@ -33,4 +33,10 @@ RigidBodyProperties prism_properties(const PolygonProperties& props, double thic
 // True if no two non-adjacent edges intersect (O(n²), fine for 128-point contours).
 bool polygon_is_simple(const Polygon& poly);
 
+// True if x lies inside the polygon (either orientation), by the crossing number of a
+// ray from x towards +x: an edge counts when it straddles the ray's height (one end
+// strictly above, the other not) and crosses it right of x. Points exactly on the
+// boundary may go either way; exact decisions belong to CGAL (fourier_gen check).
+bool polygon_contains(const Polygon& poly, const Vec2& x);
+
 }  // namespace fdem

@@ -1,6 +1,6 @@
 #pragma once
 // Accumulated (unwrapped) in-plane rotation of every body since the start of shear, and
-// the rotation mobility θ = sqrt(Σ_i Δθ_i² / N_p) (equations.md [16]).
+// the rotation mobility θ = sqrt(Σ_i Δθ_i² / N_p) (docs/method.md §13).
 // Orientations come in wrapped, e.g. from a quaternion, so the change between two
 // evaluations is unwrapped to (−π, π]: evaluations must be frequent enough that no body
 // turns by π or more between them. Bodies are matched by id, not by position in the

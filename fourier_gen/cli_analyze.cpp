@@ -8,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/fourier_analysis.h"
 #include "fourier_gen/cli_commands.h"
+#include "fourier_gen/cli_output.h"
 #include "fourier_gen/csv_io.h"
 #include "fourier_gen/grain_files.h"
 #include "fourier_gen/image_contours.h"
@@ -85,15 +86,16 @@ void add_analyze_command(CLI::App& app) {
   i->excludes(c);
   cmd->add_option("--angles", o->n_angles, "number N of resampling angles")->check(CLI::Range(16, 4096))->capture_default_str();
   cmd->add_option("--nmax", o->n_max, "highest harmonic (<= N/2)")->check(CLI::Range(1, 2048))->capture_default_str();
-  cmd->add_option("--out", o->out, "CSV: n,D,phase for --in; n,mean,std for --image");
-  cmd->add_option("--grains", o->grains, "per-grain CSV for --image: grain,r0,area,cx,cy,D1..Dnmax")->needs(i);
-  cmd->add_option("--spectrum-out", o->spectrum_out, "spectrum file 'n D_n' (the mean for --image), readable by --spectrum");
+  cmd->add_option("--out", o->out, "CSV: n,D,phase for --in; n,mean,std for --image")->check(output_file());
+  cmd->add_option("--grains", o->grains, "per-grain CSV for --image: grain,r0,area,cx,cy,D1..Dnmax")->needs(i)->check(output_file());
+  cmd->add_option("--spectrum-out", o->spectrum_out, "spectrum file 'n D_n' (the mean for --image), readable by --spectrum")
+      ->check(output_file());
   cmd->add_option("--threshold", o->img.threshold, "iso-level as a fraction of the grey range")
       ->check(CLI::Range(0.01, 0.99))->capture_default_str()->needs(i);
   cmd->add_option("--pixel-size", o->img.pixel_size, "pixel size (output length unit per pixel)")
-      ->check(CLI::PositiveNumber)->capture_default_str()->needs(i);
+      ->check(length_m())->capture_default_str()->needs(i);
   cmd->add_option("--min-pixels", o->img.min_pixels, "drop outlines enclosing fewer pixels")
-      ->check(CLI::NonNegativeNumber)->capture_default_str()->needs(i);
+      ->check(non_negative())->capture_default_str()->needs(i);
   cmd->callback([o] {
     if (o->contour.empty() && o->image.empty()) throw CLI::RequiredError("--in or --image");
     if (o->n_max > o->n_angles / 2)

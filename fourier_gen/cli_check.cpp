@@ -3,6 +3,7 @@
 #include "core/atomic_file.h"
 #include "core/packing_reader.h"
 #include "fourier_gen/cli_commands.h"
+#include "fourier_gen/cli_output.h"
 #include "fourier_gen/overlap_check.h"
 #include "fourier_gen/packing_stats.h"
 
@@ -98,7 +99,7 @@ void add_check_command(CLI::App& app) {
       "check", "verify a packing folder: exact overlap test (periodic images included), solid fraction, "
                "radius distribution, orientation isotropy; exit status 1 if any grains overlap");
   cmd->add_option("packing", o->dir, "packing folder")->required()->check(CLI::ExistingDirectory);
-  cmd->add_option("--json", o->json, "also write the figures as JSON");
+  cmd->add_option("--json", o->json, "also write the figures as JSON")->check(output_file());
   cmd->callback([o] { run(*o); });
 }
 

@@ -14,6 +14,8 @@
 #include "core/fourier_contour.h"
 #include "core/grain_template_library.h"
 #include "fourier_gen/cli_commands.h"
+#include "fourier_gen/cli_output.h"
+#include "fourier_gen/limits.h"
 #include "fourier_gen/cli_spectrum_options.h"
 #include "fourier_gen/csv_io.h"
 #include "fourier_gen/grain_files.h"
@@ -81,6 +83,18 @@ void run(const Opts& o) {
   }
   const double t_cluster = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+  // Quality first: a cluster whose circles leave the contour is refused before any
+  // output is written.
+  std::vector<OdecQuality> q;
+  double t_quality = 0.0;
+  if (o.quality) {
+    const auto t1 = std::chrono::steady_clock::now();
+    for (std::size_t k = 0; k < grains.size(); ++k) q.push_back(odec_quality(grains[k].contour, grains[k].r0, clusters[k]));
+    t_quality = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    for (std::size_t k = 0; k < q.size(); ++k)
+      require_circles_inside(q[k], o.in.empty() ? fmt::format("generated grain {}", k) : o.in);
+  }
+
   if (!o.out.empty()) write_circles_csv(o.out, clusters.front());
   if (!o.library.empty() || !o.liggghts.empty()) {
     std::vector<TemplateEntry> entries;
@@ -97,10 +111,6 @@ void run(const Opts& o) {
     fmt::print("grains {} generate+cluster_s {:.3f}\n", grains.size(), t_cluster);
     return;
   }
-  const auto t1 = std::chrono::steady_clock::now();
-  std::vector<OdecQuality> q;
-  for (std::size_t k = 0; k < grains.size(); ++k) q.push_back(odec_quality(grains[k].contour, grains[k].r0, clusters[k]));
-  const double t_quality = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   if (!o.report.empty()) {
     std::vector<std::vector<double>> rows;
     for (std::size_t k = 0; k < q.size(); ++k)
@@ -126,24 +136,34 @@ void add_cluster_command(CLI::App& app) {
       "fill grain contours with ODEC circles; prints circles per grain, area coverage, area "
       "outside the contour, Hausdorff distance and largest protrusion (relative to r0)");
   auto* in = cmd->add_option("--in", o->in, "contour CSV (x,y)")->check(CLI::ExistingFile);
-  cmd->add_option("--out", o->out, "circles CSV (x,y,r) in the frame of the input contour");
+  cmd->add_option("--out", o->out, "circles CSV (x,y,r) in the frame of the input contour")->check(output_file());
   o->spec.add_to(cmd, false);
   o->spec.r0_opt->description("mean radius r0 (m); for --in, default: the contour's mean radius about its centroid");
   auto* count = cmd->add_option("--count", o->count, "batch mode: generate and cluster this many grains")
-                    ->check(CLI::PositiveNumber)->excludes(in);
+                    ->check(count_up_to(limits::kMaxGrains, "the documented limit of grains per run"))->excludes(in);
   in->excludes(o->spec.d3_opt)->excludes(o->spec.file_opt);
   cmd->add_option("--seed", o->seed, "seed (phases in batch mode; ODEC tie-breaking)")->capture_default_str();
   cmd->add_option("--d-min", o->odec.d_min, "ODEC covered-band width d_min (× r0)")->capture_default_str();
   cmd->add_option("--r-min", o->odec.r_min, "ODEC smallest circle radius R_min (× r0)")->capture_default_str();
   cmd->add_option("--p-max", o->odec.p_max, "ODEC largest uncovered fraction of contour points")->capture_default_str();
   cmd->add_option("--thickness", o->thickness, "prism thickness t (m) for mass and inertia")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--density", o->density, "density (kg/m^3)")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--library", o->library, "write the template library (docs/formats.md)");
+      ->check(length_m())->capture_default_str();
+  cmd->add_option("--density", o->density, "density (kg/m^3)")->check(positive("kg/m^3"))->capture_default_str();
+  cmd->add_option("--library", o->library, "write the template library (docs/formats.md)")->check(output_file());
   cmd->add_option("--liggghts", o->liggghts,
                   "write PREFIX.spheres (stock spheres file) and PREFIX.fix (particletemplate/multisphere line) "
-                  "for the first grain");
-  cmd->add_option("--report", o->report, "per-grain quality CSV");
+                  "for the first grain")
+      ->check(CLI::Validator(
+          [](std::string& prefix) -> std::string {
+            for (const char* ext : {".spheres", ".fix"}) {
+              std::string path = prefix + ext;
+              const std::string e = output_file().operator()(path);
+              if (!e.empty()) return e;
+            }
+            return {};
+          },
+          "PREFIX", "liggghts_prefix"));
+  cmd->add_option("--report", o->report, "per-grain quality CSV")->check(output_file());
   cmd->add_flag("!--no-quality", o->quality, "skip the quality measures (timing only)");
   cmd->callback([o] {
     if (o->in.empty() && o->count == 0) throw CLI::RequiredError("--in or --count (with --d3/--spectrum)");

@@ -6,7 +6,9 @@
 #include <fmt/format.h>
 
 #include "core/fourier_contour.h"
+#include "core/atomic_file.h"
 #include "fourier_gen/cli_commands.h"
+#include "fourier_gen/cli_output.h"
 #include "fourier_gen/figure_grains.h"
 #include "fourier_gen/odec.h"
 
@@ -22,9 +24,18 @@ void add_figure_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("figure", "Figure 2: grains at D3 = 0, 0.06, 0.12, 0.18 with ODEC circles (PNG + .vtp)");
   cmd->add_option("--out-dir", o->out_dir, "output directory (figure2.png, figure2_contours.vtp, figure2_circles.vtp)")->required();
   cmd->add_option("--seed", o->seed, "seed of the phases (the same phases for every panel)")->capture_default_str();
-  cmd->add_option("--r0", o->r0, "mean radius (m)")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--r0", o->r0, "mean radius (m)")->check(length_m())->capture_default_str();
   cmd->callback([o] {
-    std::filesystem::create_directories(o->out_dir);
+    // The folder is created if missing, its parent is not (like every output's folder).
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::is_directory(o->out_dir, ec)) {
+      check_output_file(o->out_dir);  // parent exists; refuses a FIFO, device, dangling link
+      if (!fs::create_directory(o->out_dir, ec) && !fs::is_directory(o->out_dir))
+        throw std::runtime_error(fmt::format("{}: cannot create folder: {}", o->out_dir, ec.message()));
+    }
+    for (const char* f : {"figure2.png", "figure2_contours.vtp", "figure2_circles.vtp"})
+      check_output_file((fs::path(o->out_dir) / f).string());
     std::vector<FigureGrain> grains;
     const char* letters = "abcd";
     int k = 0;

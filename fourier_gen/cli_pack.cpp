@@ -1,7 +1,10 @@
 // fourier_gen pack: a Fourier–Voronoi packing folder (docs/formats.md "Packing folder").
 #include "core/fourier_spectrum.h"
 #include "fourier_gen/cli_commands.h"
+#include "fourier_gen/cli_output.h"
 #include "fourier_gen/cli_spectrum_options.h"
+#include "fourier_gen/interrupt.h"
+#include "fourier_gen/limits.h"
 #include "fourier_gen/odec.h"
 #include "fourier_gen/packing.h"
 #include "fourier_gen/packing_stats.h"
@@ -44,9 +47,11 @@ nlohmann::json spectrum_json(const SpectrumOptions& s, const Spectrum& sp) {
 }
 
 void run(Opts& o) {
-  namespace fs = std::filesystem;
   // Fail before the work, not after it, when the output cannot be written.
-  if (fs::exists(o.out) && !o.force) throw std::runtime_error(fmt::format("{}: exists already (pass --force to replace it)", o.out));
+  check_packing_target(o.out, o.force);
+  // SIGINT / SIGTERM from here on: the loops below stop and the temporary folder goes.
+  install_interrupt_handlers();
+  for (const std::string& line : remove_stale_packing_temporaries(o.out)) std::cerr << "pack: " << line << "\n";
   check_odec_params(o.odec);
   PackParams& p = o.pack;
   p.spectrum = o.spec.spectrum();
@@ -114,18 +119,20 @@ void add_pack_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "pack", "Fourier-Voronoi packing: one Fourier grain per periodic Voronoi cell, ODEC-clustered, "
               "written as a packing folder (docs/formats.md)");
-  cmd->add_option("--n", o->pack.n, "number of grains")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--n", o->pack.n, fmt::format("number of grains (at most {})", limits::kMaxGrains))
+      ->check(count_up_to(limits::kMaxGrains, "the documented limit of grains per packing, docs/formats.md"))
+      ->capture_default_str();
   o->spec.add_to(cmd, true);
   // A packing's r0 comes from the cells (--radius-min/--radius-max), not from --r0.
   cmd->remove_option(o->spec.r0_opt);
   cmd->add_option("--seed", o->pack.seed, "seed of seeds and phases")->capture_default_str();
-  cmd->add_option("--out", o->out, "packing folder to create")->required();
-  cmd->add_flag("--force", o->force, "replace an existing packing folder");
-  cmd->add_option("--radius-min", o->pack.r_min, "smallest grain r0 (m)")->capture_default_str();
+  cmd->add_option("--out", o->out, "packing folder to create (its parent folder must exist)")->required();
+  cmd->add_flag("--force", o->force, "replace an existing packing folder (only a folder written by pack, holding nothing else)");
+  cmd->add_option("--radius-min", o->pack.r_min, "smallest grain r0 (m)")->check(length_m())->capture_default_str();
   cmd->add_option("--radius-max", o->pack.r_max, "largest grain r0 (m); grains that could be larger are capped")
-      ->capture_default_str();
+      ->check(length_m())->capture_default_str();
   cmd->add_option("--box", o->pack.box, "side of the square box (m); default: chosen so the smallest grain is radius-min")
-      ->capture_default_str();
+      ->check(length_m_or_zero())->capture_default_str();
   cmd->add_option("--clearance", o->pack.clearance, "gap between a grain and its cell boundary (× r0)")
       ->capture_default_str();
   cmd->add_option("--lloyd", o->pack.lloyd_iterations, "Lloyd relaxation steps of the seeds")->capture_default_str();
@@ -135,8 +142,8 @@ void add_pack_command(CLI::App& app) {
   cmd->add_option("--redraw-quantile", o->pack.redraw_quantile,
                   "grains fitting worse than this quantile get new phases (0 = never)")->capture_default_str();
   cmd->add_option("--max-redraws", o->pack.max_redraws, "phase redraws per grain at most")->capture_default_str();
-  cmd->add_option("--thickness", o->pack.thickness, "quasi-2D thickness t (m)")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--density", o->pack.density, "grain density (kg/m^3)")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--thickness", o->pack.thickness, "quasi-2D thickness t (m)")->check(length_m())->capture_default_str();
+  cmd->add_option("--density", o->pack.density, "grain density (kg/m^3)")->check(positive("kg/m^3"))->capture_default_str();
   cmd->add_option("--d-min", o->odec.d_min, "ODEC covered-band width d_min (× r0)")->capture_default_str();
   cmd->add_option("--r-min", o->odec.r_min, "ODEC smallest circle radius R_min (× r0)")->capture_default_str();
   cmd->add_option("--p-max", o->odec.p_max, "ODEC largest uncovered fraction of contour points")->capture_default_str();

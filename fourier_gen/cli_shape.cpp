@@ -3,6 +3,7 @@
 
 #include "core/fourier_contour.h"
 #include "fourier_gen/cli_commands.h"
+#include "fourier_gen/cli_output.h"
 #include "fourier_gen/cli_spectrum_options.h"
 #include "fourier_gen/grain_files.h"
 
@@ -18,7 +19,7 @@ void add_shape_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("shape", "generate one grain contour (CSV x,y in metres, origin at the area centroid)");
   o->spec.add_to(cmd, true);
   cmd->add_option("--seed", o->seed, "seed of the random phases")->capture_default_str();
-  cmd->add_option("--out", o->out, "output contour CSV")->required();
+  cmd->add_option("--out", o->out, "output contour CSV")->required()->check(output_file());
   cmd->callback([o] {
     std::mt19937_64 rng(o->seed);
     const GrainShape g = random_grain_shape(o->spec.spectrum(), rng);

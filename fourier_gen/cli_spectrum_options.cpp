@@ -1,5 +1,7 @@
 #include "fourier_gen/cli_spectrum_options.h"
 
+#include "fourier_gen/cli_output.h"
+
 namespace fdem::cli {
 
 void SpectrumOptions::add_to(CLI::App* cmd, bool required) {
@@ -13,7 +15,7 @@ void SpectrumOptions::add_to(CLI::App* cmd, bool required) {
   cmd->add_option("--tail", tail, "roughness: D_n = tail (8/n)^2 for n >= 8 (with --d3)")
       ->check(CLI::Range(0.0, 1.0))->needs(d3_opt);
   cmd->add_option("--nmax", n_max, "highest harmonic")->check(CLI::Range(8, 64))->capture_default_str();
-  r0_opt = cmd->add_option("--r0", r0, "mean radius r0 (m)")->check(CLI::PositiveNumber)->capture_default_str();
+  r0_opt = cmd->add_option("--r0", r0, "mean radius r0 (m)")->check(length_m())->capture_default_str();
   cmd->add_option("--points", n_points, "contour points N")->check(CLI::Range(16, 4096))->capture_default_str();
   if (required) d3_opt->description(d3_opt->get_description() + " (this or --spectrum is required)");
 }

@@ -66,6 +66,7 @@ CsvTable read_csv(const std::string& path, const std::vector<std::string>& requi
         throw std::runtime_error(fmt::format("{}:{}: column '{}': '{}' is not a finite number", path, lineno, t.header[k], f[k]));
     }
     t.rows.push_back(std::move(row));
+    t.lines.push_back(lineno);
   }
   if (t.header.empty()) throw std::runtime_error(fmt::format("{}: empty CSV file (no header)", path));
   return t;

@@ -9,6 +9,7 @@ namespace fdem {
 struct CsvTable {
   std::vector<std::string> header;
   std::vector<std::vector<double>> rows;  // each row has header.size() values
+  std::vector<int> lines;                  // the file's line number of each row (1-based)
   // Index of a column; throws std::runtime_error naming `source` if it is absent.
   std::size_t column(const std::string& name, const std::string& source = "CSV") const;
 };

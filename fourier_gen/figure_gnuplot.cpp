@@ -5,20 +5,21 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
-#include <unistd.h>
 
+#include "core/atomic_file.h"
 #include "fourier_gen/figure_grains.h"
 
 namespace fdem {
 
 namespace fs = std::filesystem;
 
-void plot_grains_png(const std::string& png_path, const std::vector<FigureGrain>& grains) {
-  if (grains.empty()) throw std::invalid_argument("figure: no grains to plot");
+namespace {
+
+// Draws the panels into tmp_png (the temporary file of the atomic write of png_path).
+void run_gnuplot(const std::string& tmp_png, const std::string& png_path, const std::vector<FigureGrain>& grains) {
   char tmpl[] = "/tmp/fdem_figure_XXXXXX";
   if (!mkdtemp(tmpl)) throw std::runtime_error("figure: cannot create a temporary directory");
   const fs::path dir(tmpl);
-  const std::string tmp_png = fmt::format("{}.tmp{}.png", png_path, static_cast<long>(getpid()));
   double half = 0.0;  // common half-width so every panel has the same scale
   for (const FigureGrain& g : grains) {
     std::ofstream c(dir / fmt::format("contour{}.dat", &g - grains.data()));
@@ -54,10 +55,14 @@ void plot_grains_png(const std::string& png_path, const std::vector<FigureGrain>
     log.assign(std::istreambuf_iterator<char>(l), {});
   }
   fs::remove_all(dir);
-  if (status != 0 || std::rename(tmp_png.c_str(), png_path.c_str()) != 0) {
-    std::remove(tmp_png.c_str());
-    throw std::runtime_error(fmt::format("{}: gnuplot failed (status {}): {}", png_path, status, log));
-  }
+  if (status != 0) throw std::runtime_error(fmt::format("{}: gnuplot failed (status {}): {}", png_path, status, log));
+}
+
+}  // namespace
+
+void plot_grains_png(const std::string& png_path, const std::vector<FigureGrain>& grains) {
+  if (grains.empty()) throw std::invalid_argument("figure: no grains to plot");
+  write_file_atomically_via(png_path, [&](const std::string& tmp) { run_gnuplot(tmp, png_path, grains); }, ".png");
 }
 
 }  // namespace fdem

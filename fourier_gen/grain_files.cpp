@@ -1,11 +1,13 @@
 #include "fourier_gen/grain_files.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "fourier_gen/csv_io.h"
+#include "fourier_gen/limits.h"
 
 namespace fdem {
 
@@ -13,7 +15,31 @@ Polygon read_contour_csv(const std::string& path) {
   const CsvTable t = read_csv(path, {"x", "y"});
   const std::size_t ix = t.column("x", path), iy = t.column("y", path);
   Polygon p;
-  for (const auto& r : t.rows) p.emplace_back(r[ix], r[iy]);
+  double extent = 0.0;
+  for (std::size_t k = 0; k < t.rows.size(); ++k) {
+    const Vec2 v(t.rows[k][ix], t.rows[k][iy]);
+    for (int c = 0; c < 2; ++c)
+      if (std::abs(v[c]) > limits::kMaxLength)
+        throw std::runtime_error(fmt::format("{}:{}: {} = {} is beyond the physical range |{}| <= {:g} (m)", path,
+                                             t.lines[k], c == 0 ? "x" : "y", v[c], c == 0 ? "x" : "y",
+                                             limits::kMaxLength));
+    if (!p.empty()) extent = std::max(extent, (v - p.front()).cwiseAbs().maxCoeff());
+    p.push_back(v);
+  }
+  // An explicitly closed contour repeats its first vertex at the end: the closing edge
+  // is implicit here, so the duplicate would be a zero-length edge (ODEC then puts a
+  // circle of radius 2 r0 on the boundary).
+  if (p.size() > 3 && (p.back() - p.front()).cwiseAbs().maxCoeff() <= 1e-12 * extent) p.pop_back();
+  if (p.size() >= 3 && extent < limits::kMinLength)
+    throw std::runtime_error(fmt::format("{}: the contour spans only {} (m), below the smallest size {:g}", path,
+                                         extent, limits::kMinLength));
+  for (std::size_t k = 1; k < p.size(); ++k)
+    if (p[k] == p[k - 1])
+      throw std::runtime_error(fmt::format("{}:{}: vertex ({}, {}) repeats the one on line {} (zero-length edge)", path,
+                                           t.lines[k], p[k].x(), p[k].y(), t.lines[k - 1]));
+  if (p.size() >= 3 && p.back() == p.front())
+    throw std::runtime_error(fmt::format("{}:{}: vertex ({}, {}) repeats the first one (line {})", path,
+                                         t.lines[p.size() - 1], p.back().x(), p.back().y(), t.lines[0]));
   if (p.size() < 3) throw std::runtime_error(fmt::format("{}: a contour needs >= 3 points, got {}", path, p.size()));
   if (!polygon_is_simple(p)) throw std::runtime_error(fmt::format("{}: the contour self-intersects", path));
   const double area = polygon_properties(p).area;

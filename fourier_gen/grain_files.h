@@ -8,9 +8,12 @@
 
 namespace fdem {
 
-// Contour CSV with columns x,y (other columns ignored). Throws std::runtime_error
-// naming the file for fewer than 3 points or a polygon that is not simple; a
-// clockwise contour is reversed so the result is counter-clockwise.
+// Contour CSV with columns x,y (other columns ignored). A last row that repeats the
+// first (an explicitly closed contour) is dropped. Throws std::runtime_error naming the
+// file (and line and value where there is one) for fewer than 3 points, a coordinate
+// beyond limits::kMaxLength, a contour smaller than limits::kMinLength, a vertex that
+// repeats the previous one, or a polygon that is not simple; a clockwise contour is
+// reversed so the result is counter-clockwise.
 Polygon read_contour_csv(const std::string& path);
 void write_contour_csv(const std::string& path, const Polygon& contour);
 

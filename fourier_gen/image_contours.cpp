@@ -1,10 +1,17 @@
 #include "fourier_gen/image_contours.h"
 
+#include "fourier_gen/limits.h"
+
 #include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
 #include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <png.h>
 #include <vtkCellArray.h>
 #include <vtkContourFilter.h>
 #include <vtkDataArray.h>
@@ -22,13 +29,137 @@ namespace fdem {
 
 namespace {
 
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open image file", path));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+[[noreturn]] void bad_image(const std::string& path, const std::string& what) {
+  throw std::runtime_error(fmt::format("{}: {}", path, what));
+}
+
+void check_pixel_count(const std::string& path, double w, double h) {
+  if (w * h > limits::kMaxImagePixels)
+    bad_image(path, fmt::format("{} x {} pixels exceed the limit of {:g} pixels", w, h, limits::kMaxImagePixels));
+}
+
+// Binary PGM (P5) / PPM (P6): magic, width, height > 0, maxval 1..255, comments between
+// fields, one whitespace after maxval, then width·height·channels bytes. VTK's reader
+// loops forever on a header cut short, so nothing reaches it unchecked.
+void check_pnm(const std::string& path, const std::string& b) {
+  if (b.size() < 2 || b[0] != 'P' || (b[1] != '5' && b[1] != '6')) {
+    const std::string magic = b.substr(0, std::min<std::size_t>(2, b.size()));
+    bad_image(path, fmt::format("not a binary PGM/PPM: magic number '{}' (need P5 or P6; ASCII P2/P3 and "
+                                "bitmaps are not read)", magic));
+  }
+  std::size_t at = 2;
+  auto field = [&](const char* name) -> long {
+    while (at < b.size()) {  // whitespace and '#' comments up to the end of their line
+      if (std::isspace(static_cast<unsigned char>(b[at]))) ++at;
+      else if (b[at] == '#') while (at < b.size() && b[at] != '\n' && b[at] != '\r') ++at;
+      else break;
+    }
+    if (at >= b.size()) bad_image(path, fmt::format("header cut short: no {} (file of {} bytes)", name, b.size()));
+    long v = 0;
+    std::size_t digits = 0;
+    while (at < b.size() && std::isdigit(static_cast<unsigned char>(b[at]))) {
+      if (++digits > 9) bad_image(path, fmt::format("header: {} has too many digits", name));
+      v = 10 * v + (b[at++] - '0');
+    }
+    if (digits == 0) bad_image(path, fmt::format("header: {} expected at byte {}, got '{}'", name, at, b[at]));
+    return v;
+  };
+  const long w = field("width"), h = field("height"), maxval = field("maxval");
+  if (w <= 0 || h <= 0) bad_image(path, fmt::format("header: width {} and height {} must be > 0", w, h));
+  if (maxval < 1 || maxval > 255)
+    bad_image(path, fmt::format("header: maxval {} must be in 1..255 (16-bit images are not read)", maxval));
+  if (at >= b.size() || !std::isspace(static_cast<unsigned char>(b[at])))
+    bad_image(path, "header: no whitespace after maxval before the pixels");
+  ++at;
+  check_pixel_count(path, w, h);
+  const double need = static_cast<double>(w) * h * (b[1] == '6' ? 3 : 1);
+  if (static_cast<double>(b.size() - at) < need)
+    bad_image(path, fmt::format("truncated: {} x {} pixels need {} bytes of data, the file has {}", w, h, need,
+                                b.size() - at));
+}
+
+std::uint32_t be32(const std::string& b, std::size_t at) {
+  return (std::uint32_t(static_cast<unsigned char>(b[at])) << 24) | (std::uint32_t(static_cast<unsigned char>(b[at + 1])) << 16) |
+         (std::uint32_t(static_cast<unsigned char>(b[at + 2])) << 8) | std::uint32_t(static_cast<unsigned char>(b[at + 3]));
+}
+
+std::uint32_t crc32(const std::string& b, std::size_t at, std::size_t n) {
+  std::uint32_t c = 0xffffffffu;
+  for (std::size_t i = at; i < at + n; ++i) {
+    c ^= static_cast<unsigned char>(b[i]);
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return c ^ 0xffffffffu;
+}
+
+// PNG: signature, IHDR (13 bytes, width and height > 0, valid depth/colour type), then
+// every chunk whole, with a correct CRC, up to IEND, with image data in between. libpng
+// errors inside VTK's reader crash the process (a truncated file: SIGSEGV).
+void check_png(const std::string& path, const std::string& b) {
+  static const char sig[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
+  if (b.size() < 8 || b.compare(0, 8, std::string(sig, 8)) != 0) bad_image(path, "not a PNG file (no PNG signature)");
+  if (b.size() < 8 + 12 + 13) bad_image(path, fmt::format("truncated PNG: {} bytes, no complete IHDR chunk", b.size()));
+  if (be32(b, 8) != 13 || b.compare(12, 4, "IHDR") != 0)
+    bad_image(path, "PNG: the first chunk is not a 13-byte IHDR");
+  const std::uint32_t w = be32(b, 16), h = be32(b, 20);
+  const int depth = static_cast<unsigned char>(b[24]), colour = static_cast<unsigned char>(b[25]);
+  if (w == 0 || h == 0 || w > 0x7fffffffu || h > 0x7fffffffu)
+    bad_image(path, fmt::format("PNG: width {} and height {} must be in 1..2^31-1", w, h));
+  const bool depth_ok = (colour == 0 && (depth == 1 || depth == 2 || depth == 4 || depth == 8 || depth == 16)) ||
+                        (colour == 3 && (depth == 1 || depth == 2 || depth == 4 || depth == 8)) ||
+                        ((colour == 2 || colour == 4 || colour == 6) && (depth == 8 || depth == 16));
+  if (!depth_ok) bad_image(path, fmt::format("PNG: bit depth {} with colour type {} is not valid", depth, colour));
+  check_pixel_count(path, w, h);
+  bool idat = false;
+  for (std::size_t at = 8;;) {
+    if (b.size() - at < 12) bad_image(path, fmt::format("truncated PNG: chunk at byte {} cut short (no IEND)", at));
+    const std::uint32_t len = be32(b, at);
+    const std::string type = b.substr(at + 4, 4);
+    if (len > 0x7fffffffu || b.size() - at - 12 < len)
+      bad_image(path, fmt::format("truncated PNG: chunk '{}' at byte {} needs {} bytes, {} left", type, at, len,
+                                  b.size() - at - 12));
+    if (crc32(b, at + 4, len + 4) != be32(b, at + 8 + len))
+      bad_image(path, fmt::format("corrupt PNG: CRC of chunk '{}' at byte {} does not match", type, at));
+    idat = idat || type == "IDAT";
+    if (type == "IEND") break;
+    at += 12 + len;
+  }
+  if (!idat) bad_image(path, "PNG: no image data (IDAT chunk)");
+  // The compressed data can still be corrupt with correct CRCs; libpng's simplified API
+  // reports that as an error message (VTK's reader would crash), so decode once here.
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&image, b.data(), b.size()))
+    bad_image(path, fmt::format("PNG: {}", image.message));
+  image.format = PNG_FORMAT_GRAY;
+  std::vector<unsigned char> pixels(PNG_IMAGE_SIZE(image));
+  const int ok = png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr);
+  const std::string message = image.message;
+  png_image_free(&image);
+  if (!ok) bad_image(path, fmt::format("corrupt PNG image data: {}", message));  // warnings (e.g. iCCP) pass
+}
+
 vtkSmartPointer<vtkImageReader2> reader_for(const std::string& path) {
   std::string ext = path.substr(path.find_last_of('.') + 1);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   vtkSmartPointer<vtkImageReader2> r;
-  if (ext == "png") r = vtkSmartPointer<vtkPNGReader>::New();
-  else if (ext == "pgm" || ext == "pnm" || ext == "ppm") r = vtkSmartPointer<vtkPNMReader>::New();
-  else throw std::runtime_error(fmt::format("{}: unknown image type '.{}' (use .png or .pgm)", path, ext));
+  if (ext == "png") {
+    check_png(path, file_bytes(path));
+    r = vtkSmartPointer<vtkPNGReader>::New();
+  } else if (ext == "pgm" || ext == "pnm" || ext == "ppm") {
+    check_pnm(path, file_bytes(path));
+    r = vtkSmartPointer<vtkPNMReader>::New();
+  } else {
+    throw std::runtime_error(fmt::format("{}: unknown image type '.{}' (use .png or .pgm)", path, ext));
+  }
   if (!r->CanReadFile(path.c_str())) throw std::runtime_error(fmt::format("{}: not a readable {} image", path, ext));
   r->SetFileName(path.c_str());
   return r;

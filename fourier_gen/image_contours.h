@@ -16,7 +16,10 @@ struct ImageContourOptions {
 // One counter-clockwise polygon per grain (bright or dark grains alike), in image coordinates (origin at the
 // bottom-left pixel centre, x right, y up) × pixel_size. Outlines cut by the image border
 // (open iso-lines) and holes inside grains are skipped. Throws std::runtime_error naming
-// the file if it cannot be read, has an unknown extension, or is uniform.
+// the file if it cannot be read, has an unknown extension, or is uniform. The file is
+// validated before VTK reads it (binary PGM/PPM: header fields and data size; PNG:
+// signature, IHDR, every chunk whole with its CRC, IEND), since VTK's readers hang or
+// crash on truncated files; more than limits::kMaxImagePixels pixels are refused.
 std::vector<Polygon> image_grain_contours(const std::string& path, const ImageContourOptions& opt = {});
 
 }  // namespace fdem

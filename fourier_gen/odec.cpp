@@ -67,6 +67,20 @@ double inscribed_radius(const Polygon& poly, std::size_t i, const Vec2& P, const
   return R;
 }
 
+// Distance from x to the polygon's boundary, negative outside (crossing number).
+double signed_distance_inside(const Vec2& x, const Polygon& poly) {
+  double d2 = INFINITY;
+  bool inside = false;
+  const std::size_t m = poly.size();
+  for (std::size_t j = 0, k = m - 1; j < m; k = j++) {
+    const Vec2 a = poly[k], e = poly[j] - a;
+    const double u = std::clamp((x - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    d2 = std::min(d2, (a + u * e - x).squaredNorm());
+    if ((poly[j].y() > x.y()) != (a.y() > x.y()) && x.x() < a.x() + (x.y() - a.y()) * e.x() / e.y()) inside = !inside;
+  }
+  return inside ? std::sqrt(d2) : -std::sqrt(d2);
+}
+
 }  // namespace
 
 std::vector<Circle> odec_cluster(const Polygon& contour, double r0, const OdecParams& p) {
@@ -82,6 +96,11 @@ std::vector<Circle> odec_cluster(const Polygon& contour, double r0, const OdecPa
   std::vector<double> radius(m);
   for (std::size_t i = 0; i < m; ++i) {
     const Vec2 e = contour[(i + 1) % m] - contour[i];
+    // A zero-length edge has no normal: its "circle" would sit on the boundary.
+    if (!(e.squaredNorm() > 0.0))
+      throw std::invalid_argument(fmt::format(
+          "ODEC: vertices {} and {} of the contour coincide at ({}, {}) (zero-length edge; a closed contour "
+          "must not repeat its first vertex)", i, (i + 1) % m, contour[i].x(), contour[i].y()));
     point[i] = contour[i] + 0.5 * e;
     normal[i] = Vec2(-e.y(), e.x()).normalized();  // left of travel = interior for CCW
     radius[i] = inscribed_radius(contour, i, point[i], normal[i]);
@@ -128,6 +147,15 @@ std::vector<Circle> odec_cluster(const Polygon& contour, double r0, const OdecPa
   if (circles.empty())
     throw std::invalid_argument(fmt::format(
         "ODEC: no circle larger than r_min = {} r0 fits in the contour; lower r_min", p.r_min));
+  // Every circle is tangent inside the contour by construction; check it, so that a
+  // degenerate contour can never yield circles sticking out of the grain.
+  for (std::size_t k = 0; k < circles.size(); ++k) {
+    const double gap = signed_distance_inside(circles[k].c, contour) - circles[k].r;
+    if (gap < -1e-9 * r0)
+      throw std::runtime_error(fmt::format(
+          "ODEC: circle {} (centre ({}, {}), r = {}) leaves the contour by {} r0; the contour is degenerate", k,
+          circles[k].c.x(), circles[k].c.y(), circles[k].r, -gap / r0));
+  }
   return circles;
 }
 

@@ -2,6 +2,7 @@
 // ODEC (Ferellec & McDowell 2008, 2D form of Mollon's Packing2D): fill a grain contour
 // with overlapping circles (equations.md "Sample").
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/circle.h"
@@ -30,7 +31,9 @@ struct OdecQuality {
 // (d_min, r_min >= 0 and finite; 0 <= p_max < 1).
 void check_odec_params(const OdecParams& p);
 
-// Circles in the contour's frame. The contour must be simple and counter-clockwise.
+// Circles in the contour's frame. The contour must be simple and counter-clockwise,
+// with no two consecutive vertices equal (std::invalid_argument otherwise). Every circle
+// is checked to lie inside the contour (std::runtime_error if one does not).
 // Deterministic for a given seed.
 std::vector<Circle> odec_cluster(const Polygon& contour, double r0, const OdecParams& p = {});
 
@@ -41,5 +44,15 @@ struct QualityResolution {
 };
 OdecQuality odec_quality(const Polygon& contour, double r0, const std::vector<Circle>& circles,
                          const QualityResolution& res = {});
+
+// ODEC circles are inscribed: outside_area and max_protrusion are 0 up to round-off
+// (the scanline area error concerns the covered area, not the outside one). Above this
+// tolerance a cluster is refused.
+constexpr double kOdecOutsideTolerance = 1e-6;
+
+// Throws std::runtime_error "what: the ODEC circles leave the contour (...)" if the
+// quality report says circles stick out of the contour (fourier_gen cluster refuses
+// such a cluster and writes nothing).
+void require_circles_inside(const OdecQuality& q, const std::string& what);
 
 }  // namespace fdem

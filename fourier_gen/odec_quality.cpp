@@ -120,6 +120,15 @@ std::pair<double, bool> distance_to_polygon(const Vec2& x, const Polygon& poly) 
 
 }  // namespace
 
+void require_circles_inside(const OdecQuality& q, const std::string& what) {
+  if (q.outside_area > kOdecOutsideTolerance || q.max_protrusion > kOdecOutsideTolerance || !std::isfinite(q.outside_area) ||
+      !std::isfinite(q.max_protrusion))
+    throw std::runtime_error(fmt::format(
+        "{}: the ODEC circles leave the contour (outside_area = {:.3g} of the grain area, max_protrusion = {:.3g} r0; "
+        "tolerance {:g}); refusing the cluster, nothing written",
+        what, q.outside_area, q.max_protrusion, kOdecOutsideTolerance));
+}
+
 OdecQuality odec_quality(const Polygon& contour, double r0, const std::vector<Circle>& circles,
                          const QualityResolution& res) {
   if (circles.empty()) throw std::invalid_argument("ODEC quality: no circles");

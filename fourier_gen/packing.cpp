@@ -1,6 +1,7 @@
 #include "fourier_gen/packing.h"
 
 #include "fourier_gen/grain_fitting.h"
+#include "fourier_gen/interrupt.h"
 #include "fourier_gen/periodic_voronoi.h"
 #include "fourier_gen/seed_process.h"
 
@@ -83,7 +84,10 @@ PackedSample generate_packing(const PackParams& p) {
 
   std::vector<Trial> trials;
   trials.reserve(p.n);
-  for (int i = 0; i < p.n; ++i) trials.push_back(try_grain(p, cells[i], i, 0));
+  for (int i = 0; i < p.n; ++i) {
+    throw_if_interrupted();
+    trials.push_back(try_grain(p, cells[i], i, 0));
+  }
 
   // Scale: a given box fixes it; otherwise the smallest fit becomes r_min. In both cases
   // grains below a floor get new phases first, so that one awkward grain does not
@@ -102,7 +106,7 @@ PackedSample generate_packing(const PackParams& p) {
   std::vector<int> redraws(p.n, 0);
   bool disc = true;  // new phases cannot change a disc
   for (std::size_t k = 1; k < p.spectrum.D.size(); ++k) disc = disc && p.spectrum.D[k] == 0.0;
-  for (int i = 0; i < p.n && !disc; ++i)
+  for (int i = 0; i < p.n && !disc; ++i, throw_if_interrupted())
     for (int d = 1; d <= p.max_redraws && trials[i].fit.scale < floor_unit; ++d) {
       Trial t = try_grain(p, cells[i], i, d);
       redraws[i] = d;
@@ -158,6 +162,7 @@ PackedSample generate_packing(const PackParams& p) {
 
 void cluster_packing(PackedSample& s, const OdecParams& p) {
   for (std::size_t i = 0; i < s.grains.size(); ++i) {
+    throw_if_interrupted();
     OdecParams pi = p;
     pi.seed = p.seed + i;
     s.grains[i].circles = odec_cluster(s.grains[i].frame_contour, s.grains[i].r0, pi);

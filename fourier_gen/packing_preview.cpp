@@ -1,5 +1,7 @@
 #include "fourier_gen/packing_preview.h"
 
+#include "core/atomic_file.h"
+
 #include <fmt/format.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -85,11 +87,16 @@ void write_packing_preview(const std::string& path, const std::vector<Polygon>& 
   img->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   // VTK images start at the bottom row, as our y axis does.
   std::copy(cv.rgb.begin(), cv.rgb.end(), static_cast<unsigned char*>(img->GetScalarPointer()));
-  vtkNew<vtkPNGWriter> w;
-  w->SetFileName(path.c_str());
-  w->SetInputData(img);
-  w->Write();
-  if (w->GetErrorCode() != 0) throw std::runtime_error(fmt::format("{}: cannot write PNG", path));
+  write_file_atomically_via(
+      path,
+      [&](const std::string& tmp) {
+        vtkNew<vtkPNGWriter> w;
+        w->SetFileName(tmp.c_str());
+        w->SetInputData(img);
+        w->Write();
+        if (w->GetErrorCode() != 0) throw std::runtime_error(fmt::format("{}: cannot write PNG", path));
+      },
+      ".png");
 }
 
 }  // namespace fdem

@@ -1,5 +1,6 @@
 #include "fourier_gen/seed_process.h"
 
+#include "fourier_gen/interrupt.h"
 #include "fourier_gen/periodic_voronoi.h"
 
 #include <fmt/format.h>
@@ -58,6 +59,7 @@ std::vector<Vec2> hard_core_points(int n, double L, double min_dist, std::mt1993
 
 void lloyd_relax(std::vector<Vec2>& seeds, double L, int iterations) {
   for (int it = 0; it < iterations; ++it) {
+    throw_if_interrupted();
     const auto cells = periodic_voronoi(seeds, L);
     for (std::size_t i = 0; i < seeds.size(); ++i) {
       const Vec2 c = polygon_properties(cells[i].polygon).centroid;

@@ -10,7 +10,7 @@ find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATHS /usr/include/liggghts NO_DEFAULT_P
 find_library(LIGGGHTS_LIBRARY NAMES liggghts REQUIRED)
 
 # LIGGGHTS-free helpers of the plugin (unit-tested without LIGGGHTS).
-add_library(fdem_plugin_math STATIC critical_timestep.cpp box_servo.cpp sample_values.cpp)
+add_library(fdem_plugin_math STATIC critical_timestep.cpp box_servo.cpp run_settings.cpp sample_values.cpp)
 target_link_libraries(fdem_plugin_math PUBLIC fdem_core)
 target_include_directories(fdem_plugin_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
@@ -23,6 +23,7 @@ add_library(fdem_styles STATIC
   style_timer.cpp
   micro_style_args.cpp
   fdem_insert.cpp
+  fdem_check_settings.cpp
   fix_fdem_packing.cpp
   fix_fdem_biaxial.cpp
   fix_fdem_corner_ghost_reset.cpp

@@ -3,6 +3,7 @@
 
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/contact_gather.h"
+#include "liggghts_plugin/fix_fdem_packing.h"
 #include "liggghts_plugin/micro_style_args.h"
 #include "liggghts_plugin/fix_fdem_rotation.h"
 
@@ -24,13 +25,13 @@ namespace {
 constexpr const char* kStyle = "compute fdem/micro";
 }
 
-// compute ID group fdem/micro rotation FIX_ID thickness T
+// compute ID group fdem/micro rotation FIX_ID [thickness T]  (default: the packing's)
 ComputeFdemMicro::ComputeFdemMicro(LAMMPS* lmp, int& iarg, int narg, char** arg)
     : Compute(lmp, iarg, narg, arg), gather_(new fdem::ContactGather(lmp, kStyle)) {
   const fdem::MicroStyleArgs args =
       fdem::parse_micro_style_args(error, force, kStyle, iarg, narg, arg);
   rotation_id_ = args.rotation_id;
-  thickness_ = args.thickness;
+  thickness_ = fdem::sample_thickness(lmp, kStyle, args.thickness);
   iarg = narg;  // LIGGGHTS computes report how far they parsed through iarg
   vector_flag = 1;
   size_vector = static_cast<int>(fdem::micromechanics_columns().size());

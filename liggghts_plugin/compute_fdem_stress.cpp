@@ -3,7 +3,9 @@
 
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/contact_gather.h"
+#include "liggghts_plugin/fix_fdem_packing.h"
 
+#include "core/cell_strain.h"
 #include "core/love_weber_stress.h"
 
 #include "domain.h"
@@ -17,6 +19,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 using namespace LAMMPS_NS;
 
@@ -24,10 +27,13 @@ namespace {
 constexpr const char* kStyle = "compute fdem/stress";
 }
 
-// compute ID group fdem/stress thickness T [density RHO] [erate R] [ref LX0 LY0]
+// compute ID group fdem/stress [thickness T] [density RHO] [erate R] [ref LX0 LY0]
+// thickness and density default to the packing's (fix fdem/packing, recorded by
+// fdem/insert); a value given here must agree with it.
 ComputeFdemStress::ComputeFdemStress(LAMMPS* lmp, int& iarg, int narg, char** arg)
     : Compute(lmp, iarg, narg, arg), gather_(new fdem::ContactGather(lmp, kStyle)) {
-  bool have_thickness = false, have_ref = false;
+  bool have_ref = false;
+  std::optional<double> thickness, density;
   for (; iarg < narg; ++iarg) {
     const auto need = [&](int n) {
       if (iarg + n >= narg)
@@ -36,11 +42,10 @@ ComputeFdemStress::ComputeFdemStress(LAMMPS* lmp, int& iarg, int narg, char** ar
     };
     if (!std::strcmp(arg[iarg], "thickness")) {
       need(1);
-      thickness_ = force->numeric(FLERR, arg[++iarg]);
-      have_thickness = true;
+      thickness = force->numeric(FLERR, arg[++iarg]);
     } else if (!std::strcmp(arg[iarg], "density")) {
       need(1);
-      density_ = force->numeric(FLERR, arg[++iarg]);
+      density = force->numeric(FLERR, arg[++iarg]);
     } else if (!std::strcmp(arg[iarg], "erate")) {
       need(1);
       erate_ = force->numeric(FLERR, arg[++iarg]);
@@ -54,9 +59,11 @@ ComputeFdemStress::ComputeFdemStress(LAMMPS* lmp, int& iarg, int narg, char** ar
                                     arg[iarg]).c_str());
     }
   }
-  if (!have_thickness || !(thickness_ > 0.0) || !(density_ > 0.0))
-    error->all(FLERR, fmt::format("Illegal {} command: 'thickness T' (> 0) is required and "
-                                  "density must be > 0", kStyle).c_str());
+  thickness_ = fdem::sample_thickness(lmp, kStyle, thickness);
+  // The density enters only the inertial number, which is 0 without a strain rate.
+  const LAMMPS_NS::FixFdemPacking* record = fdem::find_packing_record(lmp);
+  if (density || erate_ != 0.0 || (record && record->has_record()))
+    density_ = fdem::sample_density(lmp, kStyle, density);
   if (!have_ref) {
     lx0_ = domain->xprd;
     ly0_ = domain->yprd;
@@ -77,8 +84,9 @@ void ComputeFdemStress::init() {
   // Mean diameter of the discs with the grains' areas (area = m / (ρ t)).
   const fdem::BodyTable bodies = fdem::all_bodies(lmp, kStyle);
   double sum = 0.0;
-  for (const fdem::BodyState& b : bodies.bodies())
-    sum += 2.0 * std::sqrt(b.mass / (density_ * thickness_ * M_PI));
+  if (density_ > 0.0)
+    for (const fdem::BodyState& b : bodies.bodies())
+      sum += 2.0 * std::sqrt(b.mass / (density_ * thickness_ * M_PI));
   mean_diameter_ = bodies.bodies().empty() ? 0.0 : sum / bodies.bodies().size();
 }
 
@@ -117,8 +125,9 @@ void ComputeFdemStress::compute_vector() {
   vector[Q_OVER_P - 1] = inv.p > 0.0 ? inv.q / inv.p : 0.0;
   vector[INERTIAL - 1] =
       inv.p > 0.0 ? std::fabs(erate_) * mean_diameter_ * std::sqrt(density_ / inv.p) : 0.0;
-  vector[EPS_A - 1] = 1.0 - domain->yprd / ly0_;
-  vector[EPS_V - 1] = 1.0 - area / (lx0_ * ly0_);
+  const fdem::CellStrain strain = fdem::cell_strain(domain->xprd, domain->yprd, lx0_, ly0_);
+  vector[EPS_A - 1] = strain.axial;
+  vector[EPS_V - 1] = strain.volumetric;
   vector[NCONTACTS - 1] = n_contacts;
   vector[UNBALANCED - 1] = mean_contact > 0.0 ? mean_net / mean_contact : 0.0;
 }

@@ -31,8 +31,8 @@ class ComputeFdemStress : public Compute {
 
  private:
   std::unique_ptr<fdem::ContactGather> gather_;
-  double thickness_ = 1.0;
-  double density_ = 2650.0;
+  double thickness_ = 0.0;  // m, the packing's unless given (fix fdem/packing)
+  double density_ = 0.0;    // kg/m³, likewise
   double erate_ = 0.0;
   double lx0_ = 0.0, ly0_ = 0.0;
   double mean_diameter_ = 0.0;

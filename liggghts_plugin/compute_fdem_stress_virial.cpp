@@ -2,6 +2,9 @@
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/fix_fdem_packing.h"
+
+#include "core/periodic.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -16,6 +19,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 using namespace LAMMPS_NS;
 
@@ -34,16 +38,18 @@ constexpr const char* kStyle = "compute fdem/stress/virial";
 // copy it sums (the local atom or the first ghost) for the body's force and torque, so
 // each rank adds its own bodies' spheres and one MPI_Allreduce finishes the sum.
 //
-// compute ID group fdem/stress/virial thickness T
+// compute ID group fdem/stress/virial [thickness T]
+// thickness defaults to the packing's (fix fdem/packing); a value given must agree.
 ComputeFdemStressVirial::ComputeFdemStressVirial(LAMMPS* lmp, int& iarg, int narg, char** arg)
     : Compute(lmp, iarg, narg, arg) {
-  if (narg - iarg != 2 || std::strcmp(arg[iarg], "thickness") != 0)
+  std::optional<double> thickness;
+  if (narg - iarg == 2 && !std::strcmp(arg[iarg], "thickness"))
+    thickness = force->numeric(FLERR, arg[iarg + 1]);
+  else if (narg != iarg)
     error->all(FLERR, fmt::format("Illegal {} command: expected 'compute ID group "
-                                  "fdem/stress/virial thickness T'", kStyle).c_str());
-  thickness_ = force->numeric(FLERR, arg[iarg + 1]);
-  iarg += 2;
-  if (!(thickness_ > 0.0))
-    error->all(FLERR, fmt::format("Illegal {} command: thickness must be > 0", kStyle).c_str());
+                                  "fdem/stress/virial [thickness T]'", kStyle).c_str());
+  iarg = narg;
+  thickness_ = fdem::sample_thickness(lmp, kStyle, thickness);
   vector_flag = 1;
   size_vector = NENTRIES;
   extvector = 0;
@@ -82,18 +88,14 @@ void ComputeFdemStressVirial::compute_vector() {
   double local[2] = {w[0], w[1]};
   const int nall = atom->nlocal + atom->nghost, nbody = ms.n_body();
   const double len[2] = {domain->xprd, domain->yprd};
-  const double inv_len[2] = {1.0 / len[0], 1.0 / len[1]};
   const tagint* tag = atom->tag;
   for (int i = 0; i < nall; ++i) {
     const int body = fms.belongs_to(i);
     const int b = body >= 0 ? ms.map(body) : -1;
     // Each sphere once: in its local atom or first ghost (Domain::is_owned_or_first_ghost).
     if (b < 0 || b >= nbody || atom->map(tag[i]) != i) continue;
-    for (int d = 0; d < 2; ++d) {
-      double off = x[i][d] - xcm[b][d];
-      off -= len[d] * std::nearbyint(off * inv_len[d]);  // minimum image
-      local[d] -= f[i][d] * off;
-    }
+    for (int d = 0; d < 2; ++d)
+      local[d] -= f[i][d] * fdem::minimum_image(x[i][d] - xcm[b][d], len[d]);
   }
   double global[2];
   MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);

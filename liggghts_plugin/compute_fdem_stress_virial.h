@@ -26,7 +26,7 @@ class ComputeFdemStressVirial : public Compute {
   void compute_vector() override;
 
  private:
-  double thickness_ = 1.0;
+  double thickness_ = 0.0;  // m, the packing's unless given (fix fdem/packing)
 };
 
 }  // namespace LAMMPS_NS

@@ -1,6 +1,7 @@
 #include "liggghts_plugin/fdem_insert.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/fix_fdem_packing.h"
 
 #include "core/packing_reader.h"
 
@@ -152,8 +153,13 @@ void FdemInsert::command(int narg, char** arg) {
   }
   fms.add_body_finalize();
   // Modify::setup() would otherwise call set_arrays() on the first run and reset every
-  // sphere's body id to −1, turning the clumps into loose spheres (liggghts-notes.md).
+  // sphere's body id to −1, turning the clumps into loose spheres
+  // (docs/liggghts_facts.md "Inserting bodies at given positions").
   fms.just_created = 0;
+
+  // The packing is the one source of the sample's thickness and density: the styles that
+  // need them read this record (fix fdem/packing, also kept in restart files).
+  fdem::record_packing(lmp, pk.thickness, pk.density, dir + "/packing.json");
 
   bigint nlocal = atom->nlocal, ncheck = 0;
   MPI_Allreduce(&nlocal, &ncheck, 1, MPI_LMP_BIGINT, MPI_SUM, world);
@@ -163,8 +169,9 @@ void FdemInsert::command(int narg, char** arg) {
                                   nspheres_all).c_str());
   if (comm->me == 0) {
     const std::string msg = fmt::format(
-        "fdem/insert: {} grains, {} spheres from {} (Lx = {} m, Ly = {} m, t = {} m)\n",
-        pk.grains.size(), nspheres_all, dir, pk.Lx, pk.Ly, pk.thickness);
+        "fdem/insert: {} grains, {} spheres from {} (Lx = {} m, Ly = {} m, t = {} m, "
+        "density {} kg/m^3)\n",
+        pk.grains.size(), nspheres_all, dir, pk.Lx, pk.Ly, pk.thickness, pk.density);
     if (screen) std::fputs(msg.c_str(), screen);
     if (logfile) std::fputs(msg.c_str(), logfile);
   }

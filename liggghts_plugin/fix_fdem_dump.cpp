@@ -3,6 +3,7 @@
 
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/contact_gather.h"
+#include "liggghts_plugin/fix_fdem_packing.h"
 #include "liggghts_plugin/micro_style_args.h"
 #include "liggghts_plugin/fix_fdem_rotation.h"
 
@@ -26,12 +27,12 @@ namespace {
 constexpr const char* kStyle = "fix fdem/dump";
 }
 
-// fix ID group fdem/dump N DIR rotation FIX_ID thickness T
+// fix ID group fdem/dump N DIR rotation FIX_ID [thickness T]  (default: the packing's)
 FixFdemDump::FixFdemDump(LAMMPS* lmp, int narg, char** arg)
     : Fix(lmp, narg, arg), gather_(new fdem::ContactGather(lmp, kStyle)) {
   if (narg < 5)
     error->all(FLERR, fmt::format("Illegal {} command: expected 'N DIR rotation FIX_ID "
-                                  "thickness T'", kStyle).c_str());
+                                  "[thickness T]'", kStyle).c_str());
   nevery = force->inumeric(FLERR, arg[3]);
   if (nevery < 1)
     error->all(FLERR, fmt::format("Illegal {} command: N = {} must be >= 1", kStyle, arg[3])
@@ -40,7 +41,7 @@ FixFdemDump::FixFdemDump(LAMMPS* lmp, int narg, char** arg)
   const fdem::MicroStyleArgs args =
       fdem::parse_micro_style_args(error, force, kStyle, 5, narg, arg);
   rotation_id_ = args.rotation_id;
-  thickness_ = args.thickness;
+  thickness_ = fdem::sample_thickness(lmp, kStyle, args.thickness);
   if (comm->me == 0) {
     std::error_code ec;
     std::filesystem::create_directories(dir_, ec);

@@ -25,9 +25,9 @@ MicroStyleArgs parse_micro_style_args(LAMMPS_NS::Error* error, LAMMPS_NS::Force*
                                     arg[iarg]).c_str());
     }
   }
-  if (a.rotation_id.empty() || !(a.thickness > 0.0))
-    error->all(FLERR, fmt::format("Illegal {} command: 'rotation FIX_ID' and 'thickness T' "
-                                  "(> 0) are required", style).c_str());
+  if (a.rotation_id.empty())
+    error->all(FLERR, fmt::format("Illegal {} command: 'rotation FIX_ID' is required",
+                                  style).c_str());
   return a;
 }
 

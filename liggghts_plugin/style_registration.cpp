@@ -17,6 +17,7 @@
 #include "liggghts_plugin/compute_fdem_micro.h"
 #include "liggghts_plugin/compute_fdem_stress.h"
 #include "liggghts_plugin/compute_fdem_stress_virial.h"
+#include "liggghts_plugin/fdem_check_settings.h"
 #include "liggghts_plugin/fdem_insert.h"
 #include "liggghts_plugin/fix_fdem_biaxial.h"
 #include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
@@ -115,6 +116,7 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 
 #define COMMAND_CLASS
 #define CommandStyle(key, Class) commands[#key] = &run_command<Class>;
+#include "liggghts_plugin/fdem_check_settings.h"
 #include "liggghts_plugin/fdem_insert.h"
 #undef CommandStyle
 #undef COMMAND_CLASS

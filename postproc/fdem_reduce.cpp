@@ -1,5 +1,8 @@
 // fdem_reduce: recomputes the shear stage's stress and micromechanics from the per-step
 // dumps of a run (docs/fdem_reduce.md), and writes rose diagrams.
+// All or nothing: every step is read and reduced before the first output is written,
+// and the outputs are renamed into place together (core/atomic_file.h AtomicFileSet),
+// so an error leaves OUT_DIR as it was. Every error names the file (and line).
 #include "postproc/reduce_dumps.h"
 #include "postproc/rose_diagram.h"
 
@@ -8,8 +11,10 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 int main(int argc, char** argv) {
   CLI::App app{"Recompute stress, fabric, force anisotropy, blocking moment and rotation "
@@ -17,20 +22,43 @@ int main(int argc, char** argv) {
   std::string dump_dir, out_dir;
   int rose_bins = 36;
   bool per_grain = false;
+  std::vector<std::int64_t> wanted;
   app.add_option("dumps", dump_dir, "directory with contacts.<step>.csv and grains.<step>.csv")
       ->required();
   app.add_option("-o,--out", out_dir, "output directory (created if missing)")->required();
   app.add_option("--rose-bins", rose_bins, "bins over [-pi, pi) of rose.<step>.csv; 0: none")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 3600));
   app.add_flag("--per-grain", per_grain, "also write grains_micro.<step>.csv");
+  app.add_option("--step", wanted,
+                 "reduce only these steps (repeatable); each must have both dump files")
+      ->check(CLI::Validator(
+          [](std::string& s) -> std::string {
+            return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos && s.size() <= 18
+                       ? ""
+                       : "'" + s + "' is not a step number (a whole number >= 0)";
+          },
+          "STEP", "step"));
   CLI11_PARSE(app, argc, argv);
 
   try {
     namespace fs = std::filesystem;
-    const std::vector<std::int64_t> steps = fdem::dump_steps(dump_dir);
+    const std::vector<std::int64_t> dumped = fdem::dump_steps(dump_dir);
+    std::vector<std::int64_t> steps = dumped;
+    if (!wanted.empty()) {
+      const std::set<std::int64_t> unique(wanted.begin(), wanted.end());
+      steps.assign(unique.begin(), unique.end());
+      for (std::int64_t s : steps)
+        if (!std::binary_search(dumped.begin(), dumped.end(), s))
+          throw std::runtime_error(fmt::format(
+              "{}: step {} was requested (--step) but {} and {} are not there ({} dumped steps{})",
+              (fs::path(dump_dir) / fdem::contact_dump_name(s)).string(), s, fdem::contact_dump_name(s),
+              fdem::grain_dump_name(s), dumped.size(),
+              dumped.empty() ? "" : fmt::format(", {}..{}", dumped.front(), dumped.back())));
+    }
     if (steps.empty())
-      throw std::runtime_error("no contacts.<step>.csv / grains.<step>.csv pairs in " + dump_dir);
-    fs::create_directories(out_dir);
+      throw std::runtime_error(fmt::format("{}: no contacts.<step>.csv / grains.<step>.csv pairs", dump_dir));
+    // Everything is computed first; nothing is written unless every step reduces.
+    fdem::AtomicFileSet outputs;
     std::string csv;
     for (const std::string& c : fdem::reduced_columns()) csv += (csv.empty() ? "" : ",") + c;
     csv += '\n';
@@ -38,14 +66,17 @@ int main(int argc, char** argv) {
       const fdem::ReducedStep r = fdem::reduce_dump_step(dump_dir, step);
       fdem::append_reduced_row(csv, r);
       if (rose_bins > 0)
-        fdem::write_rose_csv((fs::path(out_dir) / fmt::format("rose.{}.csv", step)).string(),
-                             fdem::rose_diagram(r.contacts, r.micro, rose_bins));
+        outputs.add((fs::path(out_dir) / fmt::format("rose.{}.csv", step)).string(),
+                    fdem::rose_csv(fdem::rose_diagram(r.contacts, r.micro, rose_bins)));
       if (per_grain)
-        fdem::write_per_grain_csv(
-            (fs::path(out_dir) / fmt::format("grains_micro.{}.csv", step)).string(), r);
+        outputs.add((fs::path(out_dir) / fmt::format("grains_micro.{}.csv", step)).string(),
+                    fdem::per_grain_csv(r));
     }
-    fdem::write_file_atomically((fs::path(out_dir) / "micro.csv").string(),
-                                [&](std::ostream& out) { out << csv; });
+    outputs.add((fs::path(out_dir) / "micro.csv").string(), csv);
+    std::error_code ec;
+    fs::create_directories(out_dir, ec);
+    if (ec) throw std::runtime_error(fmt::format("{}: cannot create the output directory: {}", out_dir, ec.message()));
+    outputs.commit();
     std::cout << fmt::format("fdem_reduce: {} steps ({}..{}) -> {}/micro.csv\n", steps.size(),
                              steps.front(), steps.back(), out_dir);
   } catch (const std::exception& e) {

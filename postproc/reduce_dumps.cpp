@@ -5,7 +5,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <map>
 #include <regex>
 #include <stdexcept>
 
@@ -14,39 +16,82 @@ namespace fdem {
 namespace fs = std::filesystem;
 
 std::vector<std::int64_t> dump_steps(const std::string& dir) {
-  if (!fs::is_directory(dir))
-    throw std::runtime_error("fdem_reduce: dump directory " + dir + " does not exist");
-  const std::regex name(R"(contacts\.(\d+)\.csv)");
-  std::vector<std::int64_t> steps;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw std::runtime_error(fmt::format("{}: dump directory does not exist (or is not a directory)", dir));
+  const std::regex name(R"((contacts|grains)\.(\d+)\.csv)");
+  std::map<std::int64_t, int> found;  // step -> bit 1: contacts, bit 2: grains
   for (const auto& entry : fs::directory_iterator(dir)) {
     std::smatch match;
     const std::string file = entry.path().filename().string();
     if (!std::regex_match(file, match, name)) continue;
-    const std::int64_t step = std::stoll(match[1].str());
-    if (fs::exists(fs::path(dir) / grain_dump_name(step))) steps.push_back(step);
+    const std::string digits = match[2].str();
+    if (digits.size() > 18)
+      throw std::runtime_error(fmt::format("{}: step {} is too large", entry.path().string(), digits));
+    found[std::stoll(digits)] |= match[1].str() == "contacts" ? 1 : 2;
   }
-  std::sort(steps.begin(), steps.end());
+  std::vector<std::int64_t> steps;
+  for (const auto& [step, have] : found) {
+    // A step with one file of its pair is a lost or half-copied dump: say so, never skip it.
+    if (have == 1)
+      throw std::runtime_error(fmt::format("{}: no {} next to it (every dumped step needs both files)",
+                                           (fs::path(dir) / contact_dump_name(step)).string(), grain_dump_name(step)));
+    if (have == 2)
+      throw std::runtime_error(fmt::format("{}: no {} next to it (every dumped step needs both files)",
+                                           (fs::path(dir) / grain_dump_name(step)).string(), contact_dump_name(step)));
+    steps.push_back(step);
+  }
   return steps;
 }
 
 ReducedStep reduce_dump_step(const std::string& dir, std::int64_t step) {
   const std::string contacts_path = (fs::path(dir) / contact_dump_name(step)).string();
   const std::string grains_path = (fs::path(dir) / grain_dump_name(step)).string();
-  ContactDump contacts = read_contact_dump(contacts_path);
-  const GrainDump grains = read_grain_dump(grains_path);
+  for (const std::string& p : {contacts_path, grains_path})
+    if (!fs::is_regular_file(p))
+      throw std::runtime_error(fmt::format("{}: step {} was asked for, but this dump file does not exist", p, step));
+  std::vector<std::size_t> contact_lines, grain_lines;
+  ContactDump contacts = read_contact_dump(contacts_path, &contact_lines);
+  const GrainDump grains = read_grain_dump(grains_path, &grain_lines);
   const CellHeader& a = contacts.cell;
   const CellHeader& b = grains.cell;
-  if (a.step != b.step || a.lx != b.lx || a.ly != b.ly || a.thickness != b.thickness)
+  if (a.step != step)
+    throw std::runtime_error(fmt::format("{}:1: header says step {}, the file name step {}", contacts_path, a.step, step));
+  if (b.step != step)
+    throw std::runtime_error(fmt::format("{}:1: header says step {}, the file name step {}", grains_path, b.step, step));
+  if (a.lx != b.lx || a.ly != b.ly || a.thickness != b.thickness)
     throw std::runtime_error(fmt::format(
-        "fdem_reduce: headers of {} (step {} lx {} ly {} t {}) and {} (step {} lx {} ly {} "
-        "t {}) disagree", contacts_path, a.step, a.lx, a.ly, a.thickness, grains_path, b.step,
-        b.lx, b.ly, b.thickness));
+        "{}:1: header (step {} lx {} ly {} t {}) disagrees with {}:1 (step {} lx {} ly {} t {})", contacts_path, a.step,
+        a.lx, a.ly, a.thickness, grains_path, b.step, b.lx, b.ly, b.thickness));
+  // What compute_micromechanics() would refuse without a line number.
+  std::map<std::int64_t, std::size_t> line_of_body;
+  for (std::size_t k = 0; k < grains.grains.size(); ++k) {
+    const auto [it, fresh] = line_of_body.emplace(grains.grains[k].id, grain_lines[k]);
+    if (!fresh)
+      throw std::runtime_error(fmt::format("{}:{}: body id {} repeats line {}", grains_path, grain_lines[k],
+                                           grains.grains[k].id, it->second));
+  }
+  for (std::size_t k = 0; k < contacts.contacts.size(); ++k) {
+    const Contact& c = contacts.contacts[k];
+    if (c.body_p == c.body_q)
+      throw std::runtime_error(fmt::format("{}:{}: contact of body {} with itself", contacts_path, contact_lines[k], c.body_p));
+    for (std::int64_t id : {c.body_p, c.body_q})
+      if (!line_of_body.count(id))
+        throw std::runtime_error(fmt::format("{}:{}: body {} is not in {}", contacts_path, contact_lines[k], id, grains_path));
+    if (std::abs(c.normal.norm() - 1.0) > 1e-6)
+      throw std::runtime_error(fmt::format("{}:{}: normal ({}, {}) is not a unit vector", contacts_path, contact_lines[k],
+                                           c.normal.x(), c.normal.y()));
+  }
   std::vector<BodyRotation> bodies;
   bodies.reserve(grains.grains.size());
   for (const GrainRecord& g : grains.grains) bodies.push_back({g.id, g.rotation});
   ReducedStep r;
   r.cell = a;
-  r.micro = compute_micromechanics(contacts.contacts, bodies, a.lx * a.ly, a.thickness);
+  try {
+    r.micro = compute_micromechanics(contacts.contacts, bodies, a.lx * a.ly, a.thickness);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("{} and {}: {}", contacts_path, grains_path, e.what()));
+  }
   r.contacts = std::move(contacts.contacts);
   return r;
 }
@@ -66,13 +111,18 @@ void append_reduced_row(std::string& csv, const ReducedStep& r) {
   csv += '\n';
 }
 
-void write_per_grain_csv(const std::string& path, const ReducedStep& r) {
+std::string per_grain_csv(const ReducedStep& r) {
   const Micromechanics& m = r.micro;
   std::string text = "id,n_contacts,b,b_bounded,rotation\n";
   for (std::size_t i = 0; i < m.body_ids.size(); ++i)
     text += fmt::format("{},{},{:.17g},{:.17g},{:.17g}\n", m.body_ids[i],
                         m.contacts.contacts_per_body[i], m.blocking.b[i],
                         m.blocking.b_bounded[i], m.body_rotation[i]);
+  return text;
+}
+
+void write_per_grain_csv(const std::string& path, const ReducedStep& r) {
+  const std::string text = per_grain_csv(r);
   write_file_atomically(path, [&](std::ostream& out) { out << text; });
 }
 

@@ -11,6 +11,8 @@
 namespace fdem {
 
 // Steps S for which both contacts.S.csv and grains.S.csv exist in `dir`, ascending.
+// Throws std::runtime_error naming the file if a step has only one of its two files
+// (a lost dump is an error, never skipped) or if `dir` is not a directory.
 std::vector<std::int64_t> dump_steps(const std::string& dir);
 
 struct ReducedStep {
@@ -19,7 +21,10 @@ struct ReducedStep {
   Micromechanics micro;
 };
 
-// Reads one step's pair of dumps; throws std::runtime_error if their headers disagree.
+// Reads one step's pair of dumps; throws std::runtime_error "file:line: problem" if a
+// file is missing, a row is malformed or not finite (core/micro_dump.h), the headers
+// disagree (with each other or with the step of the file name), a body id repeats, a
+// contact names a body absent from grains.S.csv or has a normal that is not unit.
 ReducedStep reduce_dump_step(const std::string& dir, std::int64_t step);
 
 // Column names and values of one row of micro.csv: step,lx,ly,sxx,syy,sxy then
@@ -28,6 +33,7 @@ std::vector<std::string> reduced_columns();
 void append_reduced_row(std::string& csv, const ReducedStep& r);
 
 // Per-grain table of one step: id,n_contacts,b,b_bounded,rotation (b NaN when undefined).
-void write_per_grain_csv(const std::string& path, const ReducedStep& r);
+std::string per_grain_csv(const ReducedStep& r);
+void write_per_grain_csv(const std::string& path, const ReducedStep& r);  // atomically
 
 }  // namespace fdem

@@ -52,7 +52,7 @@ std::vector<RoseBin> rose_diagram(const ContactList& contacts, const Micromechan
   return bins;
 }
 
-void write_rose_csv(const std::string& path, const std::vector<RoseBin>& bins) {
+std::string rose_csv(const std::vector<RoseBin>& bins) {
   std::string text =
       "theta_mid,theta_lo,theta_hi,n_contacts,density,density_fit,mean_fn,fn_fit,mean_ft,"
       "ft_fit\n";
@@ -60,6 +60,11 @@ void write_rose_csv(const std::string& path, const std::vector<RoseBin>& bins) {
     text += fmt::format("{:.17g},{:.17g},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
                         b.theta_mid, b.theta_lo, b.theta_hi, b.n_contacts, b.density,
                         b.density_fit, b.mean_fn, b.fn_fit, b.mean_ft, b.ft_fit);
+  return text;
+}
+
+void write_rose_csv(const std::string& path, const std::vector<RoseBin>& bins) {
+  const std::string text = rose_csv(bins);
   write_file_atomically(path, [&](std::ostream& out) { out << text; });
 }
 

@@ -26,7 +26,8 @@ struct RoseBin {
 std::vector<RoseBin> rose_diagram(const ContactList& contacts, const Micromechanics& m,
                                   int n_bins);
 
-// CSV with one row per bin, written to path.tmp then renamed.
+// CSV with one row per bin; write_rose_csv writes it atomically (core/atomic_file.h).
+std::string rose_csv(const std::vector<RoseBin>& bins);
 void write_rose_csv(const std::string& path, const std::vector<RoseBin>& bins);
 
 }  // namespace fdem

@@ -1,6 +1,7 @@
 #pragma once
 // A numeric CSV read column by column, columns found by header name, so that the study
-// keeps working when other stages append columns (design.md: add columns, never rename).
+// keeps working when other stages append columns (columns are added, never renamed:
+// docs/formats.md "Conventions of every file").
 #include <string>
 #include <vector>
 

@@ -1,5 +1,6 @@
 #pragma once
-// The nine claims of the paper (paper.md, Figures 3–8) checked against a study.
+// The nine claims of the study paper (docs/method.md "Reference", its Figures 3–8) checked
+// against a study.
 // Trends use the main D3 series (seed 1, default rate); the sample scatter of each
 // quantity is |value(second seed) − value(its reference case)| (largest if several).
 #include "postproc/study/study_case.h"

@@ -1,5 +1,5 @@
 #pragma once
-// Contact sets drawn from the second-order distributions of equations.md, for tests:
+// Contact sets drawn from the second-order distributions of docs/method.md §9–10, for tests:
 // normals from E(θ) = (1/2π)[1 + a_c cos 2(θ − θ_c)], normal forces scattered about
 // f̄^n(θ) = f̄0 [1 + a_n cos 2(θ − θ_n)], tangential forces about
 // f̄^t(θ) = tangent_sign · f̄0 a_t sin 2(θ − θ_t) along t = (−sin θ, cos θ).

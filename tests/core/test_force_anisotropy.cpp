@@ -42,8 +42,8 @@ TEST(ForceAnisotropy, StrongFabricDoesNotLeakIntoForceAnisotropy) {
   EXPECT_NEAR(direction_difference(f.tangential.direction, law.theta_t), 0.0, 0.01 / law.a_t);
 }
 
-TEST(ForceAnisotropy, EquationsMdPlusSignIsTheClockwiseTangent) {
-  // equations.md writes f̄^t = +f̄0 a_t sin 2(θ − θ_t). Taken with the counter-clockwise
+TEST(ForceAnisotropy, PaperPlusSignIsTheClockwiseTangent) {
+  // The paper writes f̄^t = +f̄0 a_t sin 2(θ − θ_t) (docs/method.md §10). Taken with the counter-clockwise
   // t, the same forces have their a^t direction turned by π/2; taken with the clockwise
   // tangent (−t), it is the documented convention. The magnitude a_t is the same.
   SecondOrderLaw law{0.2, -0.5, 0.4, -0.3, 0.3, 0.6, 1.0, +1.0};

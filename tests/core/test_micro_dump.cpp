@@ -87,3 +87,60 @@ TEST(MicroDump, WrongKindOfDumpIsRejected) {
   EXPECT_THROW(read_contact_dump((dir / "g.csv").string()), std::runtime_error);
   EXPECT_THROW(read_contact_dump((dir / "missing.csv").string()), std::runtime_error);
 }
+
+namespace {
+std::string read_error(const fs::path& path, const std::string& text, bool contacts) {
+  { std::ofstream(path, std::ios::binary) << text; }
+  try {
+    if (contacts)
+      read_contact_dump(path.string());
+    else
+      read_grain_dump(path.string());
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+// "Nothing wrong accepted": NaN, infinities, numbers with trailing text, fractional ids
+// and non-positive cell sizes are refused with file:line and the value.
+TEST(MicroDump, NonFiniteAndMalformedValuesAreRefusedWithFileLineAndValue) {
+  const fs::path dir = temp_dir("nonfinite");
+  const std::string g = "# fdem grains step=9 lx=1 ly=1 thickness=1\nid,x,y,angle,rotation\n";
+  const fs::path gp = dir / "grains.9.csv";
+  std::string e = read_error(gp, g + "1,0,0,0,0\n2,0.5,nan,0,0\n", false);
+  EXPECT_NE(e.find(gp.string() + ":4: column 'y': 'nan' is not a finite number"), std::string::npos) << e;
+  e = read_error(gp, g + "1,0,0,0,-inf\n", false);
+  EXPECT_NE(e.find(":3: column 'rotation': '-inf'"), std::string::npos) << e;
+  e = read_error(gp, g + "1,0,0,0,1e999\n", false);
+  EXPECT_NE(e.find(":3: column 'rotation': '1e999'"), std::string::npos) << e;
+  e = read_error(gp, g + "1,0.5abc,0,0,0\n", false);
+  EXPECT_NE(e.find(":3: column 'x': '0.5abc'"), std::string::npos) << e;
+  e = read_error(gp, g + "1.5,0,0,0,0\n", false);
+  EXPECT_NE(e.find(":3: column 'id': '1.5' is not an integer"), std::string::npos) << e;
+  e = read_error(gp, "# fdem grains step=9 lx=nan ly=1 thickness=1\nid,x,y,angle,rotation\n", false);
+  EXPECT_NE(e.find(":1: lx = nan"), std::string::npos) << e;
+  e = read_error(gp, "# fdem grains step=9 lx=1 ly=0 thickness=1\nid,x,y,angle,rotation\n", false);
+  EXPECT_NE(e.find(":1: ly = 0"), std::string::npos) << e;
+  const fs::path cp = dir / "contacts.9.csv";
+  e = read_error(cp,
+                 "# fdem contacts step=9 lx=1 ly=1 thickness=1\n"
+                 "body_p,body_q,sphere_p,sphere_q,nx,ny,fx,fy,branch_x,branch_y,cpoint_x,cpoint_y\n"
+                 "1,2,3,4,1,0,NaN,0,0.1,0,0.05,0\n",
+                 true);
+  EXPECT_NE(e.find(cp.string() + ":3: column 'fx': 'NaN'"), std::string::npos) << e;
+}
+
+TEST(MicroDump, CrlfLineEndsAreRead) {
+  const fs::path path = temp_dir("crlf") / grain_dump_name(9);
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "# fdem grains step=9 lx=1 ly=2 thickness=1\r\nid,x,y,angle,rotation\r\n1,0.25,0,0,0.5\r\n\r\n";
+  }
+  const GrainDump d = read_grain_dump(path.string());
+  ASSERT_EQ(d.grains.size(), 1u);
+  EXPECT_EQ(d.cell.ly, 2.0);
+  EXPECT_EQ(d.grains[0].x, 0.25);
+  EXPECT_EQ(d.grains[0].rotation, 0.5);
+}

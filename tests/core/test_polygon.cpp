@@ -83,3 +83,25 @@ TEST(Polygon, Simplicity) {
   EXPECT_FALSE(polygon_is_simple({{0, 0}, {1, 1}, {1, 0}, {0, 1}}));  // bow tie
   EXPECT_THROW(polygon_properties({{0, 0}, {1, 0}}), std::invalid_argument);
 }
+
+TEST(Polygon, ContainsPointsOfARotatedRectangleAndAConcaveShape) {
+  const Polygon r = rectangle(2.0, 1.0, {5, -3}, 0.4);
+  EXPECT_TRUE(polygon_contains(r, {5, -3}));
+  const Eigen::Rotation2Dd R(0.4);
+  EXPECT_TRUE(polygon_contains(r, Vec2(5, -3) + R * Vec2(0.95, 0.45)));
+  EXPECT_FALSE(polygon_contains(r, Vec2(5, -3) + R * Vec2(1.05, 0.0)));
+  EXPECT_FALSE(polygon_contains(r, Vec2(5, -3) + R * Vec2(0.0, 0.55)));
+  // Either orientation.
+  Polygon cw = r;
+  std::reverse(cw.begin(), cw.end());
+  EXPECT_TRUE(polygon_contains(cw, {5, -3}));
+  // An L shape: the notch is outside although it lies inside the bounding box.
+  const Polygon l{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+  EXPECT_TRUE(polygon_contains(l, {0.5, 1.5}));
+  EXPECT_TRUE(polygon_contains(l, {1.5, 0.5}));
+  EXPECT_FALSE(polygon_contains(l, {1.5, 1.5}));
+  // A ray through a vertex counts once: (−1, 1) is level with the vertices (2, 1), (1, 1).
+  EXPECT_FALSE(polygon_contains(l, {-1, 1}));
+  EXPECT_TRUE(polygon_contains(l, {0.5, 1}));
+  EXPECT_FALSE(polygon_contains({}, {0, 0}));
+}

@@ -61,3 +61,15 @@ TEST(Spectrum, MalformedFilesNameLineAndValue) {
   EXPECT_NE(error_of("# nothing\n").find("no 'n D_n'"), std::string::npos);
   EXPECT_THROW(read_spectrum_file("/nonexistent/spectrum.txt"), std::runtime_error);
 }
+
+// A mode listed twice was silently the last value: now refused with both lines.
+TEST(Spectrum, ModeGivenTwiceIsRefusedWithBothLines) {
+  const std::string e = error_of("# law\n3 0.1\n4 0.05\n3 0.2\n");
+  EXPECT_NE(e.find(":4: mode n = 3 given twice"), std::string::npos) << e;
+  EXPECT_NE(e.find("line 2"), std::string::npos) << e;
+  // Whole tokens only, CRLF accepted.
+  EXPECT_NE(error_of("3.5 0.1\n").find(":1: mode '3.5'"), std::string::npos);
+  EXPECT_NE(error_of("3 0.1x\n").find(":1: D_n '0.1x'"), std::string::npos);
+  EXPECT_NE(error_of("3 nan\n").find("D_3 = nan"), std::string::npos);
+  EXPECT_EQ(error_of("0 1\r\n3 0.1\r\n"), "");
+}

@@ -7,7 +7,8 @@ target_include_directories(fdem_test_packing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(fdem_make_test_packing make_test_packing.cpp)
 target_link_libraries(fdem_make_test_packing PRIVATE fdem_test_packing)
 
-add_executable(test_plugin_math test_box_servo.cpp test_critical_timestep.cpp)
+add_executable(test_plugin_math test_box_servo.cpp test_critical_timestep.cpp test_run_settings.cpp
+  test_sample_values.cpp)
 target_link_libraries(test_plugin_math PRIVATE fdem_plugin_math GTest::gtest_main)
 gtest_discover_tests(test_plugin_math)
 
@@ -26,7 +27,9 @@ if(TARGET liggghts_fdem)
       PluginStress.EqualsOfflineReductionOfStockContactDump PluginStress.VirialFormEqualsContactSum
       PluginInsert.ExactPositionsOnOneRank PluginInsert.ExactPositionsOnTwoRanks
       PluginInsert.MalformedFileNamesFileAndLine PluginBiaxial.AffineRemapIsExact
-      PluginMultisphere.BodyMigratingAtPeriodicCornerKeepsItsSpheres)
+      PluginMultisphere.BodyMigratingAtPeriodicCornerKeepsItsSpheres
+      PluginSettings.BadSettingRefusedBeforeTheFirstStep
+      PluginPacking.ThicknessAndDensityComeFromThePacking)
   foreach(case ${cases})
     add_test(NAME ${case} COMMAND test_plugin_runs --gtest_filter=${case})
     set_tests_properties(${case} PROPERTIES LABELS "long;plugin" RUN_SERIAL TRUE TIMEOUT 600)

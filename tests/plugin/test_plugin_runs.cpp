@@ -551,4 +551,18 @@ compute bad all fdem/stress/virial thickness ${bad_value}
   EXPECT_EQ(header_thickness(dir + "/dumps_resumed"), 0.5);
 }
 
+// A setting out of its range stops the job before the packing is even inserted, naming
+// the setting, its value and the allowed range (fdem/check_settings).
+TEST(PluginSettings, BadSettingRefusedBeforeTheFirstStep) {
+  const std::string out = work_dir("bad_setting");
+  auto vars = base_vars(out);
+  vars.push_back({"packing", packing_dir()});
+  vars.push_back({"strain_rate", "-1"});
+  const auto r = run_driver(kScripts + "/in.biaxial", vars, 1, out + "/log");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("setting strain_rate = '-1'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("allowed: in (0, 100]"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("fdem/insert"), std::string::npos) << "ran past the check";
+}
+
 }  // namespace

@@ -16,6 +16,11 @@ foreach(src ${FDEM_POSTPROC_TESTS})
       FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_dependencies(${name} fdem_study_report)
   endif()
+  # test_reduce_cli runs the fdem_reduce executable.
+  if(name STREQUAL "test_reduce_cli")
+    target_compile_definitions(${name} PRIVATE FDEM_REDUCE_EXE="$<TARGET_FILE:fdem_reduce>")
+    add_dependencies(${name} fdem_reduce)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 

@@ -119,7 +119,7 @@ TEST(InRunEqualsOffline, SameStateGivesSameContactNetworkOnOneAndTwoRanks) {
     in << "include ${scripts}/in.fdem_defaults\natom_modify map array\n"
           "read_restart ${resume}\nnewton off\ninclude ${scripts}/in.fdem_contact_model\n"
           "fix rot all fdem/rotation 1\n"
-          "fix mdump all fdem/dump 1 ${out} rotation rot thickness ${thickness}\nrun 0\n";
+          "fix mdump all fdem/dump 1 ${out} rotation rot\nrun 0\n";
   }
   for (int np : {1, 2})
     run("cd '" + base.string() + "' && " + mpirun(np) + " -in in.same_state -var scripts '" +

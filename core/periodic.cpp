@@ -1,0 +1,14 @@
+#include "core/periodic.h"
+
+#include <cmath>
+
+namespace fdem {
+
+double wrap_periodic(double x, double L) {
+  x -= L * std::floor(x / L);
+  return x >= L ? 0.0 : x;
+}
+
+double minimum_image(double d, double L) { return d - L * std::nearbyint(d / L); }
+
+}  // namespace fdem

@@ -1,0 +1,14 @@
+#pragma once
+// Coordinates on a periodic axis of length L (the cell [0, L) of the packing and of the
+// DEM box): the one definition of wrapping a position into the cell and of the minimum
+// image of a separation. docs/method.md "Periodic cell".
+namespace fdem {
+
+// x wrapped into [0, L). A value a hair below 0 that would round to exactly L after the
+// shift is returned as 0, so the result is always strictly below L. L > 0.
+double wrap_periodic(double x, double L);
+
+// The image of the separation d nearest to zero: d − L·round(d/L), in [−L/2, L/2].
+double minimum_image(double d, double L);
+
+}  // namespace fdem

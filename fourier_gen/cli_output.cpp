@@ -1,0 +1,114 @@
+#include "fourier_gen/cli_output.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "core/atomic_file.h"
+#include "fourier_gen/limits.h"
+
+namespace fdem::cli {
+
+namespace {
+
+// The number in `s`, or an error message.
+bool parse_number(const std::string& s, double& v, std::string& error) {
+  char* end = nullptr;
+  errno = 0;
+  v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0') {
+    error = fmt::format("'{}' is not a number", s);
+    return false;
+  }
+  if (!std::isfinite(v) || errno == ERANGE) {
+    error = fmt::format("{} is not a finite number of a usable size", s);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+CLI::Validator output_file() {
+  return CLI::Validator(
+      [](std::string& path) -> std::string {
+        try {
+          check_output_file(path);
+        } catch (const std::exception& e) {
+          return e.what();
+        }
+        return {};
+      },
+      "OUTPUT", "output file");
+}
+
+CLI::Validator length_m() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        double v = 0;
+        std::string error;
+        if (!parse_number(s, v, error)) return error;
+        if (!(v >= limits::kMinLength && v <= limits::kMaxLength))
+          return fmt::format("{} m is not a physical length here: need {:g} m <= value <= {:g} m", s,
+                             limits::kMinLength, limits::kMaxLength);
+        return {};
+      },
+      fmt::format("LENGTH in [{:g}, {:g}] m", limits::kMinLength, limits::kMaxLength), "length");
+}
+
+CLI::Validator length_m_or_zero() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        double v = 0;
+        std::string error;
+        if (!parse_number(s, v, error)) return error;
+        if (v != 0.0 && !(v >= limits::kMinLength && v <= limits::kMaxLength))
+          return fmt::format("{} m is not a physical length here: need 0 (automatic) or {:g} m <= value <= {:g} m", s,
+                             limits::kMinLength, limits::kMaxLength);
+        return {};
+      },
+      fmt::format("0 or LENGTH in [{:g}, {:g}] m", limits::kMinLength, limits::kMaxLength), "length_or_zero");
+}
+
+CLI::Validator positive(const std::string& unit) {
+  return CLI::Validator(
+      [unit](std::string& s) -> std::string {
+        double v = 0;
+        std::string error;
+        if (!parse_number(s, v, error)) return error;
+        if (!(v > 0.0)) return fmt::format("{}{} must be > 0", s, unit.empty() ? "" : " " + unit);
+        return {};
+      },
+      "POSITIVE", "positive");
+}
+
+CLI::Validator non_negative() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        double v = 0;
+        std::string error;
+        if (!parse_number(s, v, error)) return error;
+        if (!(v >= 0.0)) return fmt::format("{} must be >= 0", s);
+        return {};
+      },
+      "NONNEGATIVE", "non_negative");
+}
+
+CLI::Validator count_up_to(int max, const std::string& why) {
+  return CLI::Validator(
+      [max, why](std::string& s) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const long long v = std::strtoll(s.c_str(), &end, 10);
+        if (s.empty() || *end != '\0') return fmt::format("'{}' is not a whole number", s);
+        if (errno == ERANGE || v < 1 || v > max)
+          return fmt::format("{} is outside 1..{} ({})", s, max, why);
+        return {};
+      },
+      fmt::format("INT in [1, {}]", max), "count");
+}
+
+}  // namespace fdem::cli

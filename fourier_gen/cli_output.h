@@ -1,0 +1,26 @@
+#pragma once
+// Option checks shared by the subcommands: outputs that may be (re)placed (the same
+// check the atomic writer makes again before renaming, core/atomic_file.h), physical
+// lengths, positive numbers and counts, each with a short message naming the value.
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace fdem::cli {
+
+// An output file: its folder exists and an existing file there is a regular file
+// (check_output_file); refuses FIFOs, devices, folders before any work is done.
+CLI::Validator output_file();
+
+// A length in metres in [limits::kMinLength, limits::kMaxLength].
+CLI::Validator length_m();
+// The same, or 0 (meaning "chosen automatically").
+CLI::Validator length_m_or_zero();
+// A finite number > 0 (`what` names the unit in the message, e.g. "kg/m^3").
+CLI::Validator positive(const std::string& unit);
+// A finite number >= 0.
+CLI::Validator non_negative();
+// An integer count in [1, max].
+CLI::Validator count_up_to(int max, const std::string& why);
+
+}  // namespace fdem::cli

@@ -1,0 +1,190 @@
+// fdem_reduce as a command (docs/fdem_reduce.md, docs/reliability.md): refuses NaN rows
+// naming file:line, never skips a missing dump, errors on a requested step that is not
+// there, and writes its outputs all or nothing (no partial rose.*.csv after an error).
+#include "core/micro_dump.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+using namespace fdem;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Dir {
+  fs::path path;
+  explicit Dir(const std::string& tag) {
+    path = fs::temp_directory_path() / ("fdem_reduce_cli_" + tag + "_" + std::to_string(getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path / "dumps");
+  }
+  ~Dir() { fs::remove_all(path); }
+  std::string operator/(const std::string& name) const { return (path / name).string(); }
+};
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int reduce(const std::string& args, std::string& out, const Dir& d) {
+  const std::string log = d / "reduce.log";
+  const int rc = std::system(fmt::format("timeout 60 {} {} > {} 2>&1", FDEM_REDUCE_EXE, args, log).c_str());
+  out = slurp(log);
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// Ten bodies on a ring, each touching the next, at `step`.
+void write_step(const Dir& d, std::int64_t step) {
+  const CellHeader cell{step, 0.3, 0.3, 1.0};
+  ContactDump contacts{cell, {}};
+  GrainDump grains{cell, {}};
+  for (int i = 0; i < 10; ++i) {
+    const double a = 2 * M_PI * i / 10;
+    grains.grains.push_back({i + 1, 0.15 + 0.05 * std::cos(a), 0.15 + 0.05 * std::sin(a), 0.0, 1e-4 * i * step});
+    Contact c;
+    c.body_p = i + 1;
+    c.body_q = (i + 1) % 10 + 1;
+    c.sphere_p = 10 * i;
+    c.sphere_q = 10 * ((i + 1) % 10);
+    const double b = a + M_PI / 10 + M_PI / 2;
+    c.normal = {std::cos(b), std::sin(b)};
+    c.force = (100.0 + i + step) * c.normal;
+    c.branch = 0.031 * c.normal;
+    c.contact_point = 0.0155 * c.normal;
+    contacts.contacts.push_back(c);
+  }
+  write_contact_dump(d / ("dumps/" + contact_dump_name(step)), contacts);
+  write_grain_dump(d / ("dumps/" + grain_dump_name(step)), grains);
+}
+
+std::vector<std::string> files_in(const std::string& dir) {
+  std::vector<std::string> v;
+  if (!fs::exists(dir)) return v;
+  for (const auto& e : fs::directory_iterator(dir)) v.push_back(e.path().filename().string());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+}  // namespace
+
+TEST(ReduceCli, ReducesEveryStep) {
+  Dir d("ok");
+  for (int s : {100, 200, 300}) write_step(d, s);
+  std::string out;
+  ASSERT_EQ(reduce(d / "dumps" + " -o " + d / "red --per-grain", out, d), 0) << out;
+  EXPECT_EQ(files_in(d / "red"), (std::vector<std::string>{"grains_micro.100.csv", "grains_micro.200.csv",
+                                                           "grains_micro.300.csv", "micro.csv", "rose.100.csv",
+                                                           "rose.200.csv", "rose.300.csv"}));
+  const std::string micro = slurp(d / "red/micro.csv");
+  EXPECT_EQ(std::count(micro.begin(), micro.end(), '\n'), 4);
+  EXPECT_EQ(micro.find("nan"), std::string::npos) << micro;
+  // --step picks steps.
+  ASSERT_EQ(reduce(d / "dumps" + " -o " + d / "one --step 200", out, d), 0) << out;
+  EXPECT_EQ(files_in(d / "one"), (std::vector<std::string>{"micro.csv", "rose.200.csv"}));
+}
+
+// A NaN row made micro.csv hold "nan" with exit 0, after rose.100/200.csv were written.
+TEST(ReduceCli, NanRowIsRefusedWithFileAndLineAndNothingIsWritten) {
+  Dir d("nan");
+  for (int s : {100, 200, 300}) write_step(d, s);
+  const std::string bad = d / ("dumps/" + contact_dump_name(300));
+  std::string text = slurp(bad);
+  const std::size_t row5 = [&] {  // start of line 5 (the third contact)
+    std::size_t at = 0;
+    for (int k = 0; k < 4; ++k) at = text.find('\n', at) + 1;
+    return at;
+  }();
+  const std::size_t fx = [&] {  // the 7th field of that line
+    std::size_t at = row5;
+    for (int k = 0; k < 6; ++k) at = text.find(',', at) + 1;
+    return at;
+  }();
+  text.replace(fx, text.find(',', fx) - fx, "nan");
+  std::ofstream(bad, std::ios::binary) << text;
+  std::string out;
+  EXPECT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 1) << out;
+  EXPECT_NE(out.find(bad + ":5: column 'fx': 'nan' is not a finite number"), std::string::npos) << out;
+  EXPECT_TRUE(files_in(d / "red").empty()) << "partial outputs: " << files_in(d / "red").front();
+  // Earlier outputs in OUT_DIR are left as they were.
+  fs::create_directories(d / "red");
+  std::ofstream(d / "red/micro.csv") << "previous\n";
+  std::ofstream(d / "red/rose.100.csv") << "previous\n";
+  EXPECT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 1) << out;
+  EXPECT_EQ(slurp(d / "red/micro.csv"), "previous\n");
+  EXPECT_EQ(slurp(d / "red/rose.100.csv"), "previous\n");
+  EXPECT_EQ(files_in(d / "red"), (std::vector<std::string>{"micro.csv", "rose.100.csv"}));
+}
+
+// A step with one of its two files was skipped silently; a requested step that was not
+// dumped was not even expressible.
+TEST(ReduceCli, MissingDumpOrStepIsAnErrorNamingTheFile) {
+  Dir d("missing");
+  for (int s : {100, 200, 300}) write_step(d, s);
+  std::string out;
+  EXPECT_NE(reduce(d / "dumps" + " -o " + d / "red --step 400", out, d), 0);
+  EXPECT_NE(out.find(d / ("dumps/" + contact_dump_name(400))), std::string::npos) << out;
+  EXPECT_NE(out.find("step 400 was requested"), std::string::npos) << out;
+  fs::remove(d / ("dumps/" + grain_dump_name(200)));
+  EXPECT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 1);
+  EXPECT_NE(out.find(d / ("dumps/" + contact_dump_name(200)) + ": no " + grain_dump_name(200)), std::string::npos) << out;
+  EXPECT_TRUE(files_in(d / "red").empty());
+  fs::remove(d / ("dumps/" + contact_dump_name(200)));
+  fs::remove(d / ("dumps/" + contact_dump_name(300)));
+  EXPECT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 1);
+  EXPECT_NE(out.find(d / ("dumps/" + grain_dump_name(300)) + ": no " + contact_dump_name(300)), std::string::npos) << out;
+  EXPECT_NE(reduce(d / "nowhere -o " + d / "red", out, d), 0);
+  EXPECT_NE(out.find(d / "nowhere"), std::string::npos) << out;
+}
+
+// Every message names a file (and a line where there is one).
+TEST(ReduceCli, MessagesNameFileAndLine) {
+  Dir d("messages");
+  write_step(d, 100);
+  std::string out;
+  // Headers that disagree: both files, line 1.
+  GrainDump g = read_grain_dump(d / ("dumps/" + grain_dump_name(100)));
+  g.cell.lx = 0.31;
+  write_grain_dump(d / ("dumps/" + grain_dump_name(100)), g);
+  EXPECT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 1);
+  EXPECT_NE(out.find(d / ("dumps/" + contact_dump_name(100)) + ":1:"), std::string::npos) << out;
+  EXPECT_NE(out.find(d / ("dumps/" + grain_dump_name(100)) + ":1"), std::string::npos) << out;
+  // A contact naming a body that is not in grains.S.csv: its line.
+  g.cell.lx = 0.3;
+  g.grains.pop_back();
+  write_grain_dump(d / ("dumps/" + grain_dump_name(100)), g);
+  EXPECT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 1);
+  EXPECT_NE(out.find(d / ("dumps/" + contact_dump_name(100)) + ":11: body 10 is not in"), std::string::npos) << out;
+  // A repeated body id: both lines.
+  g.grains.push_back(g.grains.front());
+  write_grain_dump(d / ("dumps/" + grain_dump_name(100)), g);
+  EXPECT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 1);
+  EXPECT_NE(out.find(d / ("dumps/" + grain_dump_name(100)) + ":12: body id 1 repeats line 3"), std::string::npos) << out;
+  EXPECT_TRUE(files_in(d / "red").empty());
+}
+
+// Outputs go through the atomic writer: a FIFO in OUT_DIR is refused, nothing written.
+TEST(ReduceCli, FifoOutputIsRefusedAndNothingIsWritten) {
+  Dir d("fifo");
+  for (int s : {100, 200}) write_step(d, s);
+  fs::create_directories(d / "red");
+  ASSERT_EQ(mkfifo((d / "red/micro.csv").c_str(), 0644), 0);
+  std::string out;
+  EXPECT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 1);
+  EXPECT_NE(out.find(d / "red/micro.csv"), std::string::npos) << out;
+  EXPECT_EQ(files_in(d / "red"), (std::vector<std::string>{"micro.csv"}));
+  struct stat st {};
+  EXPECT_TRUE(lstat((d / "red/micro.csv").c_str(), &st) == 0 && S_ISFIFO(st.st_mode));
+}
