@@ -24,7 +24,7 @@ include \${scripts}/in.fdem_defaults
 include \${scripts}/in.fdem_setup
 # Compress isotropically until the grains are in contact (no equilibrium needed: the
 # cost of the computes depends on the number of contacts, not on equilibrium).
-compute cstress all fdem/stress thickness \${thickness} density \${density}
+compute cstress all fdem/stress
 fix damp all fdem/damping alpha 0.7
 # The lattice has gaps: a fast servo closes them within the compression steps.
 fix press all fdem/biaxial stress cstress x stress \${pressure} y stress \${pressure} &
@@ -34,7 +34,7 @@ thermo $compress
 run $compress
 fix mat_mu all property/global coefficientFriction peratomtypepair 1 \${mu_shear}
 fix rot all fdem/rotation \${stress_every}
-compute micro all fdem/micro rotation rot thickness \${thickness}
+compute micro all fdem/micro rotation rot
 thermo $steps
 run $steps
 print "BENCH_BASE_START"

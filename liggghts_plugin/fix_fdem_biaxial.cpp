@@ -1,4 +1,6 @@
 #include "liggghts_plugin/fix_fdem_biaxial.h"
+
+#include "core/cell_strain.h"
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
@@ -312,8 +314,10 @@ double FixFdemBiaxial::compute_vector(int i) {
   if (i == 1) return axis_[1].rate;
   if (i == 2) return axis_[0].sigma;
   if (i == 3) return axis_[1].sigma;
-  if (i == 5) return 1.0 - domain->yprd / len0_[1];
-  if (i == 6) return 1.0 - domain->xprd * domain->yprd / (len0_[0] * len0_[1]);
+  if (i == 5 || i == 6) {
+    const fdem::CellStrain e = fdem::cell_strain(domain->xprd, domain->yprd, len0_[0], len0_[1]);
+    return i == 5 ? e.axial : e.volumetric;
+  }
   double err = 0.0;
   for (const Axis& a : axis_)
     if (a.stress_controlled) err = std::max(err, std::fabs(a.sigma / a.settings.target - 1.0));

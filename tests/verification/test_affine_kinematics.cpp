@@ -14,6 +14,7 @@
 #include "test_packing.h"
 
 #include "core/micro_dump.h"
+#include "core/periodic.h"
 
 #include <gtest/gtest.h>
 
@@ -46,14 +47,13 @@ Eigen::Vector2d branch() {
   return {l * std::cos(kAngle), l * std::sin(kAngle)};
 }
 
-double wrap(double x) { return x - kBox * std::floor(x / kBox); }
-
 std::string write_pair(const std::string& name, PairPlacement at) {
   const std::string dir = work_dir(name);
   const Eigen::Vector2d l = branch();
+  const auto in_cell = [](double x) { return fdem::wrap_periodic(x, kBox); };
   fdem::test::write_disc_packing(dir, kBox, kBox,
-                                 {{wrap(at.px), wrap(at.py), kRadius},
-                                  {wrap(at.px + l.x()), wrap(at.py + l.y()), kRadius}},
+                                 {{in_cell(at.px), in_cell(at.py), kRadius},
+                                  {in_cell(at.px + l.x()), in_cell(at.py + l.y()), kRadius}},
                                  1.0, kDensity);
   return dir;
 }
