@@ -67,6 +67,7 @@ const std::vector<SettingRule>& biaxial_setting_rules() {
       count("consolidation_max_blocks", 1, "most consolidation blocks"),
       non_negative("dt", "time step (s), 0 = dt_safety times the critical step"),
       interval("dt_safety", 0.0, 1.0, true, false, "time step over the critical step"),
+      interval("skin", 0.0, 0.01, true, false, "neighbour-list skin (m)"),
       count("dtcrit_min_contacts", 1, "contacts assumed per body in the critical step"),
       count("output_every", 1, "shear CSV interval (steps)"),
       count("thermo_every", 1, "thermo interval (steps)"),

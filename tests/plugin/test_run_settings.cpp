@@ -28,7 +28,7 @@ Settings defaults() {
           {"damping_consolidation", "0.7"}, {"damping_shear", "0.0"}, {"tol_stress", "0.005"},
           {"tol_unbalanced", "0.01"}, {"consolidation_block", "2000"},
           {"consolidation_max_blocks", "500"}, {"dt", "0"}, {"dt_safety", "0.2"},
-          {"dtcrit_min_contacts", "6"}, {"output_every", "1000"}, {"thermo_every", "1000"},
+          {"skin", "1e-3"}, {"dtcrit_min_contacts", "6"}, {"output_every", "1000"}, {"thermo_every", "1000"},
           {"restart_every", "20000"}, {"dump_every", "0"}};
 }
 

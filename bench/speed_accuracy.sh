@@ -1,0 +1,154 @@
+#!/usr/bin/env bash
+# Speed against accuracy on the results (docs/speed_accuracy.md): every modelling knob
+# swept over at least 5 values (the default among them), each value on D3 = 0.12 and
+# D3 = 0 samples of N grains with 3 seeds, sheared to eps_a = 0.15 on 1 rank (two cases
+# at a time). Per case: peak q/p, mean q/p after the peak (second half of the strain),
+# max contraction, final eps_v, M_b plateau, peak a_c (fdem_metrics), the shear stage's
+# wall time and steps, and a status (ok, or what failed). One CSV per knob,
+# docs/speed_accuracy/KNOB.csv, a row appended as each case finishes (resumable: rerun
+# the same command and finished cases are skipped), and one chart per knob,
+# docs/figures/speed_accuracy_KNOB.png (bench/speed_accuracy_chart.sh).
+#
+#   bench/speed_accuracy.sh [--quick] [--knobs "dt_safety rate ..."] [--seeds "1 2 3"]
+#                           [--d3 "0.12 0"] [--n 400] [--jobs 2] [--build DIR]
+# --quick: 2 values per knob, 1 seed, 100 grains, eps_a = 0.02 (a smoke run, into
+# out/speed_accuracy_quick, CSVs not under docs/).
+set -euo pipefail
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+BUILD=$ROOT/build
+KNOBS="circles dt_safety rate n_grains servo_gain damping_shear skin"
+SEEDS="1 2 3"
+D3S="0.12 0"
+N=400
+TARGET=0.15
+JOBS=2
+QUICK=0
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --quick) QUICK=1; shift ;;
+    --knobs) KNOBS=$2; shift 2 ;;
+    --seeds) SEEDS=$2; shift 2 ;;
+    --d3) D3S=$2; shift 2 ;;
+    --n) N=$2; shift 2 ;;
+    --jobs) JOBS=$2; shift 2 ;;
+    --build) BUILD=$2; shift 2 ;;
+    -h|--help) sed -n 2,16p "$0"; exit 0 ;;
+    *) echo "speed_accuracy.sh: unknown argument '$1'" >&2; exit 2 ;;
+  esac
+done
+OUT=$ROOT/out/speed_accuracy
+CSV_DIR=$ROOT/docs/speed_accuracy
+if [[ $QUICK == 1 ]]; then
+  SEEDS=1; N=100; TARGET=0.02; OUT=$ROOT/out/speed_accuracy_quick; CSV_DIR=$OUT/csv
+fi
+GEN=$BUILD/fourier_gen/fourier_gen
+SOLVER=$BUILD/liggghts_plugin/liggghts_fdem
+METRICS=$BUILD/postproc/fdem_metrics
+for exe in "$GEN" "$SOLVER" "$METRICS"; do
+  [[ -x $exe ]] || { echo "speed_accuracy.sh: $exe not found (build first)" >&2; exit 1; }
+done
+mkdir -p "$OUT" "$CSV_DIR"
+
+# Inertial number I = rate · d · sqrt(rho / p) with d = 13 mm, rho = 2650, p = 1 MPa.
+rate_of_inertial() { awk -v i="$1" 'BEGIN { printf "%.6g", i / (0.013 * sqrt(2650 / 1e6)) }'; }
+
+# Values of each knob (the default first, then the sweep), as "value" words; the
+# reference of each knob is its finest (most expensive) value, named by reference_of.
+values_of() {
+  case $1 in
+    circles) echo "0.015 0.005 0.04 0.08 0.15 0.3" ;;       # ODEC d_min (x r0): larger = fewer circles
+    dt_safety) echo "0.2 0.05 0.1 0.35 0.5 0.7 1.0" ;;      # time step / critical step
+    rate) echo "6.7e-4 3e-5 1e-4 3e-4 2e-3 1e-2" ;;          # inertial number I
+    n_grains) echo "400 250 1000 2000 4000 8000" ;;
+    servo_gain) echo "240 60 120 480 960 1920" ;;           # shear servo gain (1/s), servo_every 2
+    damping_shear) echo "0 0.02 0.05 0.1 0.2" ;;
+    skin) echo "1e-3 2.5e-4 5e-4 2e-3 4e-3" ;;               # neighbour skin (m)
+    *) echo "speed_accuracy.sh: unknown knob '$1'" >&2; return 1 ;;
+  esac
+}
+reference_of() {
+  case $1 in
+    circles) echo 0.005 ;; dt_safety) echo 0.05 ;; rate) echo 3e-5 ;; n_grains) echo 8000 ;;
+    servo_gain) echo 240 ;; damping_shear) echo 0 ;; skin) echo 1e-3 ;;
+  esac
+}
+
+# run_case KNOB VALUE D3 SEED: one case into OUT/KNOB/VALUE/d3_D3_seedS, its CSV row
+# appended to CSV_DIR/KNOB.csv under a lock.
+run_case() {
+  local knob=$1 value=$2 d3=$3 seed=$4
+  local n=$N d_min=0.015 vars=(-var strain_rate "$(rate_of_inertial 6.7e-4)")
+  case $knob in
+    circles) d_min=$value ;;
+    dt_safety) vars+=(-var dt_safety "$value") ;;
+    rate) vars=(-var strain_rate "$(rate_of_inertial "$value")") ;;
+    n_grains) n=$value ;;
+    servo_gain) vars+=(-var servo_gain_shear "$value") ;;
+    damping_shear) vars+=(-var damping_shear "$value") ;;
+    skin) vars+=(-var skin "$value") ;;
+  esac
+  local dir=$OUT/$knob/$value/d3_${d3}_seed$seed pk=$OUT/packings/n${n}_d3_${d3}_seed${seed}_dmin$d_min
+  [[ -f $dir/ROW ]] && return 0
+  mkdir -p "$OUT/packings"
+  if [[ ! -f $pk/packing.json ]]; then
+    rm -rf "$pk"
+    "$GEN" pack --n "$n" --d3 "$d3" --seed "$seed" --d-min "$d_min" --out "$pk" > "$pk.log" 2>&1 ||
+      { echo "[$knob=$value d3=$d3 seed=$seed] pack failed: $pk.log" >&2; return 0; }
+  fi
+  rm -rf "$dir"; mkdir -p "$dir"
+  local status=ok
+  (cd "$ROOT" && timeout 7200 "$SOLVER" -in input_scripts/in.biaxial -var packing "$pk" \
+     -var out "$dir/run" -var target_strain "$TARGET" -var restart_every 100000000 \
+     "${vars[@]}" -log "$dir/log" -screen none) > /dev/null 2>&1 || status=failed
+  # What failed, from the log: the first LIGGGHTS error, named by its kind.
+  if [[ $status != ok ]]; then
+    local err; err=$(grep -m1 '^ERROR' "$dir/log" 2>/dev/null || true)
+    case $err in
+      *"Lost atoms"*|*"lost"*|*"Lost"*) status="lost body" ;;
+      *"Neighbor list overflow"*|*"Out of range atoms"*) status=unstable ;;
+      *"did not converge"*) status="consolidation did not converge" ;;
+      "") status="killed or timed out" ;;
+      *) status="error: $(echo "${err#ERROR: }" | tr -d ',' | cut -c1-80)" ;;
+    esac
+  elif awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "sxx") c = i; next }
+                { if ($c > 1.05e6 || $c < 0.95e6) bad = 1 } END { exit !bad }' "$dir/run/shear.csv"; then
+    status="servo oscillation"   # sigma_xx left 1 MPa +- 5 %
+  fi
+  local wall steps metrics
+  wall=$(grep 'Loop time' "$dir/log" 2>/dev/null | tail -1 | awk '{print $4}')
+  steps=$(grep 'Loop time' "$dir/log" 2>/dev/null | tail -1 | awk '{print $9}')
+  if [[ -f $dir/run/shear.csv ]] && metrics=$("$METRICS" --residual-fraction 0.5 --no-header "$dir/run/shear.csv" 2>/dev/null); then
+    # fdem_metrics columns: file,eps_a_reached,peak_qp,eps_at_peak_qp,post_peak_qp,
+    # max_contraction,eps_at_max_contraction,final_eps_v,mb_plateau,peak_ac,...
+    metrics=$(echo "$metrics" | awk -F, '{ printf "%s,%s,%s,%s,%s,%s", $3, $5, $6, $8, $9, $10 }')
+  else
+    metrics="nan,nan,nan,nan,nan,nan"
+  fi
+  local row="$knob,$value,$d3,$seed,$n,1,${steps:-0},${wall:-nan},$metrics,$status"
+  echo "$row" > "$dir/ROW"
+  (
+    flock 9
+    local csv=$CSV_DIR/$knob.csv
+    [[ -f $csv ]] || echo "knob,value,d3,seed,n_grains,ranks,steps,wall_s,peak_qp,post_peak_qp,max_contraction,final_eps_v,mb_plateau,peak_ac,status" > "$csv"
+    echo "$row" >> "$csv"
+  ) 9> "$OUT/.csv.lock"
+  echo "[$knob=$value d3=$d3 seed=$seed] $status, ${wall:-?} s shear"
+}
+export -f run_case rate_of_inertial
+export OUT CSV_DIR N TARGET GEN SOLVER METRICS ROOT
+
+total=0
+for knob in $KNOBS; do
+  vals=$(values_of "$knob")
+  [[ $QUICK == 1 ]] && vals=$(echo "$vals" | awk '{ print $1, $2 }')
+  for value in $vals; do for d3 in $D3S; do for seed in $SEEDS; do
+    echo "$knob $value $d3 $seed"; total=$((total + 1))
+  done; done; done
+done > "$OUT/cases.txt"
+echo "speed_accuracy: $(wc -l < "$OUT/cases.txt") cases, $JOBS at a time, into $CSV_DIR (progress below)"
+xargs -P "$JOBS" -L 1 bash -c 'run_case "$@"' _ < "$OUT/cases.txt"
+for knob in $KNOBS; do
+  [[ -f $CSV_DIR/$knob.csv ]] || continue
+  bash "$ROOT/bench/speed_accuracy_chart.sh" "$CSV_DIR/$knob.csv" "$(reference_of "$knob")" \
+    "$([[ $QUICK == 1 ]] && echo "$OUT" || echo "$ROOT/docs/figures")/speed_accuracy_$knob.png" "$TARGET" || true
+done
