@@ -1,6 +1,6 @@
 #pragma once
 // ODEC (Ferellec & McDowell 2008, 2D form of Mollon's Packing2D): fill a grain contour
-// with overlapping circles (equations.md "Sample").
+// with overlapping circles (docs/method.md §6).
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -26,7 +26,7 @@ struct PackParams {
   int n_points = 128;              // contour points
   double redraw_quantile = 0.02;   // grains fitting worse than this quantile get new phases
   int max_redraws = 20;            // ... up to this many times (the best draw is kept)
-  double thickness = 1.0;          // m (quasi-2D, equations.md)
+  double thickness = 1.0;          // m (quasi-2D, docs/method.md §1)
   double density = 2650.0;         // kg/m³
 };
 
