@@ -3,7 +3,7 @@
 //
 // Body ids are the multisphere body tags: fdem/insert gives grain i (packing id) the
 // body tag i+1, independent of the number of MPI ranks (core/packing_reader.h).
-// Other engineers' computes may rely on this header; keep it stable.
+// Every style that reads bodies relies on this header; keep it stable.
 #include <Eigen/Core>
 
 #include <cstdint>

@@ -2,7 +2,7 @@
 // ContactGather: THE place where sphere–sphere contacts between different multisphere
 // bodies are taken from LIGGGHTS into an fdem::ContactList (core/contact.h).
 //
-// For engineer D (fabric, anisotropy, blocking moment, rotation computes) and any other
+// For the micromechanics computes (fabric, anisotropy, blocking moment, rotation) and any other
 // style: this header is stable. Typical use inside a compute:
 //     fdem::ContactGather gather(lmp, "compute fdem/fabric");   // in the constructor
 //     fdem::ContactList all = gather.all_contacts();            // in compute_vector()
