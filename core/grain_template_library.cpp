@@ -1,10 +1,16 @@
 #include "core/grain_template_library.h"
 
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <limits>
 #include <stdexcept>
+#include <string_view>
 #include <type_traits>
 
 #include <fmt/format.h>
@@ -67,50 +73,94 @@ void write_template_library(const std::string& path, const std::vector<TemplateE
 
 namespace {
 
-// Reads one line at a time and reports errors with the file and line number.
+// Whitespace-separated tokens of one line.
+struct Tokens {
+  const char* p;
+  const char* end;
+  // Next token, empty at the end of the line.
+  std::string_view next() {
+    while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+    const char* b = p;
+    while (p < end && *p != ' ' && *p != '\t' && *p != '\r') ++p;
+    return {b, static_cast<std::size_t>(p - b)};
+  }
+};
+
+// Reads one line at a time and reports errors with the file and line number. The file
+// is read whole and parsed with strtod/strtol (a packing's library has ~300k lines).
 class LineReader {
  public:
-  explicit LineReader(const std::string& path) : path_(path), in_(path) {
-    if (!in_) throw std::runtime_error(fmt::format("{}: cannot open template library", path));
+  explicit LineReader(const std::string& path) : path_(path) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    if (!in) throw std::runtime_error(fmt::format("{}: cannot open template library", path));
+    text_.resize(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())));
+    in.seekg(0);
+    if (!in.read(text_.data(), static_cast<std::streamsize>(text_.size())))
+      throw std::runtime_error(fmt::format("{}: cannot read template library", path));
   }
   // Next line that is neither blank nor a '#' comment; throws at end of file.
-  std::istringstream next(const char* expecting) {
-    std::string line;
-    while (std::getline(in_, line)) {
+  Tokens next(const char* expecting) {
+    while (pos_ < text_.size()) {
+      const std::size_t nl = text_.find('\n', pos_);
+      const std::size_t e = nl == std::string::npos ? text_.size() : nl;
+      const char* b = text_.data() + pos_;
+      const char* end = text_.data() + e;
+      pos_ = nl == std::string::npos ? text_.size() : nl + 1;
       ++lineno_;
-      const auto first = line.find_first_not_of(" \t\r");
-      if (first == std::string::npos || line[first] == '#') continue;
-      return std::istringstream(line);
+      Tokens t{b, end};
+      Tokens probe = t;
+      const std::string_view first = probe.next();
+      if (first.empty() || first.front() == '#') continue;
+      return t;
     }
     fail(fmt::format("unexpected end of file, expecting {}", expecting));
   }
+  int line() const { return lineno_; }
   [[noreturn]] void fail(const std::string& what) const {
     throw std::runtime_error(fmt::format("{}:{}: {}", path_, lineno_, what));
   }
   template <class T>
-  T value(std::istringstream& ls, const char* name) {
+  T value(Tokens& ls, const char* name) {
+    const std::string_view view = ls.next();
+    if (view.empty()) fail(fmt::format("cannot read {}", name));
     T v{};
-    if (!(ls >> v)) fail(fmt::format("cannot read {}", name));
-    if constexpr (std::is_floating_point_v<T>)
-      if (!std::isfinite(v)) fail(fmt::format("{} is not finite", name));
+    if constexpr (std::is_floating_point_v<T>) {
+      const auto [end, ec] = std::from_chars(view.data(), view.data() + view.size(), v);
+      if (ec == std::errc() && end == view.data() + view.size() && std::isfinite(v)) return v;
+    }
+    const std::string tok(view);  // what from_chars does not take ('+', hex, ...)
+    char* stop = nullptr;
+    errno = 0;
+    if constexpr (std::is_floating_point_v<T>) {
+      v = static_cast<T>(std::strtod(tok.c_str(), &stop));
+      if (*stop != '\0') fail(fmt::format("cannot read {} from '{}'", name, tok));
+      if (!std::isfinite(v) || errno == ERANGE) fail(fmt::format("{} is not finite", name));
+    } else {
+      const long long l = std::strtoll(tok.c_str(), &stop, 10);
+      if (*stop != '\0' || errno == ERANGE || l < static_cast<long long>(std::numeric_limits<T>::min()) ||
+          l > static_cast<long long>(std::numeric_limits<T>::max()))
+        fail(fmt::format("cannot read {} from '{}'", name, tok));
+      v = static_cast<T>(l);
+    }
     return v;
   }
-  void keyword(std::istringstream& ls, const char* kw) {
-    std::string w;
-    if (!(ls >> w) || w != kw) fail(fmt::format("expected keyword '{}', got '{}'", kw, w));
+  void keyword(Tokens& ls, const char* kw) {
+    const std::string_view w = ls.next();
+    if (w != kw) fail(fmt::format("expected keyword '{}', got '{}'", kw, w));
   }
-  void end_of_line(std::istringstream& ls) {
-    std::string extra;
-    if (ls >> extra) fail(fmt::format("unexpected trailing '{}'", extra));
+  void end_of_line(Tokens& ls) {
+    const std::string_view extra = ls.next();
+    if (!extra.empty()) fail(fmt::format("unexpected trailing '{}'", extra));
   }
 
  private:
   std::string path_;
-  std::ifstream in_;
+  std::string text_;
+  std::size_t pos_ = 0;
   int lineno_ = 0;
 };
 
-double positive(LineReader& r, std::istringstream& ls, const char* name) {
+double positive(LineReader& r, Tokens& ls, const char* name) {
   const double v = r.value<double>(ls, name);
   if (!(v > 0.0)) r.fail(fmt::format("{} = {} must be > 0", name, v));
   return v;
@@ -134,6 +184,7 @@ std::vector<TemplateEntry> read_template_library(const std::string& path) {
   for (long k = 0; k < count; ++k) {
     auto ls = rd.next("template line");
     TemplateEntry e;
+    e.line = rd.line();
     rd.keyword(ls, "template");
     e.id = rd.value<int>(ls, "id");
     if (e.id < 0 || !ids.insert(e.id).second) rd.fail(fmt::format("template id {} is negative or repeated", e.id));

@@ -19,6 +19,7 @@ struct TemplateEntry {
   RigidBodyProperties body;     // mass and inertia of the true contour prism (not the circles)
   Polygon contour;              // grain frame: origin at the area centroid, counter-clockwise
   std::vector<Circle> circles;  // grain frame
+  int line = 0;                 // read_template_library: line of its 'template' header
 };
 
 // Fills area, body and the frame check from the contour (which must already be centred

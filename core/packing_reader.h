@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -33,11 +34,13 @@ struct PackingGrain {
   double area = 0;          // contour area (m²)
   double mass = 0;          // area · thickness · density (kg)
   double inertia = 0;       // polar moment about the centroid · thickness · density
+  int line = 0;             // its line in grains.csv (for messages)
 };
 
 struct PackingCircle {
   int id = 0;               // grain id
   double x = 0, y = 0, r = 0;  // world coordinates (m), not wrapped
+  int line = 0;             // its line in circles.csv (for messages)
 };
 
 struct Packing {
@@ -47,20 +50,32 @@ struct Packing {
   std::vector<PackingGrain> grains;                 // grains[i].id == i
   std::vector<std::vector<PackingCircle>> circles;  // circles[i]: the circles of grain i
   std::vector<Polygon> contours;  // contours[i], world, CCW; empty if not read
+  std::vector<int> contour_lines; // line of the first vertex of contours[i] in contours.csv
   nlohmann::json meta;            // packing.json as read (seed, spectrum, ODEC, version...)
 };
 
+// What read_packing throws: a std::runtime_error whose what() is "file:line: problem"
+// (or "file: problem" when line is 0), with the parts kept for callers that list them.
+struct PackingError : std::runtime_error {
+  PackingError(std::string file, int line, std::string problem);
+  std::string file;
+  int line = 0;
+  std::string problem;
+};
+
 struct PackingReadOptions {
-  bool contours = true;  // also read contours.csv (the plugin does not need it)
+  bool contours = true;  // also read contours.csv (check_packing: when the file exists)
 };
 
 // Reads DIR/packing.json, DIR/grains.csv, DIR/circles.csv (and DIR/contours.csv).
 // CSV columns are found by header name (extra columns are ignored). Throws
-// std::runtime_error naming file:line and the offending value for: missing file or
+// PackingError naming file:line and the offending value for: missing file or
 // column, malformed or non-finite number, duplicate or missing grain id, a circle or
 // contour vertex whose id is not a grain, a grain without circles, N different from
 // packing.json "n_grains", a centroid outside [0,Lx)×[0,Ly), non-positive
-// r0/area/mass/inertia/r, or a contour with fewer than 3 vertices.
+// r0/area/mass/inertia/r, or a contour with fewer than 3 vertices. This is the file
+// structure only: whether the values agree with each other (mass with area, circles
+// inside their contour, no overlaps, ...) is core/packing_validation.h.
 Packing read_packing(const std::string& dir, const PackingReadOptions& opt = {});
 
 // Circle centre in the grain frame: R(-theta) · (c - (x, y)).

@@ -70,12 +70,27 @@ bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) 
 bool polygon_is_simple(const Polygon& poly) {
   const std::size_t n = poly.size();
   if (n < 3) return false;
+  // Two edges can cross only if their x ranges overlap: sweep the edges by their
+  // lowest x, comparing each with those that start before it ends (same answer as
+  // testing every pair of non-adjacent edges; close to n log n for a grain contour).
+  struct Edge {
+    double x0, x1, y0, y1;
+    std::size_t i;
+  };
+  std::vector<Edge> e(n);
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 2; j < n; ++j) {
-      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
+    const Vec2& a = poly[i];
+    const Vec2& b = poly[(i + 1) % n];
+    e[i] = {std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.y(), b.y()), i};
+  }
+  std::sort(e.begin(), e.end(), [](const Edge& p, const Edge& q) { return p.x0 < q.x0; });
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t m = k + 1; m < n && e[m].x0 <= e[k].x1; ++m) {
+      if (e[m].y0 > e[k].y1 || e[k].y0 > e[m].y1) continue;
+      const std::size_t i = std::min(e[k].i, e[m].i), j = std::max(e[k].i, e[m].i);
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // adjacent edges
       if (segments_cross(poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n])) return false;
     }
-  }
   return true;
 }
 

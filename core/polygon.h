@@ -30,13 +30,14 @@ struct RigidBodyProperties {
 RigidBodyProperties prism_properties(const PolygonProperties& props, double thickness,
                                      double density);
 
-// True if no two non-adjacent edges intersect (O(n²), fine for 128-point contours).
+// True if no two non-adjacent edges cross (a sweep over the edges sorted by x, so a
+// packing's contours are checked quickly).
 bool polygon_is_simple(const Polygon& poly);
 
 // True if x lies inside the polygon (either orientation), by the crossing number of a
 // ray from x towards +x: an edge counts when it straddles the ray's height (one end
 // strictly above, the other not) and crosses it right of x. Points exactly on the
-// boundary may go either way; exact decisions belong to CGAL (fourier_gen check).
+// boundary may go either way; exact decisions belong to CGAL (core/overlap_check.h).
 bool polygon_contains(const Polygon& poly, const Vec2& x);
 
 }  // namespace fdem

@@ -3,7 +3,7 @@
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
 
-#include "core/packing_reader.h"
+#include "core/packing_validation.h"
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -55,12 +55,19 @@ void FdemInsert::command(int narg, char** arg) {
   FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kCmd);
   Multisphere& ms = fms.data();
 
-  fdem::Packing pk;
-  try {
-    pk = fdem::read_packing(dir, {/*contours=*/false});
-  } catch (const std::exception& e) {
-    error->all(FLERR, fmt::format("fdem/insert: {}", e.what()).c_str());
+  // The same validation as `fourier_gen check` (core/packing_validation.h): a folder
+  // that check rejects is never run. Every rank reads and checks the folder, so all of
+  // them reach error->all together.
+  fdem::PackingCheck checked = fdem::check_packing(dir);
+  if (!checked.problems.empty()) {
+    std::string list = fdem::problems_text(checked.problems, 20);
+    list.pop_back();  // the final newline: error->all appends " (file:line)"
+    error->all(FLERR, fmt::format("fdem/insert: {} is not a valid packing folder ({} problem{}, the ones "
+                                  "`fourier_gen check` reports; docs/formats.md):\n{}",
+                                  dir, checked.problems.size(), checked.problems.size() == 1 ? "" : "s", list)
+                          .c_str());
   }
+  const fdem::Packing& pk = checked.packing;
 
   // The packing defines the periodic cell: x in [0,Lx), y in [0,Ly); z is the script's.
   double rmax = 0.0;

@@ -93,17 +93,16 @@ FixFdemPacking* find_packing_record(LAMMPS* lmp) {
   Modify* modify = lmp->modify;
   if (Fix* f = modify->find_fix_style_strict("fdem/packing", 0))
     return static_cast<FixFdemPacking*>(f);
-  // Restart data of a fix fdem/packing that no command has re-created yet: re-create it
-  // with its ID; Modify::add_fix hands it the saved state (FixFdemPacking::restart).
-  for (int k = 0; k < modify->n_restart_data_global_style("fdem/packing"); ++k) {
-    const char* saved_id = modify->id_restart_data_global_style("fdem/packing", k);
-    if (!saved_id) continue;
-    std::string id = saved_id, group = "all", style = "fdem/packing";
-    std::vector<char*> args = {&id[0], &group[0], &style[0]};
-    modify->add_fix(static_cast<int>(args.size()), args.data());
-    if (Fix* f = modify->find_fix_style_strict("fdem/packing", 0))
-      return static_cast<FixFdemPacking*>(f);
-  }
+  // Restart data of a fix fdem/packing that no command has re-created: as for every LAMMPS
+  // fix, the script must define it (in.fdem_contact_model does). It is not created here,
+  // because this is called from other styles' constructors, and a fix created while
+  // another fix is being constructed would take its slot in Modify's list.
+  if (modify->n_restart_data_global_style("fdem/packing") > 0)
+    lmp->error->all(FLERR, fmt::format("the restart file holds the sample record of fix "
+                                       "fdem/packing '{}': define 'fix {} all fdem/packing' "
+                                       "after read_restart (input_scripts/in.fdem_contact_model "
+                                       "does)", modify->id_restart_data_global_style("fdem/packing", 0),
+                                       modify->id_restart_data_global_style("fdem/packing", 0)).c_str());
   return nullptr;
 }
 

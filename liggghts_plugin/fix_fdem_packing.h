@@ -45,10 +45,9 @@ class FixFdemPacking : public Fix {
 
 namespace fdem {
 
-// The run's fix fdem/packing, or nullptr if there is none. After read_restart, a fix
-// fdem/packing saved in the restart file is re-created with its ID the first time this is
-// called (LAMMPS keeps the restart file's fix data until the first run starts), so a
-// script that reads a restart file needs no command for it.
+// The run's fix fdem/packing, or nullptr if there is none. After read_restart the script
+// must define the fix again with its ID (in.fdem_contact_model does), as for every LAMMPS
+// fix with restart data; error->all says so if the data is there and the fix is not.
 LAMMPS_NS::FixFdemPacking* find_packing_record(LAMMPS_NS::LAMMPS* lmp);
 
 // fdem/insert: records the packing's values in the run's fix fdem/packing, creating it

@@ -2,7 +2,7 @@
 // validation, and the CLI catching an overlap injected on purpose.
 #include "core/packing_reader.h"
 #include "fourier_gen/csv_io.h"
-#include "fourier_gen/overlap_check.h"
+#include "core/overlap_check.h"
 #include "packing_fixture.h"
 
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // discs (D3 = 0) and irregular grains (D3 = 0.18), bad input.
 #include "core/grain_template_library.h"
 #include "core/packing_reader.h"
-#include "fourier_gen/overlap_check.h"
+#include "core/overlap_check.h"
 #include "fourier_gen/packing_writer.h"
 #include "packing_fixture.h"
 

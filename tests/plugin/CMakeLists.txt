@@ -8,8 +8,8 @@ add_executable(fdem_make_test_packing make_test_packing.cpp)
 target_link_libraries(fdem_make_test_packing PRIVATE fdem_test_packing)
 
 add_executable(test_plugin_math test_box_servo.cpp test_critical_timestep.cpp test_run_settings.cpp
-  test_sample_values.cpp)
-target_link_libraries(test_plugin_math PRIVATE fdem_plugin_math GTest::gtest_main)
+  test_sample_values.cpp test_packing_writers.cpp)
+target_link_libraries(test_plugin_math PRIVATE fdem_plugin_math fdem_test_packing GTest::gtest_main)
 gtest_discover_tests(test_plugin_math)
 
 if(TARGET liggghts_fdem)
@@ -18,15 +18,17 @@ if(TARGET liggghts_fdem)
   target_compile_definitions(test_plugin_runs PRIVATE
     FDEM_DRIVER="$<TARGET_FILE:liggghts_fdem>"
     FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    FDEM_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/plugin_runs")
-  add_dependencies(test_plugin_runs liggghts_fdem)
+    FDEM_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/plugin_runs"
+    FDEM_FOURIER_GEN="$<TARGET_FILE:fourier_gen>")
+  add_dependencies(test_plugin_runs liggghts_fdem fourier_gen)
   # Each case is a LIGGGHTS run of seconds to a minute on up to 2 ranks: run them one at
   # a time. PluginMain produces the consolidated sample and restart files the others use.
   set(cases PluginMain.ConsolidateAndShear PluginShear.FrictionlessShearIsMuchWeaker
       PluginShear.SameCurveOnOneAndTwoRanks PluginRestart.ResumedShearContinuesTheCurve
       PluginStress.EqualsOfflineReductionOfStockContactDump PluginStress.VirialFormEqualsContactSum
       PluginInsert.ExactPositionsOnOneRank PluginInsert.ExactPositionsOnTwoRanks
-      PluginInsert.MalformedFileNamesFileAndLine PluginBiaxial.AffineRemapIsExact
+      PluginInsert.MalformedFileNamesFileAndLine PluginInsert.RefusesAPackingThatCheckRejects
+      PluginBiaxial.AffineRemapIsExact
       PluginMultisphere.BodyMigratingAtPeriodicCornerKeepsItsSpheres
       PluginSettings.BadSettingRefusedBeforeTheFirstStep
       PluginPacking.ThicknessAndDensityComeFromThePacking)

@@ -2,6 +2,12 @@
 // Small packing folders for the plugin tests, written by the test code itself: a square
 // lattice of two-circle clumps ("dimers") with random orientations, in the format of
 // `fourier_gen pack` (docs/formats.md), so the tests do not depend on the generator.
+// The dimer and disc folders have no contours.csv and no template_library.txt (both
+// optional, docs/formats.md), so fdem/insert does not test them for overlaps; the
+// polygon folders have every data file, as `fourier_gen pack` writes them.
+#include "core/circle.h"
+#include "core/polygon.h"
+
 #include <string>
 #include <vector>
 
@@ -38,5 +44,22 @@ struct PlacedDisc {
 void write_disc_packing(const std::string& dir, double lx, double ly,
                         const std::vector<PlacedDisc>& discs, double thickness = 1.0,
                         double density = 2650.0);
+
+// Polygonal grains with their circles, every data file of a packing folder (packing.json
+// listing them, grains.csv, contours.csv, circles.csv, template_library.txt): for runs
+// that need the contours, e.g. to be refused for overlapping grains. The outline and
+// the circles are in the grain frame (origin at the outline's area centroid, outline
+// counter-clockwise); r0 is the outline's mean vertex distance from its centroid.
+struct PlacedPolygon {
+  Polygon outline;
+  std::vector<Circle> circles;
+  double x = 0.0, y = 0.0, theta = 0.0;
+};
+void write_polygon_packing(const std::string& dir, double lx, double ly,
+                           const std::vector<PlacedPolygon>& grains, double thickness = 1.0,
+                           double density = 2650.0);
+
+// A square of side 2·half centred on its centroid, counter-clockwise.
+Polygon square_outline(double half);
 
 }  // namespace fdem::test

@@ -13,10 +13,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <regex>
+
+#include <sys/wait.h>
 
 namespace {
 
@@ -37,10 +41,11 @@ std::vector<std::pair<std::string, std::string>> base_vars(const std::string& ou
 
 std::string main_dir() { return work_dir("main"); }
 
+// Written anew by every case (same bytes each time), so that a folder left by an older
+// build, in an older format, is never used.
 std::string packing_dir() {
   const std::string dir = work_dir("packing");
-  if (!std::filesystem::exists(dir + "/packing.json"))
-    fdem::test::write_dimer_packing(dir, fdem::test::DimerLattice{});
+  fdem::test::write_dimer_packing(dir, fdem::test::DimerLattice{});
   return dir;
 }
 
@@ -359,6 +364,51 @@ TEST(PluginInsert, MalformedFileNamesFileAndLine) {
                             1, out + "/log");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("grains.csv:3"), std::string::npos) << r.output;
+}
+
+// fdem/insert runs the validation of `fourier_gen check` (core/packing_validation.h), so
+// the DEM never starts from a packing that check rejects: two square grains that
+// overlap are refused by both, with the same message naming contours.csv and its line;
+// moved apart, the same folder is accepted by both.
+TEST(PluginInsert, RefusesAPackingThatCheckRejects) {
+  const std::string dir = work_dir("refused");
+  const std::string script = dir + "/in.insert";
+  fdem::test::write_file(script, R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+include ${scripts}/in.fdem_setup
+)");
+  // Squares of side 8 mm, each with one circle inside, at a centre distance `d`.
+  const auto write = [&](const std::string& pk, double d) {
+    std::filesystem::remove_all(pk);
+    std::vector<fdem::test::PlacedPolygon> grains;
+    for (int k = 0; k < 2; ++k)
+      grains.push_back({fdem::test::square_outline(4e-3), {{{0.0, 0.0}, 3.9e-3}}, 0.0125 + k * d, 0.025, 0.3 * k});
+    fdem::test::write_polygon_packing(pk, 0.05, 0.05, grains);
+  };
+  const auto check = [&](const std::string& pk, std::string& output) {
+    const std::string log = pk + ".check.log";
+    const int rc = std::system((std::string(FDEM_FOURIER_GEN) + " check " + pk + " > " + log + " 2>&1").c_str());
+    std::ifstream in(log);
+    output.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  };
+  std::string out;
+  const std::string good = dir + "/apart", bad = dir + "/overlapping";
+  write(good, 0.025);
+  EXPECT_EQ(check(good, out), 0) << out;
+  const auto ok = run_driver(script, {{"packing", good}, {"out", dir + "/apart_out"}}, 1, dir + "/apart.log");
+  expect_ok(ok);
+
+  write(bad, 6e-3);  // 2 mm of the squares overlap
+  const std::string msg = bad + "/contours.csv:2: grains 0 and 1 overlap";
+  EXPECT_EQ(check(bad, out), 1) << out;
+  EXPECT_NE(out.find(msg), std::string::npos) << out;
+  const auto r = run_driver(script, {{"packing", bad}, {"out", dir + "/overlapping_out"}}, 1,
+                            dir + "/overlapping.log");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("fdem/insert: " + bad + " is not a valid packing folder"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(msg), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("fdem/insert: 2 grains"), std::string::npos) << "inserted anyway: " << r.output;
 }
 
 // Box deformation without contacts: every body centre keeps its fractional coordinates.

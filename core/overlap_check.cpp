@@ -1,4 +1,4 @@
-#include "fourier_gen/overlap_check.h"
+#include "core/overlap_check.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>

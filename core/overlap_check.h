@@ -1,5 +1,7 @@
 #pragma once
-// Exact overlap test of polygons in a periodic box, images included (`fourier_gen check`).
+// Exact overlap test of polygons in a periodic box, images included, and the overlaps
+// of circles of different grains (core/packing_validation.h: `fourier_gen check` and
+// fdem/insert). Needs CGAL (exact kernel) in the .cpp only; see core/CMakeLists.txt.
 #include "core/polygon.h"
 
 #include <vector>
