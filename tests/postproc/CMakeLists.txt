@@ -8,7 +8,7 @@ foreach(src ${FDEM_POSTPROC_TESTS})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE fdem_postproc GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
-  # test_study_*: the study report (engineer E), library fdem_study + its executable.
+  # test_study_*: the study report, library fdem_study + its executable.
   if(name MATCHES "^test_study_" AND TARGET fdem_study)
     target_link_libraries(${name} PRIVATE fdem_study)
     target_compile_definitions(${name} PRIVATE
@@ -25,7 +25,7 @@ foreach(src ${FDEM_POSTPROC_TESTS})
 endforeach()
 
 # In-run compute fdem/micro against fdem_reduce: small LIGGGHTS runs of seconds each
-# (engineer D), one at a time.
+# (label long), one at a time.
 if(TARGET liggghts_fdem AND TARGET fdem_test_packing)
   add_executable(test_in_run_equals_offline test_in_run_equals_offline.cpp)
   target_link_libraries(test_in_run_equals_offline PRIVATE fdem_test_packing GTest::gtest_main)
