@@ -63,20 +63,6 @@ int json_line(const std::vector<std::string>& lines, std::initializer_list<const
   return found;
 }
 
-// Distance from x to the polygon's boundary, negative outside (crossing number).
-double signed_distance_inside(const Vec2& x, const Polygon& poly) {
-  double d2 = INFINITY;
-  bool inside = false;
-  const std::size_t m = poly.size();
-  for (std::size_t j = 0, k = m - 1; j < m; k = j++) {
-    const Vec2 a = poly[k], e = poly[j] - a;
-    const double len2 = e.squaredNorm();
-    const double u = len2 > 0 ? std::clamp((x - a).dot(e) / len2, 0.0, 1.0) : 0.0;
-    d2 = std::min(d2, (a + u * e - x).squaredNorm());
-    if ((poly[j].y() > x.y()) != (a.y() > x.y()) && x.x() < a.x() + (x.y() - a.y()) * e.x() / e.y()) inside = !inside;
-  }
-  return inside ? std::sqrt(d2) : -std::sqrt(d2);
-}
 
 std::string json_value(const nlohmann::json& j) { return j.dump(); }
 
@@ -237,7 +223,7 @@ void check_contours(Checker& ck, PackingCheck& out, std::vector<Vec2>& shift) {
       continue;
     }
     for (const PackingCircle& c : p.circles[i]) {
-      const double outside = c.r - signed_distance_inside(Vec2(c.x, c.y) + shift[i], poly);
+      const double outside = c.r - polygon_distance(poly, Vec2(c.x, c.y) + shift[i]).signed_inside();
       if (outside > kPackingRelTol * g.r0)
         ck.add("circles.csv", c.line,
                fmt::format("circle of grain {} (centre ({}, {}), r = {}) reaches {} m outside its grain's contour "

@@ -40,4 +40,13 @@ bool polygon_is_simple(const Polygon& poly);
 // boundary may go either way; exact decisions belong to CGAL (core/overlap_check.h).
 bool polygon_contains(const Polygon& poly, const Vec2& x);
 
+// Distance from x to the polygon's boundary (nearest point of any edge; zero-length edges
+// count as points) and whether x is inside (crossing number, as polygon_contains).
+struct PolygonDistance {
+  double distance = 0.0;
+  bool inside = false;
+  double signed_inside() const { return inside ? distance : -distance; }  // < 0 outside
+};
+PolygonDistance polygon_distance(const Polygon& poly, const Vec2& x);
+
 }  // namespace fdem

@@ -67,19 +67,6 @@ double inscribed_radius(const Polygon& poly, std::size_t i, const Vec2& P, const
   return R;
 }
 
-// Distance from x to the polygon's boundary, negative outside (crossing number).
-double signed_distance_inside(const Vec2& x, const Polygon& poly) {
-  double d2 = INFINITY;
-  bool inside = false;
-  const std::size_t m = poly.size();
-  for (std::size_t j = 0, k = m - 1; j < m; k = j++) {
-    const Vec2 a = poly[k], e = poly[j] - a;
-    const double u = std::clamp((x - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-    d2 = std::min(d2, (a + u * e - x).squaredNorm());
-    if ((poly[j].y() > x.y()) != (a.y() > x.y()) && x.x() < a.x() + (x.y() - a.y()) * e.x() / e.y()) inside = !inside;
-  }
-  return inside ? std::sqrt(d2) : -std::sqrt(d2);
-}
 
 }  // namespace
 
@@ -150,7 +137,7 @@ std::vector<Circle> odec_cluster(const Polygon& contour, double r0, const OdecPa
   // Every circle is tangent inside the contour by construction; check it, so that a
   // degenerate contour can never yield circles sticking out of the grain.
   for (std::size_t k = 0; k < circles.size(); ++k) {
-    const double gap = signed_distance_inside(circles[k].c, contour) - circles[k].r;
+    const double gap = polygon_distance(contour, circles[k].c).signed_inside() - circles[k].r;
     if (gap < -1e-9 * r0)
       throw std::runtime_error(fmt::format(
           "ODEC: circle {} (centre ({}, {}), r = {}) leaves the contour by {} r0; the contour is degenerate", k,

@@ -102,21 +102,6 @@ double distance_to_arc(const Vec2& x, const Arc& arc) {
   return std::min((x - e0).norm(), (x - e1).norm());
 }
 
-// Distance from x to the polygon's boundary, and whether x is inside (crossing number).
-std::pair<double, bool> distance_to_polygon(const Vec2& x, const Polygon& poly) {
-  double d2 = INFINITY;
-  bool inside = false;
-  const std::size_t m = poly.size();
-  for (std::size_t j = 0, k = m - 1; j < m; k = j++) {
-    const Vec2 a = poly[k], e = poly[j] - a;
-    const double u = std::clamp((x - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-    d2 = std::min(d2, (a + u * e - x).squaredNorm());
-    if ((poly[j].y() > x.y()) != (a.y() > x.y()) &&
-        x.x() < a.x() + (x.y() - a.y()) * e.x() / e.y())
-      inside = !inside;
-  }
-  return {std::sqrt(d2), inside};
-}
 
 }  // namespace
 
@@ -216,7 +201,7 @@ OdecQuality odec_quality(const Polygon& contour, double r0, const std::vector<Ci
     const int ns = std::max(1, static_cast<int>(std::ceil(arc.r * (arc.a1 - arc.a0) / step)));
     for (int s = 0; s <= ns; ++s) {
       const double t = arc.a0 + (arc.a1 - arc.a0) * s / ns;
-      const auto [d, inside] = distance_to_polygon(arc.c + arc.r * Vec2(std::cos(t), std::sin(t)), contour);
+      const auto [d, inside] = polygon_distance(contour, arc.c + arc.r * Vec2(std::cos(t), std::sin(t)));
       h_union = std::max(h_union, d);
       if (!inside) protrusion = std::max(protrusion, d);
     }

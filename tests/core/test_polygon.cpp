@@ -105,3 +105,17 @@ TEST(Polygon, ContainsPointsOfARotatedRectangleAndAConcaveShape) {
   EXPECT_TRUE(polygon_contains(l, {0.5, 1}));
   EXPECT_FALSE(polygon_contains({}, {0, 0}));
 }
+
+// Unit square: distance to the nearest edge, sign from the crossing number; a repeated
+// vertex (zero-length edge) counts as a point.
+TEST(Polygon, DistanceToBoundaryWithInsideFlag) {
+  const fdem::Polygon square = {{0, 0}, {1, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const auto in = fdem::polygon_distance(square, {0.25, 0.5});
+  EXPECT_TRUE(in.inside);
+  EXPECT_NEAR(in.distance, 0.25, 1e-15);
+  EXPECT_NEAR(in.signed_inside(), 0.25, 1e-15);
+  const auto out = fdem::polygon_distance(square, {2.0, 2.0});
+  EXPECT_FALSE(out.inside);
+  EXPECT_NEAR(out.distance, std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(out.signed_inside(), -std::sqrt(2.0), 1e-15);
+}
