@@ -2,7 +2,6 @@
 
 #include "liggghts_plugin/allgather_doubles.h"
 #include "liggghts_plugin/body_access.h"
-#include "liggghts_plugin/style_timer.h"
 
 #include "comm.h"
 #include "error.h"
