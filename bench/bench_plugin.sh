@@ -10,7 +10,10 @@
 # FOURIER_GEN=path overrides the generator; KEEP=1 keeps the work directory;
 # AGAINST=path/to/liggghts_fdem also runs every case with that solver, interleaved with
 # the others, and prints its steps/s and the ratio: a change of the plugin measured
-# against the previous build in one invocation). Every case starts from the same sample
+# against the previous build in one invocation). The ratio is the median over the repeats
+# of (its loop time / ours) in the same repeat, with the smallest and largest of them:
+# the machine's speed drifts by tens of percent within minutes, and a pair of runs made
+# back to back sees nearly the same machine. Every case starts from the same sample
 # consolidated to 1 MPa (bench/in.bench_prepare).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -47,7 +50,7 @@ run_case() {
 }
 AGAINST=${AGAINST:-}
 printf '%-14s %5s %9s %15s %14s %7s %16s' stage ranks steps/s sphere-steps/s baseline-st/s pair% project-styles%
-[[ -n $AGAINST ]] && printf ' %12s %7s' against-st/s ratio
+[[ -n $AGAINST ]] && printf ' %12s %7s %13s' against-st/s ratio ratio-range
 echo
 for np in 1 2; do
   for stage in consolidation shear; do
@@ -66,7 +69,10 @@ for np in 1 2; do
       'BEGIN { printf "%-14s %5d %9.0f %15.3g %14.0f %7.1f %16.1f", st, np, s / t, s * n / t, s / b, p, f }'
     if [[ -n $AGAINST ]]; then
       a=$(awk '{print $1}' "$WORK/against.txt" | median)
-      awk -v s="$STEPS" -v t="$t" -v a="$a" 'BEGIN { printf " %12.0f %7.3f", s / a, a / t }'
+      paste -d ' ' "$WORK/against.txt" "$WORK/with.txt" | awk '{print $1 / $4}' > "$WORK/ratios.txt"
+      r=$(median < "$WORK/ratios.txt")
+      range=$(sort -g "$WORK/ratios.txt" | awk 'NR == 1 {lo = $1} {hi = $1} END {printf "%.3f-%.3f", lo, hi}')
+      awk -v s="$STEPS" -v a="$a" -v r="$r" -v g="$range" 'BEGIN { printf " %12.0f %7.3f %13s", s / a, r, g }'
     fi
     echo
   done
