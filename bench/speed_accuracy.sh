@@ -81,7 +81,9 @@ run_case() {
   case $knob in
     circles) d_min=$value ;;
     dt_safety) vars+=(-var dt_safety "$value") ;;
-    rate) vars=(-var strain_rate "$(rate_of_inertial "$value")") ;;
+    # The rate knob charts what the results lose up to I = 1e-2, so its runs are not
+    # stopped by the quasi-static guard (fix fdem/quasistatic, default limit 1e-2).
+    rate) vars=(-var strain_rate "$(rate_of_inertial "$value")" -var max_inertial 0.1) ;;
     n_grains) n=$value ;;
     servo_gain) vars+=(-var servo_gain_shear "$value") ;;
     damping_shear) vars+=(-var damping_shear "$value") ;;
@@ -90,29 +92,35 @@ run_case() {
   local dir=$OUT/$knob/$value/d3_${d3}_seed$seed pk=$OUT/packings/n${n}_d3_${d3}_seed${seed}_dmin$d_min
   [[ -f $dir/ROW ]] && return 0
   mkdir -p "$OUT/packings"
-  if [[ ! -f $pk/packing.json ]]; then
-    rm -rf "$pk"
-    "$GEN" pack --n "$n" --d3 "$d3" --seed "$seed" --d-min "$d_min" --out "$pk" > "$pk.log" 2>&1 ||
-      { echo "[$knob=$value d3=$d3 seed=$seed] pack failed: $pk.log" >&2; return 0; }
-  fi
   rm -rf "$dir"; mkdir -p "$dir"
   local status=ok
-  (cd "$ROOT" && timeout 7200 "$SOLVER" -in input_scripts/in.biaxial -var packing "$pk" \
+  if [[ ! -f $pk/packing.json ]]; then
+    rm -rf "$pk"
+    "$GEN" pack --n "$n" --d3 "$d3" --seed "$seed" --d-min "$d_min" --out "$pk" > "$pk.log" 2>&1 || {
+      # The generator refuses what it cannot represent (too few circles to keep the shape).
+      if grep -q "keeps too little of its shape" "$pk.log"; then status="refused: too few circles"
+      else status="pack failed: $(grep -m1 -i error "$pk.log" | tr -d ',' | cut -c1-60)"; fi
+    }
+  fi
+  [[ $status == ok ]] && { (cd "$ROOT" && timeout 7200 "$SOLVER" -in input_scripts/in.biaxial -var packing "$pk" \
      -var out "$dir/run" -var target_strain "$TARGET" -var restart_every 100000000 \
-     "${vars[@]}" -log "$dir/log" -screen none) > /dev/null 2>&1 || status=failed
+     "${vars[@]}" -log "$dir/log" -screen none) > /dev/null 2>&1 || status=failed; }
   # What failed, from the log: the first LIGGGHTS error, named by its kind.
-  if [[ $status != ok ]]; then
+  if [[ $status == failed ]]; then
     local err; err=$(grep -m1 '^ERROR' "$dir/log" 2>/dev/null || true)
     case $err in
+      *"exceeds the critical step"*) status="unstable: dt above critical" ;;
+      *"oscillates"*) status="servo oscillation" ;;
+      *"not quasi-static"*) status="not quasi-static" ;;
       *"Lost atoms"*|*"lost"*|*"Lost"*) status="lost body" ;;
-      *"Neighbor list overflow"*|*"Out of range atoms"*) status=unstable ;;
+      *"Neighbor list overflow"*|*"Out of range atoms"*|*"diverged"*) status=unstable ;;
       *"did not converge"*) status="consolidation did not converge" ;;
       "") status="killed or timed out" ;;
       *) status="error: $(echo "${err#ERROR: }" | tr -d ',' | cut -c1-80)" ;;
     esac
-  elif awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "sxx") c = i; next }
+  elif [[ $status == ok ]] && awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "sxx") c = i; next }
                 { if ($c > 1.05e6 || $c < 0.95e6) bad = 1 } END { exit !bad }' "$dir/run/shear.csv"; then
-    status="servo oscillation"   # sigma_xx left 1 MPa +- 5 %
+    status="servo off target"   # sigma_xx left 1 MPa +- 5 % without oscillating
   fi
   local wall steps metrics
   wall=$(grep 'Loop time' "$dir/log" 2>/dev/null | tail -1 | awk '{print $4}')

@@ -26,6 +26,7 @@ struct Opts {
   PackParams pack;
   SpectrumOptions spec;
   OdecParams odec;
+  double max_shape_loss = 1.0;
   std::string out;
   bool force = false;
 };
@@ -61,7 +62,7 @@ void run(Opts& o) {
   PackedSample s = generate_packing(p);
   const double t_pack = seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
-  cluster_packing(s, o.odec);
+  const double shape_loss_max = cluster_packing(s, o.odec, o.max_shape_loss);
   const double t_odec = seconds_since(t1);
 
   std::vector<double> r0, fill;
@@ -94,7 +95,7 @@ void run(Opts& o) {
                        {"max_redraws", p.max_redraws}};
   meta["stats"] = {{"solid_fraction", phi}, {"cell_fill", to_json(fd)}, {"r0", to_json(rd)},
                    {"clipped_at_radius_max", clipped}, {"phases_redrawn", redrawn},
-                   {"circles_per_grain", to_json(cd)}};
+                   {"circles_per_grain", to_json(cd)}, {"shape_loss_max", shape_loss_max}};
   const auto t2 = std::chrono::steady_clock::now();
   write_packing_folder(s, meta, o.out, o.force);
   const double t_write = seconds_since(t2);
@@ -108,7 +109,8 @@ void run(Opts& o) {
                            rd.min * 1e3, rd.mean * 1e3, rd.max * 1e3, rd.std * 1e3, clipped, redrawn)
             << "r0 histogram (mm):\n"
             << histogram_text(rd, 1e3)
-            << fmt::format("ODEC circles per grain: min {:.0f} mean {:.2f} max {:.0f}\n", cd.min, cd.mean, cd.max)
+            << fmt::format("ODEC circles per grain: min {:.0f} mean {:.2f} max {:.0f}; largest shape loss {:.3f} "
+                           "(Hausdorff error / departure from a disc)\n", cd.min, cd.mean, cd.max, shape_loss_max)
             << fmt::format("time: tessellation+fit {:.2f} s, ODEC {:.2f} s, writing {:.2f} s\n", t_pack, t_odec, t_write);
 }
 
@@ -147,6 +149,10 @@ void add_pack_command(CLI::App& app) {
   cmd->add_option("--d-min", o->odec.d_min, "ODEC covered-band width d_min (× r0)")->capture_default_str();
   cmd->add_option("--r-min", o->odec.r_min, "ODEC smallest circle radius R_min (× r0)")->capture_default_str();
   cmd->add_option("--p-max", o->odec.p_max, "ODEC largest uncovered fraction of contour points")->capture_default_str();
+  cmd->add_option("--max-shape-loss", o->max_shape_loss,
+                  "refuse a packing in which a grain's circles are further from its contour (Hausdorff) than this "
+                  "fraction of the grain's departure from a disc (too few circles to keep the shape)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->callback([o] { run(*o); });
 }
 

@@ -55,4 +55,17 @@ constexpr double kOdecOutsideTolerance = 1e-6;
 // such a cluster and writes nothing).
 void require_circles_inside(const OdecQuality& q, const std::string& what);
 
+// How far a contour departs from a disc: half the range of its vertices' distances from
+// the frame origin (the grain's centroid), over r0. An ellipse of semi-axes a > b gives
+// (a − b)/(2 r0); a disc 0.
+double shape_departure(const Polygon& contour, double r0);
+
+// The share of a grain's shape its circles lose: the Hausdorff distance between the
+// contour and the union of the circles (q.hausdorff, × r0) over shape_departure. Above 1
+// the circles are further from the grain than the grain is from a disc: whatever the
+// grain's shape does to the results, this cluster cannot show it. 0 for a disc (a
+// departure below kDiscDeparture), which one circle represents exactly.
+constexpr double kDiscDeparture = 1e-3;
+double shape_loss(const OdecQuality& q, double departure);
+
 }  // namespace fdem

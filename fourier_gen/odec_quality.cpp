@@ -211,4 +211,15 @@ OdecQuality odec_quality(const Polygon& contour, double r0, const std::vector<Ci
   return q;
 }
 
+double shape_departure(const Polygon& contour, double r0) {
+  if (contour.empty() || !(r0 > 0.0)) throw std::invalid_argument("shape departure: empty contour or r0 <= 0");
+  double lo = INFINITY, hi = 0.0;
+  for (const Vec2& v : contour) lo = std::min(lo, v.norm()), hi = std::max(hi, v.norm());
+  return 0.5 * (hi - lo) / r0;
+}
+
+double shape_loss(const OdecQuality& q, double departure) {
+  return departure < kDiscDeparture ? 0.0 : q.hausdorff / departure;
+}
+
 }  // namespace fdem

@@ -160,13 +160,30 @@ PackedSample generate_packing(const PackParams& p) {
   return out;
 }
 
-void cluster_packing(PackedSample& s, const OdecParams& p) {
+double cluster_packing(PackedSample& s, const OdecParams& p, double max_shape_loss) {
+  // The Hausdorff distance needs only boundary samples: a coarse scanline keeps the
+  // (unused) areas cheap.
+  const QualityResolution res{1e-2, 5e-3};
+  double worst = 0.0;
   for (std::size_t i = 0; i < s.grains.size(); ++i) {
     throw_if_interrupted();
+    PackedGrain& g = s.grains[i];
     OdecParams pi = p;
     pi.seed = p.seed + i;
-    s.grains[i].circles = odec_cluster(s.grains[i].frame_contour, s.grains[i].r0, pi);
+    g.circles = odec_cluster(g.frame_contour, g.r0, pi);
+    const double departure = shape_departure(g.frame_contour, g.r0);
+    if (departure < kDiscDeparture) continue;
+    const double loss = shape_loss(odec_quality(g.frame_contour, g.r0, g.circles, res), departure);
+    worst = std::max(worst, loss);
+    if (loss > max_shape_loss)
+      throw std::runtime_error(fmt::format(
+          "pack: grain {} keeps too little of its shape in {} ODEC circles: the circles are "
+          "{:.3f} r0 from its contour (Hausdorff) while the grain departs {:.3f} r0 from a disc, "
+          "a shape loss of {:.2f} > --max-shape-loss {:.2f}; lower --d-min (now {:.4g}) or "
+          "--r-min (now {:.4g}) for more circles", i, g.circles.size(), loss * departure,
+          departure, loss, max_shape_loss, p.d_min, p.r_min));
   }
+  return worst;
 }
 
 }  // namespace fdem

@@ -56,7 +56,10 @@ struct PackedSample {
 // whose random grains are not star-shaped. Deterministic for a given seed.
 PackedSample generate_packing(const PackParams& p);
 
-// ODEC circles for every grain (grain i uses ODEC seed p.seed + i).
-void cluster_packing(PackedSample& s, const OdecParams& p);
+// ODEC circles for every grain (grain i uses ODEC seed p.seed + i). Returns the largest
+// shape_loss over the grains (odec.h); throws std::runtime_error naming the grain, its
+// loss, d_min and D3-independent advice when a grain's loss exceeds max_shape_loss
+// (too few circles to keep the shape).
+double cluster_packing(PackedSample& s, const OdecParams& p, double max_shape_loss);
 
 }  // namespace fdem

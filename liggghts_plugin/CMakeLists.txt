@@ -10,7 +10,8 @@ find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATHS /usr/include/liggghts NO_DEFAULT_P
 find_library(LIGGGHTS_LIBRARY NAMES liggghts REQUIRED)
 
 # LIGGGHTS-free helpers of the plugin (unit-tested without LIGGGHTS).
-add_library(fdem_plugin_math STATIC critical_timestep.cpp box_servo.cpp run_settings.cpp sample_values.cpp)
+add_library(fdem_plugin_math STATIC critical_timestep.cpp box_servo.cpp servo_oscillation.cpp
+            run_settings.cpp sample_values.cpp)
 target_link_libraries(fdem_plugin_math PUBLIC fdem_core)
 target_include_directories(fdem_plugin_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
@@ -35,7 +36,8 @@ add_library(fdem_styles STATIC
   compute_fdem_micro.cpp
   fix_fdem_rotation.cpp
   fix_fdem_dump.cpp
-  fix_fdem_restart.cpp)
+  fix_fdem_restart.cpp
+  fix_fdem_quasistatic.cpp)
 target_include_directories(fdem_styles PUBLIC ${LIGGGHTS_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(fdem_styles PUBLIC LAMMPS_VTK LAMMPS_JPEG)
 target_link_libraries(fdem_styles PUBLIC fdem_plugin_math fdem_core ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)

@@ -5,7 +5,6 @@
 #include "liggghts_plugin/contact_gather.h"
 #include "liggghts_plugin/critical_timestep.h"
 
-#include "comm.h"
 #include "error.h"
 #include "force.h"
 #include "update.h"
@@ -61,9 +60,13 @@ double ComputeFdemDtcrit::compute_scalar() {
   for (const fdem::BodyState& b : bodies.bodies())
     dt = std::min(dt, fdem::clump_critical_timestep(clumps[b.id], kn_, min_contacts_));
   scalar = dt;
-  if (update->dt > dt && comm->me == 0)
-    error->warning(FLERR, fmt::format("{}: time step {} exceeds the critical step {} of the "
-                                      "clumps (step {})", kStyle, update->dt, dt,
-                                      update->ntimestep).c_str());
+  // Past the critical step the explicit integration of the stiffest clump mode amplifies
+  // itself each step: the run would write numbers, not a result. The estimate changes as
+  // contacts form, so it is checked whenever it is evaluated, not only at the start.
+  if (update->dt > dt)
+    error->all(FLERR, fmt::format("{}: time step {} s exceeds the critical step {} s of the "
+                                  "clumps at step {}: the integration is unstable (lower dt, "
+                                  "or dt_safety below 1)", kStyle, update->dt, dt,
+                                  update->ntimestep).c_str());
   return scalar;
 }

@@ -17,6 +17,7 @@
 #include "force.h"
 #include "modify.h"
 #include "multisphere.h"
+#include "neighbor.h"
 #include "output.h"
 #include "update.h"
 
@@ -139,10 +140,10 @@ void FixFdemBiaxial::init() {
 void FixFdemBiaxial::setup(int) {
   // Images across a boundary get the box rate (deform_vremap): a sphere outside every
   // body would carry no streaming velocity to match it.
-  const FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
-  bigint loose_local = 0, loose = 0;
-  for (int i = 0; i < atom->nlocal; ++i) loose_local += fms.belongs_to(i) < 0;
-  MPI_Allreduce(&loose_local, &loose, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  // After the fix has moved the box, atoms outside bodies are bodies fix multisphere lost
+  // in the previous run (check_bodies_kept says why).
+  if (box_moved_) check_bodies_kept();
+  const bigint loose = atoms_outside_bodies();
   if (loose > 0)
     error->all(FLERR, fmt::format("{}: {} atoms belong to no multisphere body (insert the "
                                   "sample with fdem/insert)", kStyle, loose).c_str());
@@ -187,10 +188,52 @@ void FixFdemBiaxial::measure_and_servo() {
   schedule_next_measurement();
   axis_[0].sigma = stress_->vector[ComputeFdemStress::SXX - 1];
   axis_[1].sigma = stress_->vector[ComputeFdemStress::SYY - 1];
+  for (int d = 0; d < 2; ++d)
+    if (!std::isfinite(axis_[d].sigma))
+      error->all(FLERR, fmt::format("{}: sigma_{} is {} at step {}: the integration has "
+                                    "diverged (time step {} s; lower dt_safety)", kStyle,
+                                    d ? "yy" : "xx", axis_[d].sigma, update->ntimestep,
+                                    update->dt).c_str());
   const bigint since = last_servo_step_ < 0 ? 0 : update->ntimestep - last_servo_step_;
   last_servo_step_ = update->ntimestep;
-  for (Axis& a : axis_)
-    if (a.stress_controlled) a.rate = a.servo.update(a.sigma, since * update->dt);
+  for (int d = 0; d < 2; ++d) {
+    Axis& a = axis_[d];
+    if (!a.stress_controlled) continue;
+    a.rate = a.servo.update(a.sigma, since * update->dt);
+    if (a.oscillation.add(a.sigma / a.settings.target - 1.0)) {
+      const fdem::OscillationLimits limits;
+      error->all(FLERR, fmt::format(
+          "{}: the servo of sigma_{} oscillates at step {}: over its last {} evaluations the "
+          "stress crossed the target {} Pa at least {:.0f} % of the time, by {:.1f} % of it "
+          "(median); gain {} 1/s, max_rate {} 1/s, every {} steps: lower the gain "
+          "(servo_gain, servo_gain_shear) or the rate limit", kStyle, d ? "yy" : "xx",
+          update->ntimestep, limits.window, a.settings.target, 100 * limits.min_sign_changes,
+          100 * a.oscillation.amplitude(), a.settings.gain, a.settings.max_rate,
+          every_).c_str());
+    }
+  }
+}
+
+bigint FixFdemBiaxial::atoms_outside_bodies() const {
+  const FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
+  bigint loose_local = 0, loose = 0;
+  for (int i = 0; i < atom->nlocal; ++i) loose_local += fms.belongs_to(i) < 0;
+  MPI_Allreduce(&loose_local, &loose, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return loose;
+}
+
+// Fix multisphere drops a body whose spheres it cannot find near its centre any more:
+// that happens when an unstable integration throws spheres across a neighbour-list skin
+// between two rebuilds. The spheres then stay as loose atoms and the run would go on with
+// grains missing, so the loss is caught at the next rebuild.
+void FixFdemBiaxial::check_bodies_kept() {
+  const bigint loose = atoms_outside_bodies();
+  if (loose > 0)
+    error->all(FLERR, fmt::format("{}: fix multisphere lost the bodies of {} spheres by step "
+                                  "{}: the integration is unstable (time step {} s; lower "
+                                  "dt_safety, or check that no body moves faster than the "
+                                  "neighbour skin per rebuild)", kStyle, loose,
+                                  update->ntimestep, update->dt).c_str());
 }
 
 // The stress is measured before the box moves, on the state whose contact forces this
@@ -200,6 +243,7 @@ void FixFdemBiaxial::measure_and_servo() {
 void FixFdemBiaxial::end_of_step() {
   const fdem::ScopedStyleTime timer(kStyle);
   if (update->ntimestep % every_ == 0) measure_and_servo();
+  if (neighbor->ago == 0) check_bodies_kept();
   const double dt = update->dt;
   const double scale[2] = {1.0 + axis_[0].rate * dt, 1.0 + axis_[1].rate * dt};
   change_box(scale);

@@ -13,6 +13,7 @@ FixStyle(fdem/biaxial, FixFdemBiaxial)
 #include "fix.h"
 
 #include "liggghts_plugin/box_servo.h"
+#include "liggghts_plugin/servo_oscillation.h"
 #include "liggghts_plugin/sphere_body_centres.h"
 
 #include <string>
@@ -40,12 +41,15 @@ class FixFdemBiaxial : public Fix {
     fdem::StressServo servo;
     double rate = 0.0;   // current (dL/dt)/L, 1/s
     double sigma = 0.0;  // last measured stress on this axis (Pa)
+    fdem::ServoOscillationDetector oscillation;
   };
   void measure_and_servo();
   void schedule_next_measurement();
   void change_box(const double scale[2]);
   void streaming_velocities(double move_dt);
   void set_box_velocity(bool on);
+  bigint atoms_outside_bodies() const;
+  void check_bodies_kept();
 
   Axis axis_[2];
   std::string stress_id_;

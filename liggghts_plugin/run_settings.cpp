@@ -46,6 +46,7 @@ const std::vector<SettingRule>& biaxial_setting_rules() {
   static const std::vector<SettingRule> rules = {
       interval("target_strain", 0.0, 0.9, true, false, "axial strain at which the shear stops"),
       interval("strain_rate", 0.0, 100.0, true, false, "axial strain rate of the shear (1/s)"),
+      interval("max_inertial", 0.0, 1.0, true, false, "largest inertial number of the shear"),
       positive("pressure", "confining stress (Pa)"),
       positive("servo_gain", "consolidation servo gain (1/s)"),
       positive("servo_gain_shear", "shear servo gain (1/s)"),

@@ -25,6 +25,7 @@
 #include "liggghts_plugin/fix_fdem_damping.h"
 #include "liggghts_plugin/fix_fdem_dump.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
+#include "liggghts_plugin/fix_fdem_quasistatic.h"
 #include "liggghts_plugin/fix_fdem_restart.h"
 #include "liggghts_plugin/fix_fdem_rotation.h"
 
@@ -100,6 +101,7 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #include "liggghts_plugin/fix_fdem_damping.h"
 #include "liggghts_plugin/fix_fdem_dump.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
+#include "liggghts_plugin/fix_fdem_quasistatic.h"
 #include "liggghts_plugin/fix_fdem_restart.h"
 #include "liggghts_plugin/fix_fdem_rotation.h"
 #undef FixStyle

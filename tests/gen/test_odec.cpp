@@ -156,3 +156,40 @@ TEST(Odec, DeterministicAndValidated) {
   Polygon cw(p.rbegin(), p.rend());
   EXPECT_THROW(odec_cluster(cw, 1.0), std::invalid_argument);
 }
+
+// The departure from a disc has a closed form for an ellipse; the shape loss is the
+// Hausdorff error in units of it, and 0 for a disc.
+TEST(Odec, ShapeDepartureOfAnEllipseAndShapeLoss) {
+  Polygon ellipse;
+  const double a = 1.2, b = 0.8;
+  for (int k = 0; k < 720; ++k) {
+    const double t = 2 * M_PI * k / 720;
+    ellipse.push_back({a * std::cos(t), b * std::sin(t)});
+  }
+  EXPECT_NEAR(shape_departure(ellipse, 1.0), 0.5 * (a - b), 1e-12);
+  EXPECT_NEAR(shape_departure(ellipse, 2.0), 0.25 * (a - b), 1e-12);
+  OdecQuality q;
+  q.hausdorff = 0.05;
+  EXPECT_NEAR(shape_loss(q, 0.2), 0.25, 1e-15);
+  EXPECT_EQ(shape_loss(q, 0.5 * kDiscDeparture), 0.0);
+  EXPECT_THROW(shape_departure({}, 1.0), std::invalid_argument);
+}
+
+// Fewer circles (larger d_min) lose more of the shape, and a mildly irregular grain loses
+// a larger share of its (small) departure than a strongly irregular one at the same d_min.
+TEST(Odec, ShapeLossGrowsWithFewerCirclesAndFallsWithIrregularity) {
+  auto mean_loss = [](double d3, double d_min) {
+    double sum = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      const Polygon c = grain(d3, seed);
+      OdecParams p;
+      p.d_min = d_min;
+      sum += shape_loss(odec_quality(c, 1.0, odec_cluster(c, 1.0, p)), shape_departure(c, 1.0));
+    }
+    return sum / 8;
+  };
+  const double fine = mean_loss(0.12, 0.005), coarse = mean_loss(0.12, 0.1);
+  EXPECT_LT(fine, coarse);
+  EXPECT_LT(mean_loss(0.12, 0.015), mean_loss(0.02, 0.015));
+  EXPECT_LT(fine, 0.1);
+}

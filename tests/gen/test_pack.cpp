@@ -72,7 +72,7 @@ TEST(Pack, FolderIsByteIdenticalForSameSeedAndReadsBack) {
   TempDir tmp("pack_det");
   for (const char* name : {"a", "b"}) {
     PackedSample s = generate_packing(small_pack(60, 0.12, 5));
-    cluster_packing(s, OdecParams{});
+    cluster_packing(s, OdecParams{}, 1.0);
     write_packing_folder(s, {{"seed", 5}}, tmp / name, false);
   }
   for (const char* f : {"packing.json", "grains.csv", "contours.csv", "circles.csv", "template_library.txt",

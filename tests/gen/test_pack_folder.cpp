@@ -145,7 +145,7 @@ INSTANTIATE_TEST_SUITE_P(TermAndInt, PackSignal, ::testing::Values(SIGTERM, SIGI
 TEST(PackInterrupt, RequestStopsGenerationAndWritingWithoutLeftovers) {
   TempDir t("interrupt");
   PackedSample s = generate_packing(test::small_pack(40, 0.12, 1));
-  cluster_packing(s, OdecParams{});
+  cluster_packing(s, OdecParams{}, 1.0);
   request_interrupt(SIGTERM);
   EXPECT_THROW(generate_packing(test::small_pack(40, 0.12, 1)), Interrupted);
   try {

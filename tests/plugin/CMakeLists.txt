@@ -7,7 +7,7 @@ target_include_directories(fdem_test_packing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(fdem_make_test_packing make_test_packing.cpp)
 target_link_libraries(fdem_make_test_packing PRIVATE fdem_test_packing)
 
-add_executable(test_plugin_math test_box_servo.cpp test_critical_timestep.cpp test_run_settings.cpp
+add_executable(test_plugin_math test_box_servo.cpp test_servo_oscillation.cpp test_critical_timestep.cpp test_run_settings.cpp
   test_sample_values.cpp test_packing_writers.cpp)
 target_link_libraries(test_plugin_math PRIVATE fdem_plugin_math fdem_test_packing GTest::gtest_main)
 gtest_discover_tests(test_plugin_math)
@@ -31,7 +31,9 @@ if(TARGET liggghts_fdem)
       PluginBiaxial.AffineRemapIsExact
       PluginMultisphere.BodyMigratingAtPeriodicCornerKeepsItsSpheres
       PluginSettings.BadSettingRefusedBeforeTheFirstStep
-      PluginPacking.ThicknessAndDensityComeFromThePacking)
+      PluginPacking.ThicknessAndDensityComeFromThePacking
+      PluginFailures.TimeStepAboveTheCriticalStepStops PluginFailures.OscillatingServoStops
+      PluginFailures.ShearFasterThanQuasiStaticStops)
   foreach(case ${cases})
     add_test(NAME ${case} COMMAND test_plugin_runs --gtest_filter=${case})
     set_tests_properties(${case} PROPERTIES LABELS "long;plugin" RUN_SERIAL TRUE TIMEOUT 600)
@@ -40,5 +42,6 @@ if(TARGET liggghts_fdem)
   set_tests_properties(PluginShear.FrictionlessShearIsMuchWeaker
       PluginShear.SameCurveOnOneAndTwoRanks PluginRestart.ResumedShearContinuesTheCurve
       PluginStress.EqualsOfflineReductionOfStockContactDump PluginStress.VirialFormEqualsContactSum
+      PluginFailures.OscillatingServoStops PluginFailures.ShearFasterThanQuasiStaticStops
       PROPERTIES FIXTURES_REQUIRED plugin_main)
 endif()

@@ -615,4 +615,41 @@ TEST(PluginSettings, BadSettingRefusedBeforeTheFirstStep) {
   EXPECT_EQ(r.output.find("fdem/insert"), std::string::npos) << "ran past the check";
 }
 
+// Runs that leave the regime the results assume stop with a message naming the cause,
+// the step and the setting to change, instead of writing a result.
+TEST(PluginFailures, TimeStepAboveTheCriticalStepStops) {
+  const std::string out = work_dir("dt_too_large");
+  std::filesystem::remove_all(out);
+  auto vars = base_vars(out);
+  vars.push_back({"packing", packing_dir()});
+  vars.push_back({"dt", "1e-3"});
+  const auto r = run_driver(kScripts + "/in.biaxial", vars, 1, out + ".log");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("time step 0.001 s exceeds the critical step"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the integration is unstable"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out + "/consolidated.restart"));
+  EXPECT_FALSE(std::filesystem::exists(out + "/shear.csv"));
+}
+
+TEST(PluginFailures, OscillatingServoStops) {
+  // A gain thousands of times the tuned one, with a rate limit that lets it act: the box
+  // overshoots the target at every evaluation.
+  const std::string out = work_dir("servo_oscillation");
+  const auto r = resume(main_dir() + "/consolidated.restart", out, 1,
+                        {{"servo_gain_shear", "1e6"}, {"servo_max_rate_shear", "2000"}});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("the servo of sigma_xx oscillates"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("lower the gain"), std::string::npos) << r.output;
+}
+
+TEST(PluginFailures, ShearFasterThanQuasiStaticStops) {
+  // The main run's inertial number is ~1e-4 (PluginMain checks it is below 1e-3): a limit
+  // far below it must stop the shear at its first check.
+  const std::string out = work_dir("not_quasistatic");
+  const auto r = resume(main_dir() + "/consolidated.restart", out, 1, {{"max_inertial", "1e-9"}});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("the shear is not quasi-static"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("max_inertial = 1e-09"), std::string::npos) << r.output;
+}
+
 }  // namespace
