@@ -5,9 +5,11 @@ load figdir.'/common.gp'
 set multiplot layout 1,2
 set title '(a) stress ratio'
 set ylabel 'q/p'
-plot for [i=1:n] word(cases,i) using 'eps_a':'q_over_p' title word(titles,i)
+B = band_of('q_over_p')
+plot @B for [i=1:n] word(cases,i) using 'eps_a':'q_over_p' lt LT(i) lw curve_lw title TITLE(i)
 set title '(b) volumetric strain (compression > 0)'
 set ylabel '{/Symbol e}_v'
 set key bottom left
-plot for [i=1:n] word(cases,i) using 'eps_a':'eps_v' title word(titles,i)
+B = band_of('eps_v')
+plot @B for [i=1:n] word(cases,i) using 'eps_a':'eps_v' lt LT(i) lw curve_lw title TITLE(i)
 unset multiplot

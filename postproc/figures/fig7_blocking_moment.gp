@@ -3,4 +3,5 @@ w = 700; h = 480
 load figdir.'/common.gp'
 set title 'mobilised average blocking moment'
 set ylabel 'M_b'
-plot for [i=1:n] word(cases,i) using 'eps_a':'m_b' title word(titles,i)
+B = band_of('m_b')
+plot @B for [i=1:n] word(cases,i) using 'eps_a':'m_b' lt LT(i) lw curve_lw title TITLE(i)

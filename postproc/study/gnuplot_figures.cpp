@@ -1,5 +1,7 @@
 #include "postproc/study/gnuplot_figures.h"
 
+#include "core/atomic_file.h"
+#include "postproc/study/ensemble_curves.h"
 #include "postproc/study/gnuplot_run.h"
 
 #include <fmt/format.h>
@@ -53,7 +55,7 @@ std::vector<FigureSpec> study_figures(const std::vector<StudyCase>& cases,
                        const std::vector<const StudyCase*>& drawn) {
     if (drawn.empty()) return;
     FigureSpec f{script, (fs::path(figures_dir) / script).replace_extension(".png").string(),
-                 caption, {}, {}};
+                 caption, {}, {}, {}};
     for (const StudyCase* c : drawn) {
       f.csvs.push_back(shear_csv(*c));
       f.titles.push_back(legend_title(*c));
@@ -77,12 +79,111 @@ std::vector<FigureSpec> study_figures(const std::vector<StudyCase>& cases,
   return figs;
 }
 
+std::vector<FigureSpec> ensemble_figures(const std::vector<CaseGroup>& groups,
+                                         const std::string& figures_dir) {
+  const fs::path data_dir = fs::path(figures_dir) / "ensemble";
+  fs::create_directories(data_dir);
+  struct Mean {
+    const CaseGroup* group;
+    int lt;  // linetype: the group's place in `groups` (default-rate D3s first)
+    std::string csv;
+    CsvColumns curves;
+  };
+  std::vector<Mean> means;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const auto& g = groups[i];
+    Mean m{&g, static_cast<int>(i) + 1,
+           (data_dir / fmt::format("mean_{}.csv", g.id)).string(),
+           mean_curves(g.cases, {"q_over_p", "eps_v", "a_c", "a_n", "a_t", "m_b",
+                                 "rotation_mobility"})};
+    if (m.curves.rows() == 0) continue;
+    fdem::write_file_atomically(m.csv, [&](std::ostream& o) { o << curves_csv(m.curves); });
+    means.push_back(std::move(m));
+  }
+  std::vector<FigureSpec> figs;
+  const auto lts = [](const std::vector<int>& v) {
+    std::string s;
+    for (int x : v) s += (s.empty() ? "" : " ") + std::to_string(x);
+    return s;
+  };
+  const auto add = [&](const char* script, const std::string& caption,
+                       std::initializer_list<const char*> columns, bool with_slow) {
+    const std::string stem = fs::path(script).stem().string();
+    // Mean ± standard error.
+    FigureSpec mean{script, (fs::path(figures_dir) / (stem + ".png")).string(),
+                    caption + ": mean over the seeds per D3, band ± one standard error",
+                    {}, {}, {}};
+    std::vector<int> mean_lt;
+    for (const auto& m : means) {
+      if (m.group->slow && !with_slow) continue;
+      bool ok = true;
+      for (const char* c : columns) ok = ok && m.curves.has(c);
+      if (!ok) continue;
+      mean.csvs.push_back(m.csv);
+      mean.titles.push_back(m.group->title);
+      mean_lt.push_back(m.lt);
+    }
+    if (mean.csvs.empty()) return;
+    mean.extra = fmt::format("band=1; lts='{}'", lts(mean_lt));
+    figs.push_back(mean);
+    // Every seed, thin, one key entry per group.
+    FigureSpec seeds{script, (fs::path(figures_dir) / (stem + "_seeds.png")).string(),
+                     caption + ": every seed (thin lines), coloured by D3", {}, {}, {}};
+    std::vector<int> seed_lt;
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      const auto& g = groups[i];
+      if (g.slow && !with_slow) continue;
+      bool first = true;
+      for (const StudyCase* c : g.cases) {
+        bool ok = true;
+        for (const char* col : columns) ok = ok && c->shear.has(col);
+        if (!ok) continue;
+        seeds.csvs.push_back(shear_csv(*c));
+        seeds.titles.push_back(first ? g.title : "-");
+        seed_lt.push_back(static_cast<int>(i) + 1);
+        first = false;
+      }
+    }
+    seeds.extra = fmt::format("curve_lw=0.5; lts='{}'", lts(seed_lt));
+    figs.push_back(seeds);
+  };
+  add("fig3_stress_volume.gp", "Fig. 3: stress ratio q/p and volumetric strain ε_v vs axial strain",
+      {"q_over_p", "eps_v"}, true);
+  add("fig4_anisotropy.gp", "Fig. 4: anisotropies a_c, a_n, a_t vs axial strain",
+      {"a_c", "a_n", "a_t"}, false);
+  const Mean* sff = nullptr;
+  for (const auto& m : means) {
+    if (m.group->slow) continue;
+    bool ok = true;
+    for (const char* c : {"q_over_p", "a_c", "a_n", "a_t"}) ok = ok && m.curves.has(c);
+    if (ok && (!sff || std::fabs(m.group->d3 - 0.06) < std::fabs(sff->group->d3 - 0.06)))
+      sff = &m;
+  }
+  if (sff)
+    figs.push_back({"fig5_stress_force_fabric.gp",
+                    (fs::path(figures_dir) / "fig5_stress_force_fabric.png").string(),
+                    fmt::format("Fig. 5: stress–force–fabric check, D3 = {}, mean curves of "
+                                "{} seeds",
+                                sff->group->d3, sff->group->cases.size()),
+                    {sff->csv},
+                    {sff->group->title},
+                    {}});
+  add("fig7_blocking_moment.gp", "Fig. 7: mean blocking moment M_b vs axial strain", {"m_b"},
+      false);
+  add("fig8_rotation_mobility.gp", "Fig. 8: mean rotation mobility vs axial strain",
+      {"rotation_mobility"}, false);
+  return figs;
+}
+
 std::string gnuplot_expression(const FigureSpec& f, const std::string& scripts_dir) {
   if (f.csvs.size() != f.titles.size())
     throw std::runtime_error(fmt::format("{}: {} curves but {} titles", f.script,
                                          f.csvs.size(), f.titles.size()));
-  return fmt::format("figdir='{}'; cases='{}'; titles='{}'", word_list({scripts_dir}, "path"),
-                     word_list(f.csvs, "path"), word_list(f.titles, "title"));
+  std::string e = fmt::format("figdir='{}'; cases='{}'; titles='{}'",
+                              word_list({scripts_dir}, "path"), word_list(f.csvs, "path"),
+                              word_list(f.titles, "title"));
+  if (!f.extra.empty()) e += "; " + f.extra;
+  return e;
 }
 
 void render_figure(const FigureSpec& f, const std::string& scripts_dir) {

@@ -1,5 +1,6 @@
 #pragma once
 // The study figures: which gnuplot script (postproc/figures/*.gp) draws which cases.
+#include "postproc/study/case_groups.h"
 #include "postproc/study/study_case.h"
 
 #include <string>
@@ -13,6 +14,7 @@ struct FigureSpec {
   std::string caption;              // for the report
   std::vector<std::string> csvs;    // one shear.csv per curve
   std::vector<std::string> titles;  // legend entries (gnuplot enhanced text)
+  std::string extra;  // more gnuplot -e assignments, e.g. "band=1; lts='1 1 2 2'"
 };
 
 // Legend title of a case, e.g. "D_3=0.12", "D_3=0.12(seed2)", "D_3=0.12(rate/4)".
@@ -23,6 +25,15 @@ std::string legend_title(const StudyCase& c);
 // draws only the cases that have its columns and is omitted if none has.
 std::vector<FigureSpec> study_figures(const std::vector<StudyCase>& cases,
                                       const std::string& figures_dir);
+
+// The figures of an ensemble (several seeds per D3; `groups` from group_cases): per
+// figure the mean curve of every group with a ± one standard error band (mean_curves,
+// written to FIGURES/ensemble/mean_<group id>.csv) and a second figure
+// NAME_seeds.png with every seed as a thin line in its group's colour. Fig. 3 draws the
+// slow-rate groups too, Figs. 4, 7, 8 the default-rate groups; Fig. 5 the mean curves of
+// the default-rate group with D3 closest to 0.06.
+std::vector<FigureSpec> ensemble_figures(const std::vector<CaseGroup>& groups,
+                                         const std::string& figures_dir);
 
 // The gnuplot -e variables of a figure (run_gnuplot adds `out`). Throws if a path or
 // title contains a space or a quote (gnuplot word lists cannot hold them).

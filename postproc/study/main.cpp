@@ -1,6 +1,7 @@
 // fdem_study_report: reduces a study folder (input_scripts/run_study.sh) to
 // docs/study.md, a per-case summary CSV and the figures of the paper.
 #include "core/atomic_file.h"
+#include "postproc/study/case_groups.h"
 #include "postproc/study/gnuplot_figures.h"
 #include "postproc/study/machine_info.h"
 #include "postproc/study/paper_claims.h"
@@ -46,7 +47,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    const auto cases = load_study(study_dir, mo);
+    auto dedup = drop_duplicate_seeds(load_study(study_dir, mo));
+    const auto cases = std::move(dedup.kept);
+    for (const auto& n : dedup.notes) fmt::print("note: {}\n", n);
     if (cases.empty())
       throw std::runtime_error(fmt::format(
           "{}: no case folder with case.json and run/shear.csv", study_dir));
@@ -58,14 +61,22 @@ int main(int argc, char** argv) {
     StudyReportInput in;
     in.study_dir = study_dir;
     in.cases = cases;
-    in.claims = evaluate_paper_claims(cases, co);
-    in.rates = compare_rates(cases);
+    // Groups point into in.cases (which outlives them), not into `cases`.
+    in.groups = group_cases(in.cases);
+    in.ensemble = is_ensemble(in.groups);
+    in.claims = evaluate_paper_claims(in.cases, co);
+    in.rates = compare_rates(in.cases);
+    in.rate_ensembles = compare_rates_ensemble(in.cases);
+    in.notes = dedup.notes;
     in.machine = describe_this_machine();
     in.summary_csv = rel(summary);
     in.metric_options = mo;
     in.claim_options = co;
     if (!no_figures) {
-      for (auto f : study_figures(cases, figures_dir)) {
+      // Ensembles: mean ± standard error per D3 and the individual seeds; else one
+      // curve per case.
+      for (auto f : in.ensemble ? ensemble_figures(in.groups, figures_dir)
+                                : study_figures(in.cases, figures_dir)) {
         render_figure(f, scripts);
         f.png = rel(f.png);
         in.figures.push_back(f);
@@ -96,9 +107,12 @@ int main(int argc, char** argv) {
     fdem::write_file_atomically(summary, [&](std::ostream& o) { o << summary_csv(cases); });
     fdem::write_file_atomically(markdown, [&](std::ostream& o) { o << study_markdown(in); });
     for (const auto& c : in.claims)
-      fmt::print("claim {}: {} — {}\n", c.number, verdict_name(c.verdict), c.statement);
-    fmt::print("wrote {} ({} cases), {}, {} figures\n", markdown, cases.size(), summary,
-               in.figures.size());
+      fmt::print("claim {}: {}{} — {}\n", c.number, verdict_name(c.verdict),
+                 c.single_sample ? fmt::format(", {}", kSingleSampleMark) : "", c.statement);
+    fmt::print("wrote {} ({} cases, {}), {}, {} figures\n", markdown, cases.size(),
+               in.ensemble ? fmt::format("ensemble of seeds {}", seeds_description(in.groups))
+                           : std::string("single sample per D3"),
+               summary, in.figures.size());
   } catch (const std::exception& e) {
     std::cerr << "fdem_study_report: " << e.what() << "\n";
     return 1;

@@ -1,5 +1,6 @@
 #include "postproc/study/study_markdown.h"
 
+#include "postproc/study/ensemble_stats.h"
 #include "postproc/study/summary_table.h"
 #include "postproc/study/trend_check.h"
 
@@ -42,19 +43,121 @@ std::string metrics_table(const std::vector<StudyCase>& cases) {
 
 std::string claims_list(const std::vector<Claim>& claims) {
   std::string s;
-  for (const auto& c : claims)
-    s += fmt::format("{}. **{}** — {}.  \n   {}\n", c.number, verdict_name(c.verdict),
-                     c.statement, c.evidence);
+  for (const auto& c : claims) {
+    s += fmt::format("{}. **{}**{} — {}.  \n", c.number, verdict_name(c.verdict),
+                     c.single_sample ? fmt::format(", {}", kSingleSampleMark) : "",
+                     c.statement);
+    if (!c.reading.empty()) s += fmt::format("   Read as: {}.  \n", c.reading);
+    if (!c.test.empty()) s += fmt::format("   Test: {}.  \n", c.test);
+    s += fmt::format("   {}", c.evidence);
+    if (!c.halves.empty()) s += fmt::format("  \n   Halves: {}", c.halves);
+    s += "\n";
+  }
+  return s;
+}
+
+// Mean ± half-width of the 95 % t-interval, and the sd; one value for n = 1.
+std::string stats_cell(const SampleStats& st) {
+  if (st.n == 0) return "n/a";
+  if (st.n == 1) return fmt_num(st.mean);
+  return fmt::format("{} ± {} (sd {})", fmt_num(st.mean), fmt_num(st.half_width),
+                     fmt_num(st.sd));
+}
+
+std::string ensemble_section(const StudyReportInput& in) {
+  std::string s;
+  int default_cases = 0, d3s = 0;
+  std::string per_d3;
+  for (const auto& g : in.groups) {
+    if (g.slow) continue;
+    ++d3s;
+    default_cases += static_cast<int>(g.cases.size());
+    per_d3 += fmt::format("{}D3={}: {}", per_d3.empty() ? "" : ", ", g.d3, g.cases.size());
+  }
+  if (in.ensemble)
+    s += fmt::format(
+        "Ensemble: seeds {} — {} finished default-rate cases over {} D3 values (seeds per "
+        "D3: {}). The claims below are statistical tests on every seed, repeated on the odd "
+        "and on the even seeds.\n\n",
+        seeds_description(in.groups), default_cases, d3s, per_d3);
+  else
+    s += fmt::format(
+        "A single sample per D3 (finished seeds per D3: {}): the claims are judged by the "
+        "single-sample rule (difference against the seed-to-seed scatter) and every verdict "
+        "is marked {}. Run the study with `--seeds N` (N ≥ 2, see study_howto.md) for "
+        "statistical verdicts.\n\n",
+        per_d3.empty() ? "none" : per_d3, kSingleSampleMark);
+  std::string unfinished;
+  for (const auto& c : in.cases)
+    if (!c.done) unfinished += fmt::format("{}{}", unfinished.empty() ? "" : ", ", c.name);
+  if (!unfinished.empty())
+    s += fmt::format("Unfinished cases are in no group (their curves stop early): {}.\n\n",
+                     unfinished);
+  for (const auto& n : in.notes) s += fmt::format("Note: {}.\n\n", n);
+  return s;
+}
+
+// Per group (columns) and metric (rows): mean ± half-width of the 95 % t-interval (sd).
+std::string group_table(const std::vector<CaseGroup>& groups) {
+  if (groups.empty()) return "No finished case.\n";
+  std::string s = "| metric |", rule = "|---|", n_row = "| n |", seeds_row = "| seeds |";
+  for (const auto& g : groups) {
+    s += fmt::format(" {} |", g.label);
+    rule += "---|";
+    n_row += g.cases.size() == 1 ? std::string(" n = 1, no interval |")
+                                 : fmt::format(" {} |", g.cases.size());
+    std::string seeds;
+    for (int x : g.seeds()) seeds += (seeds.empty() ? "" : " ") + std::to_string(x);
+    seeds_row += fmt::format(" {} |", seeds);
+  }
+  s += "\n" + rule + "\n" + n_row + "\n" + seeds_row + "\n";
+  for (const auto& m : metric_columns()) {
+    s += fmt::format("| {} |", m.name);
+    for (const auto& g : groups) {
+      std::vector<double> v;
+      for (const StudyCase* c : g.cases) v.push_back(c->metrics.*(m.field));
+      s += fmt::format(" {} |", stats_cell(sample_stats(v)));
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+std::string rate_ensemble_table(const std::vector<RateEnsemble>& rates) {
+  std::string s;
+  for (const auto& r : rates) {
+    if (r.seeds.size() < 2) continue;
+    std::string seeds;
+    for (int x : r.seeds) seeds += (seeds.empty() ? "" : " ") + std::to_string(x);
+    s += fmt::format(
+        "D3 = {}, rate × {}: {} pairs (seeds {}; each slow case against the default-rate "
+        "case of the same seed, i.e. the same packing). Mean ± half-width of the 95 % "
+        "t-interval; the difference is paired (n − 1 dof).\n\n",
+        r.d3, r.rate_factor, r.seeds.size(), seeds);
+    s += "| metric | default rate | slower rate | slower − default | rate effect |\n"
+         "|---|---|---|---|---|\n";
+    for (const auto& row : r.rows) {
+      const char* effect = row.effect == Verdict::holds           ? "resolved: higher when slower"
+                           : row.effect == Verdict::does_not_hold ? "resolved: lower when slower"
+                           : row.effect == Verdict::not_resolved
+                               ? "not resolved at this ensemble size"
+                               : "n/a";
+      s += fmt::format("| {} | {} | {} | {} | {} |\n", row.metric, stats_cell(row.reference),
+                       stats_cell(row.slow), stats_cell(row.difference), effect);
+    }
+    s += "\n";
+  }
   return s;
 }
 
 std::string scatter_table(const std::vector<StudyCase>& cases) {
   bool any = false;
-  for (const auto& c : cases) any = any || c.role == CaseRole::scatter;
+  for (const auto& m : metric_columns())
+    any = any || std::isfinite(sample_spread(cases, m.field));
   if (!any)
     return "No second-seed case in this study: the scatter is unknown and every trend was "
            "judged against a spread of 0.\n";
-  std::string s = "| metric | spread: abs(seed 2 − seed 1) |\n|---|---|\n";
+  std::string s = "| metric | spread: abs(other seed − seed 1), largest |\n|---|---|\n";
   for (const auto& m : metric_columns())
     s += fmt::format("| {} | {} |\n", m.name, fmt_num(sample_spread(cases, m.field)));
   return s;
@@ -111,12 +214,34 @@ std::string study_markdown(const StudyReportInput& in) {
       "[study_howto.md](study_howto.md). Per-case numbers: [{}]({}).\n\n",
       in.study_dir, in.summary_csv, in.summary_csv);
   s += "## Cases\n\n" + cases_table(in.cases) + "\n";
+  s += "## Ensemble\n\n" + ensemble_section(in);
   s += "## The paper's claims\n\n";
-  s += "Trends use the main series (seed 1, default rate). A claim holds only where the "
-       "difference it rests on exceeds the sample scatter measured with the second seed.\n\n";
+  if (in.ensemble)
+    s += "Each claim is read as stated under it and tested on the per-case values of every "
+         "finished default-rate case (all seeds). A trend over D3 is the least-squares slope "
+         "of the metric against D3 with its 95 % confidence interval (Student t, n − 2 "
+         "degrees of freedom): **holds** if the interval excludes 0 with the claimed sign, "
+         "**does not hold** if it excludes 0 with the opposite sign, **not resolved at this "
+         "ensemble size** otherwise. Every part is evaluated again on the odd seeds and on "
+         "the even seeds (two disjoint halves); a part whose halves disagree is not "
+         "resolved. A claim with several parts holds only if every part holds.\n\n";
+  else
+    s += fmt::format(
+        "A single sample per D3: trends use the main series (the lowest seed of each D3, "
+        "default rate). A claim holds only where the difference it rests on exceeds the "
+        "sample scatter measured with a second seed. No statistical test: every verdict is "
+        "marked {}.\n\n",
+        kSingleSampleMark);
   s += claims_list(in.claims) + "\n";
-  s += "## Sample scatter\n\n" + scatter_table(in.cases) + "\n";
-  s += "## Rate sensitivity\n\n" + rate_table(in.rates) + "\n";
+  s += "## Per-group statistics\n\n";
+  s += "Cases grouped by D3 and rate (finished cases only). Each cell: mean ± half-width "
+       "of the 95 % confidence interval of the mean (Student t-interval, mean ± "
+       "t_{0.975, n−1} · sd/√n), and the sample standard deviation sd; a group with one "
+       "case shows its value (n = 1, no interval).\n\n";
+  s += group_table(in.groups) + "\n";
+  if (!in.ensemble) s += "## Sample scatter\n\n" + scatter_table(in.cases) + "\n";
+  s += "## Rate sensitivity\n\n" + rate_ensemble_table(in.rate_ensembles) +
+       rate_table(in.rates) + "\n";
   s += "## Per-case results\n\n" + metrics_table(in.cases) + "\n";
   s += "## Figures\n\n";
   for (const auto& e : in.extra_figures) {
@@ -148,7 +273,14 @@ std::string study_markdown(const StudyReportInput& in) {
       "(claim 7 tolerance {}).\n"
       "- Claim 8 thresholds: discs' M_b ≤ {} × smallest irregular plateau; rise strain "
       "within ×/÷{} of eps_at_max_contraction; plateau std/mean ≤ {}.\n"
-      "- Claims 5 and 6 use the irregular cases only, as the paper's Fig. 4.\n",
+      "- Claims 5 and 6 use the irregular cases only, as the paper's Fig. 4.\n"
+      "- Statistics: sd with n − 1; 95 % confidence interval of a mean: Student "
+      "t-interval mean ± t_(0.975, n−1)·sd/√n; of a slope: least squares, ± "
+      "t_(0.975, n−2)·se(slope); of a difference of two means (claim 2): Welch's interval "
+      "(Welch–Satterthwaite dof). The t quantiles are computed from the t distribution "
+      "(regularised incomplete beta function). Odd / even halves: the cases with odd and "
+      "with even seeds. Ensemble figures: curves resampled onto a common ε_a grid (the range "
+      "every seed reached), mean and ± one standard error sd/√n.\n",
       100 * mo.residual_fraction, mo.stiffness_strain, 100 * mo.residual_fraction,
       100 * mo.plateau_fraction, 100 * mo.rise_level, co.sff_tolerance,
       co.disc_mb_tolerance, co.rise_factor, co.plateau_rel_std);

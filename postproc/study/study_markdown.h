@@ -1,6 +1,9 @@
 #pragma once
-// docs/study.md: the study's cases, per-case metrics, the paper's claim checklist with
-// the deciding numbers, scatter and rate sensitivity, figures, wall times and machine.
+// docs/study.md: the study's cases, the ensemble (groups by D3 and rate, n, mean, sd,
+// 95 % t-interval), the paper's claim checklist with how each claim is read, its test
+// and the deciding numbers, scatter and rate sensitivity, per-case metrics, figures,
+// wall times and machine.
+#include "postproc/study/case_groups.h"
 #include "postproc/study/case_metrics.h"
 #include "postproc/study/gnuplot_figures.h"
 #include "postproc/study/paper_claims.h"
@@ -16,6 +19,10 @@ struct StudyReportInput {
   std::vector<StudyCase> cases;
   std::vector<Claim> claims;
   std::vector<RateComparison> rates;
+  std::vector<CaseGroup> groups;            // group_cases(cases)
+  bool ensemble = false;                    // is_ensemble(groups)
+  std::vector<RateEnsemble> rate_ensembles; // compare_rates_ensemble(cases)
+  std::vector<std::string> notes;           // e.g. duplicate seeds left out
   std::vector<FigureSpec> figures;  // png paths relative to the markdown file
   std::vector<std::string> extra_figures;  // "caption|relative path" of other images
   std::string machine;

@@ -1,5 +1,8 @@
 #include "postproc/study/summary_table.h"
 
+#include "postproc/study/case_groups.h"
+#include "postproc/study/ensemble_stats.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -51,14 +54,29 @@ const std::vector<MetricColumn>& metric_columns() {
 std::string summary_csv(const std::vector<StudyCase>& cases) {
   std::string out = "name,role,d3,seed,n_grains,strain_rate,eps_a_reached";
   for (const auto& m : metric_columns()) out += fmt::format(",{}", m.name);
-  out += ",wall_pack_s,wall_consolidate_s,wall_shear_s,steps_consolidate,steps_shear\n";
+  out += ",wall_pack_s,wall_consolidate_s,wall_shear_s,steps_consolidate,steps_shear";
+  out += ",group,group_n";
+  for (const auto& m : metric_columns())
+    out += fmt::format(",{0}_group_mean,{0}_group_sd,{0}_group_ci95", m.name);
+  out += "\n";
+  const auto groups = group_cases(cases);
   for (const auto& c : cases) {
     out += fmt::format("{},{},{},{},{},{},{}", c.name, role_name(c.role), num(c.d3), c.seed,
                        c.n_grains, num(c.strain_rate), num(c.metrics.eps_a_reached));
     for (const auto& m : metric_columns()) out += "," + num(c.metrics.*(m.field));
     const auto p = stage(c, "pack"), k = stage(c, "consolidate"), s = stage(c, "shear");
-    out += fmt::format(",{},{},{},{},{}\n", num(p.wall_s), num(k.wall_s), num(s.wall_s),
+    out += fmt::format(",{},{},{},{},{}", num(p.wall_s), num(k.wall_s), num(s.wall_s),
                        k.steps, s.steps);
+    const CaseGroup* g = find_group(groups, c);
+    out += fmt::format(",{},{}", group_id(c), g ? g->cases.size() : 0);
+    for (const auto& m : metric_columns()) {
+      std::vector<double> v;
+      if (g)
+        for (const StudyCase* gc : g->cases) v.push_back(gc->metrics.*(m.field));
+      const SampleStats st = sample_stats(v);
+      out += fmt::format(",{},{},{}", num(st.mean), num(st.sd), num(st.half_width));
+    }
+    out += "\n";
   }
   return out;
 }

@@ -1,17 +1,21 @@
 #pragma once
 // The statistical core of the claim checklist: does a quantity change with D3 in the
-// claimed direction by more than the sample-to-sample scatter? A claim "holds" only when
-// the difference it rests on exceeds the spread measured with the second seed.
+// claimed direction? With one sample per D3 (check_trend) a claim "holds" only when the
+// difference it rests on exceeds the spread measured with a second seed; with an
+// ensemble (check_slope) the slope over all seeds must exclude 0 at 95 % confidence.
 #include <string>
 #include <vector>
 
 namespace fdem::study {
 
-enum class Verdict { holds, does_not_hold, not_tested };
-const char* verdict_name(Verdict v);  // "holds", "does not hold", "not tested"
+// not_resolved: an ensemble's confidence interval contains 0 (or the two halves of the
+// seeds disagree): neither holds nor does not hold at this ensemble size.
+enum class Verdict { holds, does_not_hold, not_tested, not_resolved };
+// "holds", "does not hold", "not tested", "not resolved at this ensemble size"
+const char* verdict_name(Verdict v);
 
-// Several sub-checks of one claim: any failure fails it; else any untested leaves it
-// untested; else it holds.
+// Several sub-checks of one claim: any failure fails it; else any unresolved leaves it
+// not resolved; else any untested leaves it untested; else it holds.
 Verdict combine(const std::vector<Verdict>& parts);
 
 struct TrendPoint {
@@ -30,6 +34,20 @@ struct TrendCheck {
 // ignored; fewer than two left = not tested. Holds iff change > spread and no
 // consecutive step goes the wrong way by more than spread.
 TrendCheck check_trend(std::vector<TrendPoint> points, int direction, double spread);
+
+// The ensemble's trend test: least-squares slope of the per-case values against D3
+// (every seed of every D3 a point), with its two-sided 95 % Student t-interval on n − 2
+// degrees of freedom. Holds if the interval excludes 0 with the claimed sign
+// (direction), does not hold if it excludes 0 with the other sign, not resolved
+// otherwise; not tested with fewer than 3 points or a single D3.
+struct SlopeCheck {
+  Verdict verdict = Verdict::not_tested;
+  int n = 0, dof = 0;
+  double slope = 0, low = 0, high = 0;  // per unit D3
+  std::string detail;                   // slope, interval and the mean per D3
+  std::string brief;                    // "slope 1.02 [0.95, 1.09]"
+};
+SlopeCheck check_slope(const std::vector<TrendPoint>& points, int direction);
 
 // a − b > spread (NaN anywhere except spread = not tested; NaN spread counts as 0).
 Verdict check_exceeds(double a, double b, double spread);

@@ -164,6 +164,77 @@ TEST(StudyReportExe, WritesMarkdownSummaryAndFiguresDeterministically) {
   fs::remove_all(root);
 }
 
+TEST(StudyReportExe, EnsembleReportHasMeansIntervalsTestsAndBandFigures) {
+  if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  const fs::path root = fresh_dir("report_ensemble");
+  const fs::path study = root / "study";
+  synthetic::Law law;
+  law.seed_noise = 0.02;
+  for (const auto& c : synthetic::ensemble_study(law, 4))
+    synthetic::write_case_folder(study.string(), c);
+  const fs::path docs = root / "docs";
+  fs::create_directories(docs);
+  const std::string cmd =
+      fmt::format("'{}' '{}' --markdown '{}' --figures '{}' --summary '{}' > '{}' 2>&1",
+                  FDEM_STUDY_REPORT_EXE, study.string(), (docs / "study.md").string(),
+                  (docs / "figures").string(), (docs / "study_summary.csv").string(),
+                  (docs / "log.txt").string());
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(docs / "log.txt");
+  const std::string md = slurp(docs / "study.md");
+  EXPECT_NE(md.find("Ensemble: seeds 1–4 — 20 finished default-rate cases over 5 D3"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("Student t-interval"), std::string::npos);
+  EXPECT_NE(md.find("| n | 4 | 4 | 4 | 4 | 4 | 4 |"), std::string::npos) << md;
+  EXPECT_NE(md.find(" ± "), std::string::npos);
+  EXPECT_NE(md.find("1. **holds** — higher D3 gives a higher peak q/p.  \n   Read as: "),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("   Halves: peak q/p: odd seeds holds"), std::string::npos) << md;
+  EXPECT_EQ(md.find("single sample (not resolved"), std::string::npos);
+  EXPECT_NE(md.find("slower − default"), std::string::npos);  // paired rate table
+  EXPECT_EQ(md.find("## Sample scatter"), std::string::npos);  // the sd replaces it
+  for (const char* png : {"fig3_stress_volume.png", "fig3_stress_volume_seeds.png",
+                          "fig4_anisotropy.png", "fig4_anisotropy_seeds.png",
+                          "fig5_stress_force_fabric.png", "fig7_blocking_moment.png",
+                          "fig7_blocking_moment_seeds.png", "fig8_rotation_mobility.png",
+                          "fig8_rotation_mobility_seeds.png"}) {
+    ASSERT_TRUE(fs::exists(docs / "figures" / png)) << png << "\n" << slurp(docs / "log.txt");
+    EXPECT_GT(fs::file_size(docs / "figures" / png), 5000u) << png;
+    EXPECT_NE(md.find(fmt::format("](figures/{})", png)), std::string::npos) << png;
+  }
+  const auto mean = read_csv_columns((docs / "figures" / "ensemble" / "mean_d3_0.12.csv").string());
+  EXPECT_TRUE(mean.has("q_over_p_se"));
+  EXPECT_EQ(mean.col("n").front(), 4);
+  // Summary: the old columns first, then the group statistics.
+  std::istringstream in(slurp(docs / "study_summary.csv"));
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(header.rfind("name,role,d3,seed,n_grains,strain_rate,eps_a_reached,peak_qp,", 0), 0u);
+  EXPECT_NE(header.find(",steps_shear,group,group_n,peak_qp_group_mean,peak_qp_group_sd,"
+                        "peak_qp_group_ci95,"),
+            std::string::npos) << header;
+  EXPECT_NE(row.find(",d3_0.00,4,"), std::string::npos) << row;
+  fs::remove_all(root);
+}
+
+TEST(StudyReportExe, SingleSeedStudyMarksEveryVerdictAndSaysNoInterval) {
+  const fs::path root = fresh_dir("report_single");
+  const fs::path study = write_default_study(root);
+  const std::string cmd = fmt::format("'{}' '{}' --no-figures --markdown '{}' --summary '{}' > '{}' 2>&1",
+                                      FDEM_STUDY_REPORT_EXE, study.string(),
+                                      (root / "study.md").string(),
+                                      (root / "summary.csv").string(), (root / "log").string());
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(root / "log");
+  const std::string md = slurp(root / "study.md");
+  for (int n = 1; n <= 9; ++n)
+    EXPECT_NE(md.find(fmt::format("{}. **holds**, single sample (not resolved statistically) — ", n)),
+              std::string::npos) << n << "\n" << md;
+  EXPECT_NE(md.find("n = 1, no interval"), std::string::npos);
+  EXPECT_NE(md.find("## Sample scatter"), std::string::npos);
+  EXPECT_NE(md.find("A single sample per D3"), std::string::npos);
+  fs::remove_all(root);
+}
+
 TEST(StudyReportExe, EmptyStudyFailsWithAMessage) {
   const fs::path root = fresh_dir("report_empty");
   const std::string cmd = fmt::format("'{}' '{}' --no-figures --markdown '{}' > '{}' 2>&1",

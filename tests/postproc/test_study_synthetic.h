@@ -10,7 +10,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
+#include <vector>
 
 namespace fdem::study::synthetic {
 
@@ -24,12 +26,22 @@ struct Law {
   double contraction_slope = 0.5;  // d(initial contraction rate)/dD3
   double sff_misfit = 0.0;      // added to q/p only (breaks q/p = ½Σa)
   double seed_noise = 0.01;     // relative change per seed step (sample scatter)
+  bool random_noise = false;    // true: relative change seed_noise · u, u in [−1, 1]
+                                // pseudo-random per (D3, seed) (ensembles)
   bool with_micromechanics = true;  // false: only the stress/strain columns
 };
 
+// Deterministic pseudo-random number in [−1, 1] for a (D3, seed) pair.
+inline double pseudo_uniform(double d3, int seed) {
+  std::mt19937 g(static_cast<unsigned>(1000 * seed + std::lround(1000 * d3)) + 12345u);
+  g.discard(3);
+  return 2.0 * (g() / 4294967295.0) - 1.0;
+}
+
 inline CsvColumns shear_curves(const Law& law, double d3, int seed, double rate_factor = 1,
                                double target = 0.3, int rows = 301) {
-  const double noise = 1 + law.seed_noise * (seed - 1) + 0.002 * (1 - rate_factor);
+  const double u = law.random_noise ? pseudo_uniform(d3, seed) : double(seed - 1);
+  const double noise = 1 + law.seed_noise * u + 0.002 * (1 - rate_factor);
   const double P = (0.45 + law.peak_slope * d3) * noise;
   const double R = (0.30 + law.residual_slope * d3) * noise;
   const double eps_peak = 0.03, decay = 0.05;
@@ -84,6 +96,7 @@ inline StudyCase make_case(const Law& law, const std::string& name, double d3, i
   c.rate_factor = rate_factor;
   c.shear = shear_curves(law, d3, seed, rate_factor);
   c.metrics = compute_case_metrics(c.shear, 0.85);
+  c.done = true;
   return c;
 }
 
@@ -95,6 +108,21 @@ inline std::vector<StudyCase> default_study(const Law& law, bool with_scatter = 
   if (with_scatter)
     cases.push_back(make_case(law, "d3_0.12_seed2", 0.12, 2, CaseRole::scatter, "d3_0.12"));
   cases.push_back(make_case(law, "d3_0.12_slow", 0.12, 1, CaseRole::rate, "d3_0.12", 0.25));
+  return cases;
+}
+
+// An ensemble as run_study.sh --seeds N names it: d3_<D3>_s<k> for every D3 and seed,
+// and (with_rate) d3_0.12_slow4_s<k>, 4× slower, for the same seeds.
+inline std::vector<StudyCase> ensemble_study(Law law, int seeds, bool with_rate = true) {
+  law.random_noise = true;
+  std::vector<StudyCase> cases;
+  for (int s = 1; s <= seeds; ++s)
+    for (double d3 : {0.0, 0.02, 0.06, 0.12, 0.18})
+      cases.push_back(make_case(law, fmt::format("d3_{:.2f}_s{}", d3, s), d3, s));
+  if (with_rate)
+    for (int s = 1; s <= seeds; ++s)
+      cases.push_back(make_case(law, fmt::format("d3_0.12_slow4_s{}", s), 0.12, s,
+                                CaseRole::rate, fmt::format("d3_0.12_s{}", s), 0.25));
   return cases;
 }
 
