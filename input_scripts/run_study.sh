@@ -6,6 +6,12 @@
 # Cases (default list; `--list` prints it): d3_<D3> for each --d3 value (seed 1, default
 # rate), d3_<S>_seed2 (the same D3 with seed 2: sample scatter) and d3_<R>_slow4 (the
 # same packing as d3_<R>, 4× slower: rate sensitivity).
+# Ensemble (`--seeds N`): d3_<D3>_s<k> for seeds k = 1..N at every D3 (seed-major: all
+# D3 of seed 1, then seed 2, ...), then d3_<R>_slow4_s<k> (the packing of d3_<R>_s<k>,
+# 4× slower) for the same seeds; no separate scatter case (the seeds are the scatter).
+# A case of an earlier single-seed run in the same folder that is the very same case
+# (d3_<D3> for seed 1, d3_<D3>_seed<k>, d3_<R>_slow4; same D3, seed, grains, strain,
+# rate, finished) counts as done and is not run again; the report reads both namings.
 #
 # Layout of the study folder, one subfolder per case:
 #   NAME/packing/    fourier_gen pack output
@@ -29,6 +35,7 @@ DOCS=$ROOT/docs
 D3_LIST="0 0.02 0.06 0.12 0.18"
 N_GRAINS=2000
 SEED=1
+SEEDS=""          # --seeds N: ensemble of seeds SEED..SEED+N-1 at every D3 (empty: one seed)
 TARGET=0.30
 # Default rate from the inertial number I = rate · d · sqrt(rho / p). Quasi-static needs
 # I <= 1e-3 (rate 1.49 /s). I = 6.7e-4 gives 1.0 /s: on a 200-grain D3 = 0.12 sample
@@ -68,6 +75,8 @@ Usage: input_scripts/run_study.sh [options]
   --d3 "LIST"          D3 values of the main series (default "$D3_LIST")
   --n N                grains per packing (default $N_GRAINS)
   --seed S             seed of the main series (default $SEED)
+  --seeds N            ensemble: seeds S..S+N-1 at every D3 and for the rate case, cases
+                       d3_<D3>_s<k>, d3_<R>_slow4_s<k> (no --scatter-d3 case)
   --target-strain E    axial strain to reach (default $TARGET)
   --inertial I         inertial number the default rate is chosen for (default $INERTIAL)
   --diameter D --density RHO --pressure P   inputs of that choice (default $DIAMETER $DENSITY $PRESSURE)
@@ -97,6 +106,7 @@ while [[ $# -gt 0 ]]; do
     --d3) D3_LIST=$2; shift 2 ;;
     --n) N_GRAINS=$2; shift 2 ;;
     --seed) SEED=$2; shift 2 ;;
+    --seeds) SEEDS=$2; shift 2 ;;
     --target-strain) TARGET=$2; shift 2 ;;
     --inertial) INERTIAL=$2; shift 2 ;;
     --diameter) DIAMETER=$2; shift 2 ;;
@@ -123,6 +133,11 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 
+[[ $SEED =~ ^[0-9]+$ ]] || die "--seed must be a non-negative integer, not '$SEED'"
+if [[ -n $SEEDS ]] && ! [[ $SEEDS =~ ^[0-9]+$ && $SEEDS -ge 1 ]]; then
+  die "--seeds must be a positive integer, not '$SEEDS'"
+fi
+
 LIGGGHTS=${LIGGGHTS:-$BUILD/liggghts_plugin/liggghts_fdem}
 FOURIER_GEN=${FOURIER_GEN:-$BUILD/fourier_gen/fourier_gen}
 REPORT_EXE=${REPORT_EXE:-$BUILD/postproc/study/fdem_study_report}
@@ -136,16 +151,28 @@ fi
 
 d3_name() { awk -v x="$1" 'BEGIN { printf "d3_%.2f", x }'; }
 
+slow_name() { awk -v f="$RATE_FACTOR" 'BEGIN { printf "%g", 1 / f }'; }
+
 # One line per case: NAME D3 SEED ROLE REFERENCE RATE_FACTOR
 case_list() {
-  local d3
+  local d3 s
+  if [[ -n $SEEDS ]]; then
+    for ((s = SEED; s < SEED + SEEDS; s++)); do
+      for d3 in $D3_LIST; do echo "$(d3_name "$d3")_s$s $d3 $s main - 1"; done
+    done
+    if [[ $WITH_RATE == 1 ]]; then
+      for ((s = SEED; s < SEED + SEEDS; s++)); do
+        echo "$(d3_name "$RATE_D3")_slow$(slow_name)_s$s $RATE_D3 $s rate $(d3_name "$RATE_D3")_s$s $RATE_FACTOR"
+      done
+    fi
+    return 0
+  fi
   for d3 in $D3_LIST; do echo "$(d3_name "$d3") $d3 $SEED main - 1"; done
   if [[ $WITH_SCATTER == 1 ]]; then
     echo "$(d3_name "$SCATTER_D3")_seed$((SEED + 1)) $SCATTER_D3 $((SEED + 1)) scatter $(d3_name "$SCATTER_D3") 1"
   fi
   if [[ $WITH_RATE == 1 ]]; then
-    local slow; slow=$(awk -v f="$RATE_FACTOR" 'BEGIN { printf "%g", 1 / f }')
-    echo "$(d3_name "$RATE_D3")_slow$slow $RATE_D3 $SEED rate $(d3_name "$RATE_D3") $RATE_FACTOR"
+    echo "$(d3_name "$RATE_D3")_slow$(slow_name) $RATE_D3 $SEED rate $(d3_name "$RATE_D3") $RATE_FACTOR"
   fi
 }
 
@@ -404,6 +431,43 @@ publish_case() {  # dir name
   rm -rf "$dst"; mv "$tmp" "$dst"
 }
 
+# The value of "KEY": in a case.json written by write_case_json (quotes removed).
+json_value() {  # file key
+  awk -v k="\"$2\":" '{ i = index($0, k); if (!i) next; v = substr($0, i + length(k))
+    sub(/^ */, "", v); sub(/[,}].*/, "", v); gsub(/"/, "", v); print v; exit }' "$1"
+}
+
+# Ensembles: the old-style folder (single-seed studies) that holds the very same case as
+# NAME, if finished: d3_<D3> or d3_<D3>_slow4 (no seed in the name) or d3_<D3>_seed<k>,
+# with the same D3, seed, grains, target strain, rate factor and strain rate.
+reused_case() {  # name d3 seed role rate_factor
+  local name=$1 d3=$2 seed=$3 role=$4 factor=$5 base=${1%_s$3} old j
+  local rate; rate=$(awk -v r="$RATE" -v f="$factor" 'BEGIN { printf "%.6g", r * f }')
+  local candidates=("$base")
+  [[ $role != rate ]] && candidates+=("${base}_seed$seed")
+  for old in "${candidates[@]}"; do
+    j=$STUDY/$old/case.json
+    [[ $old != "$name" && -f $STUDY/$old/DONE && -f $j ]] || continue
+    if awk -v a="$(json_value "$j" d3)" -v b="$d3" -v sa="$(json_value "$j" seed)" -v sb="$seed" \
+        -v na="$(json_value "$j" n_grains)" -v nb="$N_GRAINS" \
+        -v ta="$(json_value "$j" target_strain)" -v tb="$TARGET" \
+        -v fa="$(json_value "$j" rate_factor)" -v fb="$factor" \
+        -v ra="$(json_value "$j" strain_rate)" -v rb="$rate" '
+        function near(x, y) { d = x - y; if (d < 0) d = -d; m = y < 0 ? -y : y; return d <= 1e-5 * m + 1e-12 }
+        BEGIN { exit !(a != "" && near(a, b) && sa == sb && na == nb && near(ta, tb) &&
+                       near(fa, fb) && near(ra, rb)) }'; then
+      echo "$old"; return 0
+    fi
+  done
+  return 1
+}
+
+# The folder name holding a case: NAME, or in an ensemble the reused old-style folder.
+case_folder() {  # name d3 seed role rate_factor
+  local old
+  if [[ -n $SEEDS && ! -e $STUDY/$1 ]] && old=$(reused_case "$@"); then echo "$old"; else echo "$1"; fi
+}
+
 # The rate case reuses its reference's packing (copied before it starts).
 prepare_rate_packing() {  # name reference
   local dir=$STUDY/$1 src=$STUDY/$2/packing
@@ -446,13 +510,18 @@ if [[ -n $ONLY_CASE ]]; then
   [[ ${#sel[@]} -eq 1 ]] || die "no case '$ONLY_CASE' (see --list)"
   CASES=("${sel[@]}")
 fi
-echo "study $STUDY: ${#CASES[@]} cases, n=$N_GRAINS, eps_a=$TARGET, rate $RATE 1/s (I=$INERTIAL at d=$DIAMETER m, p=$PRESSURE Pa), $RANKS ranks x $JOBS jobs"
+echo "study $STUDY: ${#CASES[@]} cases${SEEDS:+ (seeds $SEED..$((SEED + ${SEEDS:-1} - 1)) per D3)}, n=$N_GRAINS, eps_a=$TARGET, rate $RATE 1/s (I=$INERTIAL at d=$DIAMETER m, p=$PRESSURE Pa), $RANKS ranks x $JOBS jobs"
 
 failed=0
 run_one() {
-  local name d3 seed role ref factor
+  local name d3 seed role ref factor folder
   read -r name d3 seed role ref factor <<< "$1"
-  [[ $role == rate ]] && prepare_rate_packing "$name" "$ref"
+  folder=$(case_folder "$name" "$d3" "$seed" "$role" "$factor")
+  if [[ $folder != "$name" ]]; then
+    echo "[$name] finished earlier as $folder (same D3, seed, grains, strain and rate): skipped"
+    return 0
+  fi
+  [[ $role == rate ]] && prepare_rate_packing "$name" "$(case_folder "$ref" "$d3" "$seed" main 1)"
   run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor" && return 0
   # A multisphere body can be lost in LIGGGHTS's body exchange between ranks
   # (docs/known_issues.md): continue such a case from its newest restart on fewer ranks.

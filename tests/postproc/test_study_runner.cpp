@@ -169,3 +169,108 @@ TEST_F(RunnerFixture, RestartFileKilledWhileWritingIsRemovedAndNotResumedFrom) {
   const auto shear = fdem::study::read_csv_columns((c / "run" / "shear.csv").string());
   ASSERT_EQ(shear.col("step").size(), 51u);
 }
+
+// --- Ensembles (--seeds N) ------------------------------------------------------------
+
+namespace {
+
+// The "K NAME" lines of a --list run.
+std::vector<std::string> list_lines(const std::string& log) {
+  std::vector<std::string> out;
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) out.push_back(line);
+  return out;
+}
+
+}  // namespace
+
+TEST_F(RunnerFixture, ListsAnEnsembleSeedMajorThenTheRateEnsemble) {
+  ASSERT_EQ(run("--list --seeds 4"), 0) << slurp(root / "runner.log");
+  std::vector<std::string> expected;
+  int k = 0;
+  for (int s = 1; s <= 4; ++s)
+    for (const char* d3 : {"0.00", "0.02", "0.06", "0.12", "0.18"})
+      expected.push_back(fmt::format("{} d3_{}_s{}", k++, d3, s));
+  for (int s = 1; s <= 4; ++s) expected.push_back(fmt::format("{} d3_0.12_slow4_s{}", k++, s));
+  EXPECT_EQ(list_lines(slurp(root / "runner.log")), expected);
+}
+
+TEST_F(RunnerFixture, WithoutSeedsTheListIsTheSingleSeedStudy) {
+  ASSERT_EQ(run("--list"), 0);
+  const std::vector<std::string> expected = {"0 d3_0.00", "1 d3_0.02", "2 d3_0.06",
+                                             "3 d3_0.12", "4 d3_0.18", "5 d3_0.12_seed2",
+                                             "6 d3_0.12_slow4"};
+  EXPECT_EQ(list_lines(slurp(root / "runner.log")), expected);
+}
+
+TEST_F(RunnerFixture, SeedsOptionsShapeTheList) {
+  ASSERT_EQ(run("--list --seeds 2 --seed 3 --d3 '0 0.12' --rate-d3 0"), 0);
+  const std::vector<std::string> expected = {"0 d3_0.00_s3", "1 d3_0.12_s3", "2 d3_0.00_s4",
+                                             "3 d3_0.12_s4", "4 d3_0.00_slow4_s3",
+                                             "5 d3_0.00_slow4_s4"};
+  EXPECT_EQ(list_lines(slurp(root / "runner.log")), expected);
+  fs::remove(root / "runner.log");
+  ASSERT_EQ(run("--list --seeds 1 --d3 0.06 --no-rate"), 0);
+  EXPECT_EQ(list_lines(slurp(root / "runner.log")), std::vector<std::string>{"0 d3_0.06_s1"});
+}
+
+TEST_F(RunnerFixture, BadSeedCountIsRefused) {
+  for (const char* bad : {"0", "-2", "two"}) {
+    fs::remove(root / "runner.log");
+    EXPECT_EQ(run(fmt::format("--list --seeds {}", bad)), 2) << bad;
+    EXPECT_NE(slurp(root / "runner.log").find("--seeds must be a positive integer"),
+              std::string::npos)
+        << slurp(root / "runner.log");
+  }
+}
+
+TEST_F(RunnerFixture, RunsAnEnsembleWithItsRateCasesAndReportsIt) {
+  const std::string args = "--seeds 2 --d3 '0 0.12' --target-strain 0.01 --jobs 2";
+  ASSERT_EQ(run(args), 0) << slurp(root / "runner.log");
+  for (const char* c : {"d3_0.00_s1", "d3_0.12_s1", "d3_0.00_s2", "d3_0.12_s2",
+                        "d3_0.12_slow4_s1", "d3_0.12_slow4_s2"})
+    EXPECT_TRUE(fs::exists(root / "study" / c / "DONE")) << c;
+  const std::string json = slurp(root / "study" / "d3_0.12_slow4_s2" / "case.json");
+  EXPECT_NE(json.find("\"seed\": 2, \"role\": \"rate\", \"reference\": \"d3_0.12_s2\""),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find("\"rate_factor\": 0.25"), std::string::npos) << json;
+  EXPECT_FALSE(fs::exists(root / "study" / "d3_0.12_seed2"));  // no separate scatter case
+  const std::string md = slurp(root / "docs" / "study.md");
+  EXPECT_NE(md.find("Ensemble: seeds 1, 2"), std::string::npos) << md;
+  EXPECT_NE(md.find("| D3=0 | D3=0.12 | D3=0.12 rate/4 |"), std::string::npos) << md;
+  // One case of the ensemble by index, as an array task: the last one is slow4_s2.
+  fs::remove_all(root / "study" / "d3_0.12_slow4_s2");
+  ASSERT_EQ(run("--case-index 5 " + args), 0) << slurp(root / "runner.log");
+  EXPECT_TRUE(fs::exists(root / "study" / "d3_0.12_slow4_s2" / "DONE"));
+}
+
+TEST_F(RunnerFixture, EnsembleReusesTheSameCaseFinishedUnderItsOldName) {
+  // A single-seed study first (old names), then the ensemble in the same folder.
+  const std::string single = "--d3 0.12 --target-strain 0.01 --no-report";
+  ASSERT_EQ(run(single), 0) << slurp(root / "runner.log");
+  ASSERT_TRUE(fs::exists(root / "study" / "d3_0.12" / "DONE"));
+  ASSERT_TRUE(fs::exists(root / "study" / "d3_0.12_seed2" / "DONE"));
+  ASSERT_TRUE(fs::exists(root / "study" / "d3_0.12_slow4" / "DONE"));
+  ASSERT_EQ(run("--seeds 3 --d3 0.12 --target-strain 0.01"), 0) << slurp(root / "runner.log");
+  const std::string log = slurp(root / "runner.log");
+  for (const auto& [name, old] : {std::pair{"d3_0.12_s1", "d3_0.12"},
+                                  std::pair{"d3_0.12_s2", "d3_0.12_seed2"},
+                                  std::pair{"d3_0.12_slow4_s1", "d3_0.12_slow4"}}) {
+    EXPECT_NE(log.find(fmt::format("[{}] finished earlier as {}", name, old)),
+              std::string::npos)
+        << log;
+    EXPECT_FALSE(fs::exists(root / "study" / name)) << name;
+  }
+  for (const char* c : {"d3_0.12_s3", "d3_0.12_slow4_s2", "d3_0.12_slow4_s3"})
+    EXPECT_TRUE(fs::exists(root / "study" / c / "DONE")) << c;
+  // The report groups old and new names: seeds 1–3 at the default rate, 1–3 slower.
+  const std::string md = slurp(root / "docs" / "study.md");
+  EXPECT_NE(md.find("| seeds | 1 2 3 | 1 2 3 |"), std::string::npos) << md;
+  // A different target strain is a different case: nothing is reused.
+  fs::remove(root / "runner.log");
+  ASSERT_EQ(run("--seeds 1 --d3 0.12 --target-strain 0.02 --no-rate --no-report"), 0);
+  EXPECT_TRUE(fs::exists(root / "study" / "d3_0.12_s1" / "DONE"))
+      << slurp(root / "runner.log");
+}
