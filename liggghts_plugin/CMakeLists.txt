@@ -37,7 +37,8 @@ add_library(fdem_styles STATIC
   fix_fdem_rotation.cpp
   fix_fdem_dump.cpp
   fix_fdem_restart.cpp
-  fix_fdem_quasistatic.cpp)
+  fix_fdem_quasistatic.cpp
+  liggghts_internals.cpp)
 target_include_directories(fdem_styles PUBLIC ${LIGGGHTS_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(fdem_styles PUBLIC LAMMPS_VTK LAMMPS_JPEG)
 target_link_libraries(fdem_styles PUBLIC fdem_plugin_math fdem_core ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)

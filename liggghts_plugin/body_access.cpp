@@ -1,12 +1,12 @@
 #include "liggghts_plugin/body_access.h"
 
 #include "liggghts_plugin/allgather_doubles.h"
+#include "liggghts_plugin/liggghts_internals.h"
 
 #include "error.h"
 #include "fix_multisphere.h"
 #include "lammps.h"
 #include "modify.h"
-#include "multisphere.h"
 
 #include <mpi.h>
 
@@ -37,20 +37,18 @@ void require_after_fix_multisphere(LAMMPS* lmp, const Fix* fix, const char* call
 }
 
 std::vector<BodyState> local_bodies(LAMMPS* lmp, const char* caller) {
-  Multisphere& ms = find_fix_multisphere(lmp, caller).data();
-  double** xcm = ms.extract_double_vector("xcm");
-  double** ex = ms.extract_double_vector("ex_space");
-  double** inertia = ms.extract_double_vector("inertia");
-  std::vector<BodyState> out(ms.n_body());
-  for (int b = 0; b < ms.n_body(); ++b) {
+  FixMultisphere& fms = find_fix_multisphere(lmp, caller);
+  const internals::BodyArrays a = internals::body_arrays(lmp, fms);
+  std::vector<BodyState> out(a.n);
+  for (int b = 0; b < a.n; ++b) {
     BodyState& s = out[b];
-    s.id = ms.tag(b);
-    s.xcm = {xcm[b][0], xcm[b][1]};
-    s.angle = std::atan2(ex[b][1], ex[b][0]);
-    s.mass = ms.mass(b);
+    s.id = internals::body_tag(fms, b);
+    s.xcm = {a.xcm[b][0], a.xcm[b][1]};
+    s.angle = std::atan2(a.ex_space[b][1], a.ex_space[b][0]);
+    s.mass = internals::body_mass(fms, b);
     // fdem/insert keeps the body z axis along the world z axis, so the third principal
     // moment is the one about z.
-    s.inertia_z = inertia[b][2];
+    s.inertia_z = a.inertia[b][2];
   }
   return out;
 }

@@ -2,6 +2,7 @@
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/liggghts_internals.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
 
 #include "core/periodic.h"
@@ -11,7 +12,6 @@
 #include "error.h"
 #include "fix_multisphere.h"
 #include "force.h"
-#include "multisphere.h"
 #include "pair.h"
 #include "update.h"
 
@@ -80,18 +80,18 @@ void ComputeFdemStressVirial::compute_vector() {
                                   "thermo, fix fdem/csv do that)", kStyle,
                                   invoked_vector).c_str());
   FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
-  Multisphere& ms = fms.data();
-  double** xcm = ms.extract_double_vector("xcm");
+  const fdem::internals::BodyArrays bodies = fdem::internals::body_arrays(lmp, fms);
+  double** xcm = bodies.xcm;
   double** x = atom->x;
   double** f = atom->f;
   const double* w = force->pair->virial;  // this rank's share: xx, yy, zz, xy, xz, yz
   double local[2] = {w[0], w[1]};
-  const int nall = atom->nlocal + atom->nghost, nbody = ms.n_body();
+  const int nall = atom->nlocal + atom->nghost, nbody = bodies.n;
   const double len[2] = {domain->xprd, domain->yprd};
   const tagint* tag = atom->tag;
   for (int i = 0; i < nall; ++i) {
     const int body = fms.belongs_to(i);
-    const int b = body >= 0 ? ms.map(body) : -1;
+    const int b = body >= 0 ? fdem::internals::body_index(fms, body) : -1;
     // Each sphere once: in its local atom or first ghost (Domain::is_owned_or_first_ghost).
     if (b < 0 || b >= nbody || atom->map(tag[i]) != i) continue;
     for (int d = 0; d < 2; ++d)

@@ -2,6 +2,7 @@
 
 #include "liggghts_plugin/allgather_doubles.h"
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/liggghts_internals.h"
 #include "liggghts_plugin/sphere_body_centres.h"
 
 #include "atom.h"
@@ -138,13 +139,10 @@ ContactGather::ContactGather(LAMMPS* lmp, const char* caller)
     : lmp_(lmp), caller_(caller), centres_(std::make_unique<SphereBodyCentres>(lmp, caller)) {
   const char* args[] = {"fdem_contact_gather", "all", "fdem/contact_gather", "id"};
   int iarg = 3;
-  // ComputePairGranLocal refuses to be created after the first run unless a restart is in
-  // progress; that guards the stock compute's registration, which this collector does not
-  // use, so the check is satisfied by presenting step 0 for the construction only.
-  const bigint step = lmp->update->ntimestep;
-  lmp->update->ntimestep = 0;
-  collector_ = new ContactCollector(lmp, iarg, 4, const_cast<char**>(args));
-  lmp->update->ntimestep = step;
+  // Created after the first run too (a compute defined between runs): see
+  // liggghts_internals.h for why the construction must see step 0.
+  internals::run_as_at_step_zero(
+      lmp, [&] { collector_ = new ContactCollector(lmp, iarg, 4, const_cast<char**>(args)); });
 }
 
 ContactGather::~ContactGather() { delete collector_; }

@@ -2,6 +2,7 @@
 
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
+#include "liggghts_plugin/liggghts_internals.h"
 
 #include "core/packing_validation.h"
 
@@ -35,6 +36,110 @@ bool owns(const Domain* d, double x, double y) {
   return x >= d->sublo[0] && x < d->subhi[0] && y >= d->sublo[1] && y < d->subhi[1];
 }
 
+// The same validation as `fourier_gen check` (core/packing_validation.h): a folder that
+// check rejects is never run. Every rank reads and checks the folder, so all of them reach
+// error->all together.
+fdem::Packing read_valid_packing(LAMMPS* lmp, const std::string& dir) {
+  fdem::PackingCheck checked = fdem::check_packing(dir);
+  if (!checked.problems.empty()) {
+    std::string list = fdem::problems_text(checked.problems, 20);
+    list.pop_back();  // the final newline: error->all appends " (file:line)"
+    lmp->error->all(FLERR, fmt::format("fdem/insert: {} is not a valid packing folder ({} problem{}, the "
+                                       "ones `fourier_gen check` reports; docs/formats.md):\n{}",
+                                       dir, checked.problems.size(),
+                                       checked.problems.size() == 1 ? "" : "s", list).c_str());
+  }
+  return std::move(checked.packing);
+}
+
+// The packing defines the periodic cell: x in [0,Lx), y in [0,Ly); z is the script's and
+// must hold every sphere.
+void set_periodic_cell(LAMMPS* lmp, const fdem::Packing& pk) {
+  Domain* domain = lmp->domain;
+  double rmax = 0.0;
+  for (const auto& cs : pk.circles)
+    for (const auto& c : cs) rmax = std::max(rmax, c.r);
+  if (domain->boxlo[2] > -rmax || domain->boxhi[2] < rmax)
+    lmp->error->all(FLERR, fmt::format("fdem/insert: box z extent [{}, {}] must contain ±(largest "
+                                       "circle radius) {} around z = 0", domain->boxlo[2],
+                                       domain->boxhi[2], rmax).c_str());
+  domain->boxlo[0] = 0.0;
+  domain->boxhi[0] = pk.Lx;
+  domain->boxlo[1] = 0.0;
+  domain->boxhi[1] = pk.Ly;
+  domain->set_initial_box();
+  domain->set_global_box();
+  lmp->comm->setup();
+  domain->set_local_box();
+}
+
+// One grain owned by this rank: its spheres (tags tag0.., at exactly the positions fix
+// multisphere will regenerate) and its body (tag grain id + 1, set by finish_insertion).
+void insert_grain(LAMMPS* lmp, FixMultisphere& fms, const fdem::PackingGrain& g,
+                  const std::vector<fdem::PackingCircle>& circles, bigint tag0, int type,
+                  double density) {
+  Atom* atom = lmp->atom;
+  const double c = std::cos(g.theta), s = std::sin(g.theta);
+  double ex[3] = {c, s, 0.0}, ey[3] = {-s, c, 0.0}, ez[3] = {0.0, 0.0, 1.0};
+  std::vector<double> disp(3 * circles.size());
+  std::vector<double*> disp_rows(circles.size());
+  double r_bound = 0.0;
+  for (std::size_t k = 0; k < circles.size(); ++k) {
+    const fdem::Vec2 b = fdem::circle_in_grain_frame(g, circles[k]);
+    disp[3 * k] = b.x();
+    disp[3 * k + 1] = b.y();
+    disp[3 * k + 2] = 0.0;
+    disp_rows[k] = &disp[3 * k];
+    r_bound = std::max(r_bound, std::hypot(b.x(), b.y()) + circles[k].r);
+  }
+
+  const int first_local = atom->nlocal;
+  for (std::size_t k = 0; k < circles.size(); ++k) {
+    // Exactly the position fix multisphere will regenerate: xcm + R(theta)·displace.
+    double x[3] = {g.x + c * disp[3 * k] - s * disp[3 * k + 1],
+                   g.y + s * disp[3 * k] + c * disp[3 * k + 1], 0.0};
+    atom->avec->create_atom(type, x);
+    const int m = atom->nlocal - 1;
+    atom->tag[m] = static_cast<int>(tag0 + static_cast<bigint>(k));
+    atom->radius[m] = circles[k].r;
+    atom->density[m] = density;
+    atom->rmass[m] = g.mass;  // LIGGGHTS convention: every sphere carries the body mass
+    for (int d = 0; d < 3; ++d)
+      atom->v[m][d] = atom->omega[m][d] = atom->f[m][d] = atom->torque[m][d] = 0.0;
+    for (int f = 0; f < lmp->modify->nfix; ++f)
+      if (lmp->modify->fix[f]->create_attribute) lmp->modify->fix[f]->set_arrays(m);
+  }
+
+  // Quasi-2D: translation in x, y and rotation about z only; z is a principal axis by
+  // construction. The in-plane moments never act (tflag), they only need to be > 0.
+  double xcm[3] = {g.x, g.y, 0.0}, zero[3] = {0.0, 0.0, 0.0};
+  double inertia[3] = {0.5 * g.inertia, 0.5 * g.inertia, g.inertia};
+  bool fflag[3] = {true, true, false}, tflag[3] = {false, false, true};
+  fms.data().add_body(static_cast<int>(circles.size()), xcm, zero, r_bound, zero, zero, g.mass,
+                      density, type, 1, inertia, ex, ey, ez, disp_rows.data(), fflag, tflag);
+  const int body_tag = g.id + 1;
+  for (std::size_t k = 0; k < circles.size(); ++k)
+    fms.set_body_displace(first_local + static_cast<int>(k), disp_rows[k], body_tag, 1.0);
+}
+
+// What a LIGGGHTS insertion does after creating atoms and bodies (liggghts_internals.h):
+// body tags (the grain ids + 1, set before add_body_finalize so that it assigns none),
+// the global atom count, the atom map, and keeping the bodies through the first setup.
+void finish_insertion(LAMMPS* lmp, FixMultisphere& fms, const std::vector<int>& local_body_tags,
+                      bigint nspheres_all) {
+  fdem::internals::set_last_body_tags(lmp, fms, local_body_tags.data(),
+                                      static_cast<int>(local_body_tags.size()));
+  fdem::internals::set_global_atom_count(lmp, nspheres_all);
+  Atom* atom = lmp->atom;
+  if (atom->map_style) {
+    atom->nghost = 0;
+    atom->map_init();
+    atom->map_set();
+  }
+  fms.add_body_finalize();
+  fdem::internals::keep_inserted_bodies(fms);
+}
+
 }  // namespace
 
 // Syntax: fdem/insert DIR type T
@@ -53,116 +158,24 @@ void FdemInsert::command(int narg, char** arg) {
   if (domain->dimension != 3 || !domain->xperiodic || !domain->yperiodic)
     error->all(FLERR, "fdem/insert: needs dimension 3 and a box periodic in x and y");
   FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kCmd);
-  Multisphere& ms = fms.data();
 
-  // The same validation as `fourier_gen check` (core/packing_validation.h): a folder
-  // that check rejects is never run. Every rank reads and checks the folder, so all of
-  // them reach error->all together.
-  fdem::PackingCheck checked = fdem::check_packing(dir);
-  if (!checked.problems.empty()) {
-    std::string list = fdem::problems_text(checked.problems, 20);
-    list.pop_back();  // the final newline: error->all appends " (file:line)"
-    error->all(FLERR, fmt::format("fdem/insert: {} is not a valid packing folder ({} problem{}, the ones "
-                                  "`fourier_gen check` reports; docs/formats.md):\n{}",
-                                  dir, checked.problems.size(), checked.problems.size() == 1 ? "" : "s", list)
-                          .c_str());
-  }
-  const fdem::Packing& pk = checked.packing;
-
-  // The packing defines the periodic cell: x in [0,Lx), y in [0,Ly); z is the script's.
-  double rmax = 0.0;
-  for (const auto& cs : pk.circles)
-    for (const auto& c : cs) rmax = std::max(rmax, c.r);
-  if (domain->boxlo[2] > -rmax || domain->boxhi[2] < rmax)
-    error->all(FLERR, fmt::format("fdem/insert: box z extent [{}, {}] must contain ±(largest "
-                                  "circle radius) {} around z = 0", domain->boxlo[2],
-                                  domain->boxhi[2], rmax).c_str());
-  domain->boxlo[0] = 0.0;
-  domain->boxhi[0] = pk.Lx;
-  domain->boxlo[1] = 0.0;
-  domain->boxhi[1] = pk.Ly;
-  domain->set_initial_box();
-  domain->set_global_box();
-  comm->setup();
-  domain->set_local_box();
+  const fdem::Packing pk = read_valid_packing(lmp, dir);
+  set_periodic_cell(lmp, pk);
 
   // Sphere tags: 1.. in grain order, so they do not depend on the number of ranks.
   bigint first_tag = 1;
   bigint nspheres_all = 0;
   for (const auto& cs : pk.circles) nspheres_all += static_cast<bigint>(cs.size());
-
-  int nbody_inserted = 0;
   std::vector<int> local_body_tags;
   for (const fdem::PackingGrain& g : pk.grains) {
     const auto& circles = pk.circles[g.id];
     const bigint tag0 = first_tag;
     first_tag += static_cast<bigint>(circles.size());
     if (!owns(domain, g.x, g.y)) continue;
-
-    const double c = std::cos(g.theta), s = std::sin(g.theta);
-    double ex[3] = {c, s, 0.0}, ey[3] = {-s, c, 0.0}, ez[3] = {0.0, 0.0, 1.0};
-    std::vector<double> disp(3 * circles.size());
-    std::vector<double*> disp_rows(circles.size());
-    double r_bound = 0.0;
-    for (std::size_t k = 0; k < circles.size(); ++k) {
-      const fdem::Vec2 b = fdem::circle_in_grain_frame(g, circles[k]);
-      disp[3 * k] = b.x();
-      disp[3 * k + 1] = b.y();
-      disp[3 * k + 2] = 0.0;
-      disp_rows[k] = &disp[3 * k];
-      r_bound = std::max(r_bound, std::hypot(b.x(), b.y()) + circles[k].r);
-    }
-
-    const int first_local = atom->nlocal;
-    for (std::size_t k = 0; k < circles.size(); ++k) {
-      // Exactly the position fix multisphere will regenerate: xcm + R(theta)·displace.
-      double x[3] = {g.x + c * disp[3 * k] - s * disp[3 * k + 1],
-                     g.y + s * disp[3 * k] + c * disp[3 * k + 1], 0.0};
-      atom->avec->create_atom(type, x);
-      const int m = atom->nlocal - 1;
-      atom->tag[m] = static_cast<int>(tag0 + static_cast<bigint>(k));
-      atom->radius[m] = circles[k].r;
-      atom->density[m] = pk.density;
-      atom->rmass[m] = g.mass;  // LIGGGHTS convention: every sphere carries the body mass
-      for (int d = 0; d < 3; ++d)
-        atom->v[m][d] = atom->omega[m][d] = atom->f[m][d] = atom->torque[m][d] = 0.0;
-      for (int f = 0; f < modify->nfix; ++f)
-        if (modify->fix[f]->create_attribute) modify->fix[f]->set_arrays(m);
-    }
-
-    // Quasi-2D: translation in x, y and rotation about z only; z is a principal axis by
-    // construction. The in-plane moments never act (tflag), they only need to be > 0.
-    double xcm[3] = {g.x, g.y, 0.0}, zero[3] = {0.0, 0.0, 0.0};
-    double inertia[3] = {0.5 * g.inertia, 0.5 * g.inertia, g.inertia};
-    bool fflag[3] = {true, true, false}, tflag[3] = {false, false, true};
-    ms.add_body(static_cast<int>(circles.size()), xcm, zero, r_bound, zero, zero, g.mass,
-                pk.density, type, 1, inertia, ex, ey, ez, disp_rows.data(), fflag, tflag);
-    const int body_tag = g.id + 1;
-    local_body_tags.push_back(body_tag);
-    for (std::size_t k = 0; k < circles.size(); ++k)
-      fms.set_body_displace(first_local + static_cast<int>(k), disp_rows[k], body_tag, 1.0);
-    ++nbody_inserted;
+    insert_grain(lmp, fms, g, circles, tag0, type, pk.density);
+    local_body_tags.push_back(g.id + 1);
   }
-
-  // Body tags are the grain ids + 1 (set before add_body_finalize so that it assigns none).
-  int len1 = 0, len2 = 0;
-  int* body_id = static_cast<int*>(ms.extract("id_multisphere", len1, len2));
-  if (!body_id) error->all(FLERR, "fdem/insert: multisphere body ids not accessible");
-  const int nbody = ms.n_body();
-  for (int k = 0; k < nbody_inserted; ++k)
-    body_id[nbody - nbody_inserted + k] = local_body_tags[k];
-
-  atom->natoms = nspheres_all;
-  if (atom->map_style) {
-    atom->nghost = 0;
-    atom->map_init();
-    atom->map_set();
-  }
-  fms.add_body_finalize();
-  // Modify::setup() would otherwise call set_arrays() on the first run and reset every
-  // sphere's body id to −1, turning the clumps into loose spheres
-  // (docs/liggghts_facts.md "Inserting bodies at given positions").
-  fms.just_created = 0;
+  finish_insertion(lmp, fms, local_body_tags, nspheres_all);
 
   // The packing is the one source of the sample's thickness and density: the styles that
   // need them read this record (fix fdem/packing, also kept in restart files).

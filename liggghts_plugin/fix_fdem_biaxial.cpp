@@ -4,6 +4,7 @@
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/liggghts_internals.h"
 #include "liggghts_plugin/compute_fdem_stress.h"
 #include "liggghts_plugin/compute_fdem_stress_virial.h"
 
@@ -16,7 +17,6 @@
 #include "fix_multisphere.h"
 #include "force.h"
 #include "modify.h"
-#include "multisphere.h"
 #include "neighbor.h"
 #include "output.h"
 #include "update.h"
@@ -318,7 +318,6 @@ void FixFdemBiaxial::set_box_velocity(bool on) {
 
 void FixFdemBiaxial::change_box(const double scale[2]) {
   FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
-  Multisphere& ms = fms.data();
   const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
   const double len[2] = {domain->xprd, domain->yprd};
   const double len_new[2] = {len[0] * scale[0], len[1] * scale[1]};
@@ -333,10 +332,10 @@ void FixFdemBiaxial::change_box(const double scale[2]) {
 
   // Body centres keep their fractional coordinates; velocities, orientations and image
   // flags are left alone (fix multisphere regenerates the atoms from xcm next step).
-  double** xcm = ms.extract_double_vector("xcm");
-  for (int b = 0; b < ms.n_body(); ++b)
+  const fdem::internals::BodyArrays bodies = fdem::internals::body_arrays(lmp, fms);
+  for (int b = 0; b < bodies.n; ++b)
     for (int d = 0; d < 2; ++d)
-      xcm[b][d] = fdem::affine_map(xcm[b][d], lo[d], len[d], lo[d], len_new[d]);
+      bodies.xcm[b][d] = fdem::affine_map(bodies.xcm[b][d], lo[d], len[d], lo[d], len_new[d]);
   box_moved_ = true;
   domain->boxhi[0] = lo[0] + len_new[0];
   domain->boxhi[1] = lo[1] + len_new[1];
@@ -422,8 +421,7 @@ void FixFdemBiaxial::restart(char* buf) {
   // the interrupted run's step is restored exactly (a later `timestep` command still wins).
   update->dt = v[TIME_STEP];
   // ... nor the simulation time: keep the time column continuous.
-  update->atime = v[TIME];
-  update->atimestep = static_cast<bigint>(v[TIME_AT_STEP]);
+  fdem::internals::set_simulation_time(lmp, v[TIME], static_cast<bigint>(v[TIME_AT_STEP]));
   if (comm->me == 0 && screen)
     fprintf(screen, "%s %s: restored servo state, time and time step %.17g s\n", kStyle, id,
             v[TIME_STEP]);

@@ -2,6 +2,7 @@
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/liggghts_internals.h"
 
 #include "atom.h"
 #include "error.h"
@@ -18,8 +19,6 @@ using namespace FixConst;
 
 namespace {
 constexpr const char* kStyle = "fix fdem/corner_ghost_reset";
-// The per-atom flag fix multisphere creates for itself in post_create().
-constexpr const char* kCornerGhostFix = "cornerghost";
 }  // namespace
 
 // Why this fix exists. Fix multisphere moves sphere positions to their owners by a reverse
@@ -49,11 +48,10 @@ int FixFdemCornerGhostReset::setmask() { return PRE_NEIGHBOR; }
 
 void FixFdemCornerGhostReset::init() {
   fdem::require_after_fix_multisphere(lmp, this, kStyle);
-  const int f = modify->find_fix(kCornerGhostFix);
-  corner_ghost_ = f >= 0 ? dynamic_cast<FixPropertyAtom*>(modify->fix[f]) : nullptr;
+  corner_ghost_ = fdem::internals::corner_ghost_flags(lmp);
   if (!corner_ghost_)
-    error->all(FLERR, fmt::format("{}: fix multisphere's per-atom fix '{}' is missing "
-                                  "(not LIGGGHTS 3.8.0?)", kStyle, kCornerGhostFix).c_str());
+    error->all(FLERR, fmt::format("{}: fix multisphere's per-atom fix 'cornerghost' is missing "
+                                  "(not LIGGGHTS 3.8.0?)", kStyle).c_str());
 }
 
 void FixFdemCornerGhostReset::setup_pre_neighbor() { pre_neighbor(); }

@@ -132,7 +132,7 @@ void FixFdemCsv::post_run() { write_row(); }
 double FixFdemCsv::value(Column& c) {
   switch (c.source) {
     case Source::STEP: return static_cast<double>(update->ntimestep);
-    case Source::TIME: return update->atime + (update->ntimestep - update->atimestep) * update->dt;
+    case Source::TIME: return update->get_cur_time();
     case Source::VARIABLE: return input->variable->compute_equal(c.slot);
     case Source::COMPUTE: {
       Compute* cp = modify->compute[c.slot];

@@ -2,12 +2,12 @@
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/liggghts_internals.h"
 
 #include "error.h"
 #include "fix_multisphere.h"
 #include "force.h"
 #include "modify.h"
-#include "multisphere.h"
 #include "update.h"
 
 #include <fmt/format.h>
@@ -65,16 +65,13 @@ void FixFdemDamping::init() {
 void FixFdemDamping::final_integrate() {
   const fdem::ScopedStyleTime timer(kStyle);
   if (alpha_ == 0.0) return;
-  Multisphere& ms = fdem::find_fix_multisphere(lmp, kStyle).data();
-  double** fcm = ms.extract_double_vector("fcm");
-  double** torquecm = ms.extract_double_vector("torque");
-  double** vcm = ms.extract_double_vector("vcm");
-  double** omega = ms.extract_double_vector("omega");
-  double** angmom = ms.extract_double_vector("angmom");
-  double** inertia = ms.extract_double_vector("inertia");
+  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
+  const fdem::internals::BodyArrays a = fdem::internals::body_arrays(lmp, fms);
+  double **fcm = a.fcm, **torquecm = a.torque, **vcm = a.vcm, **omega = a.omega,
+         **angmom = a.angmom, **inertia = a.inertia;
   const double dtf = 0.5 * update->dt * force->ftm2v;
-  for (int b = 0; b < ms.n_body(); ++b) {
-    const double m = ms.mass(b);
+  for (int b = 0; b < a.n; ++b) {
+    const double m = fdem::internals::body_mass(fms, b);
     for (int d = 0; d < 2; ++d) {
       const double fd = damping_force(alpha_, fcm[b][d], vcm[b][d]);
       vcm[b][d] += dtf * fd / m;

@@ -2,13 +2,13 @@
 
 #include "liggghts_plugin/allgather_doubles.h"
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/liggghts_internals.h"
 
 #include "comm.h"
 #include "error.h"
 #include "fix_multisphere.h"
 #include "force.h"
 #include "modify.h"
-#include "multisphere.h"
 #include "update.h"
 #include "write_restart.h"
 
@@ -72,9 +72,7 @@ void FixFdemRestart::end_of_step() {
   // The pair style keeps the contact history of the step in its neighbour lists; the
   // per-atom copy that a restart file stores is refreshed only when atoms are exchanged.
   // Refresh it now (the write_restart command does the same through setup_pre_exchange).
-  for (int i = 0; i < modify->nfix; ++i)
-    if (std::strcmp(modify->fix[i]->style, "contacthistory") == 0)
-      modify->fix[i]->setup_pre_exchange();
+  fdem::internals::refresh_contact_history(lmp);
   WriteRestart writer(lmp);
   writer.write(const_cast<char*>(tmp.c_str()));
   MPI_Barrier(world);
@@ -87,13 +85,13 @@ void FixFdemRestart::end_of_step() {
 // move has already changed and with the end-of-step velocities in the dashpots; storing
 // them makes the resumed run take the same first half kick as the uninterrupted one.
 void FixFdemRestart::write_restart(FILE* fp) {
-  Multisphere& ms = fdem::find_fix_multisphere(lmp, kStyle).data();
-  double** fcm = ms.extract_double_vector("fcm");
-  double** torque = ms.extract_double_vector("torque");
+  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
+  const fdem::internals::BodyArrays a = fdem::internals::body_arrays(lmp, fms);
   std::vector<double> mine;
-  mine.reserve(kPerBody * ms.n_body());
-  for (int b = 0; b < ms.n_body(); ++b)
-    mine.insert(mine.end(), {double(ms.tag(b)), fcm[b][0], fcm[b][1], torque[b][2]});
+  mine.reserve(kPerBody * a.n);
+  for (int b = 0; b < a.n; ++b)
+    mine.insert(mine.end(), {double(fdem::internals::body_tag(fms, b)), a.fcm[b][0],
+                             a.fcm[b][1], a.torque[b][2]});
   const std::vector<double> all = fdem::allgather_doubles(mine, world);
   if (comm->me != 0) return;
   const double head[3] = {kLayoutVersion, double(update->ntimestep),
@@ -123,14 +121,14 @@ void FixFdemRestart::setup(int) {
                                   restored_step_, update->ntimestep).c_str());
   // fix multisphere's setup has just summed the recomputed sphere forces into its bodies;
   // replace them with the stored ones of the interrupted run.
-  Multisphere& ms = fdem::find_fix_multisphere(lmp, kStyle).data();
-  double** fcm = ms.extract_double_vector("fcm");
-  double** torque = ms.extract_double_vector("torque");
-  std::map<int, int> local;
-  for (int b = 0; b < ms.n_body(); ++b) local[ms.tag(b)] = b;
+  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
+  const fdem::internals::BodyArrays a = fdem::internals::body_arrays(lmp, fms);
+  double **fcm = a.fcm, **torque = a.torque;
+  std::map<std::int64_t, int> local;
+  for (int b = 0; b < a.n; ++b) local[fdem::internals::body_tag(fms, b)] = b;
   bigint found_local = 0, found = 0;
   for (std::size_t k = 0; k < restored_.size(); k += kPerBody) {
-    const auto it = local.find(static_cast<int>(restored_[k]));
+    const auto it = local.find(static_cast<std::int64_t>(restored_[k]));
     if (it == local.end()) continue;
     fcm[it->second][0] = restored_[k + 1];
     fcm[it->second][1] = restored_[k + 2];
@@ -139,9 +137,9 @@ void FixFdemRestart::setup(int) {
   }
   MPI_Allreduce(&found_local, &found, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   const bigint stored = static_cast<bigint>(restored_.size() / kPerBody);
-  if (found != stored || found != ms.n_body_all())
+  if (found != stored || found != fms.n_body_all())
     error->all(FLERR, fmt::format("{}: restart holds the forces of {} bodies, the run has {} "
-                                  "({} matched)", kStyle, stored, ms.n_body_all(), found).c_str());
+                                  "({} matched)", kStyle, stored, fms.n_body_all(), found).c_str());
   restored_step_ = -1;
   restored_.clear();
 }

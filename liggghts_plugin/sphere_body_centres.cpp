@@ -1,6 +1,7 @@
 #include "liggghts_plugin/sphere_body_centres.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/liggghts_internals.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -8,7 +9,6 @@
 #include "error.h"
 #include "fix.h"
 #include "fix_multisphere.h"
-#include "multisphere.h"
 
 #include <fmt/format.h>
 
@@ -83,20 +83,20 @@ SphereBodyCentres::~SphereBodyCentres() = default;
 
 void SphereBodyCentres::update(bool with_ghosts) {
   FixMultisphere& fms = find_fix_multisphere(lmp_, caller_);
-  if (fms.comm_forward < kForward || fms.comm_reverse < kReverse)
+  if (!internals::multisphere_comm_fits(fms, kForward, kReverse))
     lmp_->error->all(FLERR, fmt::format("{}: fix multisphere communicates fewer values per "
                                         "atom than expected (not LIGGGHTS 3.8.0?)",
                                         caller_).c_str());
-  Multisphere& ms = fms.data();
-  double** xcm = ms.extract_double_vector("xcm");
+  const internals::BodyArrays bodies = internals::body_arrays(lmp_, fms);
+  double** xcm = bodies.xcm;
   double** x = lmp_->atom->x;
   const int nlocal = lmp_->atom->nlocal, nall = nlocal + lmp_->atom->nghost;
   centre_.assign(2 * nall, 0.0);
   known_.assign(nall, 0);
   for (int i = 0; i < nall; ++i) {
     const int tag = fms.belongs_to(i);
-    const int b = tag >= 0 ? ms.map(tag) : -1;
-    if (b < 0 || b >= ms.n_body()) continue;
+    const int b = tag >= 0 ? internals::body_index(fms, tag) : -1;
+    if (b < 0 || b >= bodies.n) continue;
     centre_[2 * i] = xcm[b][0];
     centre_[2 * i + 1] = xcm[b][1];
     known_[i] = 1;

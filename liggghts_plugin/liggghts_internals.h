@@ -1,0 +1,86 @@
+#pragma once
+// The one door to what is not LIGGGHTS's public, documented interface.
+//
+// Every style of the project that needs something LIGGGHTS keeps internal (fix
+// multisphere's per-body arrays by their internal names, fields a command must set to
+// insert bodies itself, the simulation-time bookkeeping of Update, the per-atom fix fix
+// multisphere creates for corner ghosts, ...) goes through this header; each function says
+// why it is needed and what it relies on. The file was audited against LIGGGHTS-PUBLIC
+// 3.8.0 (LAMMPS of 23 Nov 2013): liggghts_internals.cpp refuses to compile against
+// another version until it is audited again. The registration of the styles into the
+// packaged library (private maps of Modify and Input) is the other such place,
+// style_registration.cpp, for the same reason kept on its own.
+#include "lmptype.h"
+
+#include <cstdint>
+#include <functional>
+
+namespace LAMMPS_NS {
+class FixMultisphere;
+class FixPropertyAtom;
+class LAMMPS;
+class Multisphere;
+}  // namespace LAMMPS_NS
+
+namespace fdem::internals {
+
+// Fix multisphere's arrays of this rank's bodies, indexed 0..n-1 (Multisphere's
+// extract_double_vector by internal name; a name it does not know is an error here, not
+// a null pointer in a style). Body z axes are the world z axis (fdem/insert), so the
+// planar quantities are the x, y components and the z component of torques, angular
+// momenta, angular velocities and principal moments.
+struct BodyArrays {
+  int n = 0;
+  double** xcm = nullptr;       // centre of mass (wrapped into the box)
+  double** vcm = nullptr;       // velocity of the centre of mass
+  double** fcm = nullptr;       // force on the body (sum over its spheres)
+  double** torque = nullptr;    // torque about the centre of mass
+  double** omega = nullptr;     // angular velocity
+  double** angmom = nullptr;    // angular momentum
+  double** inertia = nullptr;   // principal moments (body frame)
+  double** ex_space = nullptr;  // body x axis in the world frame
+};
+BodyArrays body_arrays(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::FixMultisphere& fms);
+
+std::int64_t body_tag(LAMMPS_NS::FixMultisphere& fms, int body);  // 0 <= body < n
+double body_mass(LAMMPS_NS::FixMultisphere& fms, int body);
+// Local index of the body with this tag, or −1 (Multisphere's map).
+int body_index(LAMMPS_NS::FixMultisphere& fms, int tag);
+
+// fdem/insert creates the spheres and bodies of a packing itself (fix
+// particletemplate/multisphere places random bodies). Three fields it must set that a
+// LIGGGHTS insertion sets internally:
+//   the body tags, grain id + 1 (Multisphere's "id_multisphere" array), for the last
+//   `count` bodies added on this rank;
+void set_last_body_tags(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::FixMultisphere& fms,
+                        const int* tags, int count);
+//   the global atom count (Atom::natoms, kept by the insertion fixes);
+void set_global_atom_count(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::bigint n);
+//   Fix::just_created of fix multisphere: Modify::setup() calls set_arrays() of a fix
+//   created in this run for every atom, which would reset each sphere's body id to −1.
+void keep_inserted_bodies(LAMMPS_NS::FixMultisphere& fms);
+
+// ComputePairGranLocal refuses to be constructed after the first run unless a restart is
+// being read: the check guards the registration of the stock compute, which the project's
+// contact collector does not use. The construction is made to see step 0.
+void run_as_at_step_zero(LAMMPS_NS::LAMMPS* lmp, const std::function<void()>& construct);
+
+// Update::atime / atimestep, the simulation time at a step (read through the public
+// Update::get_cur_time()): LAMMPS restart files hold neither, so fix fdem/biaxial stores
+// and restores them, and the CSV time column stays continuous across restarts.
+void set_simulation_time(LAMMPS_NS::LAMMPS* lmp, double time, LAMMPS_NS::bigint at_step);
+
+// The per-atom fix "cornerghost" fix multisphere creates (flags ghosts that relayed body
+// data across a periodic corner); nullptr if this LIGGGHTS has none.
+LAMMPS_NS::FixPropertyAtom* corner_ghost_flags(LAMMPS_NS::LAMMPS* lmp);
+
+// The pair style keeps the contact history of the step in its neighbour lists; the
+// per-atom copy a restart file stores (fix "contacthistory") is refreshed only when atoms
+// are exchanged. Refreshes it, as the write_restart command does.
+void refresh_contact_history(LAMMPS_NS::LAMMPS* lmp);
+
+// Fix multisphere's own forward/reverse communication buffers hold at least these many
+// doubles per atom (a style that reuses its communication must fit in them).
+bool multisphere_comm_fits(const LAMMPS_NS::FixMultisphere& fms, int forward, int reverse);
+
+}  // namespace fdem::internals
