@@ -3,7 +3,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -30,6 +32,21 @@ bool parse_number(const std::string& s, double& v, std::string& error) {
   return true;
 }
 
+// A validator of one number: the text must parse (parse_number), then `check(text, value)`
+// says what is wrong with the value (empty if nothing), so that every numeric option
+// refuses bad text with the same words.
+CLI::Validator number_validator(std::function<std::string(const std::string&, double)> check,
+                                const std::string& description, const std::string& name) {
+  return CLI::Validator(
+      [check = std::move(check)](std::string& s) -> std::string {
+        double v = 0;
+        std::string error;
+        if (!parse_number(s, v, error)) return error;
+        return check(s, v);
+      },
+      description, name);
+}
+
 }  // namespace
 
 CLI::Validator output_file() {
@@ -46,11 +63,8 @@ CLI::Validator output_file() {
 }
 
 CLI::Validator length_m() {
-  return CLI::Validator(
-      [](std::string& s) -> std::string {
-        double v = 0;
-        std::string error;
-        if (!parse_number(s, v, error)) return error;
+  return number_validator(
+      [](const std::string& s, double v) -> std::string {
         if (!(v >= limits::kMinLength && v <= limits::kMaxLength))
           return fmt::format("{} m is not a physical length here: need {:g} m <= value <= {:g} m", s,
                              limits::kMinLength, limits::kMaxLength);
@@ -60,11 +74,8 @@ CLI::Validator length_m() {
 }
 
 CLI::Validator length_m_or_zero() {
-  return CLI::Validator(
-      [](std::string& s) -> std::string {
-        double v = 0;
-        std::string error;
-        if (!parse_number(s, v, error)) return error;
+  return number_validator(
+      [](const std::string& s, double v) -> std::string {
         if (v != 0.0 && !(v >= limits::kMinLength && v <= limits::kMaxLength))
           return fmt::format("{} m is not a physical length here: need 0 (automatic) or {:g} m <= value <= {:g} m", s,
                              limits::kMinLength, limits::kMaxLength);
@@ -74,11 +85,8 @@ CLI::Validator length_m_or_zero() {
 }
 
 CLI::Validator positive(const std::string& unit) {
-  return CLI::Validator(
-      [unit](std::string& s) -> std::string {
-        double v = 0;
-        std::string error;
-        if (!parse_number(s, v, error)) return error;
+  return number_validator(
+      [unit](const std::string& s, double v) -> std::string {
         if (!(v > 0.0)) return fmt::format("{}{} must be > 0", s, unit.empty() ? "" : " " + unit);
         return {};
       },
@@ -86,11 +94,8 @@ CLI::Validator positive(const std::string& unit) {
 }
 
 CLI::Validator non_negative() {
-  return CLI::Validator(
-      [](std::string& s) -> std::string {
-        double v = 0;
-        std::string error;
-        if (!parse_number(s, v, error)) return error;
+  return number_validator(
+      [](const std::string& s, double v) -> std::string {
         if (!(v >= 0.0)) return fmt::format("{} must be >= 0", s);
         return {};
       },

@@ -102,6 +102,135 @@ double distance_to_arc(const Vec2& x, const Arc& arc) {
   return std::min((x - e0).norm(), (x - e1).norm());
 }
 
+// Edge crossings of the contour with the scanlines y_l = ylo + (l + ½)·dy, bucketed by
+// line in CSR layout (line l's x values are xs[first[l] .. first[l+1])), so that each
+// line sees only its own crossings instead of every edge.
+struct ScanlineCrossings {
+  std::vector<int> first;
+  std::vector<double> xs;
+};
+
+ScanlineCrossings scanline_crossings(const Polygon& contour, double ylo, double dy, int lines) {
+  const std::size_t m = contour.size();
+  ScanlineCrossings sc;
+  sc.first.assign(lines + 1, 0);
+  auto line_range = [&](const Vec2& a, const Vec2& b) {
+    // Lines l with y_l in [min(ya,yb), max(ya,yb)): half-open, so a vertex counts once.
+    const double y0 = std::min(a.y(), b.y()), y1 = std::max(a.y(), b.y());
+    const int l0 = std::max(0, static_cast<int>(std::ceil((y0 - ylo) / dy - 0.5)));
+    const int l1 = std::min(lines, static_cast<int>(std::ceil((y1 - ylo) / dy - 0.5)));
+    return std::pair<int, int>(l0, l1);
+  };
+  for (std::size_t j = 0, k = m - 1; j < m; k = j++) {
+    const auto [l0, l1] = line_range(contour[k], contour[j]);
+    for (int l = l0; l < l1; ++l) ++sc.first[l + 1];
+  }
+  for (int l = 0; l < lines; ++l) sc.first[l + 1] += sc.first[l];
+  sc.xs.resize(sc.first[lines]);
+  std::vector<int> fill(sc.first.begin(), sc.first.end() - 1);
+  for (std::size_t j = 0, k = m - 1; j < m; k = j++) {
+    const Vec2 &a = contour[k], &b = contour[j];
+    const auto [l0, l1] = line_range(a, b);
+    for (int l = l0; l < l1; ++l) {
+      const double y = ylo + (l + 0.5) * dy;
+      sc.xs[fill[l]++] = a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+    }
+  }
+  return sc;
+}
+
+// The union of the circles' chords on the line at height y, as sorted disjoint intervals
+// (into `merged`; `chords` is scratch space, both reused from line to line).
+void circle_chords_union(const std::vector<Circle>& circles, double y, std::vector<Interval>& chords,
+                         std::vector<Interval>& merged) {
+  chords.clear();
+  for (const Circle& c : circles) {
+    const double dyc = y - c.c.y();
+    if (std::abs(dyc) < c.r) {
+      const double w = std::sqrt(c.r * c.r - dyc * dyc);
+      chords.push_back({c.c.x() - w, c.c.x() + w});
+    }
+  }
+  std::sort(chords.begin(), chords.end(), [](const Interval& x, const Interval& y) { return x.a < y.a; });
+  merged.clear();
+  for (const Interval& iv : chords) {
+    if (!merged.empty() && iv.a <= merged.back().b) merged.back().b = std::max(merged.back().b, iv.b);
+    else merged.push_back(iv);
+  }
+}
+
+struct AreaFractions {
+  double coverage;      // area(union ∩ polygon) / area(polygon)
+  double outside_area;  // area(union \ polygon) / area(polygon)
+};
+
+// Areas by horizontal scanlines about h apart (midpoint rule in y): on each line the
+// polygon's interior intervals and the union of the chords are exact, so only the
+// y-integration is discretised.
+AreaFractions scanline_areas(const Polygon& contour, const std::vector<Circle>& circles, double h) {
+  double ylo = INFINITY, yhi = -INFINITY;
+  for (const Vec2& p : contour) ylo = std::min(ylo, p.y()), yhi = std::max(yhi, p.y());
+  for (const Circle& c : circles) ylo = std::min(ylo, c.c.y() - c.r), yhi = std::max(yhi, c.c.y() + c.r);
+  const int lines = std::max(1, static_cast<int>(std::ceil((yhi - ylo) / h)));
+  const double dy = (yhi - ylo) / lines;
+  ScanlineCrossings sc = scanline_crossings(contour, ylo, dy, lines);
+  std::vector<Interval> poly_iv, chords, merged;
+  double a_poly = 0.0, a_both = 0.0, a_union = 0.0;
+  for (int l = 0; l < lines; ++l) {
+    const double y = ylo + (l + 0.5) * dy;
+    std::sort(sc.xs.begin() + sc.first[l], sc.xs.begin() + sc.first[l + 1]);
+    poly_iv.clear();
+    for (int k = sc.first[l]; k + 1 < sc.first[l + 1]; k += 2) poly_iv.push_back({sc.xs[k], sc.xs[k + 1]});
+    circle_chords_union(circles, y, chords, merged);
+    a_poly += total_length(poly_iv);
+    a_union += total_length(merged);
+    a_both += overlap_length(poly_iv, merged);
+  }
+  return {a_both / a_poly, (a_union - a_both) / a_poly};
+}
+
+// Largest distance from the contour, sampled about `step` apart along each edge, to the
+// union boundary (the distance of each sample to the arcs is exact).
+double contour_to_arcs(const Polygon& contour, const std::vector<Arc>& arcs, double step) {
+  const std::size_t m = contour.size();
+  double sup = 0.0;
+  for (std::size_t j = 0; j < m; ++j) {
+    const Vec2 a = contour[j], e = contour[(j + 1) % m] - a;
+    const int ns = std::max(1, static_cast<int>(std::ceil(e.norm() / step)));
+    for (int s = 0; s < ns; ++s) {
+      const Vec2 x = a + (static_cast<double>(s) / ns) * e;
+      double d = INFINITY;
+      for (const Arc& arc : arcs) d = std::min(d, distance_to_arc(x, arc));
+      sup = std::max(sup, d);
+    }
+  }
+  return sup;
+}
+
+struct BoundaryDistances {
+  double hausdorff;       // Hausdorff distance between the contour and the union boundary (m)
+  double max_protrusion;  // largest distance of a union boundary point outside the contour (m)
+};
+
+// Distances between the contour and the exact union boundary (arcs), both sampled about
+// `step` apart; sampling underestimates each supremum by at most step/2.
+BoundaryDistances boundary_distances(const Polygon& contour, const std::vector<Circle>& circles, double step) {
+  const std::vector<Arc> arcs = union_boundary(circles);
+  const double h_contour = contour_to_arcs(contour, arcs, step);
+  // Arcs to the contour polyline: the same samples give the protrusion, the distance of
+  // the samples that lie outside.
+  double h_union = 0.0, protrusion = 0.0;
+  for (const Arc& arc : arcs) {
+    const int ns = std::max(1, static_cast<int>(std::ceil(arc.r * (arc.a1 - arc.a0) / step)));
+    for (int s = 0; s <= ns; ++s) {
+      const double t = arc.a0 + (arc.a1 - arc.a0) * s / ns;
+      const auto [d, inside] = polygon_distance(contour, arc.c + arc.r * Vec2(std::cos(t), std::sin(t)));
+      h_union = std::max(h_union, d);
+      if (!inside) protrusion = std::max(protrusion, d);
+    }
+  }
+  return {std::max(h_contour, h_union), protrusion};
+}
 
 }  // namespace
 
@@ -121,93 +250,12 @@ OdecQuality odec_quality(const Polygon& contour, double r0, const std::vector<Ci
     throw std::invalid_argument("ODEC quality: r0 and resolutions must be > 0");
   OdecQuality q;
   q.n_circles = static_cast<int>(circles.size());
-
-  // --- areas by scanlines ---
-  double ylo = INFINITY, yhi = -INFINITY;
-  for (const Vec2& p : contour) ylo = std::min(ylo, p.y()), yhi = std::max(yhi, p.y());
-  for (const Circle& c : circles) ylo = std::min(ylo, c.c.y() - c.r), yhi = std::max(yhi, c.c.y() + c.r);
-  const double h = res.scanline * r0;
-  const int lines = std::max(1, static_cast<int>(std::ceil((yhi - ylo) / h)));
-  const double dy = (yhi - ylo) / lines;
-  const std::size_t m = contour.size();
-  // Edge crossings bucketed by scanline (CSR layout), so each line sees only its own.
-  std::vector<int> first(lines + 1, 0);
-  auto line_range = [&](const Vec2& a, const Vec2& b) {
-    // Lines l with y_l in [min(ya,yb), max(ya,yb)): half-open, so a vertex counts once.
-    const double y0 = std::min(a.y(), b.y()), y1 = std::max(a.y(), b.y());
-    const int l0 = std::max(0, static_cast<int>(std::ceil((y0 - ylo) / dy - 0.5)));
-    const int l1 = std::min(lines, static_cast<int>(std::ceil((y1 - ylo) / dy - 0.5)));
-    return std::pair<int, int>(l0, l1);
-  };
-  for (std::size_t j = 0, k = m - 1; j < m; k = j++) {
-    const auto [l0, l1] = line_range(contour[k], contour[j]);
-    for (int l = l0; l < l1; ++l) ++first[l + 1];
-  }
-  for (int l = 0; l < lines; ++l) first[l + 1] += first[l];
-  std::vector<double> xs(first[lines]);
-  std::vector<int> fill(first.begin(), first.end() - 1);
-  for (std::size_t j = 0, k = m - 1; j < m; k = j++) {
-    const Vec2 &a = contour[k], &b = contour[j];
-    const auto [l0, l1] = line_range(a, b);
-    for (int l = l0; l < l1; ++l) {
-      const double y = ylo + (l + 0.5) * dy;
-      xs[fill[l]++] = a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
-    }
-  }
-  std::vector<Interval> poly_iv, circ_iv, merged;
-  double a_poly = 0.0, a_both = 0.0, a_union = 0.0;
-  for (int l = 0; l < lines; ++l) {
-    const double y = ylo + (l + 0.5) * dy;
-    std::sort(xs.begin() + first[l], xs.begin() + first[l + 1]);
-    poly_iv.clear();
-    for (int k = first[l]; k + 1 < first[l + 1]; k += 2) poly_iv.push_back({xs[k], xs[k + 1]});
-    circ_iv.clear();
-    for (const Circle& c : circles) {
-      const double dyc = y - c.c.y();
-      if (std::abs(dyc) < c.r) {
-        const double w = std::sqrt(c.r * c.r - dyc * dyc);
-        circ_iv.push_back({c.c.x() - w, c.c.x() + w});
-      }
-    }
-    std::sort(circ_iv.begin(), circ_iv.end(), [](const Interval& x, const Interval& y) { return x.a < y.a; });
-    merged.clear();
-    for (const Interval& iv : circ_iv) {
-      if (!merged.empty() && iv.a <= merged.back().b) merged.back().b = std::max(merged.back().b, iv.b);
-      else merged.push_back(iv);
-    }
-    a_poly += total_length(poly_iv);
-    a_union += total_length(merged);
-    a_both += overlap_length(poly_iv, merged);
-  }
-  q.coverage = a_both / a_poly;
-  q.outside_area = (a_union - a_both) / a_poly;
-
-  // --- distances ---
-  const std::vector<Arc> arcs = union_boundary(circles);
-  const double step = res.sample * r0;
-  double h_contour = 0.0;  // sup over the contour of the distance to the union boundary
-  for (std::size_t j = 0; j < m; ++j) {
-    const Vec2 a = contour[j], e = contour[(j + 1) % m] - a;
-    const int ns = std::max(1, static_cast<int>(std::ceil(e.norm() / step)));
-    for (int s = 0; s < ns; ++s) {
-      const Vec2 x = a + (static_cast<double>(s) / ns) * e;
-      double d = INFINITY;
-      for (const Arc& arc : arcs) d = std::min(d, distance_to_arc(x, arc));
-      h_contour = std::max(h_contour, d);
-    }
-  }
-  double h_union = 0.0, protrusion = 0.0;
-  for (const Arc& arc : arcs) {
-    const int ns = std::max(1, static_cast<int>(std::ceil(arc.r * (arc.a1 - arc.a0) / step)));
-    for (int s = 0; s <= ns; ++s) {
-      const double t = arc.a0 + (arc.a1 - arc.a0) * s / ns;
-      const auto [d, inside] = polygon_distance(contour, arc.c + arc.r * Vec2(std::cos(t), std::sin(t)));
-      h_union = std::max(h_union, d);
-      if (!inside) protrusion = std::max(protrusion, d);
-    }
-  }
-  q.hausdorff = std::max(h_contour, h_union) / r0;
-  q.max_protrusion = protrusion / r0;
+  const AreaFractions areas = scanline_areas(contour, circles, res.scanline * r0);
+  q.coverage = areas.coverage;
+  q.outside_area = areas.outside_area;
+  const BoundaryDistances dist = boundary_distances(contour, circles, res.sample * r0);
+  q.hausdorff = dist.hausdorff / r0;
+  q.max_protrusion = dist.max_protrusion / r0;
   return q;
 }
 

@@ -1,5 +1,6 @@
 #include "fourier_gen/packing.h"
 
+#include "core/periodic.h"
 #include "fourier_gen/grain_fitting.h"
 #include "fourier_gen/interrupt.h"
 #include "fourier_gen/periodic_voronoi.h"
@@ -15,11 +16,6 @@
 namespace fdem {
 
 namespace {
-
-double wrap(double x, double L) {
-  x -= L * std::floor(x / L);
-  return x >= L ? 0.0 : x;
-}
 
 // Independent stream per (grain, draw), so a grain's phases depend neither on the order
 // grains are processed nor on how many draws other grains needed.
@@ -66,13 +62,9 @@ void check_params(const PackParams& p) {
                                 "max_redraws >= 0 and redraw_quantile in [0,1) are required");
 }
 
-}  // namespace
-
-PackedSample generate_packing(const PackParams& p) {
-  check_params(p);
-  // Everything is built in a box of unit mean cell area, then scaled: a fit scales
-  // linearly with the tessellation, so the scale can be chosen after fitting.
-  const double Lu = std::sqrt(static_cast<double>(p.n));
+// Seeds (hard-core process, then Lloyd relaxation) and their periodic Voronoi cells in
+// the box [0, Lu)²; the seed stream depends only on p.seed.
+std::vector<VoronoiCell> tessellation(const PackParams& p, double Lu) {
   std::vector<Vec2> seeds;
   {
     std::seed_seq seq{static_cast<std::uint32_t>(p.seed), static_cast<std::uint32_t>(p.seed >> 32), 0x5eedu};
@@ -80,31 +72,38 @@ PackedSample generate_packing(const PackParams& p) {
     seeds = hard_core_points(p.n, Lu, p.hard_core, rng);
   }
   lloyd_relax(seeds, Lu, p.lloyd_iterations);
-  const auto cells = periodic_voronoi(seeds, Lu);
+  return periodic_voronoi(seeds, Lu);
+}
 
+// First draw (draw 0) of every grain, fitted in its cell.
+std::vector<Trial> first_draws(const PackParams& p, const std::vector<VoronoiCell>& cells) {
   std::vector<Trial> trials;
   trials.reserve(p.n);
   for (int i = 0; i < p.n; ++i) {
     throw_if_interrupted();
     trials.push_back(try_grain(p, cells[i], i, 0));
   }
+  return trials;
+}
 
-  // Scale: a given box fixes it; otherwise the smallest fit becomes r_min. In both cases
-  // grains below a floor get new phases first, so that one awkward grain does not
-  // shrink the whole sample (or fail a given box).
-  double scale = p.box > 0 ? p.box / Lu : 0.0;
-  double floor_unit;
-  if (p.box > 0) {
-    floor_unit = p.r_min / scale;
-  } else {
-    std::vector<double> fits;
-    for (const auto& t : trials) fits.push_back(t.fit.scale);
-    const auto k = static_cast<std::size_t>(p.redraw_quantile * (fits.size() - 1));
-    std::nth_element(fits.begin(), fits.begin() + k, fits.end());
-    floor_unit = fits[k];
-  }
+// Fit (unit box) below which a grain gets new phases: r_min in unit-box size when a box
+// is given (it fixes the scale, box / Lu), else the redraw_quantile of the first fits.
+double redraw_floor(const PackParams& p, const std::vector<Trial>& trials, double Lu) {
+  if (p.box > 0) return p.r_min / (p.box / Lu);
+  std::vector<double> fits;
+  for (const auto& t : trials) fits.push_back(t.fit.scale);
+  const auto k = static_cast<std::size_t>(p.redraw_quantile * (fits.size() - 1));
+  std::nth_element(fits.begin(), fits.begin() + k, fits.end());
+  return fits[k];
+}
+
+// New phases (draws 1..max_redraws) for the grains that fit below floor_unit, keeping the
+// best draw; returns the number of draws tried per grain. New phases cannot change a
+// disc, so a disc spectrum tries none.
+std::vector<int> redraw_small_grains(const PackParams& p, const std::vector<VoronoiCell>& cells,
+                                     std::vector<Trial>& trials, double floor_unit) {
   std::vector<int> redraws(p.n, 0);
-  bool disc = true;  // new phases cannot change a disc
+  bool disc = true;
   for (std::size_t k = 1; k < p.spectrum.D.size(); ++k) disc = disc && p.spectrum.D[k] == 0.0;
   for (int i = 0; i < p.n && !disc; ++i, throw_if_interrupted())
     for (int d = 1; d <= p.max_redraws && trials[i].fit.scale < floor_unit; ++d) {
@@ -112,51 +111,78 @@ PackedSample generate_packing(const PackParams& p) {
       redraws[i] = d;
       if (t.fit.scale > trials[i].fit.scale) trials[i] = std::move(t);
     }
+  return redraws;
+}
+
+// Unit box → metres: a given box fixes the scale (and must fit the worst grain at r_min);
+// otherwise the smallest fit becomes r_min.
+double box_scale(const PackParams& p, const std::vector<Trial>& trials, double Lu) {
   double min_fit = trials[0].fit.scale;
   int worst = 0;
   for (int i = 0; i < p.n; ++i)
     if (trials[i].fit.scale < min_fit) { min_fit = trials[i].fit.scale; worst = i; }
-  if (p.box > 0) {
-    if (min_fit * scale < p.r_min)
-      throw std::invalid_argument(fmt::format(
-          "pack: --n = {} is too large for the domain --box = {} m: grain {} fits only r0 = {:.4g} mm < r_min = {:.4g} mm "
-          "(mean cell area {:.4g} mm²); use a larger box or fewer grains",
-          p.n, p.box, worst, min_fit * scale * 1e3, p.r_min * 1e3, scale * scale * 1e6));
-  } else {
-    scale = p.r_min / min_fit;
-  }
+  if (p.box <= 0) return p.r_min / min_fit;
+  const double scale = p.box / Lu;
+  if (min_fit * scale < p.r_min)
+    throw std::invalid_argument(fmt::format(
+        "pack: --n = {} is too large for the domain --box = {} m: grain {} fits only r0 = {:.4g} mm < r_min = {:.4g} mm "
+        "(mean cell area {:.4g} mm²); use a larger box or fewer grains",
+        p.n, p.box, worst, min_fit * scale * 1e3, p.r_min * 1e3, scale * scale * 1e6));
+  return scale;
+}
+
+// The grain of a fitted trial (after `redraws` new draws) in a box of side L = Lu·scale:
+// size, mass properties, and its contour in the grain frame (origin at the centroid) and
+// in the world.
+PackedGrain assemble_grain(const PackParams& p, const Trial& t, const VoronoiCell& cell, int redraws, double scale,
+                           double L) {
+  PackedGrain g;
+  g.shape = t.shape;
+  g.seed = cell.seed * scale;
+  g.theta = t.fit.alpha;
+  g.r0_fit = t.fit.scale * scale;
+  g.r0 = std::min(g.r0_fit, p.r_max);
+  g.redraws = redraws;
+  // The polar centre sits on the seed; the grain frame has its origin at the centroid.
+  Polygon polar = t.unit_polar;
+  for (Vec2& v : polar) v *= g.r0;
+  const PolygonProperties props = polygon_properties(polar);
+  g.frame_contour = polar;
+  for (Vec2& v : g.frame_contour) v -= props.centroid;
+  const RigidBodyProperties body = prism_properties(props, p.thickness, p.density);
+  g.area = props.area;
+  g.mass = body.mass;
+  g.inertia = body.inertia_zz;
+  const Eigen::Rotation2Dd R(g.theta);
+  const Vec2 c = g.seed + R * props.centroid;
+  g.centroid = {wrap_periodic(c.x(), L), wrap_periodic(c.y(), L)};
+  g.world_contour.reserve(g.frame_contour.size());
+  for (const Vec2& v : g.frame_contour) g.world_contour.push_back(R * v + g.centroid);
+  g.cell_area = polygon_properties(cell.polygon).area * scale * scale;
+  return g;
+}
+
+}  // namespace
+
+PackedSample generate_packing(const PackParams& p) {
+  check_params(p);
+  // Everything is built in a box of unit mean cell area, then scaled: a fit scales
+  // linearly with the tessellation, so the scale can be chosen after fitting.
+  const double Lu = std::sqrt(static_cast<double>(p.n));
+  const std::vector<VoronoiCell> cells = tessellation(p, Lu);
+  std::vector<Trial> trials = first_draws(p, cells);
+  // Grains below a floor get new phases before the scale is chosen, so that one awkward
+  // grain does not shrink the whole sample (or fail a given box).
+  const double floor_unit = redraw_floor(p, trials, Lu);
+  const std::vector<int> redraws = redraw_small_grains(p, cells, trials, floor_unit);
+  const double scale = box_scale(p, trials, Lu);
 
   PackedSample out;
   out.L = Lu * scale;
   out.thickness = p.thickness;
   out.density = p.density;
-  out.grains.resize(p.n);
-  for (int i = 0; i < p.n; ++i) {
-    const Trial& t = trials[i];
-    PackedGrain& g = out.grains[i];
-    g.shape = t.shape;
-    g.seed = cells[i].seed * scale;
-    g.theta = t.fit.alpha;
-    g.r0_fit = t.fit.scale * scale;
-    g.r0 = std::min(g.r0_fit, p.r_max);
-    g.redraws = redraws[i];
-    // The polar centre sits on the seed; the grain frame has its origin at the centroid.
-    Polygon polar = t.unit_polar;
-    for (Vec2& v : polar) v *= g.r0;
-    const PolygonProperties props = polygon_properties(polar);
-    g.frame_contour = polar;
-    for (Vec2& v : g.frame_contour) v -= props.centroid;
-    const RigidBodyProperties body = prism_properties(props, p.thickness, p.density);
-    g.area = props.area;
-    g.mass = body.mass;
-    g.inertia = body.inertia_zz;
-    const Eigen::Rotation2Dd R(g.theta);
-    const Vec2 c = g.seed + R * props.centroid;
-    g.centroid = {wrap(c.x(), out.L), wrap(c.y(), out.L)};
-    g.world_contour.reserve(g.frame_contour.size());
-    for (const Vec2& v : g.frame_contour) g.world_contour.push_back(R * v + g.centroid);
-    g.cell_area = polygon_properties(cells[i].polygon).area * scale * scale;
-  }
+  out.grains.reserve(p.n);
+  for (int i = 0; i < p.n; ++i) out.grains.push_back(assemble_grain(p, trials[i], cells[i], redraws[i], scale, out.L));
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "fourier_gen/seed_process.h"
 
+#include "core/periodic.h"
 #include "fourier_gen/interrupt.h"
 #include "fourier_gen/periodic_voronoi.h"
 
@@ -9,13 +10,6 @@
 #include <stdexcept>
 
 namespace fdem {
-
-namespace {
-double wrap(double x, double L) {
-  x -= L * std::floor(x / L);
-  return x >= L ? 0.0 : x;  // x slightly below 0 may round to exactly L
-}
-}  // namespace
 
 std::vector<Vec2> hard_core_points(int n, double L, double min_dist, std::mt19937_64& rng) {
   const double fraction = n * M_PI * min_dist * min_dist / 4.0 / (L * L);
@@ -44,9 +38,7 @@ std::vector<Vec2> hard_core_points(int n, double L, double min_dist, std::mt1993
       for (int dy = -1; dy <= 1 && ok; ++dy) {
         const int gx = (bx + dx + bins) % bins, gy = (by + dy + bins) % bins;
         for (int j : grid[gx * bins + gy]) {
-          Vec2 d = pts[j] - p;
-          d.x() -= L * std::round(d.x() / L);
-          d.y() -= L * std::round(d.y() / L);
+          const Vec2 d(minimum_image(pts[j].x() - p.x(), L), minimum_image(pts[j].y() - p.y(), L));
           if (d.squaredNorm() < min_dist * min_dist) { ok = false; break; }
         }
       }
@@ -63,7 +55,7 @@ void lloyd_relax(std::vector<Vec2>& seeds, double L, int iterations) {
     const auto cells = periodic_voronoi(seeds, L);
     for (std::size_t i = 0; i < seeds.size(); ++i) {
       const Vec2 c = polygon_properties(cells[i].polygon).centroid;
-      seeds[i] = {wrap(c.x(), L), wrap(c.y(), L)};
+      seeds[i] = {wrap_periodic(c.x(), L), wrap_periodic(c.y(), L)};
     }
   }
 }

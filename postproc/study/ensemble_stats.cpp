@@ -17,22 +17,20 @@ double beta_continued_fraction(double a, double b, double x) {
   if (std::fabs(d) < kTiny) d = kTiny;
   d = 1 / d;
   double h = d;
+  // One Lentz update of (c, d) for the partial numerator aa; returns the factor it
+  // multiplies h by. Each m takes two: the even and the odd term of the fraction.
+  const auto lentz_step = [&](double aa) {
+    d = 1 + aa * d;
+    if (std::fabs(d) < kTiny) d = kTiny;
+    c = 1 + aa / c;
+    if (std::fabs(c) < kTiny) c = kTiny;
+    d = 1 / d;
+    return d * c;
+  };
   for (int m = 1; m <= kMaxIter; ++m) {
     const int m2 = 2 * m;
-    double aa = m * (b - m) * x / ((qam + m2) * (a + m2));
-    d = 1 + aa * d;
-    if (std::fabs(d) < kTiny) d = kTiny;
-    c = 1 + aa / c;
-    if (std::fabs(c) < kTiny) c = kTiny;
-    d = 1 / d;
-    h *= d * c;
-    aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2));
-    d = 1 + aa * d;
-    if (std::fabs(d) < kTiny) d = kTiny;
-    c = 1 + aa / c;
-    if (std::fabs(c) < kTiny) c = kTiny;
-    d = 1 / d;
-    const double del = d * c;
+    h *= lentz_step(m * (b - m) * x / ((qam + m2) * (a + m2)));
+    const double del = lentz_step(-(a + m) * (qab + m) * x / ((a + m2) * (qap + m2)));
     h *= del;
     if (std::fabs(del - 1) < kEps) break;
   }

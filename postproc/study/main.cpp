@@ -15,104 +15,162 @@
 
 #include <filesystem>
 #include <iostream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace fdem::study;
 
-int main(int argc, char** argv) {
-  CLI::App app{"Reduce a FourierDEM study folder to docs/study.md, a summary CSV and figures"};
+namespace {
+
+// The command line: the study folder, where the report goes, and the options of the
+// metrics and of the claims.
+struct ReportArgs {
   std::string study_dir, markdown = "docs/study.md", figures_dir = "docs/figures",
-                         summary = "docs/study_summary.csv",
-                         scripts = FDEM_FIGURE_SCRIPTS_DIR;
+                         summary = "docs/study_summary.csv", scripts = FDEM_FIGURE_SCRIPTS_DIR;
   bool no_figures = false;
   MetricOptions mo;
   ClaimOptions co;
-  app.add_option("study_dir", study_dir, "study folder: one subfolder per case")
+};
+
+void add_options(CLI::App& app, ReportArgs& a) {
+  app.add_option("study_dir", a.study_dir, "study folder: one subfolder per case")
       ->required()
       ->check(CLI::ExistingDirectory);
-  app.add_option("--markdown", markdown, "report to write")->capture_default_str();
-  app.add_option("--figures", figures_dir, "folder for the PNG figures")->capture_default_str();
-  app.add_option("--summary", summary, "per-case summary CSV to write")->capture_default_str();
-  app.add_option("--scripts", scripts, "folder of the gnuplot scripts")->capture_default_str();
-  app.add_flag("--no-figures", no_figures, "skip gnuplot (tables and claims only)");
-  app.add_option("--stiffness-strain", mo.stiffness_strain,
+  app.add_option("--markdown", a.markdown, "report to write")->capture_default_str();
+  app.add_option("--figures", a.figures_dir, "folder for the PNG figures")->capture_default_str();
+  app.add_option("--summary", a.summary, "per-case summary CSV to write")->capture_default_str();
+  app.add_option("--scripts", a.scripts, "folder of the gnuplot scripts")->capture_default_str();
+  app.add_flag("--no-figures", a.no_figures, "skip gnuplot (tables and claims only)");
+  app.add_option("--stiffness-strain", a.mo.stiffness_strain,
                  "ε_a up to which the secant stiffness of q is taken")
       ->capture_default_str();
-  app.add_option("--residual-fraction", mo.residual_fraction,
+  app.add_option("--residual-fraction", a.mo.residual_fraction,
                  "last fraction of strain averaged for residual values")
       ->capture_default_str();
-  app.add_option("--sff-tolerance", co.sff_tolerance,
+  app.add_option("--sff-tolerance", a.co.sff_tolerance,
                  "claim 7: largest RMS misfit relative to peak q/p")
       ->capture_default_str();
+}
+
+// The study's cases with duplicate seeds dropped; each drop is printed as a note and
+// returned in `notes`. Throws if no case is left.
+std::vector<StudyCase> load_cases(const ReportArgs& a, std::vector<std::string>& notes) {
+  auto dedup = drop_duplicate_seeds(load_study(a.study_dir, a.mo));
+  for (const auto& n : dedup.notes) fmt::print("note: {}\n", n);
+  if (dedup.kept.empty())
+    throw std::runtime_error(fmt::format(
+        "{}: no case folder with case.json and run/shear.csv", a.study_dir));
+  notes = std::move(dedup.notes);
+  return std::move(dedup.kept);
+}
+
+// Paths in the report are relative to the folder of the markdown file.
+std::string relative_to(const fs::path& md_dir, const std::string& p) {
+  return fs::relative(fs::absolute(p), md_dir).generic_string();
+}
+
+// Everything the report says but its images: cases, groups, claims, rate comparisons,
+// notes, machine, options. Filled in place because in.groups point into in.cases: `in`
+// must stay where it is (no copy) while the groups are used.
+void fill_report_input(const ReportArgs& a, std::vector<StudyCase> cases, std::vector<std::string> notes,
+                       const fs::path& md_dir, StudyReportInput& in) {
+  in.study_dir = a.study_dir;
+  in.cases = std::move(cases);
+  in.groups = group_cases(in.cases);
+  in.ensemble = is_ensemble(in.groups);
+  in.claims = evaluate_paper_claims(in.cases, a.co);
+  in.rates = compare_rates(in.cases);
+  in.rate_ensembles = compare_rates_ensemble(in.cases);
+  in.notes = std::move(notes);
+  in.machine = describe_this_machine();
+  in.summary_csv = relative_to(md_dir, a.summary);
+  in.metric_options = a.mo;
+  in.claim_options = a.co;
+}
+
+// The gnuplot figures, rendered, their png paths made relative to the report. Ensembles:
+// mean ± standard error per D3 and the individual seeds; else one curve per case.
+std::vector<FigureSpec> render_study_figures(const ReportArgs& a, const StudyReportInput& in,
+                                             const fs::path& md_dir) {
+  std::vector<FigureSpec> out;
+  for (auto f : in.ensemble ? ensemble_figures(in.groups, a.figures_dir)
+                            : study_figures(in.cases, a.figures_dir)) {
+    render_figure(f, a.scripts);
+    f.png = relative_to(md_dir, f.png);
+    out.push_back(f);
+  }
+  return out;
+}
+
+// A ParaView series for every case that has grain dumps, and (with figures) the rotation
+// snapshot of the most irregular main case among them.
+void write_grain_views(const ReportArgs& a, const std::vector<StudyCase>& cases) {
+  const StudyCase* snap = nullptr;
+  for (const auto& c : cases) {
+    if (write_paraview_series(c.dir) == 0) continue;
+    fmt::print("ParaView series: {}/paraview/grains.pvd\n", c.dir);
+    if (c.role == CaseRole::main && (!snap || c.d3 > snap->d3)) snap = &c;
+  }
+  if (snap && !a.no_figures)
+    render_rotation_snapshot(snap->dir, fmt::format("D_3 = {}", snap->d3),
+                             a.scripts, (fs::path(a.figures_dir) / "snapshot_rotation.png").string());
+}
+
+// Images made by other tools of the batch (fourier_gen figure) or by write_grain_views,
+// as "caption|relative path", for those that exist.
+std::vector<std::string> extra_figures(const ReportArgs& a, const fs::path& md_dir) {
+  std::vector<std::string> out;
+  for (const auto& [name, caption] :
+       {std::pair{"fig2_grains.png", "Fig. 2: grains generated for each D3"},
+        std::pair{"snapshot_rotation.png",
+                  "Sheared sample coloured by accumulated rotation"}}) {
+    const fs::path p = fs::path(a.figures_dir) / name;
+    if (fs::exists(p)) out.push_back(fmt::format("{}|{}", caption, relative_to(md_dir, p.string())));
+  }
+  return out;
+}
+
+// The summary CSV and the markdown report, each written atomically, their folders
+// created first.
+void write_report(const ReportArgs& a, const StudyReportInput& in) {
+  for (const auto& out : {a.summary, a.markdown})
+    if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
+  fdem::write_file_atomically(a.summary, [&](std::ostream& o) { o << summary_csv(in.cases); });
+  fdem::write_file_atomically(a.markdown, [&](std::ostream& o) { o << study_markdown(in); });
+}
+
+// One line per claim with its verdict, then one line saying what was written.
+void print_outcome(const ReportArgs& a, const StudyReportInput& in) {
+  for (const auto& c : in.claims)
+    fmt::print("claim {}: {}{} — {}\n", c.number, verdict_name(c.verdict),
+               c.single_sample ? fmt::format(", {}", kSingleSampleMark) : "", c.statement);
+  fmt::print("wrote {} ({} cases, {}), {}, {} figures\n", a.markdown, in.cases.size(),
+             in.ensemble ? fmt::format("ensemble of seeds {}", seeds_description(in.groups))
+                         : std::string("single sample per D3"),
+             a.summary, in.figures.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Reduce a FourierDEM study folder to docs/study.md, a summary CSV and figures"};
+  ReportArgs args;
+  add_options(app, args);
   CLI11_PARSE(app, argc, argv);
 
   try {
-    auto dedup = drop_duplicate_seeds(load_study(study_dir, mo));
-    const auto cases = std::move(dedup.kept);
-    for (const auto& n : dedup.notes) fmt::print("note: {}\n", n);
-    if (cases.empty())
-      throw std::runtime_error(fmt::format(
-          "{}: no case folder with case.json and run/shear.csv", study_dir));
-    const fs::path md_dir = fs::absolute(markdown).parent_path();
-    const auto rel = [&](const std::string& p) {
-      return fs::relative(fs::absolute(p), md_dir).generic_string();
-    };
-
+    std::vector<std::string> notes;
+    std::vector<StudyCase> cases = load_cases(args, notes);
+    const fs::path md_dir = fs::absolute(args.markdown).parent_path();
     StudyReportInput in;
-    in.study_dir = study_dir;
-    in.cases = cases;
-    // Groups point into in.cases (which outlives them), not into `cases`.
-    in.groups = group_cases(in.cases);
-    in.ensemble = is_ensemble(in.groups);
-    in.claims = evaluate_paper_claims(in.cases, co);
-    in.rates = compare_rates(in.cases);
-    in.rate_ensembles = compare_rates_ensemble(in.cases);
-    in.notes = dedup.notes;
-    in.machine = describe_this_machine();
-    in.summary_csv = rel(summary);
-    in.metric_options = mo;
-    in.claim_options = co;
-    if (!no_figures) {
-      // Ensembles: mean ± standard error per D3 and the individual seeds; else one
-      // curve per case.
-      for (auto f : in.ensemble ? ensemble_figures(in.groups, figures_dir)
-                                : study_figures(in.cases, figures_dir)) {
-        render_figure(f, scripts);
-        f.png = rel(f.png);
-        in.figures.push_back(f);
-      }
-    }
-    // Rotation snapshot of the most irregular main case that has grain dumps, and a
-    // ParaView series for every case that has them.
-    const StudyCase* snap = nullptr;
-    for (const auto& c : cases) {
-      if (write_paraview_series(c.dir) == 0) continue;
-      fmt::print("ParaView series: {}/paraview/grains.pvd\n", c.dir);
-      if (c.role == CaseRole::main && (!snap || c.d3 > snap->d3)) snap = &c;
-    }
-    if (snap && !no_figures)
-      render_rotation_snapshot(snap->dir, fmt::format("D_3 = {}", snap->d3),
-                               scripts, (fs::path(figures_dir) / "snapshot_rotation.png").string());
-    // Images made by other tools of the batch (fourier_gen figure) or above.
-    for (const auto& [name, caption] :
-         {std::pair{"fig2_grains.png", "Fig. 2: grains generated for each D3"},
-          std::pair{"snapshot_rotation.png",
-                    "Sheared sample coloured by accumulated rotation"}}) {
-      const fs::path p = fs::path(figures_dir) / name;
-      if (fs::exists(p)) in.extra_figures.push_back(fmt::format("{}|{}", caption, rel(p.string())));
-    }
-
-    for (const auto& out : {summary, markdown})
-      if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
-    fdem::write_file_atomically(summary, [&](std::ostream& o) { o << summary_csv(cases); });
-    fdem::write_file_atomically(markdown, [&](std::ostream& o) { o << study_markdown(in); });
-    for (const auto& c : in.claims)
-      fmt::print("claim {}: {}{} — {}\n", c.number, verdict_name(c.verdict),
-                 c.single_sample ? fmt::format(", {}", kSingleSampleMark) : "", c.statement);
-    fmt::print("wrote {} ({} cases, {}), {}, {} figures\n", markdown, cases.size(),
-               in.ensemble ? fmt::format("ensemble of seeds {}", seeds_description(in.groups))
-                           : std::string("single sample per D3"),
-               summary, in.figures.size());
+    fill_report_input(args, std::move(cases), std::move(notes), md_dir, in);
+    if (!args.no_figures) in.figures = render_study_figures(args, in, md_dir);
+    write_grain_views(args, in.cases);
+    in.extra_figures = extra_figures(args, md_dir);
+    write_report(args, in);
+    print_outcome(args, in);
   } catch (const std::exception& e) {
     std::cerr << "fdem_study_report: " << e.what() << "\n";
     return 1;

@@ -32,11 +32,13 @@ using fdem::test::work_dir;
 const std::string kScripts = "input_scripts";
 constexpr double kPressure = 1e6;
 const std::string kShearStrain = "0.004";
+const std::string kStrainRate = "0.5";  // 1/s, in.fdem_defaults' value, given explicitly
+constexpr int kOutputEvery = 200;
 
 // Common -var settings of the test runs: a small strain and frequent output.
 std::vector<std::pair<std::string, std::string>> base_vars(const std::string& out) {
-  return {{"out", out}, {"target_strain", kShearStrain}, {"output_every", "200"},
-          {"thermo_every", "2000"}, {"restart_every", "1000"}};
+  return {{"out", out}, {"target_strain", kShearStrain}, {"strain_rate", kStrainRate},
+          {"output_every", std::to_string(kOutputEvery)}, {"thermo_every", "2000"}, {"restart_every", "1000"}};
 }
 
 std::string main_dir() { return work_dir("main"); }
@@ -66,6 +68,112 @@ std::string main_dt() {
   return "";
 }
 
+// The header fix fdem/csv writes for input_scripts/in.fdem_shear, in its order.
+const std::vector<std::string> kShearColumns = {
+    "step", "time", "eps_a", "eps_v", "sxx", "syy", "sxy", "p", "q", "q_over_p", "inertial_number",
+    "n_contacts", "unbalanced_ratio", "coordination", "a_c", "theta_c", "a_n", "theta_n", "a_t", "theta_t",
+    "sff_q_over_p", "m_b", "rotation_mobility", "mechanical_coordination", "n_rattlers",
+    "multi_contact_pair_fraction", "f0", "m_b_bounded"};
+
+// fix fdem/csv writes 10 significant digits ({:.10g}): each value read back carries a
+// relative rounding error of at most 5e-10, so an identity between k columns holds to
+// about k·5e-10; the tolerances below are small multiples of it, counted from the values
+// each identity combines (not fitted to a run).
+constexpr double kCsvRounding = 5e-10;
+
+// Every column of the main run's shear.csv, by name, against what it must be: the
+// definitions that tie columns together (docs/compute_fdem_stress.md,
+// docs/compute_fdem_micro.md), the strain control of fix fdem/biaxial, and the ranges of
+// the micromechanics. `dt` is the run's time step, `n_grains` the bodies of the packing.
+// sigma_xx, held by the servo, is checked by the caller.
+void expect_physical_shear_columns(const Csv& s, double dt, int n_grains) {
+  const double rate = std::stod(kStrainRate);
+  const std::size_t n = s.rows.size();
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t j = 0; j < s.names.size(); ++j)
+      EXPECT_TRUE(std::isfinite(s.rows[k][j])) << s.names[j] << " in row " << k;
+
+  // The first row is the start of shear (consolidation ends on a multiple of the output
+  // interval): no strain and no rotation yet.
+  EXPECT_EQ(s.at(0, "eps_a"), 0.0);
+  EXPECT_EQ(s.at(0, "eps_v"), 0.0);
+  EXPECT_EQ(s.at(0, "rotation_mobility"), 0.0);
+  const double step0 = s.at(0, "step"), time0 = s.at(0, "time");
+  // I = |erate| d sqrt(rho / p) with erate, d and rho fixed during shear: I sqrt(p) is constant.
+  const double i_sqrt_p0 = s.at(0, "inertial_number") * std::sqrt(s.at(0, "p"));
+
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto v = [&](const char* col) { return s.at(k, col); };
+    const std::string row = " in row " + std::to_string(k);
+    // Rows every output interval; the last one where the shear ends (post_run).
+    if (k > 0) {
+      const double dstep = v("step") - s.at(k - 1, "step");
+      if (k + 1 < n) {
+        EXPECT_EQ(dstep, kOutputEvery) << row;
+      } else {
+        EXPECT_TRUE(dstep > 0 && dstep <= kOutputEvery) << dstep << row;
+      }
+    }
+    const double steps = v("step") - step0;
+    EXPECT_NEAR(v("time") - time0, steps * dt, 2 * kCsvRounding * v("time")) << "time" << row;
+    // Strain control: Ly shrinks by (1 - rate dt) per step, eps_a = 1 - Ly / Ly0.
+    const double log_ly = steps * std::log1p(-rate * dt);
+    EXPECT_NEAR(std::log1p(-v("eps_a")), log_ly, 2 * kCsvRounding * std::fabs(log_ly)) << "eps_a" << row;
+
+    // Stress invariants of the 2D tensor (compute fdem/stress): p = (s1 + s2) / 2 and
+    // q = (s1 - s2) / 2 from sxx, syy, sxy. q is compared on the scale of p: at the start
+    // of shear it is a small difference of two ~1 MPa values, whose roundings are ~5e-10 p.
+    const double sxx = v("sxx"), syy = v("syy"), sxy = v("sxy"), p = v("p"), q = v("q");
+    EXPECT_GT(p, 0.0) << row;
+    EXPECT_NEAR(p, 0.5 * (sxx + syy), 2 * kCsvRounding * p) << "p" << row;
+    EXPECT_NEAR(q, std::hypot(0.5 * (sxx - syy), sxy), 2 * kCsvRounding * p) << "q" << row;
+    EXPECT_NEAR(v("q_over_p"), q / p, 4 * kCsvRounding * v("q_over_p")) << "q_over_p" << row;
+    EXPECT_GT(v("inertial_number"), 0.0) << row;
+    EXPECT_LT(v("inertial_number"), 1e-3) << row;  // quasi-static
+    EXPECT_NEAR(v("inertial_number") * std::sqrt(p), i_sqrt_p0, 4 * kCsvRounding * i_sqrt_p0)
+        << "inertial_number" << row;
+    EXPECT_GE(v("unbalanced_ratio"), 0.0) << row;
+    EXPECT_LT(v("unbalanced_ratio"), 0.01) << row;  // near equilibrium, as at consolidation
+
+    // Contacts and coordination: Z = 2 N_c / N_p, Z_m = Z when there is no rattler.
+    const double nc = v("n_contacts"), z = v("coordination"), rattlers = v("n_rattlers");
+    EXPECT_EQ(nc, std::round(nc)) << row;
+    EXPECT_GT(nc, 0.0) << row;
+    EXPECT_GT(z, 0.0) << row;
+    EXPECT_NEAR(z, 2.0 * nc / n_grains, 2 * kCsvRounding * z) << "coordination" << row;
+    EXPECT_EQ(rattlers, std::round(rattlers)) << row;
+    EXPECT_GE(rattlers, 0.0) << row;
+    EXPECT_LT(rattlers, n_grains) << row;
+    EXPECT_GT(v("mechanical_coordination"), 0.0) << row;
+    if (rattlers == 0) {
+      EXPECT_NEAR(v("mechanical_coordination"), z, 2 * kCsvRounding * z) << row;
+    }
+    EXPECT_GE(v("multi_contact_pair_fraction"), 0.0) << row;
+    EXPECT_LE(v("multi_contact_pair_fraction"), 1.0) << row;
+
+    // Anisotropies and their directions, axial angles in (-pi/2, pi/2].
+    const double a_c = v("a_c"), a_n = v("a_n"), a_t = v("a_t");
+    EXPECT_GE(a_c, 0.0) << row;
+    EXPECT_LT(a_c, 1.0) << row;  // the force estimators assume a_c < 1
+    EXPECT_GE(a_n, 0.0) << row;
+    EXPECT_GE(a_t, 0.0) << row;
+    for (const char* col : {"theta_c", "theta_n", "theta_t"}) {
+      EXPECT_GT(v(col), -M_PI / 2 - 1e-9) << col << row;
+      EXPECT_LE(v(col), M_PI / 2 + 1e-9) << col << row;
+    }
+    EXPECT_NEAR(v("sff_q_over_p"), 0.5 * (a_c + a_n + a_t), 4 * kCsvRounding * v("sff_q_over_p"))
+        << "sff_q_over_p" << row;
+    EXPECT_GT(v("f0"), 0.0) << row;
+
+    // Blocking moment: |sum r.f_n| <= sum |r||f_n| per body, so the bounded form is at
+    // most the paper's, and in [0, 1].
+    EXPECT_GE(v("m_b_bounded"), 0.0) << row;
+    EXPECT_LE(v("m_b_bounded"), 1.0) << row;
+    EXPECT_LE(v("m_b_bounded"), v("m_b") * (1 + 2 * kCsvRounding)) << row;
+    EXPECT_GE(v("rotation_mobility"), 0.0) << row;
+  }
+}
+
 TEST(PluginMain, ConsolidateAndShear) {
   std::filesystem::remove_all(main_dir());
   auto vars = base_vars(main_dir());
@@ -87,9 +195,12 @@ TEST(PluginMain, ConsolidateAndShear) {
   // Shear: sigma_xx held within 1 % of 1 MPa, axial strain reached, strength builds up.
   const Csv s = read_csv(main_dir() + "/shear.csv");
   ASSERT_GT(s.rows.size(), 5u);
-  for (const char* col : {"step", "time", "eps_a", "eps_v", "sxx", "syy", "sxy", "p", "q",
-                          "q_over_p", "inertial_number"})
-    EXPECT_NO_THROW(s.column(col)) << col;
+  ASSERT_EQ(s.names, kShearColumns);
+  for (const auto& row : s.rows) ASSERT_EQ(row.size(), kShearColumns.size());
+  const std::string dt = main_dt();
+  ASSERT_FALSE(dt.empty()) << "no time step in " << main_dir() << "/log";
+  const fdem::test::DimerLattice lattice;
+  expect_physical_shear_columns(s, std::stod(dt), lattice.nx * lattice.ny);
   double max_err = 0.0;
   for (std::size_t k = 0; k < s.rows.size(); ++k)
     max_err = std::max(max_err, std::fabs(s.at(k, "sxx") / kPressure - 1.0));
