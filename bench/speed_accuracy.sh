@@ -94,6 +94,9 @@ run_case() {
   mkdir -p "$OUT/packings"
   rm -rf "$dir"; mkdir -p "$dir"
   local status=ok
+  # Two cases running at once may need the same packing: one makes it, the other waits.
+  exec 8> "$pk.lock"
+  flock 8
   if [[ ! -f $pk/packing.json ]]; then
     rm -rf "$pk"
     "$GEN" pack --n "$n" --d3 "$d3" --seed "$seed" --d-min "$d_min" --out "$pk" > "$pk.log" 2>&1 || {
@@ -102,9 +105,14 @@ run_case() {
       else status="pack failed: $(grep -m1 -i error "$pk.log" | tr -d ',' | cut -c1-60)"; fi
     }
   fi
-  [[ $status == ok ]] && { (cd "$ROOT" && timeout 7200 "$SOLVER" -in input_scripts/in.biaxial -var packing "$pk" \
+  flock -u 8
+  exec 8>&-
+  # The process's real and CPU seconds (bash's `time`), to correct the loop time for other
+  # load on the machine below.
+  local TIMEFORMAT='%R %U %S'
+  [[ $status == ok ]] && { { time (cd "$ROOT" && timeout 7200 "$SOLVER" -in input_scripts/in.biaxial -var packing "$pk" \
      -var out "$dir/run" -var target_strain "$TARGET" -var restart_every 100000000 \
-     "${vars[@]}" -log "$dir/log" -screen none) > /dev/null 2>&1 || status=failed; }
+     "${vars[@]}" -log "$dir/log" -screen none > /dev/null 2>&1) ; } 2> "$dir/time" || status=failed; }
   # What failed, from the log: the first LIGGGHTS error, named by its kind.
   if [[ $status == failed ]]; then
     local err; err=$(grep -m1 '^ERROR' "$dir/log" 2>/dev/null || true)
@@ -123,7 +131,11 @@ run_case() {
     status="servo off target"   # sigma_xx left 1 MPa +- 5 % without oscillating
   fi
   local wall steps metrics
-  wall=$(grep 'Loop time' "$dir/log" 2>/dev/null | tail -1 | awk '{print $4}')
+  # Shear wall time on an otherwise idle machine: LIGGGHTS's loop time of the shear run
+  # times the share of the run's wall time the process really had the CPU (a 1-rank job:
+  # 0.99 on an idle machine; the machine's other jobs would otherwise enter the cost).
+  local share; share=$(awk 'NF == 3 && $1 > 0 { s = ($2 + $3) / $1; print (s > 1 ? 1 : s) }' "$dir/time" 2>/dev/null)
+  wall=$(grep 'Loop time' "$dir/log" 2>/dev/null | tail -1 | awk -v s="${share:-1}" '{print $4 * s}')
   steps=$(grep 'Loop time' "$dir/log" 2>/dev/null | tail -1 | awk '{print $9}')
   if [[ -f $dir/run/shear.csv ]] && metrics=$("$METRICS" --residual-fraction 0.5 --no-header "$dir/run/shear.csv" 2>/dev/null); then
     # fdem_metrics columns: file,eps_a_reached,peak_qp,eps_at_peak_qp,post_peak_qp,
