@@ -714,12 +714,18 @@ compute bad all fdem/stress/virial thickness ${bad_value}
 
 // A setting out of its range stops the job before the packing is even inserted, naming
 // the setting, its value and the allowed range (fdem/check_settings).
+// The main job (in.biaxial) on the test packing with one setting changed, on 1 rank.
+fdem::test::RunResult run_main_job_with(const std::string& out, const std::string& name,
+                                        const std::string& value) {
+  std::filesystem::remove_all(out);
+  // LAMMPS keeps the first -var of a name: the changed setting goes first.
+  std::vector<std::pair<std::string, std::string>> vars = {{name, value}, {"packing", packing_dir()}};
+  for (auto& v : base_vars(out)) vars.push_back(v);
+  return run_driver(kScripts + "/in.biaxial", vars, 1, out + ".log");
+}
+
 TEST(PluginSettings, BadSettingRefusedBeforeTheFirstStep) {
-  const std::string out = work_dir("bad_setting");
-  auto vars = base_vars(out);
-  vars.push_back({"packing", packing_dir()});
-  vars.push_back({"strain_rate", "-1"});
-  const auto r = run_driver(kScripts + "/in.biaxial", vars, 1, out + "/log");
+  const auto r = run_main_job_with(work_dir("bad_setting"), "strain_rate", "-1");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("setting strain_rate = '-1'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("allowed: in (0, 100]"), std::string::npos) << r.output;
@@ -730,11 +736,7 @@ TEST(PluginSettings, BadSettingRefusedBeforeTheFirstStep) {
 // the step and the setting to change, instead of writing a result.
 TEST(PluginFailures, TimeStepAboveTheCriticalStepStops) {
   const std::string out = work_dir("dt_too_large");
-  std::filesystem::remove_all(out);
-  auto vars = base_vars(out);
-  vars.push_back({"packing", packing_dir()});
-  vars.push_back({"dt", "1e-3"});
-  const auto r = run_driver(kScripts + "/in.biaxial", vars, 1, out + ".log");
+  const auto r = run_main_job_with(out, "dt", "1e-3");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("time step 0.001 s exceeds the critical step"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("the integration is unstable"), std::string::npos) << r.output;
