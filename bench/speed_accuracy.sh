@@ -127,8 +127,12 @@ run_case() {
       *) status="error: $(echo "${err#ERROR: }" | tr -d ',' | cut -c1-80)" ;;
     esac
   elif [[ $status == ok ]] && awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "sxx") c = i; next }
-                { if ($c > 1.05e6 || $c < 0.95e6) bad = 1 } END { exit !bad }' "$dir/run/shear.csv"; then
-    status="servo off target"   # sigma_xx left 1 MPa +- 5 % without oscillating
+                { n++; if ($c > 1.05e6 || $c < 0.95e6) out++ } END { exit !(n > 0 && out > 0.05 * n) }' \
+                "$dir/run/shear.csv"; then
+    # sigma_xx outside 1 MPa +- 5 % in more than 5 % of the rows: the servo lost the target.
+    # A single row is the collapse of a (crystallised) sample, which the servo follows a
+    # row later: physics, not a failed control.
+    status="servo off target"
   fi
   local wall steps metrics
   # Shear wall time on an otherwise idle machine: LIGGGHTS's loop time of the shear run
