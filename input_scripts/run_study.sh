@@ -19,6 +19,8 @@
 #   NAME/resume<k>/  OUT_DIR of in.biaxial_resume for attempt k (after an interruption)
 #   NAME/case.json   parameters, stage wall times and steps (read by the report and bench)
 #   NAME/timing.env  the same timings while running;  NAME/DONE  written last, atomically
+# Every file of a case is read and written by fdem_case (postproc/study/fdem_case.cpp);
+# this script runs fourier_gen, the solver (mpirun), fdem_case and the report.
 #   NAME/liggghts.log.attempt<k>, NAME/attempts.log
 # Resumable: a case with DONE is skipped; an unfinished one continues from its newest
 # restart file (shear.<step>.restart, else consolidated.restart) with in.biaxial_resume
@@ -65,6 +67,8 @@ EXTRA_VARS=()
 LIGGGHTS=${FDEM_LIGGGHTS:-}   # override the solver (tests use a stand-in)
 FOURIER_GEN=${FDEM_FOURIER_GEN:-}
 REPORT_EXE=${FDEM_STUDY_REPORT:-}
+CASE_TOOL=${FDEM_CASE:-}
+MPIRUN=${FDEM_MPIRUN:-mpirun}
 
 usage() {
   cat <<EOF
@@ -141,6 +145,7 @@ fi
 LIGGGHTS=${LIGGGHTS:-$BUILD/liggghts_plugin/liggghts_fdem}
 FOURIER_GEN=${FOURIER_GEN:-$BUILD/fourier_gen/fourier_gen}
 REPORT_EXE=${REPORT_EXE:-$BUILD/postproc/study/fdem_study_report}
+CASE_TOOL=${CASE_TOOL:-$BUILD/postproc/study/fdem_case}
 INPUT=$ROOT/input_scripts/in.biaxial
 
 # Default rate from I = rate · d · sqrt(rho/p).
@@ -182,145 +187,39 @@ now() { date +%s.%N; }
 # Atomic small-file write: content on stdin.
 write_atomically() { local tmp="$1.tmp$$"; cat > "$tmp"; mv -f "$tmp" "$1"; }
 
-# Last data row of a CSV as "field=value" lines for the named columns (empty if none).
-csv_last() {  # file col...
-  local f=$1; shift
-  [[ -s $f ]] || return 0
-  awk -F, -v want="$*" '
-    NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
-    /^#/ { next }
-    { last = $0 }
-    END { if (last == "") exit; n = split(last, v, ","); m = split(want, w, " ")
-          for (k = 1; k <= m; k++) if (w[k] in col) print w[k] "=" v[col[w[k]]] }' "$f"
-}
-# fix fdem/csv writes NAME.part while running and renames it to NAME at the end.
-live_csv() { if [[ -s $1 ]]; then echo "$1"; elif [[ -s $1.part ]]; then echo "$1.part"; else echo "$1"; fi; }
-csv_field() { csv_last "$1" "$2" | sed -n "s/^$2=//p"; }
-csv_rows() { [[ -s $1 ]] && awk 'NR > 1 && !/^#/' "$1" | wc -l || echo 0; }
+# Everything that reads or writes the case's data is fdem_case (postproc/study/
+# fdem_case.cpp, tested in tests/postproc/test_study_case_tool.cpp): merging the shear
+# curves of a case's attempts, case.json, the stage wall times and steps (NAME/timing.env),
+# the progress lines, the time step of a log, the restart file to resume from, whether an
+# old case is the same run. This script only runs the programs.
+fdem_case() { "$CASE_TOOL" "$@"; }
 
-# Timings survive interruptions in NAME/timing.env (sourced) and end up in case.json.
-load_timing() {
-  pack_s=0; consolidate_s=0; shear_s=0; consolidate_steps=0; shear_steps=0; attempts=0
-  [[ -f $1/timing.env ]] && source "$1/timing.env"
-  return 0
-}
-save_timing() {
-  printf 'pack_s=%s\nconsolidate_s=%s\nshear_s=%s\nconsolidate_steps=%s\nshear_steps=%s\nattempts=%s\n' \
-    "$pack_s" "$consolidate_s" "$shear_s" "$consolidate_steps" "$shear_steps" "$attempts" |
-    write_atomically "$1/timing.env"
-}
-add() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a + b }'; }
+# The strain rate of a case: the study's rate times the case's factor.
+case_rate() { awk -v r="$RATE" -v f="$1" 'BEGIN { printf "%.6g", r * f }'; }
 
 write_case_json() {  # dir name d3 seed role reference rate_factor status
-  local ref=$6; [[ $ref == - ]] && ref=""
-  local rate; rate=$(awk -v r="$RATE" -v f="$7" 'BEGIN { printf "%.6g", r * f }')
-  cat <<EOF | write_atomically "$1/case.json"
-{
-  "name": "$2", "d3": $3, "seed": $4, "role": "$5", "reference": "$ref",
-  "n_grains": $N_GRAINS, "ranks": $RANKS, "strain_rate": $rate, "rate_factor": $7,
-  "target_strain": $TARGET, "inertial_target": $INERTIAL, "status": "$8",
-  "attempts": $attempts,
-  "stages": {
-    "pack": {"wall_s": $pack_s, "steps": 0},
-    "consolidate": {"wall_s": $consolidate_s, "steps": $consolidate_steps},
-    "shear": {"wall_s": $shear_s, "steps": $shear_steps}
-  }
-}
-EOF
+  fdem_case write-case-json "$1" --name "$2" --d3 "$3" --seed "$4" --role "$5" --reference "$6" \
+    --n-grains "$N_GRAINS" --ranks "$RANKS" --strain-rate "$(case_rate "$7")" --rate-factor "$7" \
+    --target-strain "$TARGET" --inertial-target "$INERTIAL" --status "$8"
 }
 
 mpirun_cmd() {
-  # FDEM_NO_MPI=1 runs the solver directly (the runner's tests use a stand-in solver).
+  # FDEM_NO_MPI=1 runs the solver directly, FDEM_MPIRUN replaces mpirun (the runner's
+  # tests use stand-ins).
   if [[ ${FDEM_NO_MPI:-0} == 1 ]]; then MPI=(); return 0; fi
-  MPI=(mpirun -np "$RANKS")
+  MPI=("$MPIRUN" -np "$RANKS")
   [[ $(id -u) -eq 0 ]] && MPI+=(--allow-run-as-root)
   [[ $RANKS -gt $(nproc) ]] && MPI+=(--oversubscribe)
   return 0
 }
 
-# Newest restart of a case: the largest-step shear.<step>.restart of any attempt, else
-# the end-of-consolidation restart; nothing if the run never wrote one.
-newest_restart() {  # case dir
-  local best
-  best=$(ls -1 "$1"/run/shear.*.restart "$1"/resume*/shear.*.restart 2>/dev/null |
-    awk '{ n = $0; sub(/.*shear\./, "", n); sub(/\.restart$/, "", n)
-           if (n + 0 >= max) { max = n + 0; f = $0 } } END { if (f != "") print f }')
-  if [[ -n $best ]]; then echo "$best"; elif [[ -f $1/run/consolidated.restart ]]; then
-    echo "$1/run/consolidated.restart"; fi
-}
-
-# Progress of a running solver, one line per poll: stage, strain, steps/s, ETA.
-monitor() {  # case dir, solver OUT_DIR, name, pid
-  local dir=$1 run=$2 name=$3 pid=$4
-  local t_prev; t_prev=$(now)
-  local step_prev="" eps_prev="" t_eps_prev=$t_prev
-  while kill -0 "$pid" 2>/dev/null; do
-    sleep "$POLL" & wait $! || true
-    local t; t=$(now)
-    local dt; dt=$(awk -v a="$t" -v b="$t_prev" 'BEGIN { print a - b }')
-    t_prev=$t
-    load_timing "$dir"
-    local stage=consolidate step eps="" line
-    local shear_csv; shear_csv=$(live_csv "$run/shear.csv")
-    if [[ $(csv_rows "$shear_csv") -gt 0 ]]; then
-      stage=shear
-      step=$(csv_field "$shear_csv" step); eps=$(csv_field "$shear_csv" eps_a)
-      shear_s=$(add "$shear_s" "$dt")
-    else
-      step=$(csv_field "$(live_csv "$run/consolidation.csv")" step)
-      consolidate_s=$(add "$consolidate_s" "$dt")
-    fi
-    save_timing "$dir"
-    line=$(awk -v n="$name" -v s="$stage" -v st="${step:-0}" -v sp="${step_prev:-}" \
-      -v e="${eps:-}" -v ep="${eps_prev:-}" -v dt="$dt" -v te="$t" -v tep="$t_eps_prev" \
-      -v target="$TARGET" 'BEGIN {
-        rate = (sp != "" && dt > 0) ? (st - sp) / dt : 0
-        msg = sprintf("[%s] %-11s step %9d  %7.0f steps/s", n, s, st, rate)
-        if (s == "shear" && e != "") {
-          msg = msg sprintf("  eps_a %.4f / %.3f", e, target)
-          if (ep != "" && e > ep) {
-            eta = (target - e) / ((e - ep) / (te - tep))
-            msg = msg sprintf("  ETA %dh%02dm", eta / 3600, (eta % 3600) / 60)
-          }
-        }
-        print msg }')
-    echo "$line"
-    step_prev=${step:-}
-    if [[ -n $eps && $eps != "${eps_prev:-}" ]]; then eps_prev=$eps; t_eps_prev=$t; fi
-  done
-}
-
-# After a resumed run: the earlier attempts' rows, then the new ones; a row whose step is
-# not beyond the last kept one replaces the kept rows from that step on (a restarted run
-# repeats the steps after its restart file). Works whether the solver rewrote or appended.
-merge_attempts() {  # case dir
-  local dir=$1 run=$1/run d
-  local parts=()
-  for d in $(ls -1d "$dir"/resume* 2>/dev/null | sort -V); do
-    [[ -s $d/shear.csv || -s $d/shear.csv.part ]] && parts+=("$(live_csv "$d/shear.csv")")
-  done
-  [[ ${#parts[@]} -gt 0 ]] || return 0
-  # An interrupted first attempt left only shear.csv.part (rows up to the interruption).
-  [[ -f $run/shear.attempt1.csv ]] || { [[ -s $(live_csv "$run/shear.csv") ]] &&
-    cp -p "$(live_csv "$run/shear.csv")" "$run/shear.attempt1.csv"; } || true
-  [[ -f $run/shear.attempt1.csv ]] && parts=("$run/shear.attempt1.csv" "${parts[@]}")
-  # Rows cut short by the interruption (fewer fields than the header) are dropped.
-  awk -F, '
-    FNR == 1 { if (!header) { header = 1; nf = NF; print }; next }
-    /^#/ || NF != nf { next }
-    { while (n > 0 && step[n] >= $1 + 0) n--; row[++n] = $0; step[n] = $1 + 0 }
-    END { for (i = 1; i <= n; i++) print row[i] }' "${parts[@]}" | write_atomically "$run/shear.csv"
-}
-
 run_case() {  # name d3 seed role reference rate_factor
   local name=$1 d3=$2 seed=$3 role=$4 ref=$5 factor=$6
-  local dir=$STUDY/$name
+  local dir=$STUDY/$name attempts
   if [[ -f $dir/DONE ]]; then echo "[$name] finished earlier: skipped"; return 0; fi
   mkdir -p "$dir"
-  load_timing "$dir"
-  attempts=$((attempts + 1))
-  save_timing "$dir"
-  write_case_json "$dir" "$name" "$d3" "$seed" "$role" "$ref" "$factor" running
+  attempts=$(fdem_case stage-times new-attempt "$dir") || return 1
+  write_case_json "$dir" "$name" "$d3" "$seed" "$role" "$ref" "$factor" running || return 1
 
   # The rate case shears the very same packing as its reference case.
   local pack_seed=$seed
@@ -332,8 +231,7 @@ run_case() {  # name d3 seed role reference rate_factor
       --out "$dir/packing.partial" > "$dir/pack.log" 2>&1 ||
       { echo "[$name] fourier_gen pack failed, see $dir/pack.log" >&2; return 1; }
     mv "$dir/packing.partial" "$dir/packing"
-    pack_s=$(add "$pack_s" "$(awk -v a="$(now)" -v b="$t0" 'BEGIN { print a - b }')")
-    save_timing "$dir"
+    fdem_case stage-times pack "$dir" --since "$t0" || return 1
   fi
 
   local out=$dir/run input=$INPUT resume=() restart partial
@@ -344,7 +242,7 @@ run_case() {  # name d3 seed role reference rate_factor
     echo "[$name] removing the incomplete restart file $partial (killed while writing it)"
     rm -f "$partial"
   done
-  restart=$(newest_restart "$dir")
+  restart=$(fdem_case newest-restart "$dir") || return 1
   if [[ -n $restart ]]; then
     out=$dir/resume$attempts
     rm -rf "$out"
@@ -354,9 +252,8 @@ run_case() {  # name d3 seed role reference rate_factor
     # consolidated.restart does not, so pass the step the first attempt printed.
     if [[ $restart == */consolidated.restart ]]; then
       local dt_first
-      dt_first=$(sed -n 's/^fdem: critical time step .* s, time step \([^ ]*\) s.*/\1/p' \
-        "$dir/liggghts.log.attempt1" 2>/dev/null | head -1)
-      [[ -n $dt_first ]] || { echo "[$name] no time step in $dir/liggghts.log.attempt1" >&2; return 1; }
+      dt_first=$(fdem_case time-step "$dir/liggghts.log.attempt1") ||
+        { echo "[$name] no time step in $dir/liggghts.log.attempt1" >&2; return 1; }
       resume+=(-var dt "$dt_first")
     fi
     echo "[$name] resuming from $restart into $out"
@@ -366,58 +263,45 @@ run_case() {  # name d3 seed role reference rate_factor
     echo "[$name] no restart file yet: starting again (earlier run kept in $dir/run.interrupted$attempts)"
   fi
   mkdir -p "$out"
-  local rate; rate=$(awk -v r="$RATE" -v f="$factor" 'BEGIN { printf "%.6g", r * f }')
+  local rate; rate=$(case_rate "$factor")
   echo "[$name] biaxial: strain rate $rate 1/s, target eps_a $TARGET, $RANKS ranks"
   echo "$(date -u +%FT%TZ) attempt $attempts ${resume[*]}" >> "$dir/attempts.log"
   mpirun_cmd
-  local cons_before=$consolidate_s shear_before=$shear_s t_start; t_start=$(now)
+  fdem_case stage-times solver-start "$dir" || return 1
   "${MPI[@]}" "$LIGGGHTS" -in "$input" -var scripts "$ROOT/input_scripts" \
     -var packing "$dir/packing" -var out "$out" -var target_strain "$TARGET" \
     -var strain_rate "$rate" -var dump_every "$DUMP_EVERY" "${resume[@]}" "${EXTRA_VARS[@]}" \
     -log "$dir/liggghts.log.attempt$attempts" -screen none > "$dir/mpirun.log.attempt$attempts" 2>&1 &
   local pid=$!
-  trap 'kill -TERM $pid 2>/dev/null; wait $pid 2>/dev/null; exit 130' INT TERM
-  monitor "$dir" "$out" "$name" "$pid" &
+  # Progress lines every --poll seconds; the time between them goes to the stage the run is in.
+  # (Not through the fdem_case function: $! must be the monitor itself, which kill stops.)
+  "$CASE_TOOL" monitor "$dir" --run "$out" --name "$name" --pid "$pid" --poll "$POLL" --target "$TARGET" &
   local mon=$!
+  trap 'kill -TERM $pid $mon 2>/dev/null; wait $pid 2>/dev/null; exit 130' INT TERM
   local rc=0
   wait "$pid" || rc=$?
   kill "$mon" 2>/dev/null || true; wait "$mon" 2>/dev/null || true
   trap - INT TERM
   # The monitor split the attempt between the stages at poll resolution; make the two
-  # add up to the attempt's wall time (the remainder is shear once shear.csv has rows).
-  load_timing "$dir"
-  local wall; wall=$(awk -v a="$(now)" -v b="$t_start" 'BEGIN { print a - b }')
-  if [[ $(csv_rows "$(live_csv "$out/shear.csv")") -gt 0 ]]; then
-    shear_s=$(awk -v s="$shear_before" -v w="$wall" -v c1="$consolidate_s" -v c0="$cons_before" \
-      'BEGIN { printf "%.3f", s + w - (c1 - c0) }')
-  else
-    consolidate_s=$(add "$cons_before" "$wall")
-  fi
-  save_timing "$dir"
+  # add up to the attempt's wall time.
+  fdem_case stage-times solver-end "$dir" --run "$out" || return 1
   if [[ $rc -ne 0 ]]; then
     echo "[$name] solver failed (exit $rc), see $dir/mpirun.log.attempt$attempts and $dir/liggghts.log.attempt$attempts" >&2
     return 1
   fi
-  merge_attempts "$dir"
-  local run=$dir/run
-
-  load_timing "$dir"
-  local first last
-  first=$(awk -F, 'NR == 2 { print $1; exit }' "$run/shear.csv" 2>/dev/null || true)
-  last=$(csv_field "$run/shear.csv" step)
-  consolidate_steps=$(csv_field "$run/consolidation.csv" step); consolidate_steps=${consolidate_steps:-0}
-  shear_steps=$(( ${last:-0} - ${first:-0} ))
-  local eps; eps=$(csv_field "$run/shear.csv" eps_a)
-  if ! awk -v e="${eps:-0}" -v t="$TARGET" 'BEGIN { exit !(e >= 0.999 * t) }'; then
-    save_timing "$dir"
+  # After a resumed run NAME/run/shear.csv becomes the whole curve (the first attempt's
+  # file is kept as NAME/run/shear.attempt1.csv).
+  fdem_case merge-attempts "$dir" || return 1
+  fdem_case stage-times count-steps "$dir" || return 1
+  local eps
+  if ! eps=$(fdem_case check-target "$dir" --target "$TARGET"); then
     echo "[$name] solver stopped at eps_a=${eps:-none} < $TARGET: not finished" >&2
     return 1
   fi
-  save_timing "$dir"
-  write_case_json "$dir" "$name" "$d3" "$seed" "$role" "$ref" "$factor" done
+  write_case_json "$dir" "$name" "$d3" "$seed" "$role" "$ref" "$factor" done || return 1
   date -u +%FT%TZ | write_atomically "$dir/DONE"
   publish_case "$dir" "$name"
-  echo "[$name] done: eps_a=$eps, consolidate ${consolidate_s}s / $consolidate_steps steps, shear ${shear_s}s / $shear_steps steps"
+  echo "[$name] done: eps_a=$eps, $(fdem_case stage-times summary "$dir")"
 }
 
 # The small results of a finished case (curves, parameters, timings) go to
@@ -431,31 +315,17 @@ publish_case() {  # dir name
   rm -rf "$dst"; mv "$tmp" "$dst"
 }
 
-# The value of "KEY": in a case.json written by write_case_json (quotes removed).
-json_value() {  # file key
-  awk -v k="\"$2\":" '{ i = index($0, k); if (!i) next; v = substr($0, i + length(k))
-    sub(/^ */, "", v); sub(/[,}].*/, "", v); gsub(/"/, "", v); print v; exit }' "$1"
-}
-
 # Ensembles: the old-style folder (single-seed studies) that holds the very same case as
 # NAME, if finished: d3_<D3> or d3_<D3>_slow4 (no seed in the name) or d3_<D3>_seed<k>,
 # with the same D3, seed, grains, target strain, rate factor and strain rate.
 reused_case() {  # name d3 seed role rate_factor
-  local name=$1 d3=$2 seed=$3 role=$4 factor=$5 base=${1%_s$3} old j
-  local rate; rate=$(awk -v r="$RATE" -v f="$factor" 'BEGIN { printf "%.6g", r * f }')
+  local name=$1 d3=$2 seed=$3 role=$4 factor=$5 base=${1%_s$3} old
   local candidates=("$base")
   [[ $role != rate ]] && candidates+=("${base}_seed$seed")
   for old in "${candidates[@]}"; do
-    j=$STUDY/$old/case.json
-    [[ $old != "$name" && -f $STUDY/$old/DONE && -f $j ]] || continue
-    if awk -v a="$(json_value "$j" d3)" -v b="$d3" -v sa="$(json_value "$j" seed)" -v sb="$seed" \
-        -v na="$(json_value "$j" n_grains)" -v nb="$N_GRAINS" \
-        -v ta="$(json_value "$j" target_strain)" -v tb="$TARGET" \
-        -v fa="$(json_value "$j" rate_factor)" -v fb="$factor" \
-        -v ra="$(json_value "$j" strain_rate)" -v rb="$rate" '
-        function near(x, y) { d = x - y; if (d < 0) d = -d; m = y < 0 ? -y : y; return d <= 1e-5 * m + 1e-12 }
-        BEGIN { exit !(a != "" && near(a, b) && sa == sb && na == nb && near(ta, tb) &&
-                       near(fa, fb) && near(ra, rb)) }'; then
+    [[ $old != "$name" ]] || continue
+    if fdem_case same-case "$STUDY/$old" --d3 "$d3" --seed "$seed" --n-grains "$N_GRAINS" \
+        --target-strain "$TARGET" --rate-factor "$factor" --strain-rate "$(case_rate "$factor")"; then
       echo "$old"; return 0
     fi
   done
@@ -496,7 +366,7 @@ make_report() {
 mkdir -p "$STUDY"
 [[ $REPORT_ONLY == 1 ]] && { make_report; exit 0; }
 [[ -f $INPUT ]] || die "$INPUT not found"
-for exe in "$FOURIER_GEN" "$LIGGGHTS"; do
+for exe in "$FOURIER_GEN" "$LIGGGHTS" "$CASE_TOOL"; do
   [[ -x $exe ]] || die "$exe not found or not executable (build first: bash scripts/build.sh, or --build DIR)"
 done
 
@@ -513,15 +383,24 @@ fi
 echo "study $STUDY: ${#CASES[@]} cases${SEEDS:+ (seeds $SEED..$((SEED + ${SEEDS:-1} - 1)) per D3)}, n=$N_GRAINS, eps_a=$TARGET, rate $RATE 1/s (I=$INERTIAL at d=$DIAMETER m, p=$PRESSURE Pa), $RANKS ranks x $JOBS jobs"
 
 failed=0
-run_one() {
-  local name d3 seed role ref factor folder
+run_one() {  # case line [pid of the job that runs its reference case]
+  local name d3 seed role ref factor folder ref_folder
   read -r name d3 seed role ref factor <<< "$1"
   folder=$(case_folder "$name" "$d3" "$seed" "$role" "$factor")
   if [[ $folder != "$name" ]]; then
     echo "[$name] finished earlier as $folder (same D3, seed, grains, strain and rate): skipped"
     return 0
   fi
-  [[ $role == rate ]] && prepare_rate_packing "$name" "$(case_folder "$ref" "$d3" "$seed" main 1)"
+  if [[ $role == rate ]]; then
+    ref_folder=$(case_folder "$ref" "$d3" "$seed" main 1)
+    # With --jobs > 1 the reference may still be packing: wait for its packing (or its end).
+    if [[ -n ${2:-} ]]; then
+      while kill -0 "$2" 2>/dev/null && [[ ! -f $STUDY/$ref_folder/packing/packing.json ]]; do
+        sleep 0.2
+      done
+    fi
+    prepare_rate_packing "$name" "$ref_folder"
+  fi
   run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor" && return 0
   # A multisphere body can be lost in LIGGGHTS's body exchange between ranks
   # (docs/known_issues.md): continue such a case from its newest restart on fewer ranks.
@@ -534,12 +413,17 @@ ordered=()
 for c in "${CASES[@]}"; do [[ $c == *" rate "* ]] || ordered+=("$c"); done
 for c in "${CASES[@]}"; do [[ $c == *" rate "* ]] && ordered+=("$c"); done
 running=0
+declare -A CASE_PID=()  # --jobs > 1: the background job of each case started
 for c in "${ordered[@]}"; do
   if [[ $JOBS -le 1 ]]; then
     run_one "$c" || failed=$((failed + 1))
   else
     while [[ $running -ge $JOBS ]]; do wait -n || failed=$((failed + 1)); running=$((running - 1)); done
-    run_one "$c" &
+    read -r nm _ _ role ref _ <<< "$c"
+    ref_pid=""
+    [[ $role == rate ]] && ref_pid=${CASE_PID[$ref]:-}
+    run_one "$c" "$ref_pid" &
+    CASE_PID[$nm]=$!
     running=$((running + 1))
   fi
 done

@@ -1,8 +1,10 @@
 # fdem_study: reduction of a study folder (one subfolder per case) to metrics, the
-# paper's claim checklist, figures and docs/study.md. fdem_study_report: its CLI.
+# paper's claim checklist, figures and docs/study.md, and the batch runner's data
+# handling (case_csv, case_record, case_timing, solver_log). fdem_study_report: the
+# report's CLI; fdem_case: the runner's (input_scripts/run_study.sh).
 file(GLOB FDEM_STUDY_ALL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 set(FDEM_STUDY_LIB_SOURCES ${FDEM_STUDY_ALL})
-list(FILTER FDEM_STUDY_LIB_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+list(FILTER FDEM_STUDY_LIB_SOURCES EXCLUDE REGEX "/(main|fdem_case)\\.cpp$")
 
 add_library(fdem_study STATIC ${FDEM_STUDY_LIB_SOURCES})
 target_include_directories(fdem_study PUBLIC ${PROJECT_SOURCE_DIR})
@@ -14,3 +16,7 @@ target_compile_options(fdem_study PRIVATE -Wall -Wextra)
 
 add_executable(fdem_study_report main.cpp)
 target_link_libraries(fdem_study_report PRIVATE fdem_study CLI11::CLI11)
+
+add_executable(fdem_case fdem_case.cpp)
+target_link_libraries(fdem_case PRIVATE fdem_study CLI11::CLI11)
+target_compile_options(fdem_case PRIVATE -Wall -Wextra)

@@ -10,9 +10,8 @@
 #include <stdexcept>
 
 namespace fdem::study {
-namespace {
 
-std::vector<std::string> split_fields(const std::string& line) {
+std::vector<std::string> split_csv_fields(const std::string& line) {
   std::vector<std::string> out;
   std::string field;
   std::istringstream ss(line);
@@ -25,7 +24,7 @@ std::vector<std::string> split_fields(const std::string& line) {
   return out;
 }
 
-bool parse_number(const std::string& s, double& v) {
+bool parse_csv_number(const std::string& s, double& v) {
   if (s.empty()) {
     v = std::nan("");
     return true;
@@ -34,8 +33,6 @@ bool parse_number(const std::string& s, double& v) {
   v = std::strtod(s.c_str(), &end);
   return end == s.c_str() + s.size();
 }
-
-}  // namespace
 
 bool CsvColumns::has(const std::string& name) const {
   return std::find(names.begin(), names.end(), name) != names.end();
@@ -67,7 +64,7 @@ CsvColumns read_csv_columns(const std::string& path) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
-    const auto fields = split_fields(line);
+    const auto fields = split_csv_fields(line);
     if (t.names.empty()) {
       t.names = fields;
       t.values.assign(fields.size(), {});
@@ -77,7 +74,7 @@ CsvColumns read_csv_columns(const std::string& path) {
     bool ok = fields.size() == t.names.size();
     std::size_t bad = fields.size();
     for (std::size_t j = 0; ok && j < fields.size(); ++j)
-      if (!parse_number(fields[j], row[j])) {
+      if (!parse_csv_number(fields[j], row[j])) {
         ok = false;
         bad = j;
       }

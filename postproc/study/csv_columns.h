@@ -24,4 +24,11 @@ struct CsvColumns {
 // is dropped rather than rejected.
 CsvColumns read_csv_columns(const std::string& path);
 
+// The fields of one CSV line, split at commas, blanks and '\r' around each trimmed.
+std::vector<std::string> split_csv_fields(const std::string& line);
+
+// A field as a number: strtod over the whole field, an empty field is NaN. False if the
+// field is not a number.
+bool parse_csv_number(const std::string& field, double& value);
+
 }  // namespace fdem::study

@@ -8,13 +8,15 @@ foreach(src ${FDEM_POSTPROC_TESTS})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE fdem_postproc GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
-  # test_study_*: the study report, library fdem_study + its executable.
+  # test_study_*: the study report and the runner's tool, library fdem_study + its
+  # executables (fdem_study_report, fdem_case).
   if(name MATCHES "^test_study_" AND TARGET fdem_study)
     target_link_libraries(${name} PRIVATE fdem_study)
     target_compile_definitions(${name} PRIVATE
       FDEM_STUDY_REPORT_EXE="$<TARGET_FILE:fdem_study_report>"
+      FDEM_CASE_EXE="$<TARGET_FILE:fdem_case>"
       FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    add_dependencies(${name} fdem_study_report)
+    add_dependencies(${name} fdem_study_report fdem_case)
   endif()
   # test_reduce_cli runs the fdem_reduce executable.
   if(name STREQUAL "test_reduce_cli")

@@ -1,11 +1,17 @@
-// input_scripts/run_study.sh with stand-in generator and solver (shell scripts written
-// here, FDEM_NO_MPI=1): case list, skipping finished cases, resuming an interrupted case
-// from its restart file without losing or duplicating rows, and the final report.
+// input_scripts/run_study.sh with stand-in generator, solver and mpirun (shell scripts
+// written here; FDEM_NO_MPI=1 or FDEM_MPIRUN): case list, skipping finished cases,
+// resuming an interrupted case from its newest restart file (of any attempt, or
+// consolidated.restart with the first attempt's time step) without losing or duplicating
+// rows, the retry on fewer ranks, --case-index, rate cases with --jobs 2, the stage times,
+// and the final report.
+#include "postproc/study/case_record.h"
 #include "postproc/study/csv_columns.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,29 +23,49 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kRunner = std::string(FDEM_SOURCE_DIR) + "/input_scripts/run_study.sh";
+// FDEM_TEST_RUNNER: another copy of run_study.sh (next to its in.biaxial), e.g. a broken
+// one to see these tests fail.
+const std::string kRunner = std::getenv("FDEM_TEST_RUNNER")
+                                ? std::getenv("FDEM_TEST_RUNNER")
+                                : std::string(FDEM_SOURCE_DIR) + "/input_scripts/run_study.sh";
 
 // Stand-in for `fourier_gen pack`: a packing folder with the files the report reads.
-const char* kFakeGen = R"(#!/usr/bin/env bash
+// FAKE_GEN_UNIQUE=1: takes 1 s and makes every packing different (a token in
+// packing.json), so that a case shearing another's packing shows whether it was copied.
+const char* kFakeGen = R"SH(#!/usr/bin/env bash
 set -e
 while [[ $# -gt 0 ]]; do case $1 in --out) out=$2; shift 2;; --d3) d3=$2; shift 2;; *) shift;; esac; done
 mkdir -p "$out"
-echo "{\"n_grains\": 2, \"d3\": $d3}" > "$out/packing.json"
+token=0
+if [[ -n ${FAKE_GEN_UNIQUE:-} ]]; then sleep 1; token="$$$(date +%N)"; fi
+echo "{\"n_grains\": 2, \"d3\": $d3, \"token\": $token}" > "$out/packing.json"
 printf 'id,x,y,theta,r0,area,mass,inertia\n0,0,0,0,1,0.4,1,1\n1,0,0,0,1,0.4,1,1\n' > "$out/grains.csv"
-)";
+)SH";
 
-// Stand-in for liggghts_fdem with in.biaxial / in.biaxial_resume: consolidation rows
-// and consolidated.restart, then one shear row (and shear.<step>.restart every 5 rows)
-// per 0.02 s; with FAKE_DIE_AT=K it is killed (SIGKILL) at row K, like a lost node (with
-// FAKE_DIE_WRITING=1 while writing a restart file: a partial FILE.tmp is left). -var
-// resume FILE continues from it into the new OUT_DIR, whose shear.csv starts at the
-// restart step, as in.biaxial_resume does.
-const char* kFakeSolver = R"(#!/usr/bin/env bash
+// Stand-in for liggghts_fdem with in.biaxial / in.biaxial_resume: the time step line of
+// in.fdem_setup in the -log file (not with FAKE_NO_DT_LINE=1), consolidation rows and
+// consolidated.restart, then one shear row (and shear.<step>.restart every 5 rows) per
+// 0.02 s; with FAKE_DIE_AT=K it is killed (SIGKILL) at row K, like a lost node (with
+// FAKE_DIE_WRITING=1 while writing a restart file: a partial FILE.tmp is left; with
+// FAKE_DIE_MID_ROW=1 while writing a row: half a row without newline is left). With
+// FAKE_FAIL_AT=K it fails (exit 3, like a body lost between ranks) at row K when run on
+// more than one rank (FAKE_NP, set by the stand-in mpirun). -var resume FILE continues
+// from it into the new OUT_DIR, whose shear.csv starts at the restart step, as
+// in.biaxial_resume does. The -var dt and strain_rate it got go to OUT_DIR/dt_given and
+// OUT_DIR/strain_rate_given.
+const char* kFakeSolver = R"SH(#!/usr/bin/env bash
 set -e
+log=/dev/null
 while [[ $# -gt 0 ]]; do
-  case $1 in -var) eval "v_$2=\$3"; shift 3;; *) shift 2;; esac
+  case $1 in -var) eval "v_$2=\$3"; shift 3;; -log) log=$2; shift 2;; *) shift 2;; esac
 done
 mkdir -p "$v_out"
+{
+  echo 'print "fdem: critical time step ${dtcrit} s, time step ${dt_run} s (dt_safety ${dt_safety})"'
+  if [[ -z ${FAKE_NO_DT_LINE:-} ]]; then echo "fdem: critical time step 1.5e-05 s, time step 3e-06 s (dt_safety 0.2)"; fi
+} > "$log"
+if [[ -n ${v_dt:-} ]]; then echo "$v_dt" > "$v_out/dt_given"; fi
+echo "$v_strain_rate" > "$v_out/strain_rate_given"
 start=0
 if [[ -n ${v_resume:-} ]]; then start=$(cat "$v_resume"); else
   printf 'step,time,lx,eps_v,p\n' > "$v_out/consolidation.csv"
@@ -54,11 +80,27 @@ for ((i = start; i <= n; i++)); do
   if [[ -n ${FAKE_DIE_AT:-} && $i -eq $FAKE_DIE_AT ]]; then
     # Killed while writing the next restart file: a partial FILE.tmp stays behind.
     [[ -n ${FAKE_DIE_WRITING:-} ]] && printf 'partial' > "$v_out/shear.$((1000 + 10 * i)).restart.tmp"
+    [[ -n ${FAKE_DIE_MID_ROW:-} ]] && printf '%d,0,0.0' $((1010 + 10 * i)) >> "$v_out/shear.csv"
     kill -9 $$
+  fi
+  if [[ -n ${FAKE_FAIL_AT:-} && ${FAKE_NP:-1} -gt 1 && $i -eq $FAKE_FAIL_AT ]]; then
+    echo "ERROR: fix fdem/biaxial: a body was lost" >&2
+    exit 3
   fi
   sleep 0.02
 done
-)";
+)SH";
+
+// Stand-in for mpirun: records -np N (one line per call in FAKE_MPIRUN_LOG) and runs the
+// command with FAKE_NP=N.
+const char* kFakeMpirun = R"SH(#!/usr/bin/env bash
+np=
+while [[ $# -gt 0 ]]; do
+  case $1 in -np) np=$2; shift 2;; --allow-run-as-root|--oversubscribe) shift;; *) break;; esac
+done
+echo "$np" >> "$FAKE_MPIRUN_LOG"
+FAKE_NP=$np exec "$@"
+)SH";
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / fmt::format("fdem_{}_{}", name, getpid());
@@ -85,15 +127,16 @@ struct RunnerFixture : ::testing::Test {
     root = fresh_dir("runner");
     write_exe(root / "fake_gen", kFakeGen);
     write_exe(root / "fake_solver", kFakeSolver);
+    write_exe(root / "fake_mpirun", kFakeMpirun);
   }
   void TearDown() override { fs::remove_all(root); }
   // Runs the runner; `prefix` goes before it (environment settings). Returns the exit status.
   int run(const std::string& args, const std::string& prefix = "") {
     const std::string cmd = fmt::format(
         "FDEM_NO_MPI=1 FDEM_FOURIER_GEN='{0}/fake_gen' FDEM_LIGGGHTS='{0}/fake_solver' "
-        "FDEM_STUDY_REPORT='{1}' {2} bash '{3}' --study '{0}/study' --docs '{0}/docs' "
-        "--n 2 --poll 0.2 {4} >> '{0}/runner.log' 2>&1",
-        root.string(), FDEM_STUDY_REPORT_EXE, prefix, kRunner, args);
+        "FDEM_STUDY_REPORT='{1}' FDEM_CASE='{5}' {2} bash '{3}' --study '{0}/study' "
+        "--docs '{0}/docs' --n 2 --poll 0.2 {4} >> '{0}/runner.log' 2>&1",
+        root.string(), FDEM_STUDY_REPORT_EXE, prefix, kRunner, args, FDEM_CASE_EXE);
     const int rc = std::system(cmd.c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   }
@@ -168,6 +211,186 @@ TEST_F(RunnerFixture, RestartFileKilledWhileWritingIsRemovedAndNotResumedFrom) {
   EXPECT_FALSE(fs::exists(c / "run" / "shear.1230.restart.tmp"));
   const auto shear = fdem::study::read_csv_columns((c / "run" / "shear.csv").string());
   ASSERT_EQ(shear.col("step").size(), 51u);
+}
+
+namespace {
+
+// Every strain increment of a 0.05 run exactly once: steps 1000, 1010, ..., 1500.
+void expect_whole_curve(const fs::path& shear_csv) {
+  const auto shear = fdem::study::read_csv_columns(shear_csv.string());
+  const auto& step = shear.col("step");
+  ASSERT_EQ(step.size(), 51u) << shear_csv;
+  for (std::size_t i = 0; i < step.size(); ++i) EXPECT_EQ(step[i], 1000 + 10.0 * i) << i;
+}
+
+std::string trimmed(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+TEST_F(RunnerFixture, InterruptedTwiceResumesFromTheNewestRestartOfAnyAttempt) {
+  const std::string args = "--case d3_0.06 --d3 0.06 --target-strain 0.05 --retry-ranks 0";
+  const fs::path c = root / "study" / "d3_0.06";
+  // Killed at row 23 (restarts up to row 20 in run/), then, resumed from row 20, killed at
+  // row 37 in the middle of writing a row (restarts of rows 25, 30, 35 in resume2/).
+  EXPECT_NE(run(args, "FAKE_DIE_AT=23"), 0);
+  EXPECT_NE(run(args, "FAKE_DIE_AT=37 FAKE_DIE_MID_ROW=1"), 0);
+  ASSERT_TRUE(fs::exists(c / "resume2" / "shear.1350.restart")) << slurp(root / "runner.log");
+  ASSERT_FALSE(fs::exists(c / "DONE"));
+  ASSERT_EQ(run(args), 0) << slurp(root / "runner.log");
+  const std::string log = slurp(root / "runner.log");
+  // The third attempt continues from the newest restart, the second attempt's.
+  EXPECT_NE(log.find(fmt::format("resuming from {} into {}", (c / "resume2" / "shear.1350.restart").string(),
+                                 (c / "resume3").string())),
+            std::string::npos)
+      << log;
+  expect_whole_curve(c / "run" / "shear.csv");
+  EXPECT_EQ(fdem::study::read_csv_columns((c / "run" / "shear.attempt1.csv").string()).rows(), 24u);
+  const std::string json = slurp(c / "case.json");
+  EXPECT_NE(json.find("\"attempts\": 3"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"shear\": {\"wall_s\": "), std::string::npos) << json;
+  EXPECT_NE(json.find(", \"steps\": 500}"), std::string::npos) << json;
+}
+
+TEST_F(RunnerFixture, ResumesFromConsolidatedRestartWithTheFirstAttemptsTimeStep) {
+  const std::string args = "--case d3_0.06 --d3 0.06 --target-strain 0.05 --retry-ranks 0";
+  const fs::path c = root / "study" / "d3_0.06";
+  // Killed at shear row 2: only the end-of-consolidation restart exists.
+  EXPECT_NE(run(args, "FAKE_DIE_AT=2"), 0);
+  ASSERT_TRUE(fs::exists(c / "run" / "consolidated.restart"));
+  ASSERT_FALSE(fs::exists(c / "run" / "shear.1050.restart"));
+  ASSERT_EQ(run(args), 0) << slurp(root / "runner.log");
+  const std::string log = slurp(root / "runner.log");
+  EXPECT_NE(log.find("resuming from " + (c / "run" / "consolidated.restart").string()), std::string::npos)
+      << log;
+  // The restart holds no time step: the runner passed the one attempt 1 printed.
+  EXPECT_EQ(trimmed(slurp(c / "resume2" / "dt_given")), "3e-06");
+  expect_whole_curve(c / "run" / "shear.csv");
+  EXPECT_NE(slurp(c / "case.json").find("\"attempts\": 2"), std::string::npos);
+}
+
+TEST_F(RunnerFixture, ConsolidatedRestartWithoutATimeStepInTheLogIsNotResumed) {
+  const std::string args = "--case d3_0.06 --d3 0.06 --target-strain 0.05 --retry-ranks 0";
+  const fs::path c = root / "study" / "d3_0.06";
+  EXPECT_NE(run(args, "FAKE_DIE_AT=2 FAKE_NO_DT_LINE=1"), 0);
+  EXPECT_EQ(run(args), 1);
+  const std::string log = slurp(root / "runner.log");
+  EXPECT_NE(log.find("[d3_0.06] no time step in " + (c / "liggghts.log.attempt1").string()), std::string::npos)
+      << log;
+  EXPECT_FALSE(fs::exists(c / "resume2"));  // the solver was not started without it
+  EXPECT_FALSE(fs::exists(c / "DONE"));
+}
+
+TEST_F(RunnerFixture, AFailedCaseIsRetriedOnFewerRanksFromItsNewestRestart) {
+  const std::string args = "--case d3_0.06 --d3 0.06 --target-strain 0.05 --ranks 2";
+  const std::string mpi = fmt::format("FDEM_NO_MPI=0 FDEM_MPIRUN='{0}/fake_mpirun' FAKE_MPIRUN_LOG='{0}/np.log' "
+                                      "FAKE_FAIL_AT=23",
+                                      root.string());
+  const fs::path c = root / "study" / "d3_0.06";
+  ASSERT_EQ(run(args, mpi), 0) << slurp(root / "runner.log");
+  const std::string log = slurp(root / "runner.log");
+  EXPECT_NE(log.find("[d3_0.06] solver failed (exit 3)"), std::string::npos) << log;
+  EXPECT_NE(log.find("[d3_0.06] retrying from its newest restart on 1 rank(s)"), std::string::npos) << log;
+  EXPECT_NE(log.find("resuming from " + (c / "run" / "shear.1200.restart").string()), std::string::npos) << log;
+  EXPECT_EQ(slurp(root / "np.log"), "2\n1\n");  // mpirun -np 2, then -np 1
+  EXPECT_TRUE(fs::exists(c / "DONE"));
+  expect_whole_curve(c / "run" / "shear.csv");
+  const std::string json = slurp(c / "case.json");
+  EXPECT_NE(json.find("\"ranks\": 1,"), std::string::npos) << json;  // the run that finished it
+  EXPECT_NE(json.find("\"attempts\": 2"), std::string::npos) << json;
+}
+
+TEST_F(RunnerFixture, WithoutRetryRanksAFailedCaseStaysFailed) {
+  const std::string mpi = fmt::format("FDEM_NO_MPI=0 FDEM_MPIRUN='{0}/fake_mpirun' FAKE_MPIRUN_LOG='{0}/np.log' "
+                                      "FAKE_FAIL_AT=23",
+                                      root.string());
+  EXPECT_EQ(run("--case d3_0.06 --d3 0.06 --target-strain 0.05 --ranks 2 --retry-ranks 0", mpi), 1);
+  EXPECT_EQ(slurp(root / "np.log"), "2\n");
+  EXPECT_FALSE(fs::exists(root / "study" / "d3_0.06" / "DONE"));
+  EXPECT_FALSE(fs::exists(root / "study" / "d3_0.06" / "resume2"));
+  EXPECT_EQ(slurp(root / "runner.log").find("retrying"), std::string::npos);
+}
+
+TEST_F(RunnerFixture, CaseIndexRunsOnlyThatCaseOfTheList) {
+  const std::string args = "--d3 '0 0.06 0.12' --target-strain 0.01";
+  ASSERT_EQ(run("--case-index 1 " + args), 0) << slurp(root / "runner.log");
+  EXPECT_TRUE(fs::exists(root / "study" / "d3_0.06" / "DONE"));
+  for (const char* other : {"d3_0.00", "d3_0.12", "d3_0.12_seed2", "d3_0.12_slow4"})
+    EXPECT_FALSE(fs::exists(root / "study" / other)) << other;
+  EXPECT_FALSE(fs::exists(root / "docs" / "study.md"));  // one array task: no report
+  // Index 3 of this list is the second-seed case.
+  ASSERT_EQ(run("--case-index 3 " + args), 0) << slurp(root / "runner.log");
+  EXPECT_NE(slurp(root / "study" / "d3_0.12_seed2" / "case.json")
+                .find("\"seed\": 2, \"role\": \"scatter\", \"reference\": \"d3_0.12\""),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(root / "study" / "d3_0.12"));
+  // Past the end of the list.
+  EXPECT_EQ(run("--case-index 5 " + args), 2);
+  EXPECT_NE(slurp(root / "runner.log").find("no case '#5' (see --list)"), std::string::npos);
+}
+
+TEST_F(RunnerFixture, RateCaseWithTwoJobsShearsItsReferencesPacking) {
+  // Both cases start at once; the reference takes 1 s to pack.
+  const std::string args = "--d3 0.12 --no-scatter --target-strain 0.01 --strain-rate 2 --jobs 2 --no-report";
+  ASSERT_EQ(run(args, "FAKE_GEN_UNIQUE=1"), 0) << slurp(root / "runner.log");
+  const fs::path ref = root / "study" / "d3_0.12", slow = root / "study" / "d3_0.12_slow4";
+  ASSERT_TRUE(fs::exists(ref / "DONE"));
+  ASSERT_TRUE(fs::exists(slow / "DONE"));
+  EXPECT_EQ(slurp(slow / "packing" / "packing.json"), slurp(ref / "packing" / "packing.json"));
+  EXPECT_EQ(slurp(root / "runner.log").find("[d3_0.12_slow4] pack:"), std::string::npos)
+      << slurp(root / "runner.log");
+  EXPECT_EQ(trimmed(slurp(ref / "run" / "strain_rate_given")), "2");
+  EXPECT_EQ(trimmed(slurp(slow / "run" / "strain_rate_given")), "0.5");
+  const std::string json = slurp(slow / "case.json");
+  EXPECT_NE(json.find("\"seed\": 1, \"role\": \"rate\", \"reference\": \"d3_0.12\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"strain_rate\": 0.5, \"rate_factor\": 0.25,"), std::string::npos) << json;
+}
+
+namespace {
+
+// Running processes whose command line holds every one of `words`.
+int processes_with(const std::vector<std::string>& words) {
+  int n = 0;
+  std::error_code ec;
+  for (fs::directory_iterator it("/proc", ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string pid = it->path().filename().string();
+    if (pid.empty() || !std::isdigit(static_cast<unsigned char>(pid[0]))) continue;
+    std::string cmd = slurp(it->path() / "cmdline");
+    std::replace(cmd.begin(), cmd.end(), '\0', ' ');
+    bool all = !cmd.empty();
+    for (const auto& w : words) all = all && cmd.find(w) != std::string::npos;
+    n += all;
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST_F(RunnerFixture, StageTimesCoverTheRunAndStopChangingWithIt) {
+  // 101 rows of 0.02 s: the solver runs at least 2 s; a progress line every second.
+  ASSERT_EQ(run("--case d3_0.06 --d3 0.06 --target-strain 0.1 --poll 1"), 0) << slurp(root / "runner.log");
+  const fs::path c = root / "study" / "d3_0.06";
+  // The monitor ends with its case: nothing keeps adding time once the runner returned.
+  EXPECT_EQ(processes_with({"fdem_case", "monitor", c.string()}), 0);
+  const std::string timing = slurp(c / "timing.env");
+  usleep(1500 * 1000);  // longer than a poll
+  EXPECT_EQ(slurp(c / "timing.env"), timing);
+  const auto rec = fdem::study::read_case_json((c / "case.json").string());
+  const auto t = fdem::study::read_timing(c.string());
+  EXPECT_EQ(rec.timing.shear_s.text(), t.shear_s.text());
+  EXPECT_EQ(rec.timing.consolidate_s.text(), t.consolidate_s.text());
+  EXPECT_EQ(rec.status, "done");
+  EXPECT_FALSE(t.solver_start.has_value());
+  // The stage times add up to the solver's run, almost all of it shear.
+  const double solver_s = rec.timing.shear_s.value() + rec.timing.consolidate_s.value();
+  EXPECT_GE(solver_s, 2.0) << timing;
+  EXPECT_LT(solver_s, 30.0) << timing;
+  EXPECT_GE(rec.timing.shear_s.value(), 1.9) << timing;
+  EXPECT_EQ(rec.timing.consolidate_steps, 200);
+  EXPECT_EQ(rec.timing.shear_steps, 1000);
+  EXPECT_NE(slurp(root / "runner.log").find("[d3_0.06] shear       step"), std::string::npos);  // progress
 }
 
 // --- Ensembles (--seeds N) ------------------------------------------------------------

@@ -1,0 +1,129 @@
+#include "postproc/study/case_timing.h"
+
+#include "postproc/study/case_csv.h"
+#include "postproc/study/csv_columns.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace fdem::study {
+namespace fs = std::filesystem;
+namespace {
+
+// The CSV at `path` (or its .part), nullopt if there is none or it has no header yet.
+std::optional<CsvColumns> read_if_there(const std::string& path) {
+  const std::string live = live_csv(path);
+  std::error_code ec;
+  const auto size = fs::file_size(live, ec);
+  if (ec || size == 0) return std::nullopt;
+  return read_csv_columns(live);
+}
+
+std::optional<double> last_of(const std::optional<CsvColumns>& c, const char* col) {
+  if (!c || c->rows() == 0 || !c->has(col)) return std::nullopt;
+  const double v = c->col(col).back();
+  if (std::isnan(v)) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
+const char* stage_name(Stage s) { return s == Stage::shear ? "shear" : "consolidate"; }
+
+Stage run_stage(const std::string& run_dir) {
+  const auto shear = read_if_there((fs::path(run_dir) / "shear.csv").string());
+  return shear && shear->rows() > 0 ? Stage::shear : Stage::consolidate;
+}
+
+void add_stage_time(CaseTiming& t, Stage stage, double s) {
+  JsonNumber& n = stage == Stage::shear ? t.shear_s : t.consolidate_s;
+  n = JsonNumber::fixed3(n.value() + s);
+}
+
+void add_pack_time(CaseTiming& t, double s) { t.pack_s = JsonNumber::fixed3(t.pack_s.value() + s); }
+
+void start_solver(CaseTiming& t, double now) {
+  t.solver_start = now;
+  t.solver_consolidate_s0 = t.consolidate_s;
+  t.solver_shear_s0 = t.shear_s;
+}
+
+void settle_attempt(CaseTiming& t, double wall, Stage stage_at_end) {
+  if (!t.solver_start) throw std::logic_error("settle_attempt: no solver attempt was started");
+  const double c0 = t.solver_consolidate_s0.value(), s0 = t.solver_shear_s0.value();
+  if (stage_at_end == Stage::shear)
+    t.shear_s = JsonNumber::fixed3(s0 + wall - (t.consolidate_s.value() - c0));
+  else
+    t.consolidate_s = JsonNumber::fixed3(c0 + wall);
+  t.solver_start.reset();
+  t.solver_consolidate_s0 = t.solver_shear_s0 = JsonNumber();
+}
+
+void count_steps(CaseTiming& t, const std::string& case_dir) {
+  const fs::path run = fs::path(case_dir) / "run";
+  const auto cons = read_if_there((run / "consolidation.csv").string());
+  const auto shear = read_if_there((run / "shear.csv").string());
+  t.consolidate_steps = std::llround(last_of(cons, "step").value_or(0));
+  t.shear_steps = 0;
+  if (shear && shear->rows() > 0 && shear->has("step"))
+    t.shear_steps = std::llround(shear->col("step").back() - shear->col("step").front());
+}
+
+std::optional<double> final_axial_strain(const std::string& case_dir) {
+  return last_of(read_if_there((fs::path(case_dir) / "run" / "shear.csv").string()), "eps_a");
+}
+
+bool reached_target(std::optional<double> eps, double target) { return eps && *eps >= 0.999 * target; }
+
+std::string progress_line(const ProgressPoll& p) {
+  const double rate = p.prev_step && p.dt > 0 ? static_cast<double>(p.step - *p.prev_step) / p.dt : 0.0;
+  std::string msg = fmt::format("[{}] {:<11} step {:9d}  {:7.0f} steps/s", p.name, stage_name(p.stage), p.step, rate);
+  if (p.stage == Stage::shear && p.eps) {
+    msg += fmt::format("  eps_a {:.4f} / {:.3f}", *p.eps, p.target);
+    if (p.prev_eps && *p.eps > *p.prev_eps) {
+      const double eta = (p.target - *p.eps) / ((*p.eps - *p.prev_eps) / (p.t - p.t_prev_eps));
+      msg += fmt::format("  ETA {}h{:02d}m", static_cast<long long>(eta / 3600),
+                         static_cast<long long>(std::fmod(eta, 3600.0) / 60));
+    }
+  }
+  return msg;
+}
+
+std::string monitor_poll(MonitorState& s, const std::string& case_dir, const std::string& run_dir, double now) {
+  const double dt = now - s.t_prev;
+  s.t_prev = now;
+  const fs::path run(run_dir);
+  ProgressPoll p;
+  p.name = s.name;
+  p.dt = dt;
+  p.t = now;
+  p.target = s.target;
+  p.prev_step = s.prev_step;
+  p.prev_eps = s.prev_eps;
+  p.t_prev_eps = s.t_prev_eps;
+  std::optional<double> step;
+  const auto shear = read_if_there((run / "shear.csv").string());
+  if (shear && shear->rows() > 0) {
+    p.stage = Stage::shear;
+    step = last_of(shear, "step");
+    p.eps = last_of(shear, "eps_a");
+  } else {
+    step = last_of(read_if_there((run / "consolidation.csv").string()), "step");
+  }
+  p.step = std::llround(step.value_or(0));
+  CaseTiming t = read_timing(case_dir);
+  add_stage_time(t, p.stage, dt);
+  write_timing(case_dir, t);
+
+  s.prev_step = step ? std::optional<long long>(p.step) : std::nullopt;
+  if (p.eps && p.eps != s.prev_eps) {
+    s.prev_eps = p.eps;
+    s.t_prev_eps = now;
+  }
+  return progress_line(p);
+}
+
+}  // namespace fdem::study

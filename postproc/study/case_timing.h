@@ -1,0 +1,76 @@
+#pragma once
+// Where a case's wall time goes (fdem_case stage-times / monitor): a running solver's
+// time is split between consolidation and shear at the monitor's poll resolution, then
+// made to add up to the attempt's wall time; steps per stage from the run's CSVs; the
+// progress line the monitor prints.
+#include "postproc/study/case_record.h"
+
+#include <optional>
+#include <string>
+
+namespace fdem::study {
+
+enum class Stage { consolidate, shear };
+const char* stage_name(Stage s);
+
+// The stage a run (in.biaxial OUT_DIR) is in: shear once its shear.csv (or .part) has a
+// data row, consolidation before.
+Stage run_stage(const std::string& run_dir);
+
+// `s` seconds more for `stage` ("%.3f", as the runner has always written them).
+void add_stage_time(CaseTiming& t, Stage stage, double s);
+void add_pack_time(CaseTiming& t, double s);
+
+// A new solver attempt starts at `now` (s since the epoch): remembers the two stage
+// times of that moment.
+void start_solver(CaseTiming& t, double now);
+
+// The attempt that start_solver() began has ended after `wall` s, in `stage_at_end`. The
+// polls gave consolidation Δc of it; the rest is shear once the run reached it
+// (shear = shear at start + wall − Δc), else the whole attempt was consolidation
+// (consolidation = consolidation at start + wall). Clears the solver_* fields. Throws
+// std::logic_error if no attempt was started.
+void settle_attempt(CaseTiming& t, double wall, Stage stage_at_end);
+
+// Steps per stage of a finished case (CASE/run): consolidation = last step of
+// consolidation.csv, shear = last − first step of shear.csv (0 for a missing or empty
+// file).
+void count_steps(CaseTiming& t, const std::string& case_dir);
+
+// The last eps_a of CASE/run/shear.csv, if it has a row.
+std::optional<double> final_axial_strain(const std::string& case_dir);
+
+// Whether the case reached its target: final eps_a >= 0.999 · target.
+bool reached_target(std::optional<double> eps, double target);
+
+// One progress line of the monitor, as the runner has always printed it:
+//   "[NAME] shear       step      1200     1500 steps/s  eps_a 0.0200 / 0.050  ETA 0h01m"
+// steps/s from the previous poll's step (0 on the first poll), the ETA from the strain
+// reached since the last poll at which eps_a changed.
+struct ProgressPoll {
+  std::string name;
+  Stage stage = Stage::consolidate;
+  long long step = 0;
+  std::optional<long long> prev_step;
+  double dt = 0;                       // s since the previous poll
+  std::optional<double> eps, prev_eps;  // eps_a now and at the last change
+  double t = 0, t_prev_eps = 0;         // when (s), now and at the last change
+  double target = 0;
+};
+std::string progress_line(const ProgressPoll& p);
+
+// One poll of the monitor of a running solver (run_dir its OUT_DIR) at `now` (s since the
+// epoch): the time since the previous poll goes to the run's stage in CASE/timing.env,
+// and the progress line is returned. The run's CSVs are read as they grow (a line being
+// written is skipped).
+struct MonitorState {
+  std::string name;
+  double target = 0;
+  double t_prev = 0;  // previous poll (start: when the monitor started)
+  std::optional<long long> prev_step;
+  std::optional<double> prev_eps;
+  double t_prev_eps = 0;
+};
+std::string monitor_poll(MonitorState& s, const std::string& case_dir, const std::string& run_dir, double now);
+
+}  // namespace fdem::study

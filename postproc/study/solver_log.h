@@ -1,0 +1,34 @@
+#pragma once
+// What the batch runner needs from a finished or interrupted solver run (fdem_case
+// time-step / newest-restart): the time step it printed and the restart file to resume
+// from.
+#include <optional>
+#include <string>
+
+namespace fdem::study {
+
+// The time step in.fdem_setup prints, from its line
+//   fdem: critical time step DTCRIT s, time step DT s (dt_safety F)
+// (the first such line; LIGGGHTS echoes the print command on a line starting with
+// "print", which does not count). `text` is DT as printed.
+struct TimeStepLine {
+  std::string text;
+  double value = 0;
+  int line = 0;
+};
+
+// nullopt if `log_text` has no such line. Throws std::runtime_error naming
+// `path`:line if DT is not a positive number.
+std::optional<TimeStepLine> find_time_step(const std::string& log_text, const std::string& path);
+
+// The time step of the log file at `path`. Throws std::runtime_error naming the file if it
+// cannot be read or holds no time step line, or for what find_time_step() refuses.
+TimeStepLine time_step_from_log(const std::string& path);
+
+// The restart file an interrupted case resumes from (fix fdem/restart names): the
+// shear.<step>.restart with the largest step in CASE/run/ or any CASE/resume<k>/ (equal
+// steps: the latest attempt's), else CASE/run/consolidated.restart, else "" (the run
+// never wrote one). FILE.tmp files (killed while writing) never count.
+std::string newest_restart(const std::string& case_dir);
+
+}  // namespace fdem::study
