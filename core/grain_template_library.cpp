@@ -178,8 +178,10 @@ std::vector<TemplateEntry> read_template_library(const std::string& path) {
   rd.keyword(cl, "count");
   const long count = rd.value<long>(cl, "count");
   if (count < 0) rd.fail(fmt::format("count = {} must be >= 0", count));
+  // Counts in the file size nothing before their lines are read: a count of 2^31 - 1
+  // used to reserve or zero gigabytes (std::bad_alloc, or a minute and all the memory)
+  // before "unexpected end of file" (docs/reliability.md section 5).
   std::vector<TemplateEntry> out;
-  out.reserve(count);
   std::set<int> ids;
   for (long k = 0; k < count; ++k) {
     auto ls = rd.next("template line");
@@ -208,20 +210,22 @@ std::vector<TemplateEntry> read_template_library(const std::string& path) {
     const long ns = rd.value<long>(ls, "circle count");
     rd.end_of_line(ls);
     if (nc < 3 || ns < 1) rd.fail(fmt::format("template {}: need >= 3 contour points and >= 1 circle (got {}, {})", e.id, nc, ns));
-    e.contour.resize(nc);
-    for (Vec2& p : e.contour) {
+    for (long k = 0; k < nc; ++k) {
       auto pl = rd.next("contour point 'x y'");
+      Vec2 p;
       p.x() = rd.value<double>(pl, "x");
       p.y() = rd.value<double>(pl, "y");
       rd.end_of_line(pl);
+      e.contour.push_back(p);
     }
-    e.circles.resize(ns);
-    for (Circle& c : e.circles) {
+    for (long k = 0; k < ns; ++k) {
       auto pl = rd.next("circle 'x y r'");
+      Circle c;
       c.c.x() = rd.value<double>(pl, "x");
       c.c.y() = rd.value<double>(pl, "y");
       c.r = positive(rd, pl, "r");
       rd.end_of_line(pl);
+      e.circles.push_back(c);
     }
     out.push_back(std::move(e));
   }

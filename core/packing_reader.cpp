@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -149,9 +150,20 @@ Packing read_packing(const std::string& dir, const PackingReadOptions& opt) {
   p.density = positive_number(p.meta, "density", json_path);
   const double n_json = positive_number(p.meta, "n_grains", json_path);
   if (n_json != std::floor(n_json)) fail(json_path, 0, fmt::format("n_grains = {} is not an integer", n_json));
+  const std::string grains_path = dir + "/grains.csv";
+  // n_grains sizes the tables below: first bound it by what grains.csv can hold, a row
+  // taking at least 16 bytes (8 one-character fields, 7 commas, the line end). n_grains
+  // = 1e8 took 8 GB and a minute before "20 grains", 2^31 - 1 gave "std::bad_alloc",
+  // 1e100 overflowed the conversion to an integer ("n_grains = 0"); docs/reliability.md
+  // section 5.
+  std::error_code size_error;
+  const std::uintmax_t grains_bytes = std::filesystem::file_size(grains_path, size_error);
+  if (size_error) fail(grains_path, 0, "cannot open file");
+  if (n_json > static_cast<double>(grains_bytes / 16))
+    fail(json_path, 0, fmt::format("n_grains = {} is more than {} can hold ({} bytes, at most {} rows)", n_json,
+                                   grains_path, grains_bytes, grains_bytes / 16));
   const auto n = static_cast<std::size_t>(n_json);
 
-  const std::string grains_path = dir + "/grains.csv";
   p.grains.resize(n);
   std::vector<int> seen_line(n, 0);
   std::size_t rows = 0;

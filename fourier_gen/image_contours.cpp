@@ -5,10 +5,14 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 #include <png.h>
@@ -48,7 +52,10 @@ void check_pixel_count(const std::string& path, double w, double h) {
 
 // Binary PGM (P5) / PPM (P6): magic, width, height > 0, maxval 1..255, comments between
 // fields, one whitespace after maxval, then width·height·channels bytes. VTK's reader
-// loops forever on a header cut short, so nothing reaches it unchecked.
+// loops forever on a header cut short, so nothing reaches it unchecked. The header is
+// read as vtkPNMReader reads it: a comment runs to the next LF (a comment ended by a CR
+// alone made VTK read on to the end of the file and hang: tests/fuzz), and a CR LF after
+// maxval is one separator.
 void check_pnm(const std::string& path, const std::string& b) {
   if (b.size() < 2 || b[0] != 'P' || (b[1] != '5' && b[1] != '6')) {
     const std::string magic = b.substr(0, std::min<std::size_t>(2, b.size()));
@@ -59,8 +66,12 @@ void check_pnm(const std::string& path, const std::string& b) {
   auto field = [&](const char* name) -> long {
     while (at < b.size()) {  // whitespace and '#' comments up to the end of their line
       if (std::isspace(static_cast<unsigned char>(b[at]))) ++at;
-      else if (b[at] == '#') while (at < b.size() && b[at] != '\n' && b[at] != '\r') ++at;
-      else break;
+      else if (b[at] == '#') {
+        const std::size_t nl = b.find('\n', at);
+        if (nl == std::string::npos)
+          bad_image(path, fmt::format("header: the comment at byte {} has no line end (LF) before the end of the file", at));
+        at = nl;
+      } else break;
     }
     if (at >= b.size()) bad_image(path, fmt::format("header cut short: no {} (file of {} bytes)", name, b.size()));
     long v = 0;
@@ -78,7 +89,7 @@ void check_pnm(const std::string& path, const std::string& b) {
     bad_image(path, fmt::format("header: maxval {} must be in 1..255 (16-bit images are not read)", maxval));
   if (at >= b.size() || !std::isspace(static_cast<unsigned char>(b[at])))
     bad_image(path, "header: no whitespace after maxval before the pixels");
-  ++at;
+  at += b.compare(at, 2, "\r\n") == 0 ? 2 : 1;
   check_pixel_count(path, w, h);
   const double need = static_cast<double>(w) * h * (b[1] == '6' ? 3 : 1);
   if (static_cast<double>(b.size() - at) < need)
@@ -98,6 +109,68 @@ std::uint32_t crc32(const std::string& b, std::size_t at, std::size_t n) {
     for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
   }
   return c ^ 0xffffffffu;
+}
+
+// Everything libpng's callbacks and the decode change lives on the heap: after the
+// longjmp of an error only objects not modified since setjmp may be read.
+struct PngDecode {
+  const std::string* bytes = nullptr;
+  std::size_t at = 8;
+  std::string message;
+  std::vector<unsigned char> pixels;
+  std::vector<png_bytep> rows;
+};
+
+void png_read_from_memory(png_structp png, png_bytep out, png_size_t n) {
+  auto* d = static_cast<PngDecode*>(png_get_io_ptr(png));
+  if (n > d->bytes->size() - d->at) png_error(png, "file cut short");
+  std::memcpy(out, d->bytes->data() + d->at, n);
+  d->at += n;
+}
+
+[[noreturn]] void png_error_to_message(png_structp png, png_const_charp what) {
+  static_cast<PngDecode*>(png_get_error_ptr(png))->message = what ? what : "error";
+  png_longjmp(png, 1);
+}
+
+void png_quiet_warning(png_structp, png_const_charp) {}
+
+// vtkPNGReader's sequence (VTK 9.1, ExecuteInformation and vtkPNGReaderUpdate2): read the
+// info, palette to RGB, grey below 8 bits to 8, tRNS to alpha, byte swap above 8 bits,
+// update the info, read the image, read the end. Returns libpng's error, "" if none.
+std::string png_decode_as_vtk_does(const std::string& b) {
+  const auto d = std::make_unique<PngDecode>();
+  d->bytes = &b;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, d.get(), png_error_to_message, png_quiet_warning);
+  if (!png) return "out of memory";
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    return "out of memory";
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return d->message.empty() ? "error" : d->message;
+  }
+  png_set_read_fn(png, d.get(), png_read_from_memory);
+  png_set_sig_bytes(png, 8);
+  png_read_info(png, info);
+  png_uint_32 width = 0, height = 0;
+  int depth = 0, colour = 0, interlace = 0, compression = 0, filter = 0;
+  png_get_IHDR(png, info, &width, &height, &depth, &colour, &interlace, &compression, &filter);
+  if (colour == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if (colour == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+  if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+  if (depth > 8) png_set_swap(png);
+  png_read_update_info(png, info);
+  const std::size_t row_bytes = png_get_rowbytes(png, info);
+  d->pixels.resize(row_bytes * height);
+  d->rows.resize(height);
+  for (png_uint_32 y = 0; y < height; ++y) d->rows[y] = d->pixels.data() + row_bytes * y;
+  png_read_image(png, d->rows.data());
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return "";
 }
 
 // PNG: signature, IHDR (13 bytes, width and height > 0, valid depth/colour type), then
@@ -133,18 +206,13 @@ void check_png(const std::string& path, const std::string& b) {
     at += 12 + len;
   }
   if (!idat) bad_image(path, "PNG: no image data (IDAT chunk)");
-  // The compressed data can still be corrupt with correct CRCs; libpng's simplified API
-  // reports that as an error message (VTK's reader would crash), so decode once here.
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_memory(&image, b.data(), b.size()))
-    bad_image(path, fmt::format("PNG: {}", image.message));
-  image.format = PNG_FORMAT_GRAY;
-  std::vector<unsigned char> pixels(PNG_IMAGE_SIZE(image));
-  const int ok = png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr);
-  const std::string message = image.message;
-  png_image_free(&image);
-  if (!ok) bad_image(path, fmt::format("corrupt PNG image data: {}", message));  // warnings (e.g. iCCP) pass
+  // The compressed data and the chunk order can still be wrong with correct CRCs. Any
+  // libpng error inside vtkPNGReader crashes the process (its setjmp is in a function
+  // that has returned), so the file is decoded here first with exactly the calls the
+  // reader makes (libpng's simplified API let through an IHDR after the image data,
+  // which png_read_end refuses: a crash found by tests/fuzz).
+  const std::string error = png_decode_as_vtk_does(b);
+  if (!error.empty()) bad_image(path, fmt::format("corrupt PNG: {}", error));  // warnings (e.g. iCCP) pass
 }
 
 vtkSmartPointer<vtkImageReader2> reader_for(const std::string& path) {

@@ -80,4 +80,12 @@ TEST(TemplateLibrary, ReaderNamesLineAndProblem) {
   EXPECT_NE(read_error(head + tl + "0 0\n1 x\n").find(":5:"), std::string::npos);
   EXPECT_NE(read_error(head + tl + "0 0\n1 0\n").find("end of file"), std::string::npos);
   EXPECT_NE(read_error(head + "template 0 r0 -1").find("r0 = -1"), std::string::npos);
+  // docs/reliability.md section 5: counts sized vectors before their lines were read
+  // (2^31 - 1 contour points: 32 GB zeroed; a count of 2^63 - 1: "vector::reserve").
+  const std::string big = "template 0 r0 1 thickness 1 density 2650 area 3 mass 7950 inertia 1 0 0 1 0 2 contour 2147483647 circles 1\n";
+  EXPECT_NE(read_error(head + big + "0 0\n1 0\n0 1\n").find(":6: unexpected end of file, expecting contour point"),
+            std::string::npos);
+  EXPECT_NE(read_error("fdem_template_library 1\ncount 9223372036854775807\n" + tl + "0 0\n1 0\n0 1\n0.2 0.2 0.1\n")
+                .find(":7: unexpected end of file, expecting template line"),
+            std::string::npos);
 }

@@ -9,6 +9,8 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 namespace fdem {
 namespace {
 
@@ -118,6 +120,17 @@ TEST(PackingReader, ValidFolderAndEachKindOfError) {
     const std::string d = two_grain_folder(tmp);
     std::ofstream(tmp / "p/grains.csv") << "id,x,y,theta,r0,area,mass,inertia\n0,0.2,0.2,0,0.1,0.04,106,1\n0,0.6,0.6,0,0.1,0.04,106,1\n";
     expect_read_error(d, "duplicate grain id 0");
+  }
+  // docs/reliability.md section 5: n_grains sized the tables before grains.csv was read
+  // (1e8: 8 GB and a minute; 2^31 - 1: "std::bad_alloc"; 1e100: read as 0).
+  for (const char* n : {"1e100", "2147483647", "100000000", "6"}) {
+    TempDir tmp("reader_n_grains");
+    const std::string d = two_grain_folder(tmp);
+    std::ofstream(tmp / "p/packing.json")
+        << R"({"Lx": 1, "Ly": 1, "thickness": 1, "density": 2650, "n_grains": )" << n << "}";
+    const double v = std::stod(n);
+    expect_read_error(d, fmt::format("packing.json: n_grains = {} is more than {} can hold (88 bytes, at most 5 rows)",
+                                     v, tmp / "p/grains.csv"));
   }
   {
     TempDir tmp("reader_col");

@@ -8,11 +8,15 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
 
 #include <fmt/format.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
 
 #include "core/fourier_contour.h"
 #include "fourier_gen/csv_io.h"
@@ -215,6 +219,58 @@ TEST(CliAnalyze, TruncatedOrCorruptImagesAreRefusedQuickly) {
     EXPECT_EQ(run("analyze --image " + (t / name) + " --out " + (t / "m.csv"), out, t), 1) << name << "\n" << out;
     EXPECT_NE(out.find(t / name + ": "), std::string::npos) << name << "\n" << out;
   }
+}
+
+// Found by tests/fuzz/run.sh: a PGM whose comment ends with a CR alone (a file with CR
+// line ends) passed the header check, and vtkPNMReader, which skips a comment up to the
+// next LF, read on to the end of the file and looped forever. The check now reads the
+// header as VTK does: a comment runs to the next LF, and CR LF after maxval is one
+// separator (the pixel count is checked from the byte VTK starts at).
+TEST(CliAnalyze, PgmHeaderIsReadAsVtkReadsIt) {
+  TempDir t("pgm_header");
+  std::string out;
+  std::string pixels = disc_pgm(120, 120, 40);
+  pixels = pixels.substr(pixels.size() - 120 * 120);
+  write_file(t / "cr.pgm", "P5\r# CR line ends\r120 120\r255\r" + pixels);
+  EXPECT_EQ(run("analyze --image " + (t / "cr.pgm") + " --out " + (t / "m.csv"), out, t), 1) << "124 = hung\n" << out;
+  EXPECT_NE(out.find(t / "cr.pgm" + ": header: the comment at byte 3 has no line end (LF)"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(t / "m.csv"));
+  // CR LF line ends are read; one pixel short of what VTK reads after "255\r\n" is refused.
+  write_file(t / "crlf.pgm", "P5\r\n# CR LF line ends\r\n120 120\r\n255\r\n" + pixels);
+  EXPECT_EQ(run("analyze --image " + (t / "crlf.pgm") + " --grains " + (t / "each.csv"), out, t), 0) << out;
+  EXPECT_EQ(read_csv(t / "each.csv").rows.size(), 1u);
+  write_file(t / "short.pgm", "P5\r\n120 120\r\n255\r\n" + pixels.substr(1));
+  EXPECT_EQ(run("analyze --image " + (t / "short.pgm") + " --out " + (t / "m.csv"), out, t), 1) << out;
+  EXPECT_NE(out.find("truncated: 120 x 120 pixels need 14400 bytes of data, the file has 14399"), std::string::npos) << out;
+}
+
+// Found by tests/fuzz/run.sh: a PNG with a second IHDR after its image data passed the
+// check (libpng's simplified API stops at the image data) and crashed vtkPNGReader at
+// png_read_end (SIGSEGV: its libpng error handler jumps into a function that has
+// returned). The check now decodes with exactly the reader's libpng calls.
+TEST(CliAnalyze, PngIsDecodedAsVtkDecodesIt) {
+  TempDir t("png_decode");
+  std::string out;
+  vtkNew<vtkImageData> img;
+  img->SetDimensions(120, 120, 1);
+  img->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  for (int j = 0; j < 120; ++j)
+    for (int i = 0; i < 120; ++i)
+      *static_cast<unsigned char*>(img->GetScalarPointer(i, j, 0)) = std::hypot(i - 60.0, j - 60.0) < 40 ? 255 : 0;
+  vtkNew<vtkPNGWriter> w;
+  w->SetFileName((t / "disc.png").c_str());
+  w->SetInputData(img);
+  w->Write();
+  ASSERT_EQ(run("analyze --image " + (t / "disc.png") + " --grains " + (t / "each.csv"), out, t), 0) << out;
+  EXPECT_EQ(read_csv(t / "each.csv").rows.size(), 1u);
+  // The same file with its IHDR chunk (bytes 8..32, CRC included) copied before IEND.
+  const std::string png = slurp(t / "disc.png");
+  ASSERT_EQ(png.compare(png.size() - 12, 12, std::string("\0\0\0\0IEND\xae\x42\x60\x82", 12)), 0);
+  write_file(t / "ihdr_after_idat.png", png.substr(0, png.size() - 12) + png.substr(8, 25) + png.substr(png.size() - 12));
+  EXPECT_EQ(run("analyze --image " + (t / "ihdr_after_idat.png") + " --out " + (t / "m.csv"), out, t), 1)
+      << "139 = crashed\n" << out;
+  EXPECT_NE(out.find(t / "ihdr_after_idat.png" + ": corrupt PNG: IHDR: out of place"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(t / "m.csv"));
 }
 
 // Item 11: clear messages instead of a 310-digit range, std::bad_alloc, "A subcommand
