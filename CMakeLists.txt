@@ -11,6 +11,13 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(FDEM_BUILD_PLUGIN "Build the LIGGGHTS plugin driver (needs libliggghts-dev, MPI)" ON)
 option(FDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+# tests/sanitize.sh: AddressSanitizer + UndefinedBehaviorSanitizer on every target, with
+# FDEM_BUILD_PLUGIN=OFF (libliggghts and Open MPI are not instrumented).
+option(FDEM_SANITIZE "Build with -fsanitize=address,undefined (see tests/sanitize.sh)" OFF)
+if(FDEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Every dependency comes from Debian's packages; nothing is downloaded.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
