@@ -12,7 +12,23 @@ rm -rf "$OUT/packing"
 "$BIN/fourier_gen/fourier_gen" check "$OUT/packing"
 MPIRUN=(mpirun -np 2)
 [[ $(id -u) -eq 0 ]] && MPIRUN+=(--allow-run-as-root)
+# The job runs in the background; scripts/progress.sh prints its stage, eps_a, steps/s
+# and ETA every 5 s from the CSVs and the log it writes (as the study runner does).
+# A rerun must not show the previous run's rows as progress.
+rm -f "$OUT"/run/{consolidation,shear}.csv{,.part} "$OUT/run.log"
+echo "DEM run: consolidation to 1 MPa, then shear to eps_a = 0.05 on 2 ranks (log: $OUT/run.log)"
 "${MPIRUN[@]}" "$BIN/liggghts_plugin/liggghts_fdem" -in input_scripts/in.biaxial \
   -var packing "$OUT/packing" -var out "$OUT/run" -var target_strain 0.05 \
-  -log "$OUT/run.log" -screen none
+  -log "$OUT/run.log" -screen none > "$OUT/mpirun.log" 2>&1 &
+pid=$!
+trap 'kill -TERM $pid 2>/dev/null; wait $pid 2>/dev/null; exit 130' INT TERM
+bash scripts/progress.sh "$OUT/run" --pid "$pid" --target 0.05 --log "$OUT/run.log" --name demo
+rc=0
+wait "$pid" || rc=$?
+trap - INT TERM
+if [[ $rc -ne 0 ]]; then
+  echo "DEM run failed (exit $rc): see $OUT/mpirun.log and $OUT/run.log" >&2
+  tail -5 "$OUT/mpirun.log" >&2
+  exit "$rc"
+fi
 echo "shear curve: $OUT/run/shear.csv"
