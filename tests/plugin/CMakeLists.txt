@@ -25,7 +25,7 @@ gtest_discover_tests(test_plugin_math)
 
 if(TARGET liggghts_fdem)
   add_executable(test_plugin_runs test_plugin_runs.cpp run_helpers.cpp)
-  target_link_libraries(test_plugin_runs PRIVATE fdem_test_packing fdem_core GTest::gtest_main)
+  target_link_libraries(test_plugin_runs PRIVATE fdem_test_packing fdem_core fdem_study GTest::gtest_main)
   target_compile_definitions(test_plugin_runs PRIVATE
     FDEM_DRIVER="$<TARGET_FILE:liggghts_fdem>"
     FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -6,6 +6,7 @@
 #include "test_packing.h"
 
 #include "core/packing_reader.h"
+#include "postproc/study/solver_log.h"
 #include "core/periodic.h"
 
 #include <gtest/gtest.h>
@@ -56,16 +57,13 @@ void expect_ok(const fdem::test::RunResult& r) {
   EXPECT_EQ(r.output.find("ERROR"), std::string::npos) << r.output;
 }
 
-// Time step the main run printed ("fdem: ... time step X s"), to resume from
-// consolidated.restart with the same step.
+// Time step the main run printed, to resume from consolidated.restart with the same
+// step: read as the batch runner reads it (postproc/study/solver_log.h).
 std::string main_dt() {
   std::ifstream in(main_dir() + "/log");
-  std::string line;
-  const std::regex re("time step ([0-9.eE+-]+) s \\(dt_safety");
-  std::smatch m;
-  while (std::getline(in, line))
-    if (std::regex_search(line, m, re)) return m[1];
-  return "";
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto dt = fdem::study::find_time_step(log, main_dir() + "/log");
+  return dt ? dt->text : "";
 }
 
 // The header fix fdem/csv writes for input_scripts/in.fdem_shear, in its order.
