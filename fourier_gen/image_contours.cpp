@@ -1,5 +1,7 @@
 #include "fourier_gen/image_contours.h"
 
+#include "core/polygon.h"
+
 #include "fourier_gen/limits.h"
 
 #include <algorithm>
@@ -233,15 +235,6 @@ vtkSmartPointer<vtkImageReader2> reader_for(const std::string& path) {
   return r;
 }
 
-bool point_in_polygon(const Vec2& x, const Polygon& poly) {
-  bool inside = false;
-  for (std::size_t j = 0, k = poly.size() - 1; j < poly.size(); k = j++)
-    if ((poly[j].y() > x.y()) != (poly[k].y() > x.y()) &&
-        x.x() < poly[k].x() + (x.y() - poly[k].y()) * (poly[j].x() - poly[k].x()) / (poly[j].y() - poly[k].y()))
-      inside = !inside;
-  return inside;
-}
-
 }  // namespace
 
 std::vector<Polygon> image_grain_contours(const std::string& path, const ImageContourOptions& opt) {
@@ -297,7 +290,7 @@ std::vector<Polygon> image_grain_contours(const std::string& path, const ImageCo
   for (std::size_t i = 0; i < loops.size(); ++i) {
     bool nested = false;
     for (std::size_t j = 0; j < loops.size() && !nested; ++j)
-      nested = j != i && point_in_polygon(loops[i].front(), loops[j]);
+      nested = j != i && polygon_contains(loops[j], loops[i].front());
     if (!nested) grains.push_back(loops[i]);
   }
   return grains;
