@@ -21,13 +21,6 @@ bool non_empty_file(const fs::path& p) {
   return fs::is_regular_file(p, ec) && fs::file_size(p, ec) > 0 && !ec;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("cannot open {}", path));
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
 
 std::string join(const std::vector<std::string>& v) {
   std::string out;
@@ -52,20 +45,15 @@ std::string live_csv(const std::string& path) {
 }
 
 CsvRows read_csv_rows(const std::string& path) {
-  const std::string text = slurp(path);
+  const std::string text = read_text_file(path);
   CsvRows t;
   t.path = path;
   std::vector<std::string> names;
   std::size_t step_col = 0;
-  std::size_t pos = 0;
-  int line_no = 0;
-  while (pos < text.size()) {
-    const std::size_t nl = text.find('\n', pos);
-    const bool complete = nl != std::string::npos;
-    std::string line = text.substr(pos, complete ? nl - pos : std::string::npos);
-    pos = complete ? nl + 1 : text.size();
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  for (CsvLineCursor c(text); c.next();) {
+    const std::string& line = c.line;
+    const int line_no = c.line_no;
+    const bool complete = c.complete;
     if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
     const auto fields = split_csv_fields(line);
     if (names.empty()) {
@@ -158,7 +146,7 @@ bool merge_case_attempts(const std::string& case_dir) {
   const std::string live = live_csv((run / "shear.csv").string());
   if (!fs::exists(first) && non_empty_file(live)) {
     // A copy with the original's time (as cp -p), so the first attempt's file says when it ended.
-    write_file_atomically(first.string(), [&](std::ostream& os) { os << slurp(live); });
+    write_file_atomically(first.string(), [&](std::ostream& os) { os << read_text_file(live); });
     fs::last_write_time(first, fs::last_write_time(live));
   }
   merge_csv_files(case_shear_parts(case_dir), (run / "shear.csv").string());

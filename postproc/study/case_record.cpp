@@ -1,4 +1,5 @@
 #include "postproc/study/case_record.h"
+#include "postproc/study/csv_columns.h"
 
 #include "core/atomic_file.h"
 
@@ -31,13 +32,6 @@ bool is_json_integer(const std::string& s) {
 
 std::string quoted(const std::string& s) { return nlohmann::json(s).dump(); }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("cannot open {}", path));
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
 
 // --- timing.env ---------------------------------------------------------------------
 
@@ -185,7 +179,7 @@ CaseTiming read_timing(const std::string& case_dir) {
   const std::string path = (fs::path(case_dir) / "timing.env").string();
   CaseTiming t;
   if (!fs::exists(path)) return t;
-  std::istringstream in(slurp(path));
+  std::istringstream in(read_text_file(path));
   int line_no = 0;
   for (std::string line; std::getline(in, line);) {
     ++line_no;
@@ -265,7 +259,7 @@ CaseRecord parse_case_json(const std::string& text, const std::string& path) {
   return r;
 }
 
-CaseRecord read_case_json(const std::string& path) { return parse_case_json(slurp(path), path); }
+CaseRecord read_case_json(const std::string& path) { return parse_case_json(read_text_file(path), path); }
 
 void write_case_json(const std::string& case_dir, const CaseRecord& r) {
   if (r.name.empty()) throw std::invalid_argument("case.json: empty case name");
@@ -292,7 +286,7 @@ bool is_same_finished_case(const std::string& case_dir, const CaseIdentity& want
   const std::string path = (dir / "case.json").string();
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(slurp(path));
+    j = nlohmann::json::parse(read_text_file(path));
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(fmt::format("{}: {}", path, e.what()));
   }

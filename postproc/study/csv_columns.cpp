@@ -45,24 +45,33 @@ const std::vector<double>& CsvColumns::col(const std::string& name) const {
   return values[static_cast<std::size_t>(it - names.begin())];
 }
 
-CsvColumns read_csv_columns(const std::string& path) {
+std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(fmt::format("cannot open {}", path));
   std::stringstream buf;
   buf << in.rdbuf();
-  const std::string text = buf.str();
+  return buf.str();
+}
 
+bool CsvLineCursor::next() {
+  if (pos_ >= text_.size()) return false;
+  const std::size_t nl = text_.find('\n', pos_);
+  complete = nl != std::string::npos;
+  line = text_.substr(pos_, complete ? nl - pos_ : std::string::npos);
+  pos_ = complete ? nl + 1 : text_.size();
+  ++line_no;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return true;
+}
+
+CsvColumns read_csv_columns(const std::string& path) {
+  const std::string text = read_text_file(path);
   CsvColumns t;
   t.path = path;
-  std::size_t pos = 0;
-  int line_no = 0;
-  while (pos < text.size()) {
-    const std::size_t nl = text.find('\n', pos);
-    const bool complete = nl != std::string::npos;
-    std::string line = text.substr(pos, complete ? nl - pos : std::string::npos);
-    pos = complete ? nl + 1 : text.size();
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  for (CsvLineCursor c(text); c.next();) {
+    const std::string& line = c.line;
+    const int line_no = c.line_no;
+    const bool complete = c.complete;
     if (line.empty() || line[0] == '#') continue;
     const auto fields = split_csv_fields(line);
     if (t.names.empty()) {

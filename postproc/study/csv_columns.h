@@ -24,6 +24,26 @@ struct CsvColumns {
 // is dropped rather than rejected.
 CsvColumns read_csv_columns(const std::string& path);
 
+// The whole file at `path`; std::runtime_error "cannot open PATH" if it cannot be read.
+std::string read_text_file(const std::string& path);
+
+// The lines of a text one at a time, numbered from 1, without their '\n' and a trailing
+// '\r'. `complete` is false for a last line that has no '\n': a file a run is still
+// appending to, whose last line a reader drops instead of rejecting.
+//     for (CsvLineCursor c(text); c.next();) use(c.line_no, c.line, c.complete);
+class CsvLineCursor {
+ public:
+  explicit CsvLineCursor(const std::string& text) : text_(text) {}
+  bool next();
+  std::string line;
+  int line_no = 0;
+  bool complete = true;
+
+ private:
+  const std::string& text_;
+  std::size_t pos_ = 0;
+};
+
 // The fields of one CSV line, split at commas, blanks and '\r' around each trimmed.
 std::vector<std::string> split_csv_fields(const std::string& line);
 

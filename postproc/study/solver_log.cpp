@@ -1,4 +1,5 @@
 #include "postproc/study/solver_log.h"
+#include "postproc/study/csv_columns.h"
 
 #include <fmt/format.h>
 
@@ -53,11 +54,7 @@ std::optional<TimeStepLine> find_time_step(const std::string& log_text, const st
 }
 
 TimeStepLine time_step_from_log(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("cannot open {}", path));
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const auto t = find_time_step(buf.str(), path);
+  const auto t = find_time_step(read_text_file(path), path);
   if (!t)
     throw std::runtime_error(fmt::format(
         "{}: no time step (no line 'fdem: critical time step ... s, time step DT s')", path));
