@@ -10,6 +10,7 @@
 #include <map>
 #include <regex>
 #include <stdexcept>
+#include <vector>
 
 namespace fdem {
 
@@ -105,9 +106,19 @@ std::vector<std::string> reduced_columns() {
 
 void append_reduced_row(std::string& csv, const ReducedStep& r) {
   const Eigen::Matrix2d& s = r.micro.stress;
-  csv += fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}", r.cell.step, r.cell.lx,
-                     r.cell.ly, s(0, 0), s(1, 1), 0.5 * (s(0, 1) + s(1, 0)));
-  for (double v : micromechanics_values(r.micro)) csv += fmt::format(",{:.17g}", v);
+  std::vector<double> values = {r.cell.lx, r.cell.ly, s(0, 0), s(1, 1), 0.5 * (s(0, 1) + s(1, 0))};
+  for (double v : micromechanics_values(r.micro)) values.push_back(v);
+  // Finite inputs can still overflow (values near 1e308 in a dump): an infinite result is
+  // refused like a non-finite input, naming the step and the column (NaN stays: 0/0 of an
+  // empty sample is "undefined", not an overflow).
+  const std::vector<std::string> names = reduced_columns();
+  for (std::size_t k = 0; k < values.size(); ++k)
+    if (std::isinf(values[k]))
+      throw std::runtime_error(fmt::format(
+          "step {}: {} = {} overflows (the dump's values are too large to reduce; a diverged run?)",
+          r.cell.step, k + 1 < names.size() ? names[k + 1] : "value", values[k]));
+  csv += fmt::format("{}", r.cell.step);
+  for (double v : values) csv += fmt::format(",{:.17g}", v);
   csv += '\n';
 }
 

@@ -188,3 +188,31 @@ TEST(ReduceCli, FifoOutputIsRefusedAndNothingIsWritten) {
   struct stat st {};
   EXPECT_TRUE(lstat((d / "red/micro.csv").c_str(), &st) == 0 && S_ISFIFO(st.st_mode));
 }
+
+// Finite values that overflow in the reduction (forces near 1e308) used to give inf in
+// micro.csv with exit 0; refused like a non-finite input, and nothing is written.
+TEST(ReduceCli, OverflowingValuesAreRefusedAndNothingIsWritten) {
+  Dir d("overflow");
+  for (int s : {100, 200}) write_step(d, s);
+  const std::string bad = d / ("dumps/" + contact_dump_name(200));
+  std::string text = slurp(bad);
+  std::size_t at = 0;  // the 7th field (fx) of every contact line gets 1e308
+  std::string out_text;
+  for (std::size_t line = 0; at < text.size(); ++line) {
+    const std::size_t end = text.find('\n', at);
+    std::string row = text.substr(at, end - at);
+    if (line > 1 && !row.empty() && row[0] != '#') {  // after the two header lines
+      std::size_t fx = 0;
+      for (int k = 0; k < 6; ++k) fx = row.find(',', fx) + 1;
+      row.replace(fx, row.find(',', fx) - fx, "1e308");
+    }
+    out_text += row + "\n";
+    at = end + 1;
+  }
+  std::ofstream(bad, std::ios::binary) << out_text;
+  std::string out;
+  EXPECT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 1) << out;
+  EXPECT_NE(out.find("step 200:"), std::string::npos) << out;
+  EXPECT_NE(out.find("overflows"), std::string::npos) << out;
+  EXPECT_TRUE(files_in(d / "red").empty());
+}
