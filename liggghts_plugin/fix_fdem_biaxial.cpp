@@ -141,12 +141,13 @@ void FixFdemBiaxial::setup(int) {
   // Images across a boundary get the box rate (deform_vremap): a sphere outside every
   // body would carry no streaming velocity to match it.
   // After the fix has moved the box, atoms outside bodies are bodies fix multisphere lost
-  // in the previous run (check_bodies_kept says why).
-  if (box_moved_) check_bodies_kept();
-  const bigint loose = atoms_outside_bodies();
-  if (loose > 0)
+  // in the previous run (check_bodies_kept says why); before, they were never in one.
+  if (box_moved_) {
+    check_bodies_kept();
+  } else if (const bigint loose = atoms_outside_bodies(); loose > 0) {
     error->all(FLERR, fmt::format("{}: {} atoms belong to no multisphere body (insert the "
                                   "sample with fdem/insert)", kStyle, loose).c_str());
+  }
 
   // A restarted run continues with the rates the original run was using, so that the
   // result does not depend on where it was interrupted. compute fdem/stress/virial can

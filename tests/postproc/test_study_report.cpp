@@ -129,19 +129,22 @@ TEST(StudyFigures, GnuplotWordListsRejectSpaces) {
 }
 
 #ifdef FDEM_STUDY_REPORT_EXE
+// fdem_study_report on `study` into `docs` (study.md, figures/, study_summary.csv, log.txt).
+int run_report(const fs::path& study, const fs::path& docs) {
+  fs::create_directories(docs);
+  const std::string cmd =
+      fmt::format("'{}' '{}' --markdown '{}' --figures '{}' --summary '{}' > '{}' 2>&1",
+                  FDEM_STUDY_REPORT_EXE, study.string(), (docs / "study.md").string(),
+                  (docs / "figures").string(), (docs / "study_summary.csv").string(),
+                  (docs / "log.txt").string());
+  return std::system(cmd.c_str());
+}
+
 TEST(StudyReportExe, WritesMarkdownSummaryAndFiguresDeterministically) {
   if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
   const fs::path root = fresh_dir("report");
   const fs::path study = write_default_study(root);
-  const auto run = [&](const fs::path& docs) {
-    fs::create_directories(docs);
-    const std::string cmd =
-        fmt::format("'{}' '{}' --markdown '{}' --figures '{}' --summary '{}' > '{}' 2>&1",
-                    FDEM_STUDY_REPORT_EXE, study.string(), (docs / "study.md").string(),
-                    (docs / "figures").string(), (docs / "study_summary.csv").string(),
-                    (docs / "log.txt").string());
-    return std::system(cmd.c_str());
-  };
+  const auto run = [&](const fs::path& docs) { return run_report(study, docs); };
   ASSERT_EQ(run(root / "docs"), 0) << slurp(root / "docs" / "log.txt");
   const std::string md = slurp(root / "docs" / "study.md");
   for (int n = 1; n <= 9; ++n)
@@ -173,13 +176,7 @@ TEST(StudyReportExe, EnsembleReportHasMeansIntervalsTestsAndBandFigures) {
   for (const auto& c : synthetic::ensemble_study(law, 4))
     synthetic::write_case_folder(study.string(), c);
   const fs::path docs = root / "docs";
-  fs::create_directories(docs);
-  const std::string cmd =
-      fmt::format("'{}' '{}' --markdown '{}' --figures '{}' --summary '{}' > '{}' 2>&1",
-                  FDEM_STUDY_REPORT_EXE, study.string(), (docs / "study.md").string(),
-                  (docs / "figures").string(), (docs / "study_summary.csv").string(),
-                  (docs / "log.txt").string());
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(docs / "log.txt");
+  ASSERT_EQ(run_report(study, docs), 0) << slurp(docs / "log.txt");
   const std::string md = slurp(docs / "study.md");
   EXPECT_NE(md.find("Ensemble: seeds 1–4 — 20 finished default-rate cases over 5 D3"),
             std::string::npos) << md;
