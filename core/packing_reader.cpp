@@ -2,19 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cerrno>
-#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <map>
-#include <sstream>
-#include <stdexcept>
-#include <string_view>
-#include <utility>
 
 namespace fdem {
 
@@ -24,91 +15,13 @@ namespace {
   throw PackingError(file, line, what);
 }
 
-std::vector<std::string> split_commas(const std::string& line) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream ss(line);
-  while (std::getline(ss, field, ',')) out.push_back(field);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-std::string trimmed(std::string s) {
-  while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t')) s.pop_back();
-  std::size_t b = 0;
-  while (b < s.size() && (s[b] == ' ' || s[b] == '\t')) ++b;
-  return s.substr(b);
-}
-
-std::string_view trimmed(std::string_view s) {
-  while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  return s;
-}
-
-// Reads a CSV whose header holds at least `columns`; calls row(line, values) with the
-// values of those columns, in the order asked, for every non-empty data line. The file
-// is read whole and split in place (contours.csv of 2500 grains has 320k lines).
-void read_csv_columns(const std::string& path, const std::vector<std::string>& columns,
-                      const std::function<void(int, const std::vector<double>&)>& row) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) fail(path, 0, "cannot open file");
-  std::string text(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())), '\0');
-  in.seekg(0);
-  if (!in.read(text.data(), static_cast<std::streamsize>(text.size()))) fail(path, 0, "cannot read file");
-  std::size_t pos = 0;
-  const auto next_line = [&](std::string_view& line) {
-    if (pos >= text.size()) return false;
-    const std::size_t nl = text.find('\n', pos);
-    const std::size_t e = nl == std::string::npos ? text.size() : nl;
-    line = std::string_view(text).substr(pos, e - pos);
-    pos = nl == std::string::npos ? text.size() : nl + 1;
-    return true;
-  };
-  std::string_view view;
-  if (!next_line(view)) fail(path, 1, "empty file, expected a header line");
-  const std::string header_line(view);
-  const auto header = split_commas(trimmed(header_line));
-  std::vector<std::size_t> index;
-  for (const auto& c : columns) {
-    std::size_t k = 0;
-    while (k < header.size() && trimmed(header[k]) != c) ++k;
-    if (k == header.size()) fail(path, 1, fmt::format("missing column '{}' in header '{}'", c, header_line));
-    index.push_back(k);
-  }
-  std::vector<double> values(columns.size());
-  std::vector<std::string_view> fields;
-  std::string number;
-  int lineno = 1;
-  while (next_line(view)) {
-    ++lineno;
-    const std::string_view line = trimmed(view);
-    if (line.empty()) continue;
-    fields.clear();
-    for (std::size_t b = 0;;) {
-      const std::size_t c = line.find(',', b);
-      fields.push_back(line.substr(b, c == std::string_view::npos ? std::string_view::npos : c - b));
-      if (c == std::string_view::npos) break;
-      b = c + 1;
-    }
-    if (fields.size() != header.size())
-      fail(path, lineno, fmt::format("{} fields, header has {}", fields.size(), header.size()));
-    for (std::size_t j = 0; j < index.size(); ++j) {
-      const std::string_view f = trimmed(fields[index[j]]);
-      double v = 0;
-      const auto [stop, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-      if (f.empty() || ec != std::errc() || stop != f.data() + f.size() || !std::isfinite(v)) {
-        // What from_chars does not take (a leading '+', hex) strtod may: its verdict counts.
-        number.assign(f.data(), f.size());
-        char* end = nullptr;
-        errno = 0;
-        v = std::strtod(number.c_str(), &end);
-        if (number.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-          fail(path, lineno, fmt::format("column '{}': '{}' is not a finite number", columns[j], number));
-      }
-      values[j] = v;
-    }
-    row(lineno, values);
+// The CSV reader's rules (core/csv_table.h), its errors passed on as PackingError.
+void read_columns(const std::string& path, const std::vector<std::string>& columns,
+                  const std::function<void(int, const std::vector<double>&)>& row) {
+  try {
+    for_each_csv_row(path, columns, {}, row);
+  } catch (const CsvError& e) {
+    throw PackingError(e.file, e.line, e.problem);
   }
 }
 
@@ -127,10 +40,6 @@ double positive_number(const nlohmann::json& j, const std::string& key, const st
 }
 
 }  // namespace
-
-PackingError::PackingError(std::string f, int l, std::string what)
-    : std::runtime_error(l > 0 ? fmt::format("{}:{}: {}", f, l, what) : fmt::format("{}: {}", f, what)),
-      file(std::move(f)), line(l), problem(std::move(what)) {}
 
 Packing read_packing(const std::string& dir, const PackingReadOptions& opt) {
   Packing p;
@@ -167,7 +76,7 @@ Packing read_packing(const std::string& dir, const PackingReadOptions& opt) {
   p.grains.resize(n);
   std::vector<int> seen_line(n, 0);
   std::size_t rows = 0;
-  read_csv_columns(
+  read_columns(
       grains_path, {"id", "x", "y", "theta", "r0", "area", "mass", "inertia"},
       [&](int line, const std::vector<double>& v) {
         ++rows;
@@ -186,7 +95,7 @@ Packing read_packing(const std::string& dir, const PackingReadOptions& opt) {
 
   const std::string circles_path = dir + "/circles.csv";
   p.circles.assign(n, {});
-  read_csv_columns(circles_path, {"id", "x", "y", "r"}, [&](int line, const std::vector<double>& v) {
+  read_columns(circles_path, {"id", "x", "y", "r"}, [&](int line, const std::vector<double>& v) {
     const int id = as_id(circles_path, line, v[0], n);
     if (!(v[3] > 0)) fail(circles_path, line, fmt::format("radius r = {} must be > 0", v[3]));
     p.circles[id].push_back({id, v[1], v[2], v[3], line});
@@ -198,7 +107,7 @@ Packing read_packing(const std::string& dir, const PackingReadOptions& opt) {
     const std::string contours_path = dir + "/contours.csv";
     p.contours.assign(n, {});
     p.contour_lines.assign(n, 0);
-    read_csv_columns(contours_path, {"id", "x", "y"}, [&](int line, const std::vector<double>& v) {
+    read_columns(contours_path, {"id", "x", "y"}, [&](int line, const std::vector<double>& v) {
       const int id = as_id(contours_path, line, v[0], n);
       if (p.contours[id].empty()) p.contour_lines[id] = line;
       p.contours[id].emplace_back(v[1], v[2]);

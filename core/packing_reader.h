@@ -15,12 +15,12 @@
 //    circle_in_grain_frame() gives the body-frame position.
 //  - mass and inertia (about z through the centroid) are those of the true contour
 //    prism of the packing's thickness and density, not of the circles.
+#include "core/csv_table.h"
 #include "core/polygon.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -54,13 +54,11 @@ struct Packing {
   nlohmann::json meta;            // packing.json as read (seed, spectrum, ODEC, version...)
 };
 
-// What read_packing throws: a std::runtime_error whose what() is "file:line: problem"
-// (or "file: problem" when line is 0), with the parts kept for callers that list them.
-struct PackingError : std::runtime_error {
-  PackingError(std::string file, int line, std::string problem);
-  std::string file;
-  int line = 0;
-  std::string problem;
+// What read_packing throws: what() is "file:line: problem" (or "file: problem" when line
+// is 0), with the parts kept for callers that list them; the CSV reader's errors are
+// passed on as one.
+struct PackingError : CsvError {
+  using CsvError::CsvError;
 };
 
 struct PackingReadOptions {

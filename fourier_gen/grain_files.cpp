@@ -6,14 +6,15 @@
 
 #include <fmt/format.h>
 
+#include "core/csv_table.h"
 #include "fourier_gen/csv_io.h"
 #include "fourier_gen/limits.h"
 
 namespace fdem {
 
 Polygon read_contour_csv(const std::string& path) {
-  const CsvTable t = read_csv(path, {"x", "y"});
-  const std::size_t ix = t.column("x", path), iy = t.column("y", path);
+  const CsvTable t = read_csv_table(path, {}, {"x", "y"});
+  const std::size_t ix = t.column("x"), iy = t.column("y");
   Polygon p;
   double extent = 0.0;
   for (std::size_t k = 0; k < t.rows.size(); ++k) {
@@ -56,8 +57,8 @@ void write_contour_csv(const std::string& path, const Polygon& contour) {
 }
 
 std::vector<Circle> read_circles_csv(const std::string& path) {
-  const CsvTable t = read_csv(path, {"x", "y", "r"});
-  const std::size_t ix = t.column("x", path), iy = t.column("y", path), ir = t.column("r", path);
+  const CsvTable t = read_csv_table(path, {}, {"x", "y", "r"});
+  const std::size_t ix = t.column("x"), iy = t.column("y"), ir = t.column("r");
   std::vector<Circle> cs;
   for (std::size_t k = 0; k < t.rows.size(); ++k) {
     const auto& r = t.rows[k];

@@ -1,7 +1,7 @@
 #include "postproc/study/case_csv.h"
 
 #include "core/atomic_file.h"
-#include "postproc/study/csv_columns.h"
+#include "core/csv_table.h"
 
 #include <fmt/format.h>
 
@@ -51,10 +51,10 @@ CsvRows read_csv_rows(const std::string& path) {
   std::vector<std::string> names;
   std::size_t step_col = 0;
   for (CsvLineCursor c(text); c.next();) {
-    const std::string& line = c.line;
+    const std::string_view line = c.line;
     const int line_no = c.line_no;
     const bool complete = c.complete;
-    if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
+    if (line.find_first_not_of(" \t") == std::string_view::npos || line[0] == '#') continue;
     const auto fields = split_csv_fields(line);
     if (names.empty()) {
       names = fields;
@@ -63,7 +63,7 @@ CsvRows read_csv_rows(const std::string& path) {
         throw std::runtime_error(
             fmt::format("{}:{}: no column 'step' in the header '{}'", path, line_no, line));
       step_col = static_cast<std::size_t>(it - names.begin());
-      t.header = line;
+      t.header = std::string(line);
       t.header_line = line_no;
       continue;
     }
@@ -75,7 +75,7 @@ CsvRows read_csv_rows(const std::string& path) {
     } else {
       for (std::size_t j = 0; j < fields.size() && error.empty(); ++j) {
         double v = 0;
-        if (!parse_csv_number(fields[j], v))
+        if (!parse_csv_number(fields[j], v, true))
           error = fmt::format("{}:{}: column '{}': '{}' is not a number", path, line_no,
                               names[j], fields[j]);
         else if (j == step_col)
@@ -88,7 +88,7 @@ CsvRows read_csv_rows(const std::string& path) {
       if (!complete) break;  // the run was stopped while writing this line
       throw std::runtime_error(error);
     }
-    t.rows.push_back({line, step, line_no});
+    t.rows.push_back({std::string(line), step, line_no});
   }
   if (names.empty()) throw std::runtime_error(fmt::format("{}: no header line", path));
   return t;

@@ -1,7 +1,7 @@
 #include "postproc/study/case_record.h"
-#include "postproc/study/csv_columns.h"
 
 #include "core/atomic_file.h"
+#include "core/csv_table.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -1,5 +1,6 @@
 #include "postproc/study/solver_log.h"
-#include "postproc/study/csv_columns.h"
+
+#include "core/csv_table.h"
 
 #include <fmt/format.h>
 

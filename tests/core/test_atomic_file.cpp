@@ -4,6 +4,9 @@
 // in its own temporary folder (never on the machine's /dev).
 #include "core/atomic_file.h"
 
+#include "error_of.h"
+#include "temp_dir.h"
+
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -16,35 +19,17 @@
 #include <sstream>
 
 using namespace fdem;
+using fdem::test::error_of;
+using Dir = fdem::test::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Dir {
-  fs::path path;
-  explicit Dir(const std::string& tag) {
-    path = fs::temp_directory_path() / ("fdem_atomic_" + tag + "_" + std::to_string(getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Dir() { fs::remove_all(path); }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
 
 std::string slurp(const std::string& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 bool is_fifo(const std::string& p) {

@@ -3,7 +3,7 @@
 #include "core/fourier_spectrum.h"
 #include "fourier_gen/packing.h"
 
-#include <unistd.h>
+#include "../core/temp_dir.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -22,19 +22,6 @@ inline PackParams small_pack(int n, double d3, std::uint64_t seed) {
   p.seed = seed;
   return p;
 }
-
-// A unique empty folder under the system temp dir, removed when the object dies.
-struct TempDir {
-  std::filesystem::path path;
-  explicit TempDir(const std::string& tag) {
-    path = std::filesystem::temp_directory_path() /
-           ("fdem_" + tag + "_" + std::to_string(getpid()) + "_" + std::to_string(std::rand()));
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
 
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -1,6 +1,7 @@
 // fourier_gen check: exact overlap detection (images included), the packing reader's
 // validation, and the CLI catching an overlap injected on purpose.
 #include "core/packing_reader.h"
+#include "core/csv_table.h"
 #include "fourier_gen/csv_io.h"
 #include "core/overlap_check.h"
 #include "packing_fixture.h"
@@ -158,7 +159,7 @@ TEST(CheckCli, PassesAGeneratedPackingAndFindsAnInjectedOverlap) {
   const PackingGrain &g0 = p.grains[0], &g1 = p.grains[1];
   const Vec2 target = Vec2(g0.x, g0.y) + Vec2(0.3 * g0.r0, 0);
   const Vec2 shift = target - Vec2(g1.x, g1.y);
-  CsvTable grains = read_csv(tmp / "p/grains.csv"), contours = read_csv(tmp / "p/contours.csv");
+  CsvTable grains = read_csv_table(tmp / "p/grains.csv"), contours = read_csv_table(tmp / "p/contours.csv");
   for (auto& row : grains.rows)
     if (row[0] == 1) {
       row[1] = std::fmod(target.x() + p.Lx, p.Lx);

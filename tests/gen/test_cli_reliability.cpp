@@ -19,6 +19,7 @@
 #include <vtkPNGWriter.h>
 
 #include "core/fourier_contour.h"
+#include "core/csv_table.h"
 #include "fourier_gen/csv_io.h"
 #include "fourier_gen/grain_files.h"
 #include "fourier_gen/odec.h"
@@ -122,7 +123,7 @@ TEST(CliCluster, ClosedContourIsReadAsTheOpenOne) {
   ASSERT_EQ(run("cluster --in " + (t / "closed.csv") + " --out " + (t / "c_closed.csv") + " --report " +
                     (t / "r.csv"), out, t), 0) << out;
   EXPECT_EQ(slurp(t / "c_closed.csv"), slurp(t / "c_open.csv"));
-  const CsvTable r = read_csv(t / "r.csv", {"outside_area", "max_protrusion_r0"});
+  const CsvTable r = read_csv_table(t / "r.csv", {}, {"outside_area", "max_protrusion_r0"});
   EXPECT_EQ(r.rows[0][r.column("outside_area")], 0.0);
   EXPECT_EQ(read_contour_csv(t / "closed.csv").size(), 128u);
   // The same file with CRLF line ends (a spreadsheet's export).
@@ -198,7 +199,7 @@ TEST(CliAnalyze, TruncatedOrCorruptImagesAreRefusedQuickly) {
   // A PNG cut short inside its image data, and one whose data is not zlib (correct CRCs).
   write_file(t / "good.pgm", good);
   ASSERT_EQ(run("analyze --image " + (t / "good.pgm") + " --grains " + (t / "each.csv"), out, t), 0) << out;
-  EXPECT_EQ(read_csv(t / "each.csv").rows.size(), 1u);
+  EXPECT_EQ(read_csv_table(t / "each.csv").rows.size(), 1u);
   auto chunk = [](const std::string& type, const std::string& data) {
     auto be = [](std::uint32_t v) {
       return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
@@ -238,7 +239,7 @@ TEST(CliAnalyze, PgmHeaderIsReadAsVtkReadsIt) {
   // CR LF line ends are read; one pixel short of what VTK reads after "255\r\n" is refused.
   write_file(t / "crlf.pgm", "P5\r\n# CR LF line ends\r\n120 120\r\n255\r\n" + pixels);
   EXPECT_EQ(run("analyze --image " + (t / "crlf.pgm") + " --grains " + (t / "each.csv"), out, t), 0) << out;
-  EXPECT_EQ(read_csv(t / "each.csv").rows.size(), 1u);
+  EXPECT_EQ(read_csv_table(t / "each.csv").rows.size(), 1u);
   write_file(t / "short.pgm", "P5\r\n120 120\r\n255\r\n" + pixels.substr(1));
   EXPECT_EQ(run("analyze --image " + (t / "short.pgm") + " --out " + (t / "m.csv"), out, t), 1) << out;
   EXPECT_NE(out.find("truncated: 120 x 120 pixels need 14400 bytes of data, the file has 14399"), std::string::npos) << out;
@@ -262,7 +263,7 @@ TEST(CliAnalyze, PngIsDecodedAsVtkDecodesIt) {
   w->SetInputData(img);
   w->Write();
   ASSERT_EQ(run("analyze --image " + (t / "disc.png") + " --grains " + (t / "each.csv"), out, t), 0) << out;
-  EXPECT_EQ(read_csv(t / "each.csv").rows.size(), 1u);
+  EXPECT_EQ(read_csv_table(t / "each.csv").rows.size(), 1u);
   // The same file with its IHDR chunk (bytes 8..32, CRC included) copied before IEND.
   const std::string png = slurp(t / "disc.png");
   ASSERT_EQ(png.compare(png.size() - 12, 12, std::string("\0\0\0\0IEND\xae\x42\x60\x82", 12)), 0);
@@ -293,7 +294,7 @@ TEST(CliMessages, NonPhysicalAndUnknownInputIsNamed) {
   EXPECT_NE(out.find("shape, analyze, cluster, figure, pack, check"), std::string::npos) << out;
 
   ASSERT_EQ(run("shape --d3 0.12 --seed 3 --out " + (t / "g.csv"), out, t), 0) << out;
-  const CsvTable g = read_csv(t / "g.csv");
+  const CsvTable g = read_csv_table(t / "g.csv");
   std::vector<std::vector<double>> huge = g.rows;
   for (auto& row : huge)
     for (double& v : row) v *= 1e200;

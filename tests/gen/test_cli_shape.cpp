@@ -14,7 +14,7 @@
 #include "core/fourier_analysis.h"
 #include "core/fourier_contour.h"
 #include "core/grain_template_library.h"
-#include "fourier_gen/csv_io.h"
+#include "core/csv_table.h"
 #include "fourier_gen/grain_files.h"
 #include "packing_fixture.h"
 
@@ -122,7 +122,7 @@ TEST(CliAnalyze, ContourAndImage) {
   std::string out;
   ASSERT_EQ(run("shape --d3 0.12 --seed 3 --out " + (t / "g.csv"), out, t), 0) << out;
   ASSERT_EQ(run("analyze --in " + (t / "g.csv") + " --out " + (t / "s.csv") + " --spectrum-out " + (t / "s.txt"), out, t), 0) << out;
-  const CsvTable s = read_csv(t / "s.csv", {"n", "D", "phase"});
+  const CsvTable s = read_csv_table(t / "s.csv", {}, {"n", "D", "phase"});
   EXPECT_NEAR(s.rows[3][1], 0.12, 0.01);
   // The spectrum file feeds back into shape.
   EXPECT_EQ(run("shape --spectrum " + (t / "s.txt") + " --out " + (t / "g2.csv"), out, t), 0) << out;
@@ -155,9 +155,9 @@ TEST(CliAnalyze, ContourAndImage) {
   w->SetInputData(img);
   w->Write();
   ASSERT_EQ(run("analyze --image " + (t / "grains.png") + " --out " + (t / "m.csv") + " --grains " + (t / "each.csv"), out, t), 0) << out;
-  const CsvTable each = read_csv(t / "each.csv", {"grain", "r0", "D3"});
+  const CsvTable each = read_csv_table(t / "each.csv", {}, {"grain", "r0", "D3"});
   ASSERT_EQ(each.rows.size(), 3u) << "the fourth grain touches the border and must be skipped";
-  const CsvTable m = read_csv(t / "m.csv", {"n", "mean", "std"});
+  const CsvTable m = read_csv_table(t / "m.csv", {}, {"n", "mean", "std"});
   // Pixel outlines of a 45 px grain: D3 within 0.01 of the truth; 3 grains share D3.
   EXPECT_NEAR(m.rows[3][1], 0.12, 0.01);
   EXPECT_LT(m.rows[3][2], 0.01);

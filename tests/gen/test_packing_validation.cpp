@@ -2,6 +2,7 @@
 // check` and fdem/insert: a folder written by `fourier_gen pack` passes; each kind of
 // inconsistency injected into a copy of it is named with file:line and the value.
 #include "core/packing_validation.h"
+#include "core/csv_table.h"
 #include "fourier_gen/csv_io.h"
 #include "packing_fixture.h"
 
@@ -56,7 +57,7 @@ bool has_problem(const PackingCheck& c, const std::vector<std::string>& fragment
 
 // Edits one row (by grain id in column 0) of a CSV of the folder; returns its line.
 int edit_row(const std::string& path, int id, const std::function<void(std::vector<double>&)>& f) {
-  CsvTable t = read_csv(path);
+  CsvTable t = read_csv_table(path);
   int line = 0;
   for (std::size_t k = 0; k < t.rows.size(); ++k)
     if (t.rows[k][0] == id) {
@@ -228,7 +229,7 @@ TEST(PackingValidation, OverlappingGrainsAndUnusableContours) {
   const Packing p = read_packing(d);
   const Vec2 shift = Vec2(p.grains[0].x, p.grains[0].y) + Vec2(0.3 * p.grains[0].r0, 0) -
                      Vec2(p.grains[1].x, p.grains[1].y);
-  CsvTable contours = read_csv(d + "/contours.csv");
+  CsvTable contours = read_csv_table(d + "/contours.csv");
   for (auto& row : contours.rows)
     if (row[0] == 1) {
       row[1] += shift.x();
@@ -241,7 +242,7 @@ TEST(PackingValidation, OverlappingGrainsAndUnusableContours) {
   EXPECT_TRUE(has_problem(c, {d + "/contours.csv:" + std::to_string(p.contour_lines[0]) + ": grains 0 and 1 overlap"}))
       << all_messages(c);
   // A self-crossing contour: named, and the overlap test is not run on it.
-  CsvTable t = read_csv(d + "/contours.csv");
+  CsvTable t = read_csv_table(d + "/contours.csv");
   std::swap(t.rows[10][1], t.rows[70][1]);
   std::swap(t.rows[10][2], t.rows[70][2]);
   write_csv(d + "/contours.csv", t.header, t.rows);
@@ -255,7 +256,7 @@ TEST(PackingValidation, OverlappingGrainsAndUnusableContours) {
 TEST(PackingValidation, ReaderErrorsBecomeOneProblemWithFileAndLine) {
   TempDir tmp("val_reader");
   const std::string d = copy_of_generated(tmp);
-  CsvTable t = read_csv(d + "/circles.csv");
+  CsvTable t = read_csv_table(d + "/circles.csv");
   t.rows[4][0] = 600;
   write_csv(d + "/circles.csv", t.header, t.rows);
   const PackingCheck c = check_packing(d);

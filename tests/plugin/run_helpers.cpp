@@ -44,28 +44,10 @@ void write_file(const std::string& path, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 
-int Csv::column(const std::string& name) const {
-  for (std::size_t k = 0; k < names.size(); ++k)
-    if (names[k] == name) return static_cast<int>(k);
-  throw std::runtime_error("CSV has no column " + name);
-}
-
-Csv read_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  Csv csv;
-  std::string line, cell;
-  std::getline(in, line);
-  std::stringstream header(line);
-  while (std::getline(header, cell, ',')) csv.names.push_back(cell);
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::vector<double> row;
-    while (std::getline(ss, cell, ',')) row.push_back(cell.empty() ? 0.0 : std::stod(cell));
-    csv.rows.push_back(row);
-  }
-  return csv;
+fdem::CsvTable read_output_csv(const std::string& path) {
+  fdem::CsvReadOptions opt;
+  opt.allow_non_finite = true;
+  return fdem::read_csv_table(path, opt);
 }
 
 std::vector<DumpSnapshot> read_dump(const std::string& path) {

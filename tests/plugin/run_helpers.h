@@ -1,6 +1,8 @@
 #pragma once
 // Helpers of the plugin integration tests: run liggghts_fdem (optionally under mpirun)
 // on a script, read the CSV files and LAMMPS dumps it writes.
+#include "core/csv_table.h"
+
 #include <map>
 #include <string>
 #include <utility>
@@ -24,14 +26,9 @@ RunResult run_driver(const std::string& script, const std::vector<std::pair<std:
 // Writes `text` to `path` (a small test script).
 void write_file(const std::string& path, const std::string& text);
 
-// A CSV file with a header: columns by name.
-struct Csv {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-  int column(const std::string& name) const;  // throws if absent
-  double at(std::size_t row, const std::string& name) const { return rows[row][column(name)]; }
-};
-Csv read_csv(const std::string& path);
+// A CSV file the run writes (fix fdem/csv): core/csv_table.h, where a quantity that is
+// undefined at a step is NaN.
+fdem::CsvTable read_output_csv(const std::string& path);
 
 // One snapshot of a LAMMPS text dump (dump custom / dump local): box and rows.
 struct DumpSnapshot {

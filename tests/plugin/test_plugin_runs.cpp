@@ -25,8 +25,8 @@
 
 namespace {
 
-using fdem::test::Csv;
-using fdem::test::read_csv;
+using fdem::CsvTable;
+using fdem::test::read_output_csv;
 using fdem::test::run_driver;
 using fdem::test::work_dir;
 
@@ -84,12 +84,12 @@ constexpr double kCsvRounding = 5e-10;
 // docs/compute_fdem_micro.md), the strain control of fix fdem/biaxial, and the ranges of
 // the micromechanics. `dt` is the run's time step, `n_grains` the bodies of the packing.
 // sigma_xx, held by the servo, is checked by the caller.
-void expect_physical_shear_columns(const Csv& s, double dt, int n_grains) {
+void expect_physical_shear_columns(const CsvTable& s, double dt, int n_grains) {
   const double rate = std::stod(kStrainRate);
   const std::size_t n = s.rows.size();
   for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t j = 0; j < s.names.size(); ++j)
-      EXPECT_TRUE(std::isfinite(s.rows[k][j])) << s.names[j] << " in row " << k;
+    for (std::size_t j = 0; j < s.header.size(); ++j)
+      EXPECT_TRUE(std::isfinite(s.rows[k][j])) << s.header[j] << " in row " << k;
 
   // The first row is the start of shear (consolidation ends on a multiple of the output
   // interval): no strain and no rotation yet.
@@ -180,7 +180,7 @@ TEST(PluginMain, ConsolidateAndShear) {
   expect_ok(r);
 
   // Consolidation: 1 MPa ± 0.5 % on both axes, small unbalanced force, both reported.
-  const Csv c = read_csv(main_dir() + "/consolidation.csv");
+  const CsvTable c = read_output_csv(main_dir() + "/consolidation.csv");
   ASSERT_GT(c.rows.size(), 2u);
   const std::size_t last = c.rows.size() - 1;
   EXPECT_NEAR(c.at(last, "sxx"), kPressure, 0.005 * kPressure);
@@ -191,9 +191,9 @@ TEST(PluginMain, ConsolidateAndShear) {
   EXPECT_NE(r.output.find("fdem: consolidated"), std::string::npos);
 
   // Shear: sigma_xx held within 1 % of 1 MPa, axial strain reached, strength builds up.
-  const Csv s = read_csv(main_dir() + "/shear.csv");
+  const CsvTable s = read_output_csv(main_dir() + "/shear.csv");
   ASSERT_GT(s.rows.size(), 5u);
-  ASSERT_EQ(s.names, kShearColumns);
+  ASSERT_EQ(s.header, kShearColumns);
   for (const auto& row : s.rows) ASSERT_EQ(row.size(), kShearColumns.size());
   const std::string dt = main_dt();
   ASSERT_FALSE(dt.empty()) << "no time step in " << main_dir() << "/log";
@@ -227,7 +227,7 @@ TEST(PluginShear, FrictionlessShearIsMuchWeaker) {
   const std::string out = work_dir("mu0");
   const auto r = resume(main_dir() + "/consolidated.restart", out, 2, {{"mu_shear", "0"}});
   expect_ok(r);
-  const Csv s0 = read_csv(out + "/shear.csv"), s5 = read_csv(main_dir() + "/shear.csv");
+  const CsvTable s0 = read_output_csv(out + "/shear.csv"), s5 = read_output_csv(main_dir() + "/shear.csv");
   const double qp0 = s0.rows.back()[s0.column("q_over_p")];
   const double qp5 = s5.rows.back()[s5.column("q_over_p")];
   std::printf("q/p at the end: mu = 0: %.4g, mu = 0.5: %.4g\n", qp0, qp5);
@@ -240,7 +240,7 @@ TEST(PluginShear, SameCurveOnOneAndTwoRanks) {
   const std::string out = work_dir("np1");
   const auto r = resume(main_dir() + "/consolidated.restart", out, 1);
   expect_ok(r);
-  const Csv a = read_csv(out + "/shear.csv"), b = read_csv(main_dir() + "/shear.csv");
+  const CsvTable a = read_output_csv(out + "/shear.csv"), b = read_output_csv(main_dir() + "/shear.csv");
   ASSERT_EQ(a.rows.size(), b.rows.size());
   double dqp = 0.0, dsyy = 0.0;
   for (std::size_t k = 0; k < a.rows.size(); ++k) {
@@ -256,7 +256,7 @@ TEST(PluginShear, SameCurveOnOneAndTwoRanks) {
 
 // Resuming the shear from its restart file in the middle continues the same curve.
 TEST(PluginRestart, ResumedShearContinuesTheCurve) {
-  const Csv full = read_csv(main_dir() + "/shear.csv");
+  const CsvTable full = read_output_csv(main_dir() + "/shear.csv");
   const long first = static_cast<long>(full.at(0, "step"));
   long restart_step = -1;
   for (std::size_t k = 0; k < full.rows.size(); ++k) {
@@ -272,7 +272,7 @@ TEST(PluginRestart, ResumedShearContinuesTheCurve) {
   const auto r = resume(main_dir() + "/shear." + std::to_string(restart_step) + ".restart",
                         out, 2);
   expect_ok(r);
-  const Csv part = read_csv(out + "/shear.csv");
+  const CsvTable part = read_output_csv(out + "/shear.csv");
   ASSERT_GT(part.rows.size(), 2u);
   std::map<long, std::size_t> row_of_step;
   for (std::size_t k = 0; k < full.rows.size(); ++k)
@@ -333,7 +333,7 @@ run 300
   expect_ok(r);
   const auto contacts = fdem::test::read_dump(out + "/contacts.dump");
   const auto atoms = fdem::test::read_dump(out + "/atoms.dump");
-  const Csv csv = read_csv(out + "/stress.csv");
+  const CsvTable csv = read_output_csv(out + "/stress.csv");
   ASSERT_EQ(contacts.size(), atoms.size());
   int compared = 0;
   for (std::size_t s = 0; s < contacts.size(); ++s) {

@@ -3,6 +3,8 @@
 // LIGGGHTS runs of a few seconds each: labelled "long".
 #include "test_packing.h"
 
+#include "core/csv_table.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,23 +21,15 @@ namespace {
 
 using Table = std::map<long long, std::map<std::string, double>>;  // step → column → value
 
-Table read_csv(const fs::path& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << "cannot open " << path;
-  std::string line;
-  if (!std::getline(in, line)) return {};
-  std::vector<std::string> names;
-  std::stringstream hs(line);
-  for (std::string f; std::getline(hs, f, ',');) names.push_back(f);
+// A CSV the run or fdem_reduce writes, by its column "step".
+Table rows_by_step(const fs::path& path) {
+  fdem::CsvReadOptions opt;
+  opt.allow_non_finite = true;  // a quantity may be undefined at a step
+  const fdem::CsvTable t = fdem::read_csv_table(path.string(), opt);
+  const std::size_t step = t.column("step");
   Table table;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::map<std::string, double> row;
-    std::size_t k = 0;
-    for (std::string f; std::getline(ls, f, ',') && k < names.size(); ++k)
-      row[names[k]] = std::stod(f);
-    table[static_cast<long long>(row.at("step"))] = row;
-  }
+  for (const auto& row : t.rows)
+    for (std::size_t k = 0; k < row.size(); ++k) table[static_cast<long long>(row[step])][t.header[k]] = row[k];
   return table;
 }
 
@@ -82,8 +75,8 @@ const std::vector<std::string> kMicroColumns = {
 void expect_in_run_equals_offline(const fs::path& dir) {
   run("'" + std::string(FDEM_REDUCE) + "' '" + (dir / "out/dumps").string() + "' -o '" +
       (dir / "reduced").string() + "' > '" + (dir / "reduce.log").string() + "' 2>&1");
-  const Table in_run = read_csv(dir / "out/shear.csv");
-  const Table offline = read_csv(dir / "reduced/micro.csv");
+  const Table in_run = rows_by_step(dir / "out/shear.csv");
+  const Table offline = rows_by_step(dir / "reduced/micro.csv");
   std::size_t compared = 0;
   for (const auto& [step, row] : in_run) {
     const auto off = offline.find(step);
@@ -126,7 +119,7 @@ TEST(InRunEqualsOffline, SameStateGivesSameContactNetworkOnOneAndTwoRanks) {
         scripts + "' -var resume out/consolidated.restart -var out same" + std::to_string(np) +
         " > same" + std::to_string(np) + ".log 2>&1 && '" + FDEM_REDUCE + "' same" +
         std::to_string(np) + " -o red" + std::to_string(np) + " > /dev/null");
-  const Table one = read_csv(base / "red1/micro.csv"), two = read_csv(base / "red2/micro.csv");
+  const Table one = rows_by_step(base / "red1/micro.csv"), two = rows_by_step(base / "red2/micro.csv");
   ASSERT_EQ(one.size(), 1u);
   ASSERT_EQ(two.size(), 1u);
   const auto& a = one.begin()->second;

@@ -8,6 +8,8 @@
 #include "postproc/study/solver_log.h"
 #include "postproc/study/study_case.h"
 
+#include "error_of.h"
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -22,6 +24,7 @@
 
 namespace fs = std::filesystem;
 using namespace fdem::study;
+using fdem::test::error_of;
 
 namespace {
 
@@ -55,16 +58,6 @@ std::string slurp(const fs::path& p) {
 void put(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << text;
-}
-
-// The message of the std::runtime_error `f` throws ("" if it throws none).
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // Shear rows "step,eps_a,q" for steps first, first + 10, ... last, q tagged by `tag`.

@@ -1,5 +1,6 @@
 // Reading a study folder and the fdem_study_report executable end to end, on a
 // synthetic study written into a temporary folder.
+#include "core/csv_table.h"
 #include "postproc/study/csv_columns.h"
 #include "postproc/study/gnuplot_figures.h"
 #include "postproc/study/machine_info.h"
@@ -10,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -100,14 +102,14 @@ TEST(StudyFolder, MalformedCaseJsonNamesTheFile) {
 
 TEST(StudySummary, OneRowPerCaseWithEveryMetric) {
   const auto csv = summary_csv(synthetic::default_study(synthetic::Law{}));
-  std::istringstream in(csv);
-  std::string header, line;
-  std::getline(in, header);
+  fdem::CsvLineCursor lines(csv);
+  ASSERT_TRUE(lines.next());
+  const auto header = fdem::split_csv_fields(lines.line);
   int rows = 0;
-  while (std::getline(in, line)) ++rows;
+  while (lines.next()) ++rows;
   EXPECT_EQ(rows, 7);
   for (const auto& m : metric_columns())
-    EXPECT_NE(header.find(m.name), std::string::npos) << m.name;
+    EXPECT_NE(std::find(header.begin(), header.end(), m.name), header.end()) << m.name;
 }
 
 TEST(StudyMachine, CpuinfoIsSummarised) {
@@ -202,15 +204,15 @@ TEST(StudyReportExe, EnsembleReportHasMeansIntervalsTestsAndBandFigures) {
   EXPECT_TRUE(mean.has("q_over_p_se"));
   EXPECT_EQ(mean.col("n").front(), 4);
   // Summary: the old columns first, then the group statistics.
-  std::istringstream in(slurp(docs / "study_summary.csv"));
-  std::string header, row;
-  std::getline(in, header);
-  std::getline(in, row);
+  const fdem::CsvTextTable summary = fdem::read_csv_text((docs / "study_summary.csv").string());
+  const std::string header = fmt::format("{}", fmt::join(summary.header, ","));
   EXPECT_EQ(header.rfind("name,role,d3,seed,n_grains,strain_rate,eps_a_reached,peak_qp,", 0), 0u);
   EXPECT_NE(header.find(",steps_shear,group,group_n,peak_qp_group_mean,peak_qp_group_sd,"
                         "peak_qp_group_ci95,"),
             std::string::npos) << header;
-  EXPECT_NE(row.find(",d3_0.00,4,"), std::string::npos) << row;
+  ASSERT_FALSE(summary.rows.empty());
+  EXPECT_EQ(summary.rows[0][summary.column("group")], "d3_0.00");
+  EXPECT_EQ(summary.rows[0][summary.column("group_n")], "4");
   fs::remove_all(root);
 }
 
