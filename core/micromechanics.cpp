@@ -26,6 +26,7 @@ Micromechanics compute_micromechanics(const ContactList& contacts,
   m.sff_q_over_p =
       0.5 * (m.fabric.magnitude + m.forces.normal.magnitude + m.forces.tangential.magnitude);
   m.blocking = blocking_moment(contacts, index);
+  m.bond_order = hexatic_bond_order(contacts);
   m.rotation_mobility = rotation_mobility(m.body_rotation);
   return m;
 }
@@ -37,7 +38,7 @@ const std::vector<std::string>& micromechanics_columns() {
       "sff_q_over_p", "m_b",          "rotation_mobility",
       "mechanical_coordination",      "n_rattlers", "multi_contact_pair_fraction",
       "f0",           "m_b_bounded",  "p_lw",       "q_lw",
-      "q_over_p_lw"};
+      "q_over_p_lw",  "psi6_local",   "psi6_global"};
   return columns;
 }
 
@@ -60,7 +61,9 @@ std::vector<double> micromechanics_values(const Micromechanics& m) {
           m.blocking.m_b_bounded,
           m.invariants.p,
           m.invariants.q,
-          m.q_over_p};
+          m.q_over_p,
+          m.bond_order.local,
+          m.bond_order.global};
 }
 
 }  // namespace fdem

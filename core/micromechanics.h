@@ -3,6 +3,7 @@
 // data. The plugin's compute fdem/micro and the offline reducer fdem_reduce both call
 // compute_micromechanics(), so "in-run equals offline" tests only their glue.
 #include "core/blocking_moment.h"
+#include "core/bond_order.h"
 #include "core/contact.h"
 #include "core/contact_statistics.h"
 #include "core/fabric.h"
@@ -28,6 +29,7 @@ struct Micromechanics {
   double q_over_p = 0.0;      // measured, 0 when p = 0
   double sff_q_over_p = 0.0;  // ½(a_c + a_n + a_t)
   BlockingMoment blocking;
+  BondOrder bond_order;
   double rotation_mobility = 0.0;
   std::vector<std::int64_t> body_ids;  // ascending; the slot order of the per-body vectors
   std::vector<double> body_rotation;

@@ -71,7 +71,7 @@ const std::vector<std::string> kShearColumns = {
     "step", "time", "eps_a", "eps_v", "sxx", "syy", "sxy", "p", "q", "q_over_p", "inertial_number",
     "n_contacts", "unbalanced_ratio", "coordination", "a_c", "theta_c", "a_n", "theta_n", "a_t", "theta_t",
     "sff_q_over_p", "m_b", "rotation_mobility", "mechanical_coordination", "n_rattlers",
-    "multi_contact_pair_fraction", "f0", "m_b_bounded"};
+    "multi_contact_pair_fraction", "f0", "m_b_bounded", "psi6_local", "psi6_global"};
 
 // fix fdem/csv writes 10 significant digits ({:.10g}): each value read back carries a
 // relative rounding error of at most 5e-10, so an identity between k columns holds to
@@ -169,6 +169,11 @@ void expect_physical_shear_columns(const CsvTable& s, double dt, int n_grains) {
     EXPECT_LE(v("m_b_bounded"), 1.0) << row;
     EXPECT_LE(v("m_b_bounded"), v("m_b") * (1 + 2 * kCsvRounding)) << row;
     EXPECT_GE(v("rotation_mobility"), 0.0) << row;
+    // Bond order: a packing of irregular grains is no crystal (docs/method.md, section 15).
+    EXPECT_GT(v("psi6_local"), 0.0) << row;
+    EXPECT_LT(v("psi6_local"), 0.9) << row;
+    EXPECT_GE(v("psi6_global"), 0.0) << row;
+    EXPECT_LE(v("psi6_global"), 1.0) << row;
   }
 }
 
