@@ -44,7 +44,7 @@ fi
 GEN=$BUILD/fourier_gen/fourier_gen
 SOLVER=$BUILD/liggghts_plugin/liggghts_fdem
 METRICS=$BUILD/postproc/fdem_metrics
-for exe in "$GEN" "$SOLVER" "$METRICS"; do
+for exe in "$GEN" "$SOLVER" "$METRICS" "$BUILD/postproc/sweep/fdem_sweep"; do
   [[ -x $exe ]] || { echo "speed_accuracy.sh: $exe not found (build first)" >&2; exit 1; }
 done
 mkdir -p "$OUT" "$CSV_DIR"
@@ -66,6 +66,7 @@ values_of() {
     *) echo "speed_accuracy.sh: unknown knob '$1'" >&2; return 1 ;;
   esac
 }
+default_of() { local v; read -r v _ <<< "$(values_of "$1")"; echo "$v"; }
 reference_of() {
   case $1 in
     circles) echo 0.005 ;; dt_safety) echo 0.05 ;; rate) echo 3e-5 ;; n_grains) echo 8000 ;;
@@ -79,7 +80,11 @@ run_case() {
   local knob=$1 value=$2 d3=$3 seed=$4
   local n=$N d_min=0.015 vars=(-var strain_rate "$(rate_of_inertial 6.7e-4)")
   case $knob in
-    circles) d_min=$value ;;
+    # More circles per grain make the sample stiffer faster than they shorten the time
+    # step, and the shear servo's loop gain grows with both: at d_min 0.005 the default
+    # gain 240 oscillates (docs/speed_accuracy/circles_servo240.csv). The servo_gain sweep
+    # found the results unchanged from 60 to 960, so this knob runs every value at 120.
+    circles) d_min=$value; vars+=(-var servo_gain_shear 120) ;;
     dt_safety) vars+=(-var dt_safety "$value") ;;
     # The rate knob charts what the results lose up to I = 1e-2, so its runs are not
     # stopped by the quasi-static guard (fix fdem/quasistatic, default limit 1e-2).
@@ -126,28 +131,27 @@ run_case() {
       "") status="killed or timed out" ;;
       *) status="error: $(echo "${err#ERROR: }" | tr -d ',' | cut -c1-80)" ;;
     esac
-  elif [[ $status == ok ]] && awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "sxx") c = i; next }
-                { n++; if ($c > 1.05e6 || $c < 0.95e6) out++ } END { exit !(n > 0 && out > 0.05 * n) }' \
-                "$dir/run/shear.csv"; then
+  fi
+  local wall steps metrics
+  # The results by name (fdem_metrics), and how often sigma_xx left 1 MPa +- 5 %.
+  if [[ -f $dir/run/shear.csv ]] && metrics=$("$METRICS" --residual-fraction 0.5 --no-header \
+      --columns peak_qp,post_peak_qp,max_contraction,final_eps_v,mb_plateau,peak_ac,lateral_off_target \
+      "$dir/run/shear.csv" 2>/dev/null); then
+    local off=${metrics##*,}
+    metrics=${metrics%,*}
     # sigma_xx outside 1 MPa +- 5 % in more than 5 % of the rows: the servo lost the target.
     # A single row is the collapse of a (crystallised) sample, which the servo follows a
     # row later: physics, not a failed control.
-    status="servo off target"
+    if [[ $status == ok ]] && awk -v f="$off" 'BEGIN { exit !(f > 0.05) }'; then status="servo off target"; fi
+  else
+    metrics="nan,nan,nan,nan,nan,nan"
   fi
-  local wall steps metrics
   # Shear wall time on an otherwise idle machine: LIGGGHTS's loop time of the shear run
   # times the share of the run's wall time the process really had the CPU (a 1-rank job:
   # 0.99 on an idle machine; the machine's other jobs would otherwise enter the cost).
   local share; share=$(awk 'NF == 3 && $1 > 0 { s = ($2 + $3) / $1; print (s > 1 ? 1 : s) }' "$dir/time" 2>/dev/null)
   wall=$(grep 'Loop time' "$dir/log" 2>/dev/null | tail -1 | awk -v s="${share:-1}" '{print $4 * s}')
   steps=$(grep 'Loop time' "$dir/log" 2>/dev/null | tail -1 | awk '{print $9}')
-  if [[ -f $dir/run/shear.csv ]] && metrics=$("$METRICS" --residual-fraction 0.5 --no-header "$dir/run/shear.csv" 2>/dev/null); then
-    # fdem_metrics columns: file,eps_a_reached,peak_qp,eps_at_peak_qp,post_peak_qp,
-    # max_contraction,eps_at_max_contraction,final_eps_v,mb_plateau,peak_ac,...
-    metrics=$(echo "$metrics" | awk -F, '{ printf "%s,%s,%s,%s,%s,%s", $3, $5, $6, $8, $9, $10 }')
-  else
-    metrics="nan,nan,nan,nan,nan,nan"
-  fi
   local row="$knob,$value,$d3,$seed,$n,1,${steps:-0},${wall:-nan},$metrics,$status"
   echo "$row" > "$dir/ROW"
   (
@@ -171,8 +175,19 @@ for knob in $KNOBS; do
 done > "$OUT/cases.txt"
 echo "speed_accuracy: $(wc -l < "$OUT/cases.txt") cases, $JOBS at a time, into $CSV_DIR (progress below)"
 xargs -P "$JOBS" -L 1 bash -c 'run_case "$@"' _ < "$OUT/cases.txt"
+# Per knob: the chart, and the table with the knee (docs/speed_accuracy/KNOB.md, fdem_sweep).
+SWEEP=$BUILD/postproc/sweep/fdem_sweep
+FIG_DIR=$([[ $QUICK == 1 ]] && echo "$OUT" || echo "$ROOT/docs/figures")
 for knob in $KNOBS; do
-  [[ -f $CSV_DIR/$knob.csv ]] || continue
-  bash "$ROOT/bench/speed_accuracy_chart.sh" "$CSV_DIR/$knob.csv" "$(reference_of "$knob")" \
-    "$([[ $QUICK == 1 ]] && echo "$OUT" || echo "$ROOT/docs/figures")/speed_accuracy_$knob.png" "$TARGET" || true
+  csv=$CSV_DIR/$knob.csv
+  [[ -f $csv ]] || continue
+  ref=$(reference_of "$knob") def=$(default_of "$knob")
+  bash "$ROOT/bench/speed_accuracy_chart.sh" "$csv" "$ref" "$def" "$FIG_DIR/speed_accuracy_$knob.png" "$TARGET" \
+    "$BUILD" || true
+  # n_grains is not a default (the study's size is the paper's) and its values share no
+  # packings: seed means are compared, no knee is sought.
+  size_opts=(--size-sweep "$CSV_DIR/n_grains.csv")
+  [[ $knob == n_grains ]] && size_opts=(--unpaired --no-knee)
+  "$SWEEP" "$csv" --reference "$ref" --default "$def" --strain "$TARGET" "${size_opts[@]}" \
+    > "$CSV_DIR/$knob.md.tmp" && mv "$CSV_DIR/$knob.md.tmp" "$CSV_DIR/$knob.md" && echo "table: $CSV_DIR/$knob.md"
 done

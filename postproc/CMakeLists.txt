@@ -8,6 +8,7 @@ target_compile_options(fdem_postproc PRIVATE -Wall -Wextra)
 add_executable(fdem_reduce fdem_reduce.cpp)
 target_link_libraries(fdem_reduce PRIVATE fdem_postproc CLI11::CLI11)
 add_subdirectory(study)
+add_subdirectory(sweep)
 
 # fdem_metrics: the study's per-case metrics of one or more shear.csv files, as CSV rows.
 add_executable(fdem_metrics fdem_metrics.cpp)

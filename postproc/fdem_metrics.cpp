@@ -1,12 +1,16 @@
 // fdem_metrics: the per-case metrics of the study (postproc/study/case_metrics.h) of one
 // or more shear curves, one CSV row each, so that benchmarks and sweeps read the same
 // numbers the study report prints:
-//   fdem_metrics [--residual-fraction F] [--label TEXT] shear.csv ...
+//   fdem_metrics [--residual-fraction F] [--lateral-stress PA] [--columns a,b,...]
+//                [--no-header] shear.csv ...
+// --columns prints only the named columns, in that order (scripts address columns by
+// name, never by position).
 #include "postproc/study/case_metrics.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -23,21 +27,53 @@ int main(int argc, char** argv) {
                  "post-peak window: the last fraction of the axial strain")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 1.0));
+  app.add_option("--lateral-stress", opt.lateral_stress, "the σxx the servo holds (Pa), for lateral_off_target")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  std::vector<std::string> wanted;
+  app.add_option("--columns", wanted, "print only these columns, in this order")->delimiter(',');
   app.add_flag("!--no-header", header, "omit the header row");
   CLI11_PARSE(app, argc, argv);
   opt.plateau_fraction = opt.residual_fraction;
-  if (header)
-    std::cout << "file,eps_a_reached,peak_qp,eps_at_peak_qp,post_peak_qp,max_contraction,"
-                 "eps_at_max_contraction,final_eps_v,mb_plateau,peak_ac,inertial_number_mean\n";
+  using Metric = std::pair<const char*, double CaseMetrics::*>;
+  const std::vector<Metric> all = {{"eps_a_reached", &CaseMetrics::eps_a_reached},
+                                   {"peak_qp", &CaseMetrics::peak_qp},
+                                   {"eps_at_peak_qp", &CaseMetrics::eps_at_peak_qp},
+                                   {"post_peak_qp", &CaseMetrics::residual_qp},
+                                   {"max_contraction", &CaseMetrics::max_contraction},
+                                   {"eps_at_max_contraction", &CaseMetrics::eps_at_max_contraction},
+                                   {"final_eps_v", &CaseMetrics::final_eps_v},
+                                   {"mb_plateau", &CaseMetrics::mb_plateau},
+                                   {"peak_ac", &CaseMetrics::peak_ac},
+                                   {"inertial_number_mean", &CaseMetrics::inertial_number_mean},
+                                   {"psi6_local_initial", &CaseMetrics::psi6_local_initial},
+                                   {"psi6_global_initial", &CaseMetrics::psi6_global_initial},
+                                   {"lateral_off_target", &CaseMetrics::lateral_off_target}};
+  std::vector<Metric> shown;
+  if (wanted.empty()) shown = all;
+  for (const std::string& w : wanted) {
+    const auto it = std::find_if(all.begin(), all.end(), [&](const Metric& m) { return w == m.first; });
+    if (it == all.end()) {
+      std::cerr << "fdem_metrics: --columns: no metric '" << w << "'\n";
+      return 2;
+    }
+    shown.push_back(*it);
+  }
+  if (header) {
+    std::cout << (wanted.empty() ? "file" : "");
+    for (std::size_t k = 0; k < shown.size(); ++k)
+      std::cout << (k > 0 || wanted.empty() ? "," : "") << shown[k].first;
+    std::cout << '\n';
+  }
   int status = 0;
   for (const std::string& f : files) {
     try {
       const CaseMetrics m =
           compute_case_metrics(read_csv_columns(f), std::numeric_limits<double>::quiet_NaN(), opt);
-      std::cout << fmt::format("{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n",
-                               f, m.eps_a_reached, m.peak_qp, m.eps_at_peak_qp, m.residual_qp,
-                               m.max_contraction, m.eps_at_max_contraction, m.final_eps_v,
-                               m.mb_plateau, m.peak_ac, m.inertial_number_mean);
+      std::string line = wanted.empty() ? f : "";
+      for (std::size_t k = 0; k < shown.size(); ++k)
+        line += fmt::format("{}{:.6g}", k > 0 || wanted.empty() ? "," : "", m.*(shown[k].second));
+      std::cout << line << '\n';
     } catch (const std::exception& e) {
       std::cerr << "fdem_metrics: " << e.what() << '\n';
       status = 1;

@@ -67,6 +67,17 @@ CaseMetrics compute_case_metrics(const CsvColumns& shear, double solid_fraction_
   m.sff_rel = m.sff_rms / m.peak_qp;
   m.inertial_number_mean = tail_mean(ea, inertial, 1.0);
   m.inertial_number_max = peak(inertial);
+  const Series psi_l = column_or_nan(shear, "psi6_local"), psi_g = column_or_nan(shear, "psi6_global");
+  m.psi6_local_initial = psi_l.empty() ? kNaN : psi_l.front();
+  m.psi6_global_initial = psi_g.empty() ? kNaN : psi_g.front();
+  const Series sxx = column_or_nan(shear, "sxx");
+  std::size_t off = 0, rows = 0;
+  for (double s : sxx) {
+    if (std::isnan(s)) continue;
+    ++rows;
+    if (std::abs(s - opt.lateral_stress) > opt.lateral_tolerance * opt.lateral_stress) ++off;
+  }
+  m.lateral_off_target = rows == 0 ? kNaN : static_cast<double>(off) / static_cast<double>(rows);
   return m;
 }
 

@@ -9,7 +9,12 @@
 //  - final dilation rate: −dε_v/dε_a, least squares over the last 20 % of strain;
 //  - M_b plateau: mean of m_b over the second half of the strain (`plateau_fraction`);
 //    M_b rise strain: first ε_a where m_b reaches `rise_level` (90 %) of that plateau;
-//  - stress–force–fabric misfit: RMS over the curve of q/p − ½(a_c + a_n + a_t).
+//  - stress–force–fabric misfit: RMS over the curve of q/p − ½(a_c + a_n + a_t);
+//  - bond order of the consolidated sample: psi6_local / psi6_global of the first row
+//    (the state at the start of shear; docs/method.md, section 15);
+//  - lateral stress off target: the fraction of rows whose σxx is outside
+//    `lateral_stress` ± `lateral_tolerance` (relative), i.e. where the servo did not hold
+//    the constant lateral stress of the test.
 // A quantity whose columns are missing is NaN (reported as n/a, claims "not tested").
 #include "postproc/study/csv_columns.h"
 #include "postproc/study/curve_metrics.h"
@@ -21,6 +26,8 @@ struct MetricOptions {
   double plateau_fraction = 0.5;
   double stiffness_strain = 0.002;
   double rise_level = 0.9;
+  double lateral_stress = 1e6;     // Pa, the confining stress the σxx servo holds
+  double lateral_tolerance = 0.05;
 };
 
 struct CaseMetrics {
@@ -38,6 +45,8 @@ struct CaseMetrics {
   double solid_fraction_initial = 0, solid_fraction_final = 0;
   double sff_rms = 0, sff_rel = 0;  // absolute, and relative to peak q/p
   double inertial_number_mean = 0, inertial_number_max = 0;
+  double psi6_local_initial = 0, psi6_global_initial = 0;
+  double lateral_off_target = 0;  // fraction of rows, in [0, 1]
 };
 
 // shear: the columns of shear.csv (eps_a required; the others optional).

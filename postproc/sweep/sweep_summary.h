@@ -1,0 +1,67 @@
+#pragma once
+// One knob's sweep reduced to what docs/speed_accuracy.md states about it: per knob value
+// and D3, the seed mean and scatter of every result, its error against the reference
+// value, the cost, the failures; and the knee, the cheapest value whose error stays below
+// half the seed scatter of a study sample.
+#include "postproc/study/ensemble_stats.h"
+#include "postproc/sweep/sweep_cases.h"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fdem::sweep {
+
+struct SweepPoint {
+  std::string value_text;
+  double value = 0;
+  double d3 = 0;
+  int n_cases = 0, n_ok = 0;
+  // Over the seeds that finished ok.
+  std::map<std::string, study::SampleStats> stats;
+  // Error against the reference value: the difference to the reference case of the same
+  // seed (the same packing), over the seeds ok at both values. Pairing removes the
+  // packing's own scatter, which at 400 grains is larger than most knobs' effects.
+  // (Unpaired knobs: see summarize_sweep.)
+  std::map<std::string, study::SampleStats> error;
+  double cost_per_strain = 0;  // mean shear wall seconds per unit axial strain (NaN: none ok)
+  std::map<std::string, int> failures;  // status → number of seeds
+  bool all_ok() const { return n_cases > 0 && n_ok == n_cases; }
+};
+
+// Points ordered by D3 (descending: clumps first), then by value ascending. `strain`: the
+// axial strain the cases were sheared to. `paired` false for a knob whose values do not
+// share packings (n_grains: seed k of 400 and of 8000 grains are different samples): the
+// error is then the difference of the seed means, its se sqrt(se² + se_ref²). Throws
+// std::invalid_argument if the reference value has no case.
+std::vector<SweepPoint> summarize_sweep(const std::vector<SweepCase>& cases, double reference, double strain,
+                                        bool paired = true);
+
+// What "small" means for an error: half the seed scatter (sd) of peak and post-peak q/p
+// of a sample of the study's size, per D3.
+struct Tolerance {
+  double peak = 0, post_peak = 0;
+  std::string source;  // how it was obtained, for the report
+};
+
+// From a sweep over n_grains: half the sd over the seeds of the cases with `n_grains`
+// grains, per D3 (nullopt for a D3 with fewer than 2 ok seeds at that size).
+std::map<double, Tolerance> tolerance_from_size_sweep(const std::vector<SweepCase>& n_grains_cases, int n_grains);
+
+// Without that sweep: the reference point's sd scaled by sqrt(n / n_study) (a seed mean's
+// scatter falls as 1/sqrt(N) for N independent grains), halved.
+Tolerance tolerance_from_reference(const SweepPoint& reference, int n, int n_study);
+
+struct Knee {
+  std::optional<std::string> value_text;  // nullopt: no value qualifies
+  double cost = 0;                        // summed over D3
+  std::vector<std::string> rejected;      // "VALUE: why" for every value that does not qualify
+};
+
+// The cheapest value (cost summed over D3) at which, for every D3, every seed finished ok
+// and |paired mean error| of peak and post-peak q/p is below the D3's tolerance. The
+// reference value always qualifies.
+Knee find_knee(const std::vector<SweepPoint>& points, const std::map<double, Tolerance>& tolerance);
+
+}  // namespace fdem::sweep
