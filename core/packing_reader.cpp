@@ -41,8 +41,8 @@ double positive_number(const nlohmann::json& j, const std::string& key, const st
 
 }  // namespace
 
-Packing read_packing(const std::string& dir, const PackingReadOptions& opt) {
-  Packing p;
+PackingSample read_packing_sample(const std::string& dir) {
+  PackingSample p;
   const std::string json_path = dir + "/packing.json";
   {
     std::ifstream in(json_path);
@@ -59,6 +59,20 @@ Packing read_packing(const std::string& dir, const PackingReadOptions& opt) {
   p.density = positive_number(p.meta, "density", json_path);
   const double n_json = positive_number(p.meta, "n_grains", json_path);
   if (n_json != std::floor(n_json)) fail(json_path, 0, fmt::format("n_grains = {} is not an integer", n_json));
+  p.n_grains = n_json;
+  return p;
+}
+
+Packing read_packing(const std::string& dir, const PackingReadOptions& opt) {
+  Packing p;
+  const std::string json_path = dir + "/packing.json";
+  PackingSample sample = read_packing_sample(dir);
+  p.Lx = sample.Lx;
+  p.Ly = sample.Ly;
+  p.thickness = sample.thickness;
+  p.density = sample.density;
+  p.meta = std::move(sample.meta);
+  const double n_json = sample.n_grains;
   const std::string grains_path = dir + "/grains.csv";
   // n_grains sizes the tables below: first bound it by what grains.csv can hold, a row
   // taking at least 16 bytes (8 one-character fields, 7 commas, the line end). n_grains

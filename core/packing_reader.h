@@ -65,6 +65,15 @@ struct PackingReadOptions {
   bool contours = true;  // also read contours.csv (check_packing: when the file exists)
 };
 
+// DIR/packing.json alone: the box, the sample's thickness and density, the grain count.
+// Throws PackingError for a missing or invalid file, or a missing or non-positive value.
+struct PackingSample {
+  double Lx = 0, Ly = 0, thickness = 0, density = 0;
+  double n_grains = 0;  // a positive integer, kept as read: it may exceed any file's rows
+  nlohmann::json meta;
+};
+PackingSample read_packing_sample(const std::string& dir);
+
 // Reads DIR/packing.json, DIR/grains.csv, DIR/circles.csv (and DIR/contours.csv).
 // CSV columns are found by header name (extra columns are ignored). Throws
 // PackingError naming file:line and the offending value for: missing file or

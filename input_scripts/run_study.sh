@@ -312,6 +312,8 @@ publish_case() {  # dir name
   rm -rf "$tmp"; mkdir -p "$tmp"
   cp "$1/run/shear.csv" "$1/run/consolidation.csv" "$1/case.json" "$tmp/"
   cp "$1/packing/packing.json" "$tmp/"
+  # Cases run before shear.csv had psi6 (input_scripts/consolidated_micro.sh).
+  [[ -f $1/consolidated_micro.csv ]] && cp "$1/consolidated_micro.csv" "$tmp/"
   rm -rf "$dst"; mv "$tmp" "$dst"
 }
 

@@ -2,6 +2,8 @@
 
 #include "liggghts_plugin/sample_values.h"
 
+#include "core/packing_reader.h"
+
 #include "comm.h"
 #include "error.h"
 #include "force.h"
@@ -25,21 +27,35 @@ constexpr double kLayoutVersion = 1.0;
 constexpr int kRestartValues = 3;
 }  // namespace
 
-// fix ID group fdem/packing [thickness T density RHO]
+// fix ID group fdem/packing [thickness T density RHO | packing DIR]
 // Without values the fix is empty until fdem/insert or a restart file fills it.
 FixFdemPacking::FixFdemPacking(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
   double t = 0.0, rho = 0.0;
+  std::string packing;
   for (int iarg = 3; iarg < narg; iarg += 2) {
     if (iarg + 1 >= narg)
       error->all(FLERR, fmt::format("Illegal {} command: '{}' needs a value", kStyle,
                                     arg[iarg]).c_str());
     if (!std::strcmp(arg[iarg], "thickness")) t = force->numeric(FLERR, arg[iarg + 1]);
     else if (!std::strcmp(arg[iarg], "density")) rho = force->numeric(FLERR, arg[iarg + 1]);
+    else if (!std::strcmp(arg[iarg], "packing")) packing = arg[iarg + 1];
     else
       error->all(FLERR, fmt::format("Illegal {} command: unknown keyword '{}'", kStyle,
                                     arg[iarg]).c_str());
   }
-  if (narg > 3) {
+  if (packing == "none" && narg == 5) {
+    // "packing none": no folder given (input_scripts/in.biaxial_resume's default).
+  } else if (!packing.empty()) {
+    if (narg != 5)
+      error->all(FLERR, fmt::format("Illegal {} command: 'packing DIR' comes alone (the "
+                                    "thickness and density are the packing's)", kStyle).c_str());
+    try {
+      const fdem::PackingSample sample = fdem::read_packing_sample(packing);
+      record(sample.thickness, sample.density, packing + "/packing.json");
+    } catch (const std::exception& e) {
+      error->all(FLERR, fmt::format("{}: {}", kStyle, e.what()).c_str());
+    }
+  } else if (narg > 3) {
     if (!(t > 0.0) || !(rho > 0.0))
       error->all(FLERR, fmt::format("Illegal {} command: give both 'thickness T' and "
                                     "'density RHO', each > 0", kStyle).c_str());
@@ -82,9 +98,10 @@ void FixFdemPacking::restart(char* buf) {
   if (data[0] != kLayoutVersion)
     error->all(FLERR, fmt::format("{} {}: restart data of layout {} (expected {})", kStyle, id,
                                   data[0], kLayoutVersion).c_str());
-  thickness_ = data[1];
-  density_ = data[2];
-  source_ = "as recorded in the restart file";
+  // A fix without a record wrote zeros; a record the command gave (packing DIR) must
+  // agree with the file's.
+  if (data[1] == 0.0 && data[2] == 0.0) return;
+  record(data[1], data[2], "the restart file");
 }
 
 namespace fdem {

@@ -91,6 +91,16 @@ StudyCase load_study_case(const std::string& dir, const MetricOptions& opt) {
   if (c.shear.rows() == 0)
     throw std::runtime_error(fmt::format("{}: no data rows", c.shear.path));
   c.metrics = compute_case_metrics(c.shear, initial_solid_fraction(dir), opt);
+  // A case run before shear.csv had the bond order: the consolidated state's row,
+  // recomputed from its restart file (input_scripts/consolidated_micro.sh).
+  const fs::path micro = fs::path(dir) / "consolidated_micro.csv";
+  if (std::isnan(c.metrics.psi6_local_initial) && fs::exists(micro)) {
+    const CsvColumns m = read_csv_columns(micro.string());
+    if (m.rows() > 0 && m.has("psi6_local") && m.has("psi6_global")) {
+      c.metrics.psi6_local_initial = m.col("psi6_local").front();
+      c.metrics.psi6_global_initial = m.col("psi6_global").front();
+    }
+  }
   return c;
 }
 

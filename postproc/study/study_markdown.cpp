@@ -41,6 +41,45 @@ std::string metrics_table(const std::vector<StudyCase>& cases) {
   return s;
 }
 
+// A consolidated sample counts as ordered when its mean |ψ6_j| is at least halfway
+// between a contact network of random bond directions (≈ 0.45–0.5 at 4–5 neighbours) and
+// a triangular crystal (1): docs/method.md, section 15.
+constexpr double kOrderedPsi6 = 0.75;
+
+std::string consolidated_section(const std::vector<StudyCase>& cases) {
+  std::string s =
+      "Every sample at the end of the frictionless consolidation (the first row of the shear): "
+      "solid fraction, coordination and the hexatic bond order of its contact network, "
+      "psi6_local (mean |ψ6| of the grains: 1 in a triangular crystal, ≈ 0.45–0.5 for bonds "
+      "of random direction) and psi6_global (1 for one crystal, ≈ 0 without long-range "
+      "order).\n\n| case | D3 | seed | solid fraction | coordination | psi6_local | "
+      "psi6_global | ordered |\n|---|---|---|---|---|---|---|---|\n";
+  std::vector<std::string> ordered, disordered;
+  for (const auto& c : cases) {
+    const auto& m = c.metrics;
+    const bool known = !std::isnan(m.psi6_local_initial);
+    const bool is_ordered = known && m.psi6_local_initial >= kOrderedPsi6;
+    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", c.name, c.d3, c.seed,
+                     fmt_num(m.solid_fraction_initial), fmt_num(m.coordination_initial),
+                     fmt_num(m.psi6_local_initial), fmt_num(m.psi6_global_initial),
+                     known ? (is_ordered ? "**yes**" : "no") : "n/a");
+    if (known) (is_ordered ? ordered : disordered).push_back(c.name);
+  }
+  if (ordered.empty() && disordered.empty()) return s + "\nNo sample has a recorded bond order.\n";
+  s += fmt::format("\nOrdered (psi6_local ≥ {}): {}. ", kOrderedPsi6,
+                   ordered.empty() ? std::string("none") : fmt::format("{}", fmt::join(ordered, ", ")));
+  bool disc_ordered = false;
+  for (const auto& c : cases)
+    if (c.d3 == 0 && c.metrics.psi6_local_initial >= kOrderedPsi6) disc_ordered = true;
+  s += disc_ordered
+           ? "The D3 = 0 baseline is a polycrystal, not a random packing of discs: its strength "
+             "and dilatancy include those of crystalline order, so a difference between D3 = 0 "
+             "and the irregular grains mixes the effect of shape with that of order; trends "
+             "over the irregular grains alone (claims 5 and 6) are free of it.\n"
+           : "The D3 = 0 baseline is not ordered: it is a random packing of discs.\n";
+  return s;
+}
+
 std::string claims_list(const std::vector<Claim>& claims) {
   std::string s;
   for (const auto& c : claims) {
@@ -214,6 +253,7 @@ std::string study_markdown(const StudyReportInput& in) {
       "[study_howto.md](study_howto.md). Per-case numbers: [{}]({}).\n\n",
       in.study_dir, in.summary_csv, in.summary_csv);
   s += "## Cases\n\n" + cases_table(in.cases) + "\n";
+  s += "## Consolidated samples\n\n" + consolidated_section(in.cases) + "\n";
   s += "## Ensemble\n\n" + ensemble_section(in);
   s += "## The paper's claims\n\n";
   if (in.ensemble)
@@ -269,6 +309,8 @@ std::string study_markdown(const StudyReportInput& in) {
       "residual mean.\n"
       "- solid_fraction_initial: grain area / cell area at the end of consolidation; final: "
       "φ0/(1−ε_v).\n"
+      "- psi6_local_initial, psi6_global_initial: hexatic bond order of the contact network "
+      "of the consolidated sample (docs/method.md, section 15).\n"
       "- sff_rms: RMS of q/p − ½(a_c+a_n+a_t) over the shear; sff_rel = sff_rms / peak q/p "
       "(claim 7 tolerance {}).\n"
       "- Claim 8 thresholds: discs' M_b ≤ {} × smallest irregular plateau; rise strain "

@@ -43,6 +43,8 @@ const std::vector<MetricColumn>& metric_columns() {
       {"coordination_residual", &CaseMetrics::coordination_residual},
       {"solid_fraction_initial", &CaseMetrics::solid_fraction_initial},
       {"solid_fraction_final", &CaseMetrics::solid_fraction_final},
+      {"psi6_local_initial", &CaseMetrics::psi6_local_initial},
+      {"psi6_global_initial", &CaseMetrics::psi6_global_initial},
       {"sff_rms", &CaseMetrics::sff_rms},
       {"sff_rel", &CaseMetrics::sff_rel},
       {"inertial_number_mean", &CaseMetrics::inertial_number_mean},

@@ -42,7 +42,7 @@ if(TARGET liggghts_fdem)
       PluginBiaxial.AffineRemapIsExact
       PluginMultisphere.BodyMigratingAtPeriodicCornerKeepsItsSpheres
       PluginSettings.BadSettingRefusedBeforeTheFirstStep
-      PluginPacking.ThicknessAndDensityComeFromThePacking
+      PluginPacking.ThicknessAndDensityComeFromThePacking PluginPacking.RecordFromThePackingFolder
       PluginFailures.TimeStepAboveTheCriticalStepStops PluginFailures.OscillatingServoStops
       PluginFailures.ShearFasterThanQuasiStaticStops)
   foreach(case ${cases})

@@ -715,6 +715,49 @@ compute bad all fdem/stress/virial thickness ${bad_value}
   EXPECT_EQ(header_thickness(dir + "/dumps_resumed"), 0.5);
 }
 
+// fix fdem/packing packing DIR after read_restart: the record read from a packing folder
+// (for restart files older than the record), which must agree with the file's record.
+TEST(PluginPacking, RecordFromThePackingFolder) {
+  const std::string dir = work_dir("sample_record");
+  std::filesystem::remove_all(dir);
+  const std::vector<fdem::test::PlacedDisc> discs = {{0.0125, 0.025, 4e-3}, {0.0375, 0.025, 4e-3}};
+  fdem::test::write_disc_packing(dir + "/pk", 0.05, 0.05, discs, 0.5, 2000.0);
+  fdem::test::write_disc_packing(dir + "/other", 0.05, 0.05, discs, 1.0, 2000.0);
+  fdem::test::write_file(dir + "/in.write", R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+include ${scripts}/in.fdem_setup
+run 0
+write_restart ${out}/sample.restart
+)");
+  fdem::test::write_file(dir + "/in.read", R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+newton off
+atom_modify map array
+read_restart ${out}/sample.restart
+include ${scripts}/in.fdem_contact_model
+fix fdem_packing all fdem/packing packing ${record}
+timestep 1e-6
+compute s all fdem/stress erate 1
+fix rot all fdem/rotation 1
+fix d all fdem/dump 1 ${out}/dumps_${tag} rotation rot
+run 0
+)");
+  expect_ok(run_driver(dir + "/in.write", {{"packing", dir + "/pk"}, {"out", dir}}, 1, dir + "/write.log"));
+  const auto read = [&](const std::string& record, const std::string& tag) {
+    return run_driver(dir + "/in.read", {{"out", dir}, {"record", record}, {"tag", tag}}, 1, dir + "/" + tag + ".log");
+  };
+  expect_ok(read(dir + "/pk", "same"));
+  expect_ok(read("none", "none"));
+  auto r = read(dir + "/other", "other");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("the restart file gives thickness 0.5 and density 2000, but the sample already has "
+                          "thickness 1 and density 2000 (" + dir + "/other/packing.json)"),
+            std::string::npos) << r.output;
+  r = read(dir + "/missing", "missing");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find(dir + "/missing/packing.json: cannot open file"), std::string::npos) << r.output;
+}
+
 // A setting out of its range stops the job before the packing is even inserted, naming
 // the setting, its value and the allowed range (fdem/check_settings).
 // The main job (in.biaxial) on the test packing with one setting changed, on 1 rank.
