@@ -24,11 +24,13 @@ add_library(fdem_styles STATIC
   style_timer.cpp
   micro_style_args.cpp
   fdem_insert.cpp
+  fdem_integrator.cpp
   fdem_check_settings.cpp
   fix_fdem_packing.cpp
   fix_fdem_biaxial.cpp
   fix_fdem_corner_ghost_reset.cpp
   fix_fdem_damping.cpp
+  fix_fdem_nve_disc.cpp
   fix_fdem_csv.cpp
   compute_fdem_stress.cpp
   compute_fdem_stress_virial.cpp

@@ -1,14 +1,22 @@
 #include "liggghts_plugin/body_access.h"
 
 #include "liggghts_plugin/allgather_doubles.h"
+#include "liggghts_plugin/box_servo.h"
+#include "liggghts_plugin/fix_fdem_nve_disc.h"
 #include "liggghts_plugin/liggghts_internals.h"
 
+#include "core/periodic.h"
+
+#include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_multisphere.h"
 #include "lammps.h"
 #include "modify.h"
 
 #include <mpi.h>
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,37 +26,144 @@ namespace fdem {
 
 using namespace LAMMPS_NS;
 
-FixMultisphere& find_fix_multisphere(LAMMPS* lmp, const char* caller) {
-  if (lmp->modify->n_fixes_style("multisphere") != 1)
-    lmp->error->all(FLERR, (std::string(caller) +
-                            " requires exactly one fix multisphere").c_str());
-  return *static_cast<FixMultisphere*>(lmp->modify->find_fix_style("multisphere", 0));
+BodyView::BodyView(LAMMPS* lmp, const char* caller) : lmp_(lmp) {
+  const int n_ms = lmp->modify->n_fixes_style("multisphere");
+  const int n_discs = lmp->modify->n_fixes_style("fdem/nve/disc");
+  if (n_ms + n_discs != 1)
+    lmp->error->all(FLERR, fmt::format("{} requires exactly one integrator of the grains: fix "
+                                       "multisphere or fix fdem/nve/disc (found {} and {})",
+                                       caller, n_ms, n_discs).c_str());
+  if (n_ms == 1) {
+    ms_ = static_cast<FixMultisphere*>(lmp->modify->find_fix_style("multisphere", 0));
+    const internals::BodyArrays a = internals::body_arrays(lmp, *ms_);
+    n_ = a.n;
+    xcm_ = a.xcm;
+    vcm_ = a.vcm;
+    fcm_ = a.fcm;
+    torque_ = a.torque;
+    omega_ = a.omega;
+    angmom_ = a.angmom;
+    inertia_ = a.inertia;
+    ex_space_ = a.ex_space;
+  } else {
+    // A plain sphere is its own body: the per-body arrays are the per-atom ones.
+    discs_ = static_cast<FixFdemNveDisc*>(lmp->modify->find_fix_style("fdem/nve/disc", 0));
+    Atom* atom = lmp->atom;
+    n_ = atom->nlocal;
+    xcm_ = atom->x;
+    vcm_ = atom->v;
+    fcm_ = atom->f;
+    torque_ = atom->torque;
+    omega_ = atom->omega;
+  }
 }
 
-void require_after_fix_multisphere(LAMMPS* lmp, const Fix* fix, const char* caller) {
-  const FixMultisphere& fms = find_fix_multisphere(lmp, caller);
-  int me = -1, ms = -1;
+Fix* BodyView::integrator_fix() const {
+  return ms_ ? static_cast<Fix*>(ms_) : static_cast<Fix*>(discs_);
+}
+
+std::int64_t BodyView::id(int b) const {
+  return ms_ ? internals::body_tag(*ms_, b) : lmp_->atom->tag[b];
+}
+
+double BodyView::mass(int b) const {
+  return ms_ ? internals::body_mass(*ms_, b) : lmp_->atom->rmass[b];
+}
+
+// fdem/insert keeps a body's z axis along the world z axis, so its third principal
+// moment is the one about z.
+double BodyView::inertia_z(int b) const { return ms_ ? inertia_[b][2] : discs_->inertia(b); }
+
+double BodyView::angle(int b) const {
+  return ms_ ? std::atan2(ex_space_[b][1], ex_space_[b][0])
+             : std::remainder(discs_->angle(b), 2.0 * M_PI);
+}
+
+std::int64_t BodyView::n_all() const {
+  if (ms_) return ms_->n_body_all();
+  return lmp_->atom->natoms;
+}
+
+void BodyView::add_after_final_kick(int b, double fx, double fy, double tz, double dtf) const {
+  const double m = mass(b);
+  vcm_[b][0] += dtf * fx / m;
+  vcm_[b][1] += dtf * fy / m;
+  fcm_[b][0] += fx;
+  fcm_[b][1] += fy;
+  torque_[b][2] += tz;
+  if (ms_) {
+    // Fix multisphere integrates the angular momentum; ω_z = L_z / I_z (z principal).
+    angmom_[b][2] += dtf * tz;
+    omega_[b][2] = angmom_[b][2] / inertia_[b][2];
+  } else {
+    omega_[b][2] += dtf * tz / discs_->inertia(b);
+  }
+}
+
+void BodyView::set_force(int b, double fx, double fy, double tz) const {
+  fcm_[b][0] = fx;
+  fcm_[b][1] = fy;
+  torque_[b][2] = tz;
+}
+
+std::int64_t BodyView::body_of_atom(int i) const {
+  return ms_ ? ms_->belongs_to(i) : lmp_->atom->tag[i];
+}
+
+void BodyView::for_each_sphere_of_local_bodies(
+    const std::function<void(int, const double*)>& visit) const {
+  Atom* atom = lmp_->atom;
+  if (!ms_) {
+    for (int i = 0; i < atom->nlocal; ++i) visit(i, atom->x[i]);
+    return;
+  }
+  // The owner of a body holds every sphere of it as local atom or ghost; each sphere
+  // once, in its local atom or first ghost (Domain::is_owned_or_first_ghost), the copy
+  // fix multisphere sums.
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; ++i) {
+    const int body = ms_->belongs_to(i);
+    const int b = body >= 0 ? internals::body_index(*ms_, body) : -1;
+    if (b < 0 || b >= n_ || atom->map(atom->tag[i]) != i) continue;
+    visit(i, xcm_[b]);
+  }
+}
+
+void BodyView::map_centres_affinely(const double lo[2], const double len[2],
+                                    const double len_new[2]) const {
+  if (!ms_) return;
+  // Velocities, orientations and image flags are left alone: fix multisphere
+  // regenerates the atoms from xcm at the next step.
+  for (int b = 0; b < n_; ++b)
+    for (int d = 0; d < 2; ++d)
+      xcm_[b][d] = affine_map(xcm_[b][d], lo[d], len[d], lo[d], len_new[d]);
+}
+
+void require_after_integrator(LAMMPS* lmp, const Fix* fix, const char* caller) {
+  const Fix* integrator = BodyView(lmp, caller).integrator_fix();
+  int me = -1, it = -1;
   for (int f = 0; f < lmp->modify->nfix; ++f) {
     if (lmp->modify->fix[f] == fix) me = f;
-    if (lmp->modify->fix[f] == &fms) ms = f;
+    if (lmp->modify->fix[f] == integrator) it = f;
   }
-  if (me < ms)
-    lmp->error->all(FLERR, (std::string(caller) + " must be defined after fix multisphere").c_str());
+  if (me < it)
+    lmp->error->all(FLERR, fmt::format("{} must be defined after fix {} ({})", caller,
+                                       integrator->id, integrator->style).c_str());
 }
 
 std::vector<BodyState> local_bodies(LAMMPS* lmp, const char* caller) {
-  FixMultisphere& fms = find_fix_multisphere(lmp, caller);
-  const internals::BodyArrays a = internals::body_arrays(lmp, fms);
-  std::vector<BodyState> out(a.n);
-  for (int b = 0; b < a.n; ++b) {
+  const BodyView view(lmp, caller);
+  const Domain* domain = lmp->domain;
+  std::vector<BodyState> out(view.n());
+  for (int b = 0; b < view.n(); ++b) {
     BodyState& s = out[b];
-    s.id = internals::body_tag(fms, b);
-    s.xcm = {a.xcm[b][0], a.xcm[b][1]};
-    s.angle = std::atan2(a.ex_space[b][1], a.ex_space[b][0]);
-    s.mass = internals::body_mass(fms, b);
-    // fdem/insert keeps the body z axis along the world z axis, so the third principal
-    // moment is the one about z.
-    s.inertia_z = a.inertia[b][2];
+    s.id = view.id(b);
+    // A plain sphere is wrapped into the box only when atoms are re-neighboured.
+    s.xcm = {domain->boxlo[0] + wrap_periodic(view.centre(b)[0] - domain->boxlo[0], domain->xprd),
+             domain->boxlo[1] + wrap_periodic(view.centre(b)[1] - domain->boxlo[1], domain->yprd)};
+    s.angle = view.angle(b);
+    s.mass = view.mass(b);
+    s.inertia_z = view.inertia_z(b);
   }
   return out;
 }

@@ -1,38 +1,103 @@
 #pragma once
-// Per-body data of the multisphere clumps (one body per grain), for the project's styles.
+// The grains of the run as rigid bodies in the plane (one body per grain), for the
+// project's styles, whichever integrator moves them:
+//   multisphere  fix multisphere's clumps (any packing);
+//   spheres      plain spheres of fix fdem/nve/disc, one per grain (a D3 = 0 packing,
+//                every grain one circle): the sphere is the body.
+// Every style reads and changes bodies through BodyView, so none of them branches on
+// the integrator.
 //
-// Body ids are the multisphere body tags: fdem/insert gives grain i (packing id) the
-// body tag i+1, independent of the number of MPI ranks (core/packing_reader.h).
+// Body ids: fdem/insert gives grain i (packing id) the body id i+1 on any number of MPI
+// ranks (core/packing_reader.h): the multisphere body tag, or the sphere's atom tag.
 // Every style that reads bodies relies on this header; keep it stable.
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace LAMMPS_NS {
 class LAMMPS;
 class FixMultisphere;
+class FixFdemNveDisc;
 class Fix;
 }  // namespace LAMMPS_NS
 
 namespace fdem {
 
+enum class Integrator { kMultisphere, kSpheres };
+
 struct BodyState {
-  std::int64_t id = -1;           // multisphere body tag (= grain id + 1)
+  std::int64_t id = -1;           // body id (= grain id + 1)
   Eigen::Vector2d xcm{0, 0};      // centre of mass (x, y), wrapped into the box
-  double angle = 0.0;             // orientation about z, atan2 of the body x axis, (−π, π]
+  double angle = 0.0;             // orientation about z, (−π, π]
   double mass = 0.0;              // kg
   double inertia_z = 0.0;         // moment of inertia about z through xcm (kg·m²)
 };
 
-// The one fix multisphere of the run; error->all naming `caller` if there is none or
-// more than one.
-LAMMPS_NS::FixMultisphere& find_fix_multisphere(LAMMPS_NS::LAMMPS* lmp, const char* caller);
+// This rank's bodies and the spheres that make them up. A view: construct it where it
+// is used (it reads the integrator's current arrays, which move when atoms are exchanged
+// or bodies added). The constructor is error->all naming `caller` unless the run has
+// exactly one integrator of the grains (one fix multisphere, or one fix fdem/nve/disc).
+class BodyView {
+ public:
+  BodyView(LAMMPS_NS::LAMMPS* lmp, const char* caller);
 
-// error->all naming `caller` unless `fix` comes after the fix multisphere in the fix list,
-// for fixes that must act on what fix multisphere did in the same hook.
-void require_after_fix_multisphere(LAMMPS_NS::LAMMPS* lmp, const LAMMPS_NS::Fix* fix,
-                                   const char* caller);
+  Integrator integrator() const { return ms_ ? Integrator::kMultisphere : Integrator::kSpheres; }
+  // The fix that integrates the bodies (for styles that must come after it).
+  LAMMPS_NS::Fix* integrator_fix() const;
+  LAMMPS_NS::FixMultisphere* multisphere() const { return ms_; }  // nullptr for spheres
+  LAMMPS_NS::FixFdemNveDisc* discs() const { return discs_; }     // nullptr for multisphere
+
+  // Bodies owned by this rank, 0 <= b < n() (each body is owned by exactly one rank).
+  int n() const { return n_; }
+  std::int64_t id(int b) const;
+  double mass(int b) const;
+  double inertia_z(int b) const;
+  double angle(int b) const;
+  const double* centre(int b) const { return xcm_[b]; }  // x, y (z = 0)
+  const double* velocity(int b) const { return vcm_[b]; }
+  // Net force (x, y) and torque about z of the step, as the integrator's closing half
+  // kick uses them.
+  const double* force(int b) const { return fcm_[b]; }
+  double torque_z(int b) const { return torque_[b][2]; }
+  double omega_z(int b) const { return omega_[b][2]; }
+  // Bodies of the run (collective count).
+  std::int64_t n_all() const;
+
+  // Adds a force (x, y) and a torque about z to body b after the integrator's closing
+  // half kick of this step: the kick's share (dtf = ½ dt in force units) is added to the
+  // velocities, the stored force to the next step's opening kick.
+  void add_after_final_kick(int b, double fx, double fy, double tz, double dtf) const;
+  // Replaces body b's force and torque of the step (restart files).
+  void set_force(int b, double fx, double fy, double tz) const;
+
+  // Body id of atom i (local or ghost), −1 if it belongs to no body.
+  std::int64_t body_of_atom(int i) const;
+  // Calls visit(i, centre) once for every sphere of every body this rank owns (the local
+  // atom or, for a multisphere body, the copy fix multisphere sums its force from),
+  // centre being its body's centre, which may lie in another periodic image.
+  void for_each_sphere_of_local_bodies(
+      const std::function<void(int i, const double* centre)>& visit) const;
+  // The box move: every local body centre keeps its fractional coordinates (old box
+  // lo, len → new len, origin fixed). A plain sphere is its own centre: fix fdem/biaxial
+  // moves it with the spheres (the same affine map), so there is nothing to do here.
+  void map_centres_affinely(const double lo[2], const double len[2],
+                            const double len_new[2]) const;
+
+ private:
+  LAMMPS_NS::LAMMPS* lmp_;
+  LAMMPS_NS::FixMultisphere* ms_ = nullptr;
+  LAMMPS_NS::FixFdemNveDisc* discs_ = nullptr;
+  int n_ = 0;
+  double **xcm_ = nullptr, **vcm_ = nullptr, **fcm_ = nullptr, **torque_ = nullptr;
+  double **omega_ = nullptr, **angmom_ = nullptr, **inertia_ = nullptr, **ex_space_ = nullptr;
+};
+
+// error->all naming `caller` unless `fix` comes after the integrator of the bodies in the
+// fix list, for fixes that must act on what it did in the same hook.
+void require_after_integrator(LAMMPS_NS::LAMMPS* lmp, const LAMMPS_NS::Fix* fix,
+                              const char* caller);
 
 // Bodies owned by this rank (each body is owned by exactly one rank), in local order.
 std::vector<BodyState> local_bodies(LAMMPS_NS::LAMMPS* lmp, const char* caller);

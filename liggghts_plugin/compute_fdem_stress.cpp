@@ -2,7 +2,6 @@
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
-#include "liggghts_plugin/liggghts_internals.h"
 #include "liggghts_plugin/contact_gather.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
 
@@ -11,7 +10,6 @@
 
 #include "domain.h"
 #include "error.h"
-#include "fix_multisphere.h"
 #include "force.h"
 #include "update.h"
 
@@ -98,14 +96,14 @@ void ComputeFdemStress::compute_vector() {
   const fdem::ContactList contacts = gather_->local_contacts();
   const double area = domain->xprd * domain->yprd;
   const Eigen::Matrix2d s_local = fdem::love_weber_stress(contacts, area, thickness_);
-  const fdem::internals::BodyArrays bodies =
-      fdem::internals::body_arrays(lmp, fdem::find_fix_multisphere(lmp, kStyle));
+  const fdem::BodyView bodies(lmp, kStyle);
   // sxx, syx, sxy, syy, n_contacts, sum |f_contact|, sum |F_body|, n_bodies
   double local[8] = {s_local(0, 0), s_local(1, 0), s_local(0, 1), s_local(1, 1),
                      static_cast<double>(contacts.size()), 0.0, 0.0,
-                     static_cast<double>(bodies.n)};
+                     static_cast<double>(bodies.n())};
   for (const fdem::Contact& c : contacts) local[5] += c.force.norm();
-  for (int b = 0; b < bodies.n; ++b) local[6] += std::hypot(bodies.fcm[b][0], bodies.fcm[b][1]);
+  for (int b = 0; b < bodies.n(); ++b)
+    local[6] += std::hypot(bodies.force(b)[0], bodies.force(b)[1]);
   double global[8];
   MPI_Allreduce(local, global, 8, MPI_DOUBLE, MPI_SUM, world);
   Eigen::Matrix2d s;

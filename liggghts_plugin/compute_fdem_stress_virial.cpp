@@ -2,7 +2,6 @@
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
-#include "liggghts_plugin/liggghts_internals.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
 
 #include "core/periodic.h"
@@ -10,7 +9,6 @@
 #include "atom.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_multisphere.h"
 #include "force.h"
 #include "pair.h"
 #include "update.h"
@@ -36,7 +34,8 @@ constexpr const char* kStyle = "compute fdem/stress/virial";
 // Forces between spheres of one body cancel between the two terms. The owner of a body
 // holds every sphere of it, and fix multisphere has copied each sphere's force to the
 // copy it sums (the local atom or the first ghost) for the body's force and torque, so
-// each rank adds its own bodies' spheres and one MPI_Allreduce finishes the sum.
+// each rank adds its own bodies' spheres and one MPI_Allreduce finishes the sum. A plain
+// sphere (fix fdem/nve/disc) is its own centre: the second term vanishes, σ A t = W.
 //
 // compute ID group fdem/stress/virial [thickness T]
 // thickness defaults to the packing's (fix fdem/packing); a value given must agree.
@@ -68,7 +67,7 @@ void ComputeFdemStressVirial::init() {
   if (force->newton_pair)
     error->all(FLERR, fmt::format("{} needs 'newton off' (as fix multisphere does)",
                                   kStyle).c_str());
-  fdem::find_fix_multisphere(lmp, kStyle);
+  fdem::BodyView(lmp, kStyle);
 }
 
 void ComputeFdemStressVirial::compute_vector() {
@@ -79,24 +78,14 @@ void ComputeFdemStressVirial::compute_vector() {
                                   "only on steps it was scheduled for (fix fdem/biaxial, "
                                   "thermo, fix fdem/csv do that)", kStyle,
                                   invoked_vector).c_str());
-  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
-  const fdem::internals::BodyArrays bodies = fdem::internals::body_arrays(lmp, fms);
-  double** xcm = bodies.xcm;
-  double** x = atom->x;
   double** f = atom->f;
   const double* w = force->pair->virial;  // this rank's share: xx, yy, zz, xy, xz, yz
   double local[2] = {w[0], w[1]};
-  const int nall = atom->nlocal + atom->nghost, nbody = bodies.n;
   const double len[2] = {domain->xprd, domain->yprd};
-  const tagint* tag = atom->tag;
-  for (int i = 0; i < nall; ++i) {
-    const int body = fms.belongs_to(i);
-    const int b = body >= 0 ? fdem::internals::body_index(fms, body) : -1;
-    // Each sphere once: in its local atom or first ghost (Domain::is_owned_or_first_ghost).
-    if (b < 0 || b >= nbody || atom->map(tag[i]) != i) continue;
+  fdem::BodyView(lmp, kStyle).for_each_sphere_of_local_bodies([&](int i, const double* c) {
     for (int d = 0; d < 2; ++d)
-      local[d] -= f[i][d] * fdem::minimum_image(x[i][d] - xcm[b][d], len[d]);
-  }
+      local[d] -= f[i][d] * fdem::minimum_image(atom->x[i][d] - c[d], len[d]);
+  });
   double global[2];
   MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
   const double volume = domain->xprd * domain->yprd * thickness_;

@@ -10,10 +10,8 @@
 #include "compute_pair_gran_local.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_multisphere.h"
 #include "force.h"
 #include "lammps.h"
-#include "multisphere.h"
 #include "pair_gran.h"
 #include "update.h"
 
@@ -41,8 +39,8 @@ class ContactCollector : public ComputePairGranLocal {
   ContactCollector(LAMMPS* lmp, int& iarg, int narg, char** arg)
       : ComputePairGranLocal(lmp, iarg, narg, arg) {}
 
-  void begin(FixMultisphere* ms, const SphereBodyCentres* centres, ContactList* out) {
-    ms_ = ms;
+  void begin(const BodyView* bodies, const SphereBodyCentres* centres, ContactList* out) {
+    bodies_ = bodies;
     centres_ = centres;
     out_ = out;
   }
@@ -52,7 +50,7 @@ class ContactCollector : public ComputePairGranLocal {
     const int nlocal = atom->nlocal;
     // newton off: a pair with a ghost j is computed by both owning ranks; keep one.
     if (j >= nlocal && atom->tag[i] <= atom->tag[j]) return;
-    const int bi = ms_->belongs_to(i), bj = ms_->belongs_to(j);
+    const std::int64_t bi = bodies_->body_of_atom(i), bj = bodies_->body_of_atom(j);
     if (bi < 0 || bj < 0 || bi == bj) return;  // loose spheres or intra-body overlaps
     double** x = atom->x;
     const Eigen::Vector2d xi(x[i][0], x[i][1]), xj(x[j][0], x[j][1]);
@@ -84,7 +82,7 @@ class ContactCollector : public ComputePairGranLocal {
     return v;
   }
 
-  FixMultisphere* ms_ = nullptr;
+  const BodyView* bodies_ = nullptr;
   const SphereBodyCentres* centres_ = nullptr;
   ContactList* out_ = nullptr;
 };
@@ -151,7 +149,7 @@ ContactList ContactGather::local_contacts() {
   auto* pair = static_cast<PairGran*>(lmp_->force->pair_match("gran", 0));
   if (!pair)
     lmp_->error->all(FLERR, (std::string(caller_) + " needs a granular pair style").c_str());
-  FixMultisphere& ms = find_fix_multisphere(lmp_, caller_);
+  const BodyView bodies(lmp_, caller_);
   // fix fdem/biaxial moves the spheres at the end of a step without refreshing their
   // ghosts unless LAMMPS writes output: refresh them here so that contacts across
   // sub-domain and periodic boundaries are measured on the current positions.
@@ -163,7 +161,7 @@ ContactList ContactGather::local_contacts() {
   int dnum = 0;
   if (users) pair->unregister_compute_pair_local(users);
   pair->register_compute_pair_local(collector_, dnum);
-  collector_->begin(&ms, centres_.get(), &out);
+  collector_->begin(&bodies, centres_.get(), &out);
   pair->compute_pgl(0, 0);
   pair->unregister_compute_pair_local(collector_);
   if (users) pair->register_compute_pair_local(users, dnum);

@@ -1,13 +1,14 @@
 #pragma once
-// ContactGather: THE place where sphere–sphere contacts between different multisphere
-// bodies are taken from LIGGGHTS into an fdem::ContactList (core/contact.h).
+// ContactGather: THE place where sphere–sphere contacts between different bodies
+// (multisphere clumps or plain spheres, body_access.h) are taken from LIGGGHTS into an
+// fdem::ContactList (core/contact.h).
 //
 // For the micromechanics computes (fabric, anisotropy, blocking moment, rotation) and any other
 // style: this header is stable. Typical use inside a compute:
 //     fdem::ContactGather gather(lmp, "compute fdem/fabric");   // in the constructor
 //     fdem::ContactList all = gather.all_contacts();            // in compute_vector()
 // Each Contact holds (see core/contact.h):
-//   body_p < body_q            multisphere body tags (= packing grain id + 1)
+//   body_p < body_q            body ids (= packing grain id + 1)
 //   sphere_p, sphere_q         atom tags (fdem/insert numbers them in grain order, so they
 //                              are the same on any number of ranks)
 //   normal                     unit vector from sphere p's centre to sphere q's centre
@@ -34,7 +35,8 @@ class SphereBodyCentres;
 class ContactGather {
  public:
   // `caller` names the style in error messages. Needs a granular pair style and exactly
-  // one fix multisphere when a gather is requested (not at construction).
+  // one integrator of the grains (body_access.h) when a gather is requested (not at
+  // construction).
   ContactGather(LAMMPS_NS::LAMMPS* lmp, const char* caller);
   ~ContactGather();
   ContactGather(const ContactGather&) = delete;

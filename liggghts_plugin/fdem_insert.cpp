@@ -1,6 +1,8 @@
 #include "liggghts_plugin/fdem_insert.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/fdem_integrator.h"
+#include "liggghts_plugin/fix_fdem_nve_disc.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
 #include "liggghts_plugin/liggghts_internals.h"
 
@@ -31,6 +33,8 @@ using namespace LAMMPS_NS;
 namespace {
 
 constexpr const char* kCmd = "fdem/insert";
+// How far (relative to its radius) a disc's circle may lie from the grain's centroid.
+constexpr double kDiscCentreTolerance = 1e-6;
 
 bool owns(const Domain* d, double x, double y) {
   return x >= d->sublo[0] && x < d->subhi[0] && y >= d->sublo[1] && y < d->subhi[1];
@@ -122,13 +126,39 @@ void insert_grain(LAMMPS* lmp, FixMultisphere& fms, const fdem::PackingGrain& g,
     fms.set_body_displace(first_local + static_cast<int>(k), disp_rows[k], body_tag, 1.0);
 }
 
-// What a LIGGGHTS insertion does after creating atoms and bodies (liggghts_internals.h):
-// body tags (the grain ids + 1, set before add_body_finalize so that it assigns none),
-// the global atom count, the atom map, and keeping the bodies through the first setup.
-void finish_insertion(LAMMPS* lmp, FixMultisphere& fms, const std::vector<int>& local_body_tags,
-                      bigint nspheres_all) {
-  fdem::internals::set_last_body_tags(lmp, fms, local_body_tags.data(),
-                                      static_cast<int>(local_body_tags.size()));
+// One grain owned by this rank as a plain sphere (fix fdem/nve/disc): the grain's one
+// circle, tag grain id + 1 (the body id of body_access.h), with the grain's mass, polar
+// inertia and orientation, in the plane at rest.
+// (require_discs has checked that the circle sits at the grain's centroid.)
+void insert_disc(LAMMPS* lmp, FixFdemNveDisc& discs, const fdem::PackingGrain& g,
+                 const fdem::PackingCircle& circle, int type, double density) {
+  Atom* atom = lmp->atom;
+  double x[3] = {g.x, g.y, 0.0};
+  atom->avec->create_atom(type, x);
+  const int m = atom->nlocal - 1;
+  atom->tag[m] = g.id + 1;
+  atom->radius[m] = circle.r;
+  atom->density[m] = density;
+  atom->rmass[m] = g.mass;
+  for (int d = 0; d < 3; ++d)
+    atom->v[m][d] = atom->omega[m][d] = atom->f[m][d] = atom->torque[m][d] = 0.0;
+  for (int f = 0; f < lmp->modify->nfix; ++f)
+    if (lmp->modify->fix[f]->create_attribute) lmp->modify->fix[f]->set_arrays(m);
+  discs.inertia(m) = g.inertia;
+  discs.angle(m) = g.theta;
+}
+
+// What a LIGGGHTS insertion does after creating atoms (and bodies, liggghts_internals.h):
+// the global atom count and the atom map; for multisphere bodies, their tags (the grain
+// ids + 1, set before add_body_finalize so that it assigns none); and keeping the
+// per-atom values (body ids, or the discs' inertia and orientation) through the first
+// setup.
+void finish_insertion(LAMMPS* lmp, const fdem::BodyView& bodies,
+                      const std::vector<int>& local_body_tags, bigint nspheres_all) {
+  FixMultisphere* fms = bodies.multisphere();
+  if (fms)
+    fdem::internals::set_last_body_tags(lmp, *fms, local_body_tags.data(),
+                                        static_cast<int>(local_body_tags.size()));
   fdem::internals::set_global_atom_count(lmp, nspheres_all);
   Atom* atom = lmp->atom;
   if (atom->map_style) {
@@ -136,8 +166,32 @@ void finish_insertion(LAMMPS* lmp, FixMultisphere& fms, const std::vector<int>& 
     atom->map_init();
     atom->map_set();
   }
-  fms.add_body_finalize();
-  fdem::internals::keep_inserted_bodies(fms);
+  if (fms) {
+    fms->add_body_finalize();
+    fdem::internals::keep_inserted_values(*fms);
+  } else {
+    fdem::internals::keep_inserted_values(bodies.discs()->property());
+  }
+}
+
+// Plain spheres (fix fdem/nve/disc) need a disc packing: one circle per grain, at the
+// grain's centre of mass, since the sphere is the body (a disc's circle sits there up to
+// the outline polygon's round-off). Every rank checks the whole packing.
+void require_discs(LAMMPS* lmp, const fdem::Packing& pk, const std::string& dir) {
+  if (const fdem::PackingGrain* g = fdem::first_clump(pk))
+    lmp->error->all(FLERR, fmt::format("{}: grain {} of {} has {} circles: plain spheres (fix "
+                                       "fdem/nve/disc) need one circle per grain (a D3 = 0 "
+                                       "packing); use -var integrator multisphere or auto",
+                                       kCmd, g->id, dir, pk.circles[g->id].size()).c_str());
+  for (const fdem::PackingGrain& g : pk.grains) {
+    const auto& circles = pk.circles[g.id];
+    const double offset = fdem::circle_in_grain_frame(g, circles[0]).norm();
+    if (offset > kDiscCentreTolerance * circles[0].r)
+      lmp->error->all(FLERR, fmt::format("{}: grain {} of {} (circles.csv line {}): its circle "
+                                         "lies {} m from the grain's centroid, where a plain "
+                                         "sphere must sit; use -var integrator multisphere",
+                                         kCmd, g.id, dir, circles[0].line, offset).c_str());
+  }
 }
 
 }  // namespace
@@ -157,9 +211,10 @@ void FdemInsert::command(int narg, char** arg) {
   if (!atom->tag_enable) error->all(FLERR, "fdem/insert: atoms need IDs (atom_modify id yes)");
   if (domain->dimension != 3 || !domain->xperiodic || !domain->yperiodic)
     error->all(FLERR, "fdem/insert: needs dimension 3 and a box periodic in x and y");
-  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kCmd);
+  const fdem::BodyView bodies(lmp, kCmd);
 
   const fdem::Packing pk = read_valid_packing(lmp, dir);
+  if (bodies.discs()) require_discs(lmp, pk, dir);
   set_periodic_cell(lmp, pk);
 
   // Sphere tags: 1.. in grain order, so they do not depend on the number of ranks.
@@ -172,10 +227,13 @@ void FdemInsert::command(int narg, char** arg) {
     const bigint tag0 = first_tag;
     first_tag += static_cast<bigint>(circles.size());
     if (!owns(domain, g.x, g.y)) continue;
-    insert_grain(lmp, fms, g, circles, tag0, type, pk.density);
+    if (bodies.discs())
+      insert_disc(lmp, *bodies.discs(), g, circles[0], type, pk.density);
+    else
+      insert_grain(lmp, *bodies.multisphere(), g, circles, tag0, type, pk.density);
     local_body_tags.push_back(g.id + 1);
   }
-  finish_insertion(lmp, fms, local_body_tags, nspheres_all);
+  finish_insertion(lmp, bodies, local_body_tags, nspheres_all);
 
   // The packing is the one source of the sample's thickness and density: the styles that
   // need them read this record (fix fdem/packing, also kept in restart files).

@@ -1,5 +1,6 @@
-// fdem/insert: creates one multisphere body per grain of a packing folder written by
-// `fourier_gen pack` (docs/fdem_insert.md). A LAMMPS command, like create_atoms.
+// fdem/insert: creates one body per grain of a packing folder written by `fourier_gen
+// pack`: a multisphere clump, or a plain sphere for fix fdem/nve/disc
+// (docs/fdem_insert.md). A LAMMPS command, like create_atoms.
 #ifdef COMMAND_CLASS
 
 CommandStyle(fdem/insert, FdemInsert)

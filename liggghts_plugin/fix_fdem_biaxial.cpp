@@ -14,8 +14,8 @@
 #include "compute.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_multisphere.h"
 #include "force.h"
+#include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "output.h"
@@ -99,6 +99,8 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
   }
   len0_[0] = domain->xprd;
   len0_[1] = domain->yprd;
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
   box_change_size = 1;
   restart_global = 1;
   vector_flag = 1;
@@ -107,7 +109,30 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
   extvector = 0;
 }
 
+FixFdemBiaxial::~FixFdemBiaxial() {
+  atom->delete_callback(id, 0);
+  memory->destroy(stream_);
+}
+
 int FixFdemBiaxial::setmask() { return POST_INTEGRATE | POST_FORCE | END_OF_STEP; }
+
+void FixFdemBiaxial::grow_arrays(int nmax) {
+  memory->grow(stream_, nmax, kStreamValues, "fdem/biaxial:stream");
+}
+
+void FixFdemBiaxial::copy_arrays(int i, int j, int) {
+  for (int k = 0; k < kStreamValues; ++k) stream_[j][k] = stream_[i][k];
+}
+
+int FixFdemBiaxial::pack_exchange(int i, double* buf) {
+  for (int k = 0; k < kStreamValues; ++k) buf[k] = stream_[i][k];
+  return kStreamValues;
+}
+
+int FixFdemBiaxial::unpack_exchange(int nlocal, double* buf) {
+  for (int k = 0; k < kStreamValues; ++k) stream_[nlocal][k] = buf[k];
+  return kStreamValues;
+}
 
 void FixFdemBiaxial::init() {
   stress_ = modify->find_compute_id(stress_id_.c_str());
@@ -118,7 +143,7 @@ void FixFdemBiaxial::init() {
   if (domain->triclinic || !domain->xperiodic || !domain->yperiodic)
     error->all(FLERR, fmt::format("{}: needs an orthogonal box periodic in x and y",
                                   kStyle).c_str());
-  fdem::find_fix_multisphere(lmp, kStyle);
+  const fdem::BodyView bodies(lmp, kStyle);
   if (modify->n_fixes_style("fdem/biaxial") > 1)
     error->all(FLERR, fmt::format("{}: only one fix fdem/biaxial may control the box",
                                   kStyle).c_str());
@@ -131,7 +156,8 @@ void FixFdemBiaxial::init() {
   atom->avec->init();
   set_box_velocity(false);
   // Long shears on several ranks lose bodies to a fix multisphere bug without it.
-  if (comm->nprocs > 1 && modify->n_fixes_style("fdem/corner_ghost_reset") == 0)
+  if (bodies.integrator() == fdem::Integrator::kMultisphere && comm->nprocs > 1 &&
+      modify->n_fixes_style("fdem/corner_ghost_reset") == 0)
     error->all(FLERR, fmt::format("{} on more than one MPI rank needs 'fix ID all "
                                   "fdem/corner_ghost_reset' after fix multisphere "
                                   "(docs/fix_fdem_corner_ghost_reset.md)", kStyle).c_str());
@@ -145,7 +171,7 @@ void FixFdemBiaxial::setup(int) {
   if (box_moved_) {
     check_bodies_kept();
   } else if (const bigint loose = atoms_outside_bodies(); loose > 0) {
-    error->all(FLERR, fmt::format("{}: {} atoms belong to no multisphere body (insert the "
+    error->all(FLERR, fmt::format("{}: {} atoms belong to no body (insert the "
                                   "sample with fdem/insert)", kStyle, loose).c_str());
   }
 
@@ -163,17 +189,13 @@ void FixFdemBiaxial::setup(int) {
   // box there was no such move.
   centres_.update(false);
   streaming_velocities(0.0);
-  if (!box_moved_) {
-    std::fill(stream_.begin(), stream_.end(), 0.0);
-    box_rate_[0] = box_rate_[1] = 0.0;
-  } else {
+  for (int d = 0; d < 2; ++d) {
     // The last move, made with these rates, scaled centres and box by s = 1 + rate·dt:
     // its velocities were those of the centres before it, rate·(c' + kL' − lo)/s.
-    for (int d = 0; d < 2; ++d) {
-      const double s = 1.0 + axis_[d].rate * update->dt;
-      for (std::size_t i = d; i < stream_.size(); i += 2) stream_[i] /= s;
-      box_rate_[d] /= s;
-    }
+    // Before the fix has moved the box, there was no motion.
+    const double scale = box_moved_ ? 1.0 / (1.0 + axis_[d].rate * update->dt) : 0.0;
+    for (int i = 0; i < atom->nlocal; ++i) stream_[i][d] *= scale;
+    box_rate_[d] *= scale;
   }
 }
 
@@ -216,9 +238,9 @@ void FixFdemBiaxial::measure_and_servo() {
 }
 
 bigint FixFdemBiaxial::atoms_outside_bodies() const {
-  const FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
+  const fdem::BodyView bodies(lmp, kStyle);
   bigint loose_local = 0, loose = 0;
-  for (int i = 0; i < atom->nlocal; ++i) loose_local += fms.belongs_to(i) < 0;
+  for (int i = 0; i < atom->nlocal; ++i) loose_local += bodies.body_of_atom(i) < 0;
   MPI_Allreduce(&loose_local, &loose, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   return loose;
 }
@@ -260,54 +282,76 @@ void FixFdemBiaxial::end_of_step() {
 // Needs centres_ up to date. With move_dt > 0 each sphere is also moved by u·move_dt in
 // the same pass (the box move).
 void FixFdemBiaxial::streaming_velocities(double move_dt) {
-  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
+  const fdem::BodyView bodies(lmp, kStyle);
   const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
   const double len[2] = {domain->xprd, domain->yprd};
   const double inv_len[2] = {1.0 / len[0], 1.0 / len[1]};
   const double rate[2] = {axis_[0].rate, axis_[1].rate};
   double** x = atom->x;
-  stream_.assign(2 * static_cast<std::size_t>(atom->nlocal), 0.0);
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (fms.belongs_to(i) < 0) continue;
+    stream_[i][0] = stream_[i][1] = 0.0;
+    if (bodies.body_of_atom(i) < 0) continue;
     const Eigen::Vector2d c = centres_.centre(i);
     for (int d = 0; d < 2; ++d) {
       const double k = std::nearbyint((x[i][d] - c[d]) * inv_len[d]);
       const double u = rate[d] * (c[d] + k * len[d] - lo[d]);
-      stream_[2 * i + d] = u;
+      stream_[i][d] = u;
       x[i][d] += u * move_dt;
     }
   }
   box_rate_[0] = rate[0] * len[0];
   box_rate_[1] = rate[1] * len[1];
   stream_step_ = update->ntimestep;
+  stream_nlocal_ = atom->nlocal;
 }
 
 // The contact forces of a step see the relative velocity of the two spheres. The affine
 // remap at the end of the previous step moved every sphere by stream_·dt without touching
-// its velocity, so that motion is added here to the velocities fix multisphere has just
-// set from the (peculiar) body velocities, for the force computation only: the tangential
-// springs and the dashpots then see the whole relative motion, ε̇·(c_q − c_p) included,
-// and periodic images get the box rate. Fix multisphere's final_integrate sets the sphere
-// velocities from the bodies again, so body velocities stay peculiar.
+// its velocity, so that motion is added here to the (peculiar) velocities the integrator
+// has just set, for the force computation only: the tangential springs and the dashpots
+// then see the whole relative motion, ε̇·(c_q − c_p) included, and periodic images get
+// the box rate. post_force removes it again, so body velocities stay peculiar.
 void FixFdemBiaxial::post_integrate() {
   const fdem::ScopedStyleTime timer(kStyle);
-  if (stream_step_ != update->ntimestep - 1 ||
-      stream_.size() != 2 * static_cast<std::size_t>(atom->nlocal))
+  if (stream_step_ != update->ntimestep - 1 || stream_nlocal_ != atom->nlocal)
     error->one(FLERR, fmt::format("{}: streaming velocities of step {} missing at step {} "
                                   "({} values for {} local atoms)", kStyle, stream_step_,
-                                  update->ntimestep, stream_.size(), atom->nlocal).c_str());
-  double** v = atom->v;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    v[i][0] += stream_[2 * i];
-    v[i][1] += stream_[2 * i + 1];
-  }
+                                  update->ntimestep, stream_nlocal_, atom->nlocal).c_str());
+  double **v = atom->v, **x = atom->x;
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int d = 0; d < 2; ++d) {
+      v[i][d] += stream_[i][d];
+      stream_[i][2 + d] = x[i][d];
+    }
   set_box_velocity(true);
 }
 
 // Images get the box rate only while this step's contact forces are computed: at any
 // other time (fix multisphere's own communication, contact gathers of the computes,
 // output) sphere velocities are the bodies' peculiar ones, and so must their images' be.
-void FixFdemBiaxial::post_force(int) { set_box_velocity(false); }
+void FixFdemBiaxial::post_force(int) {
+  const fdem::ScopedStyleTime timer(kStyle);
+  remove_streaming_velocities();
+  set_box_velocity(false);
+}
+
+// A plain sphere's velocity is its body's: the streaming velocity added in post_integrate
+// is taken off again before the integrator's closing half kick. (Fix multisphere sets its
+// spheres' velocities from the bodies in its final_integrate, so for clumps this only keeps
+// the sphere velocities of the step's outputs peculiar too.) The re-neighbouring between
+// the two hooks may have sorted the atoms or sent them to other ranks, which stream_
+// follows (pack_exchange), and wrapped them through a periodic boundary, which subtracted
+// (or added) the box rate from the velocity (deform_vremap): the wrap is the one change of
+// position in between, k box lengths.
+void FixFdemBiaxial::remove_streaming_velocities() {
+  double **v = atom->v, **x = atom->x;
+  const double len[2] = {domain->xprd, domain->yprd};
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int d = 0; d < 2; ++d) {
+      const double k = std::nearbyint((stream_[i][2 + d] - x[i][d]) / len[d]);
+      v[i][d] -= stream_[i][d] - k * box_rate_[d];
+    }
+}
 
 void FixFdemBiaxial::set_box_velocity(bool on) {
   for (double& h : domain->h_rate) h = 0.0;
@@ -318,7 +362,6 @@ void FixFdemBiaxial::set_box_velocity(bool on) {
 }
 
 void FixFdemBiaxial::change_box(const double scale[2]) {
-  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
   const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
   const double len[2] = {domain->xprd, domain->yprd};
   const double len_new[2] = {len[0] * scale[0], len[1] * scale[1]};
@@ -331,12 +374,8 @@ void FixFdemBiaxial::change_box(const double scale[2]) {
   centres_.update(false);
   streaming_velocities(update->dt);
 
-  // Body centres keep their fractional coordinates; velocities, orientations and image
-  // flags are left alone (fix multisphere regenerates the atoms from xcm next step).
-  const fdem::internals::BodyArrays bodies = fdem::internals::body_arrays(lmp, fms);
-  for (int b = 0; b < bodies.n; ++b)
-    for (int d = 0; d < 2; ++d)
-      bodies.xcm[b][d] = fdem::affine_map(bodies.xcm[b][d], lo[d], len[d], lo[d], len_new[d]);
+  // Body centres keep their fractional coordinates (plain spheres have just moved so).
+  fdem::BodyView(lmp, kStyle).map_centres_affinely(lo, len, len_new);
   box_moved_ = true;
   domain->boxhi[0] = lo[0] + len_new[0];
   domain->boxhi[1] = lo[1] + len_new[1];

@@ -1,6 +1,6 @@
 // fix fdem/biaxial: controls the periodic box in x and y, each axis at a constant strain
-// rate or at a target stress through a servo, remapping the multisphere bodies affinely
-// (docs/fix_fdem_biaxial.md).
+// rate or at a target stress through a servo, remapping the bodies (multisphere clumps or
+// plain spheres) affinely (docs/fix_fdem_biaxial.md).
 #ifdef FIX_CLASS
 
 FixStyle(fdem/biaxial, FixFdemBiaxial)
@@ -17,13 +17,13 @@ FixStyle(fdem/biaxial, FixFdemBiaxial)
 #include "liggghts_plugin/sphere_body_centres.h"
 
 #include <string>
-#include <vector>
 
 namespace LAMMPS_NS {
 
 class FixFdemBiaxial : public Fix {
  public:
   FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg);
+  ~FixFdemBiaxial() override;
   int setmask() override;
   void init() override;
   void setup(int vflag) override;
@@ -33,6 +33,12 @@ class FixFdemBiaxial : public Fix {
   double compute_vector(int i) override;
   void write_restart(FILE* fp) override;
   void restart(char* buf) override;
+  // The streaming velocities are per-atom data that follow the atoms when LAMMPS sorts
+  // or exchanges them between the velocity update and the forces (kStreamValues each).
+  void grow_arrays(int nmax) override;
+  void copy_arrays(int i, int j, int delflag) override;
+  int pack_exchange(int i, double* buf) override;
+  int unpack_exchange(int nlocal, double* buf) override;
 
  private:
   struct Axis {
@@ -48,6 +54,7 @@ class FixFdemBiaxial : public Fix {
   void change_box(const double scale[2]);
   void streaming_velocities(double move_dt);
   void set_box_velocity(bool on);
+  void remove_streaming_velocities();
   bigint atoms_outside_bodies() const;
   void check_bodies_kept();
 
@@ -59,10 +66,14 @@ class FixFdemBiaxial : public Fix {
   bigint last_servo_step_ = -1;
   double len0_[2] = {0.0, 0.0};  // box size when the fix was created: strain reference
   fdem::SphereBodyCentres centres_;
-  // Velocity of each local sphere in the box's homogeneous field (2 per atom, m/s), from
-  // the box move of step stream_step_, and the rates of the box lengths (m/s).
-  std::vector<double> stream_;
+  // Per local atom: its velocity in the box's homogeneous field (x, y; m/s), from the box
+  // move of step stream_step_ (stream_nlocal_ atoms then), and its position when the
+  // velocity was added (x, y; to recognise a periodic wrap before it is removed again).
+  static constexpr int kStreamValues = 4;
+  double** stream_ = nullptr;
+  int stream_nlocal_ = 0;
   bigint stream_step_ = -1;
+  // The rates of the box lengths (m/s).
   bool box_moved_ = false;  // by this fix, or by the run its restart data comes from
   double box_rate_[2] = {0.0, 0.0};
 };

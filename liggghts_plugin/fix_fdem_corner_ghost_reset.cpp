@@ -47,7 +47,10 @@ FixFdemCornerGhostReset::FixFdemCornerGhostReset(LAMMPS* lmp, int narg, char** a
 int FixFdemCornerGhostReset::setmask() { return PRE_NEIGHBOR; }
 
 void FixFdemCornerGhostReset::init() {
-  fdem::require_after_fix_multisphere(lmp, this, kStyle);
+  if (fdem::BodyView(lmp, kStyle).integrator() != fdem::Integrator::kMultisphere)
+    error->all(FLERR, fmt::format("{} works around a fix multisphere bug: plain spheres (fix "
+                                  "fdem/nve/disc) do not need it, remove it", kStyle).c_str());
+  fdem::require_after_integrator(lmp, this, kStyle);
   corner_ghost_ = fdem::internals::corner_ghost_flags(lmp);
   if (!corner_ghost_)
     error->all(FLERR, fmt::format("{}: fix multisphere's per-atom fix 'cornerghost' is missing "

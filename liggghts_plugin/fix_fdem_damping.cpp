@@ -2,10 +2,8 @@
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
-#include "liggghts_plugin/liggghts_internals.h"
 
 #include "error.h"
-#include "fix_multisphere.h"
 #include "force.h"
 #include "modify.h"
 #include "update.h"
@@ -54,33 +52,25 @@ int FixFdemDamping::modify_param(int narg, char** arg) {
 }
 
 void FixFdemDamping::init() {
-  // fix multisphere sums the atom forces into the body force and integrates in the same
-  // final_integrate(); this fix corrects that half-kick afterwards, so it must come later.
-  fdem::require_after_fix_multisphere(lmp, this, kStyle);
+  // The integrator (fix multisphere, fix fdem/nve/disc) makes its closing half kick in
+  // final_integrate(); this fix corrects that half kick afterwards, so it must come later.
+  fdem::require_after_integrator(lmp, this, kStyle);
 }
 
 // Velocity Verlet gives half of each force to this step's closing half-kick (just done by
-// fix multisphere) and half to the next step's opening half-kick (from the stored body
+// the integrator) and half to the next step's opening half-kick (from the stored body
 // force). Adding the damping force to both is the same as damping the force itself.
 void FixFdemDamping::final_integrate() {
   const fdem::ScopedStyleTime timer(kStyle);
   if (alpha_ == 0.0) return;
-  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
-  const fdem::internals::BodyArrays a = fdem::internals::body_arrays(lmp, fms);
-  double **fcm = a.fcm, **torquecm = a.torque, **vcm = a.vcm, **omega = a.omega,
-         **angmom = a.angmom, **inertia = a.inertia;
+  const fdem::BodyView bodies(lmp, kStyle);
   const double dtf = 0.5 * update->dt * force->ftm2v;
-  for (int b = 0; b < a.n; ++b) {
-    const double m = fdem::internals::body_mass(fms, b);
-    for (int d = 0; d < 2; ++d) {
-      const double fd = damping_force(alpha_, fcm[b][d], vcm[b][d]);
-      vcm[b][d] += dtf * fd / m;
-      fcm[b][d] += fd;
-    }
-    // The body z axis is the world z axis (fdem/insert), so ω_z = L_z / I_z.
-    const double td = damping_force(alpha_, torquecm[b][2], omega[b][2]);
-    angmom[b][2] += dtf * td;
-    torquecm[b][2] += td;
-    omega[b][2] = angmom[b][2] / inertia[b][2];
+  for (int b = 0; b < bodies.n(); ++b) {
+    const double* f = bodies.force(b);
+    const double* v = bodies.velocity(b);
+    bodies.add_after_final_kick(b, damping_force(alpha_, f[0], v[0]),
+                                damping_force(alpha_, f[1], v[1]),
+                                damping_force(alpha_, bodies.torque_z(b), bodies.omega_z(b)),
+                                dtf);
   }
 }

@@ -1,6 +1,6 @@
-// fix fdem/damping: global non-viscous (Cundall local) damping of every multisphere body,
-// F_d = −α |F| sign(v) per component and T_d,z = −α |T_z| sign(ω_z)
-// (docs/fix_fdem_damping.md).
+// fix fdem/damping: global non-viscous (Cundall local) damping of every body (multisphere
+// clump or plain sphere, body_access.h), F_d = −α |F| sign(v) per component and
+// T_d,z = −α |T_z| sign(ω_z) (docs/fix_fdem_damping.md).
 #ifdef FIX_CLASS
 
 FixStyle(fdem/damping, FixFdemDamping)

@@ -6,7 +6,6 @@
 
 #include "comm.h"
 #include "error.h"
-#include "fix_multisphere.h"
 #include "force.h"
 #include "modify.h"
 #include "update.h"
@@ -60,7 +59,7 @@ void FixFdemRestart::init() {
                                     "after fix '{}': define {} last", kStyle, modify->fix[i]->id,
                                     modify->fix[i]->style, id, kStyle).c_str());
   }
-  fdem::find_fix_multisphere(lmp, kStyle);
+  fdem::BodyView(lmp, kStyle);
 }
 
 // Written under a temporary name and renamed when every rank has finished, so that a
@@ -85,13 +84,12 @@ void FixFdemRestart::end_of_step() {
 // move has already changed and with the end-of-step velocities in the dashpots; storing
 // them makes the resumed run take the same first half kick as the uninterrupted one.
 void FixFdemRestart::write_restart(FILE* fp) {
-  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
-  const fdem::internals::BodyArrays a = fdem::internals::body_arrays(lmp, fms);
+  const fdem::BodyView bodies(lmp, kStyle);
   std::vector<double> mine;
-  mine.reserve(kPerBody * a.n);
-  for (int b = 0; b < a.n; ++b)
-    mine.insert(mine.end(), {double(fdem::internals::body_tag(fms, b)), a.fcm[b][0],
-                             a.fcm[b][1], a.torque[b][2]});
+  mine.reserve(kPerBody * bodies.n());
+  for (int b = 0; b < bodies.n(); ++b)
+    mine.insert(mine.end(), {double(bodies.id(b)), bodies.force(b)[0], bodies.force(b)[1],
+                             bodies.torque_z(b)});
   const std::vector<double> all = fdem::allgather_doubles(mine, world);
   if (comm->me != 0) return;
   const double head[3] = {kLayoutVersion, double(update->ntimestep),
@@ -119,27 +117,23 @@ void FixFdemRestart::setup(int) {
   if (restored_step_ != update->ntimestep)
     error->all(FLERR, fmt::format("{}: body forces of step {} restored at step {}", kStyle,
                                   restored_step_, update->ntimestep).c_str());
-  // fix multisphere's setup has just summed the recomputed sphere forces into its bodies;
-  // replace them with the stored ones of the interrupted run.
-  FixMultisphere& fms = fdem::find_fix_multisphere(lmp, kStyle);
-  const fdem::internals::BodyArrays a = fdem::internals::body_arrays(lmp, fms);
-  double **fcm = a.fcm, **torque = a.torque;
+  // The setup has just recomputed the forces (and fix multisphere summed them into its
+  // bodies); replace them with the stored ones of the interrupted run.
+  const fdem::BodyView bodies(lmp, kStyle);
   std::map<std::int64_t, int> local;
-  for (int b = 0; b < a.n; ++b) local[fdem::internals::body_tag(fms, b)] = b;
+  for (int b = 0; b < bodies.n(); ++b) local[bodies.id(b)] = b;
   bigint found_local = 0, found = 0;
   for (std::size_t k = 0; k < restored_.size(); k += kPerBody) {
     const auto it = local.find(static_cast<std::int64_t>(restored_[k]));
     if (it == local.end()) continue;
-    fcm[it->second][0] = restored_[k + 1];
-    fcm[it->second][1] = restored_[k + 2];
-    torque[it->second][2] = restored_[k + 3];
+    bodies.set_force(it->second, restored_[k + 1], restored_[k + 2], restored_[k + 3]);
     ++found_local;
   }
   MPI_Allreduce(&found_local, &found, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   const bigint stored = static_cast<bigint>(restored_.size() / kPerBody);
-  if (found != stored || found != fms.n_body_all())
+  if (found != stored || found != bodies.n_all())
     error->all(FLERR, fmt::format("{}: restart holds the forces of {} bodies, the run has {} "
-                                  "({} matched)", kStyle, stored, fms.n_body_all(), found).c_str());
+                                  "({} matched)", kStyle, stored, bodies.n_all(), found).c_str());
   restored_step_ = -1;
   restored_.clear();
 }

@@ -67,7 +67,7 @@ void set_last_body_tags(LAMMPS* lmp, FixMultisphere& fms, const int* tags, int c
 
 void set_global_atom_count(LAMMPS* lmp, bigint n) { lmp->atom->natoms = n; }
 
-void keep_inserted_bodies(FixMultisphere& fms) { fms.just_created = 0; }
+void keep_inserted_values(Fix& fix) { fix.just_created = 0; }
 
 void run_as_at_step_zero(LAMMPS* lmp, const std::function<void()>& construct) {
   const bigint step = lmp->update->ntimestep;

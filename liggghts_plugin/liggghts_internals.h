@@ -16,6 +16,7 @@
 #include <functional>
 
 namespace LAMMPS_NS {
+class Fix;
 class FixMultisphere;
 class FixPropertyAtom;
 class LAMMPS;
@@ -56,9 +57,11 @@ void set_last_body_tags(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::FixMultisphere& fms,
                         const int* tags, int count);
 //   the global atom count (Atom::natoms, kept by the insertion fixes);
 void set_global_atom_count(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::bigint n);
-//   Fix::just_created of fix multisphere: Modify::setup() calls set_arrays() of a fix
-//   created in this run for every atom, which would reset each sphere's body id to −1.
-void keep_inserted_bodies(LAMMPS_NS::FixMultisphere& fms);
+//   Fix::just_created of a fix with per-atom values (fix multisphere, the property/atom
+//   of fix fdem/nve/disc): Modify::setup() of the first run calls set_arrays() of such a
+//   fix created since the last run for every atom, which would reset each sphere's body
+//   id to −1, or its inertia and orientation to the defaults.
+void keep_inserted_values(LAMMPS_NS::Fix& fix);
 
 // ComputePairGranLocal refuses to be constructed after the first run unless a restart is
 // being read: the check guards the registration of the stock compute, which the project's

@@ -82,30 +82,38 @@ SphereBodyCentres::SphereBodyCentres(LAMMPS* lmp, const char* caller)
 SphereBodyCentres::~SphereBodyCentres() = default;
 
 void SphereBodyCentres::update(bool with_ghosts) {
-  FixMultisphere& fms = find_fix_multisphere(lmp_, caller_);
-  if (!internals::multisphere_comm_fits(fms, kForward, kReverse))
-    lmp_->error->all(FLERR, fmt::format("{}: fix multisphere communicates fewer values per "
-                                        "atom than expected (not LIGGGHTS 3.8.0?)",
-                                        caller_).c_str());
-  const internals::BodyArrays bodies = internals::body_arrays(lmp_, fms);
-  double** xcm = bodies.xcm;
+  const BodyView view(lmp_, caller_);
   double** x = lmp_->atom->x;
   const int nlocal = lmp_->atom->nlocal, nall = nlocal + lmp_->atom->nghost;
   centre_.assign(2 * nall, 0.0);
   known_.assign(nall, 0);
+  FixMultisphere* fms = view.multisphere();
+  if (!fms) {
+    // A plain sphere is its own body, on every rank that holds a copy of it.
+    for (int i = 0; i < nall; ++i) {
+      centre_[2 * i] = x[i][0];
+      centre_[2 * i + 1] = x[i][1];
+      known_[i] = 1;
+    }
+    return;
+  }
+  if (!internals::multisphere_comm_fits(*fms, kForward, kReverse))
+    lmp_->error->all(FLERR, fmt::format("{}: fix multisphere communicates fewer values per "
+                                        "atom than expected (not LIGGGHTS 3.8.0?)",
+                                        caller_).c_str());
   for (int i = 0; i < nall; ++i) {
-    const int tag = fms.belongs_to(i);
-    const int b = tag >= 0 ? internals::body_index(fms, tag) : -1;
-    if (b < 0 || b >= bodies.n) continue;
-    centre_[2 * i] = xcm[b][0];
-    centre_[2 * i + 1] = xcm[b][1];
+    const int tag = fms->belongs_to(i);
+    const int b = tag >= 0 ? internals::body_index(*fms, tag) : -1;
+    if (b < 0 || b >= view.n()) continue;
+    centre_[2 * i] = view.centre(b)[0];
+    centre_[2 * i + 1] = view.centre(b)[1];
     known_[i] = 1;
   }
   // On one rank every body is local, so every copy is labelled already.
   const bool one_rank = lmp_->comm->nprocs == 1;
   if (!one_rank) lmp_->comm->reverse_comm_fix(comm_.get());
   for (int i = 0; i < nlocal; ++i) {
-    const int tag = fms.belongs_to(i);
+    const int tag = fms->belongs_to(i);
     if (tag >= 0 && !known_[i])
       lmp_->error->one(FLERR, fmt::format("{}: sphere {} at ({:.9g}, {:.9g}) belongs to body {}, "
                                           "which no rank owns (a lost multisphere body); box "

@@ -9,6 +9,8 @@
 // forward: owner → its ghosts) bring the centre to every copy. The centre may lie in
 // another periodic image than the copy: offsets from it need a minimum image (a sphere is
 // far closer to its centre than half a box length); displacements of it do not.
+// A plain sphere (fix fdem/nve/disc) is its own body: its centre is its position, on
+// every copy, without communication.
 #include <Eigen/Core>
 
 #include <memory>

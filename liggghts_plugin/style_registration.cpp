@@ -19,11 +19,13 @@
 #include "liggghts_plugin/compute_fdem_stress_virial.h"
 #include "liggghts_plugin/fdem_check_settings.h"
 #include "liggghts_plugin/fdem_insert.h"
+#include "liggghts_plugin/fdem_integrator.h"
 #include "liggghts_plugin/fix_fdem_biaxial.h"
 #include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/fix_fdem_damping.h"
 #include "liggghts_plugin/fix_fdem_dump.h"
+#include "liggghts_plugin/fix_fdem_nve_disc.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
 #include "liggghts_plugin/fix_fdem_quasistatic.h"
 #include "liggghts_plugin/fix_fdem_restart.h"
@@ -100,6 +102,7 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/fix_fdem_damping.h"
 #include "liggghts_plugin/fix_fdem_dump.h"
+#include "liggghts_plugin/fix_fdem_nve_disc.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
 #include "liggghts_plugin/fix_fdem_quasistatic.h"
 #include "liggghts_plugin/fix_fdem_restart.h"
@@ -120,6 +123,7 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #define CommandStyle(key, Class) commands[#key] = &run_command<Class>;
 #include "liggghts_plugin/fdem_check_settings.h"
 #include "liggghts_plugin/fdem_insert.h"
+#include "liggghts_plugin/fdem_integrator.h"
 #undef CommandStyle
 #undef COMMAND_CLASS
 }
