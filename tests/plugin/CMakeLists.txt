@@ -24,7 +24,7 @@ target_link_libraries(test_plugin_math PRIVATE fdem_plugin_math fdem_test_packin
 gtest_discover_tests(test_plugin_math)
 
 if(TARGET liggghts_fdem)
-  add_executable(test_plugin_runs test_plugin_runs.cpp run_helpers.cpp)
+  add_executable(test_plugin_runs test_plugin_runs.cpp test_disc_path.cpp run_helpers.cpp)
   target_link_libraries(test_plugin_runs PRIVATE fdem_test_packing fdem_core fdem_study GTest::gtest_main)
   target_compile_definitions(test_plugin_runs PRIVATE
     FDEM_DRIVER="$<TARGET_FILE:liggghts_fdem>"
@@ -44,7 +44,10 @@ if(TARGET liggghts_fdem)
       PluginSettings.BadSettingRefusedBeforeTheFirstStep
       PluginPacking.ThicknessAndDensityComeFromThePacking
       PluginFailures.TimeStepAboveTheCriticalStepStops PluginFailures.OscillatingServoStops
-      PluginFailures.ShearFasterThanQuasiStaticStops)
+      PluginFailures.ShearFasterThanQuasiStaticStops
+      DiscPath.SpheresAndMultisphereGiveTheSameSample DiscPath.SpheresStayInThePlane
+      DiscPath.SpheresOnOneAndTwoRanksAgree DiscPath.ResumedSphereShearContinuesTheCurve
+      DiscPath.SpheresRefuseAPackingOfClumps)
   foreach(case ${cases})
     add_test(NAME ${case} COMMAND test_plugin_runs --gtest_filter=${case})
     set_tests_properties(${case} PROPERTIES LABELS "long;plugin" RUN_SERIAL TRUE TIMEOUT 600)

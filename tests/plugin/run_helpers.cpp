@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -26,7 +27,13 @@ RunResult run_driver(const std::string& script,
     if (geteuid() == 0) cmd += "--allow-run-as-root ";
   }
   cmd += "'" FDEM_DRIVER "' -in '" + script + "' -log '" + log_path + "'";
-  for (const auto& [name, value] : vars) cmd += " -var " + name + " '" + value + "'";
+  bool integrator_given = false;
+  for (const auto& [name, value] : vars) {
+    cmd += " -var " + name + " '" + value + "'";
+    integrator_given = integrator_given || name == "integrator";
+  }
+  if (const char* integrator = std::getenv("FDEM_INTEGRATOR"); integrator && !integrator_given)
+    cmd += std::string(" -var integrator '") + integrator + "'";
   cmd += " 2>&1";
   RunResult r;
   FILE* pipe = popen(cmd.c_str(), "r");

@@ -19,7 +19,9 @@ struct RunResult {
 };
 
 // Runs FDEM_DRIVER -in script with -var NAME VALUE for every entry, in FDEM_SOURCE_DIR so
-// that the project's input_scripts/ includes resolve. nprocs > 1 uses mpirun.
+// that the project's input_scripts/ includes resolve. nprocs > 1 uses mpirun. The
+// environment variable FDEM_INTEGRATOR, when set, is passed as -var integrator unless
+// `vars` gives one: how CTest runs the same tests with each integrator of the grains.
 RunResult run_driver(const std::string& script, const std::vector<std::pair<std::string, std::string>>& vars,
                      int nprocs, const std::string& log_path);
 
