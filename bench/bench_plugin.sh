@@ -15,6 +15,11 @@
 # the machine's speed drifts by tens of percent within minutes, and a pair of runs made
 # back to back sees nearly the same machine. Every case starts from the same sample
 # consolidated to 1 MPa (bench/in.bench_prepare).
+# DISC=1: the disc case instead. A D3 = 0 packing (one circle per grain) is consolidated,
+# its consolidated grains are inserted anew once as multisphere bodies and once as plain
+# spheres (bench/in.bench_state: the same positions, at rest), and the shear stage runs
+# from both, interleaved, on 1 and 2 ranks: steps/s of each and the ratio spheres /
+# multisphere (median of the paired ratios, with their range).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
@@ -28,19 +33,23 @@ WORK=$(mktemp -d /tmp/fdem_bench.XXXXXX)
 MPI=(mpirun --oversubscribe)
 [[ $(id -u) -eq 0 ]] && MPI+=(--allow-run-as-root)
 
-"$GEN" pack --n "$NGRAINS" --d3 0.12 --seed 1 --out "$WORK/packing" > /dev/null
+DISC=${DISC:-0}
+D3=0.12
+[[ $DISC -eq 1 ]] && D3=0
+"$GEN" pack --n "$NGRAINS" --d3 "$D3" --seed 1 --out "$WORK/packing" > /dev/null
 "${MPI[@]}" -np 2 "$DRIVER" -in bench/in.bench_prepare -var packing "$WORK/packing" \
   -var out "$WORK" -log "$WORK/prepare.log" -screen none > /dev/null
 DT=$(grep -m1 '^BENCH dt' "$WORK/prepare.log" | awk '{print $3}')
 NSPHERES=$(($(wc -l < "$WORK/packing/circles.csv") - 1))
-echo "packing: $NGRAINS grains, $NSPHERES spheres; dt = $DT s; $STEPS steps per case, median of $REPEAT runs"
+echo "packing: $NGRAINS grains (D3 = $D3), $NSPHERES spheres; dt = $DT s; $STEPS steps per case, median of $REPEAT runs"
 
 median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : 0.5 * (a[NR / 2] + a[NR / 2 + 1])}'; }
-# run_case NP STAGE STYLES K -> prints "loop_time pair_time style_time" of run K
+# run_case NP STAGE STYLES K -> prints "loop_time pair_time style_time" of run K, from
+# the restart file RESUME (default: the consolidated sample)
 run_case() {
   local tag="np$1_$2_styles$3_$4" driver=${5:-$DRIVER}
   FDEM_STYLE_TIMES=1 "${MPI[@]}" -np "$1" "$driver" -in bench/in.bench_plugin \
-    -var resume "$WORK/consolidated.restart" -var out "$WORK" -var dt "$DT" -var stage "$2" \
+    -var resume "${RESUME:-$WORK/consolidated.restart}" -var out "$WORK" -var dt "$DT" -var stage "$2" \
     -var styles "$3" -var steps "$STEPS" -log "$WORK/$tag.log" -screen none > "$WORK/$tag.out"
   local loop pair styles
   loop=$(grep 'Loop time' "$WORK/$tag.log" | tail -1 | awk '{print $4}')
@@ -48,6 +57,53 @@ run_case() {
   styles=$(awk '/^fdem style time total/ {print $5}' "$WORK/$tag.out")
   echo "$loop $pair ${styles:-0}"
 }
+
+# state_packing ORIGINAL GRAINS_DUMP OUT: a packing folder of ORIGINAL's grains at the
+# positions and orientations of a fix fdem/dump grain file, in its cell. It lists no
+# contours (they would be at the old places), so it is not checked for overlaps.
+state_packing() {
+  local orig=$1 dump=$2 out=$3 lx ly
+  mkdir -p "$out"
+  lx=$(head -1 "$dump" | sed 's/.* lx=\([^ ]*\).*/\1/')
+  ly=$(head -1 "$dump" | sed 's/.* ly=\([^ ]*\).*/\1/')
+  field() { grep -o "\"$1\": *[0-9.eE+-]*" "$orig/packing.json" | head -1 | sed 's/.*: *//'; }
+  for f in grains circles; do
+    # dump rows: body id (grain + 1), x, y, angle; grains.csv: id,x,y,theta,...;
+    # circles.csv: id,x,y,r (a disc's circle is at its centroid)
+    awk -F, -v OFS=, -v file="$f" 'NR == FNR { if (FNR > 2) { x[$1 - 1] = $2; y[$1 - 1] = $3; a[$1 - 1] = $4 } next }
+      FNR == 1 { print; next } { $2 = x[$1]; $3 = y[$1]; if (file == "grains") $4 = a[$1]; print }' \
+      "$dump" "$orig/$f.csv" > "$out/$f.csv"
+  done
+  printf '{"format": "fdem_packing", "format_version": 1, "Lx": %s, "Ly": %s, "thickness": %s, "density": %s, "n_grains": %s, "generator": "bench_plugin.sh consolidated state", "files": {"grains": "grains.csv", "circles": "circles.csv"}}\n' \
+    "$lx" "$ly" "$(field thickness)" "$(field density)" "$(field n_grains)" > "$out/packing.json"
+}
+
+if [[ $DISC -eq 1 ]]; then
+  state_packing "$WORK/packing" "$(ls "$WORK"/state/grains.*.csv | tail -1)" "$WORK/state_packing"
+  for integrator in spheres multisphere; do
+    "$DRIVER" -in bench/in.bench_state -var packing "$WORK/state_packing" -var out "$WORK" \
+      -var integrator "$integrator" -log "$WORK/state_$integrator.log" -screen none > /dev/null
+  done
+  printf '%-6s %5s %14s %18s %7s %13s\n' stage ranks spheres-st/s multisphere-st/s ratio ratio-range
+  for np in 1 2; do
+    : > "$WORK/spheres.txt"; : > "$WORK/multisphere.txt"
+    for k in $(seq "$REPEAT"); do
+      for integrator in spheres multisphere; do
+        RESUME="$WORK/state_$integrator.restart" run_case "$np" shear 1 "${integrator}$k" >> "$WORK/$integrator.txt"
+      done
+    done
+    paste -d ' ' "$WORK/multisphere.txt" "$WORK/spheres.txt" | awk '{print $1 / $4}' > "$WORK/ratios.txt"
+    s=$(awk '{print $1}' "$WORK/spheres.txt" | median)
+    m=$(awk '{print $1}' "$WORK/multisphere.txt" | median)
+    r=$(median < "$WORK/ratios.txt")
+    range=$(sort -g "$WORK/ratios.txt" | awk 'NR == 1 {lo = $1} {hi = $1} END {printf "%.3f-%.3f", lo, hi}')
+    awk -v st="$STEPS" -v s="$s" -v m="$m" -v r="$r" -v g="$range" -v np="$np" \
+      'BEGIN { printf "%-6s %5d %14.0f %18.0f %7.3f %13s\n", "shear", np, st / s, st / m, r, g }'
+  done
+  echo "ratio = multisphere loop time / spheres loop time of the same repeat (> 1: spheres faster)"
+  exit 0
+fi
+
 AGAINST=${AGAINST:-}
 printf '%-14s %5s %9s %15s %14s %7s %16s' stage ranks steps/s sphere-steps/s baseline-st/s pair% project-styles%
 [[ -n $AGAINST ]] && printf ' %12s %7s %13s' against-st/s ratio ratio-range
