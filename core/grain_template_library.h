@@ -2,6 +2,7 @@
 // The project's template library: one entry per distinct grain shape (contour, ODEC
 // circles, exact mass properties), written by fourier_gen and read by the packing and
 // the LIGGGHTS plugin. Text format, documented in docs/formats.md ("Template library").
+#include "core/sample_defaults.h"
 #include <string>
 #include <vector>
 
@@ -13,8 +14,8 @@ namespace fdem {
 struct TemplateEntry {
   int id = 0;                   // unique, >= 0; referenced by the packing's grains.csv
   double r0 = 0.0;              // mean radius of the Fourier contour (m)
-  double thickness = 1.0;       // prism thickness t (m)
-  double density = 2650.0;      // ρ (kg/m³)
+  double thickness = kDefaultThickness;  // prism thickness t (m)
+  double density = kDefaultDensity;      // ρ (kg/m³)
   double area = 0.0;            // contour area (m²), > 0
   RigidBodyProperties body;     // mass and inertia of the true contour prism (not the circles)
   Polygon contour;              // grain frame: origin at the area centroid, counter-clockwise
@@ -25,8 +26,8 @@ struct TemplateEntry {
 // Fills area, body and the frame check from the contour (which must already be centred
 // on its area centroid, within 1e-9 r0; throws std::invalid_argument otherwise).
 TemplateEntry make_template_entry(int id, const Polygon& contour, double r0,
-                                  std::vector<Circle> circles, double thickness = 1.0,
-                                  double density = 2650.0);
+                                  std::vector<Circle> circles, double thickness = kDefaultThickness,
+                                  double density = kDefaultDensity);
 
 // Writes atomically. Throws std::invalid_argument for duplicate ids or entries without
 // circles, std::runtime_error for I/O failures.

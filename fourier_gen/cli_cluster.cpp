@@ -1,6 +1,7 @@
 // fourier_gen cluster: ODEC circles for one contour file (--in) or for --count grains
 // generated from a spectrum (batch mode, used by bench/bench_shapes.sh), with the
 // quality of each cluster and the LIGGGHTS / template-library outputs.
+#include "core/sample_defaults.h"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,7 +33,7 @@ struct Opts {
   int count = 0;
   std::uint64_t seed = 1;
   OdecParams odec;
-  double thickness = 1.0, density = 2650.0;
+  double thickness = kDefaultThickness, density = kDefaultDensity;
   bool quality = true;
 };
 

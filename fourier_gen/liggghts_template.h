@@ -1,6 +1,7 @@
 #pragma once
 // A clustered grain as a stock LIGGGHTS multisphere template: the `spheres file` and the
 // matching `fix particletemplate/multisphere` command (docs/formats.md).
+#include "core/sample_defaults.h"
 #include <string>
 #include <vector>
 
@@ -17,7 +18,7 @@ struct LiggghtsTemplateSpec {
   long seed = 15485863;        // LIGGGHTS wants a prime > 10000
   int atom_type = 1;
   int multisphere_type = 1;
-  double density = 2650.0;
+  double density = kDefaultDensity;
   std::string spheres_file;    // as it should appear in the LIGGGHTS input
   int n_spheres = 0;
 };

@@ -3,6 +3,7 @@
 // seeds → periodic Voronoi cells → one Fourier grain per cell, polar centre on the seed,
 // rotated and scaled to the largest size that fits → domain scaled so that every r0 is
 // in [r_min, r_max] → ODEC circles per grain.
+#include "core/sample_defaults.h"
 #include "core/fourier_contour.h"
 #include "core/polygon.h"
 #include "fourier_gen/odec.h"
@@ -26,8 +27,8 @@ struct PackParams {
   int n_points = 128;              // contour points
   double redraw_quantile = 0.02;   // grains fitting worse than this quantile get new phases
   int max_redraws = 20;            // ... up to this many times (the best draw is kept)
-  double thickness = 1.0;          // m (quasi-2D, docs/method.md §1)
-  double density = 2650.0;         // kg/m³
+  double thickness = kDefaultThickness;  // m (quasi-2D, docs/method.md §1)
+  double density = kDefaultDensity;      // kg/m³
 };
 
 struct PackedGrain {
@@ -47,7 +48,7 @@ struct PackedGrain {
 
 struct PackedSample {
   double L = 0.0;  // square periodic box [0,L)²
-  double thickness = 1.0, density = 2650.0;  // as in PackParams
+  double thickness = kDefaultThickness, density = kDefaultDensity;  // as in PackParams
   std::vector<PackedGrain> grains;
 };
 

@@ -81,8 +81,13 @@ bool reached_target(std::optional<double> eps, double target) { return eps && *e
 std::string progress_line(const ProgressPoll& p) {
   const double rate = p.prev_step && p.dt > 0 ? static_cast<double>(p.step - *p.prev_step) / p.dt : 0.0;
   std::string msg = fmt::format("[{}] {:<11} step {:9d}  {:7.0f} steps/s", p.name, stage_name(p.stage), p.step, rate);
+  if (p.stage == Stage::consolidate) {
+    if (p.p) msg += fmt::format("  p {:.4g} Pa", *p.p);
+    if (p.stress_error) msg += fmt::format("  stress error {:.3g}", *p.stress_error);
+  }
   if (p.stage == Stage::shear && p.eps) {
     msg += fmt::format("  eps_a {:.4f} / {:.3f}", *p.eps, p.target);
+    if (p.q_over_p) msg += fmt::format("  q/p {:.3f}", *p.q_over_p);
     if (p.prev_eps && *p.eps > *p.prev_eps) {
       const double eta = (p.target - *p.eps) / ((*p.eps - *p.prev_eps) / (p.t - p.t_prev_eps));
       msg += fmt::format("  ETA {}h{:02d}m", static_cast<long long>(eta / 3600),
@@ -92,7 +97,7 @@ std::string progress_line(const ProgressPoll& p) {
   return msg;
 }
 
-std::string monitor_poll(MonitorState& s, const std::string& case_dir, const std::string& run_dir, double now) {
+ProgressPoll poll_run(MonitorState& s, const std::string& run_dir, double now) {
   const double dt = now - s.t_prev;
   s.t_prev = now;
   const fs::path run(run_dir);
@@ -110,19 +115,27 @@ std::string monitor_poll(MonitorState& s, const std::string& case_dir, const std
     p.stage = Stage::shear;
     step = last_of(shear, "step");
     p.eps = last_of(shear, "eps_a");
+    p.q_over_p = last_of(shear, "q_over_p");
   } else {
-    step = last_of(read_if_there((run / "consolidation.csv").string()), "step");
+    const auto cons = read_if_there((run / "consolidation.csv").string());
+    step = last_of(cons, "step");
+    p.p = last_of(cons, "p");
+    p.stress_error = last_of(cons, "stress_error");
   }
   p.step = std::llround(step.value_or(0));
-  CaseTiming t = read_timing(case_dir);
-  add_stage_time(t, p.stage, dt);
-  write_timing(case_dir, t);
-
   s.prev_step = step ? std::optional<long long>(p.step) : std::nullopt;
   if (p.eps && p.eps != s.prev_eps) {
     s.prev_eps = p.eps;
     s.t_prev_eps = now;
   }
+  return p;
+}
+
+std::string monitor_poll(MonitorState& s, const std::string& case_dir, const std::string& run_dir, double now) {
+  const ProgressPoll p = poll_run(s, run_dir, now);
+  CaseTiming t = read_timing(case_dir);
+  add_stage_time(t, p.stage, p.dt);
+  write_timing(case_dir, t);
   return progress_line(p);
 }
 

@@ -43,10 +43,12 @@ std::optional<double> final_axial_strain(const std::string& case_dir);
 // Whether the case reached its target: final eps_a >= 0.999 · target.
 bool reached_target(std::optional<double> eps, double target);
 
-// One progress line of the monitor, as the runner has always printed it:
-//   "[NAME] shear       step      1200     1500 steps/s  eps_a 0.0200 / 0.050  ETA 0h01m"
+// One progress line of a running solver (the runner's monitor, fdem_case progress):
+//   "[NAME] consolidate step       300      400 steps/s  p 9.1e+05 Pa  stress error 0.09"
+//   "[NAME] shear       step      1200     1500 steps/s  eps_a 0.0200 / 0.050  q/p 0.213  ETA 0h01m"
 // steps/s from the previous poll's step (0 on the first poll), the ETA from the strain
-// reached since the last poll at which eps_a changed.
+// reached since the last poll at which eps_a changed; p, stress error and q/p when the
+// CSV has them.
 struct ProgressPoll {
   std::string name;
   Stage stage = Stage::consolidate;
@@ -54,6 +56,7 @@ struct ProgressPoll {
   std::optional<long long> prev_step;
   double dt = 0;                       // s since the previous poll
   std::optional<double> eps, prev_eps;  // eps_a now and at the last change
+  std::optional<double> p, stress_error, q_over_p;
   double t = 0, t_prev_eps = 0;         // when (s), now and at the last change
   double target = 0;
 };
@@ -72,5 +75,8 @@ struct MonitorState {
   double t_prev_eps = 0;
 };
 std::string monitor_poll(MonitorState& s, const std::string& case_dir, const std::string& run_dir, double now);
+
+// The same poll without a case folder (fdem_case progress: any in.biaxial job).
+ProgressPoll poll_run(MonitorState& s, const std::string& run_dir, double now);
 
 }  // namespace fdem::study

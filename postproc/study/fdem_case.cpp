@@ -10,6 +10,8 @@
 //                                               solver-start | solver-end --run OUT |
 //                                               count-steps | summary
 //   fdem_case monitor CASE_DIR --run OUT --name N --pid PID --poll S --target E
+//   fdem_case progress RUN_DIR [--pid PID] [--target E] [--log LOG] [--every S] [--name N]
+//                                               progress of any in.biaxial job (scripts/progress.sh)
 //   fdem_case time-step LOG                     the time step the run printed
 //   fdem_case newest-restart CASE_DIR           the restart file to resume from
 //   fdem_case check-target CASE_DIR --target E  exit 0: eps_a reached 0.999 E
@@ -28,6 +30,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <functional>
 #include <ctime>
 #include <regex>
 #include <stdexcept>
@@ -66,27 +69,60 @@ void nap(double s) {
   }
 }
 
-int run_monitor(const std::string& case_dir, const std::string& run_dir, const std::string& name, long pid,
-                double poll, double target) {
+// The loop of monitor and progress: a line every `poll` seconds while `pid` lives (while
+// no stop signal comes, without a pid), and with `last_line` one more when it has ended
+// (the job's last rows; the monitor has none, since the runner settles the timings then).
+// `line(now)` prints what it has.
+void poll_until_done(long pid, double poll, bool last_line, const std::function<void(double)>& line,
+                     const char* what) {
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = 0;  // no SA_RESTART: the signal ends the nap
   for (int sig : {SIGTERM, SIGINT, SIGHUP}) sigaction(sig, &sa, nullptr);
+  const auto once = [&] {
+    try {
+      line(now_s());
+    } catch (const std::exception& e) {  // a file caught while being replaced: next poll
+      fmt::print(stderr, "fdem_case {}: {}\n", what, e.what());
+    }
+    std::fflush(stdout);
+  };
+  while (!g_stop) {
+    // Short naps, so that the end of the job is seen within a second.
+    for (double slept = 0; slept < poll && !g_stop && (pid == 0 || alive(pid)); slept += 0.25) nap(0.25);
+    if (g_stop || (pid != 0 && !alive(pid))) break;
+    once();
+  }
+  if (last_line && pid != 0 && !g_stop) once();
+}
+
+MonitorState start_monitor(const std::string& name, double target) {
   MonitorState s;
   s.name = name;
   s.target = target;
   s.t_prev = s.t_prev_eps = now_s();
-  while (!g_stop && alive(pid)) {
-    nap(poll);
-    if (g_stop) break;
-    try {
-      fmt::print("{}\n", monitor_poll(s, case_dir, run_dir, now_s()));
-    } catch (const std::exception& e) {  // a file caught while being replaced: next poll
-      fmt::print(stderr, "fdem_case monitor: {}\n", e.what());
-    }
-    std::fflush(stdout);
-  }
+  return s;
+}
+
+int run_monitor(const std::string& case_dir, const std::string& run_dir, const std::string& name, long pid,
+                double poll, double target) {
+  MonitorState s = start_monitor(name, target);
+  poll_until_done(pid, poll, false, [&](double now) { fmt::print("{}\n", monitor_poll(s, case_dir, run_dir, now)); },
+                  "monitor");
+  return 0;
+}
+
+int run_progress(const std::string& run_dir, const std::string& log, const std::string& name, long pid,
+                 double every, double target) {
+  MonitorState s = start_monitor(name, target);
+  std::uintmax_t log_offset = 0;
+  poll_until_done(pid, every, true, [&](double now) {
+    if (!log.empty())
+      for (const auto& m : new_fdem_messages(log, log_offset)) fmt::print("[{}] {}\n", name, m);
+    const ProgressPoll p = poll_run(s, run_dir, now);
+    if (p.prev_step || p.step > 0) fmt::print("{}\n", progress_line(p));
+  }, "progress");
   return 0;
 }
 
@@ -186,6 +222,17 @@ int main(int argc, char** argv) {
   mon->add_option("--poll", poll, "seconds between lines")->check(CLI::PositiveNumber)->capture_default_str();
   mon->add_option("--target", target, "eps_a to reach")->required();
 
+  std::string progress_name = "run";
+  double every = 5, progress_target = 0.05;
+  auto* prog = app.add_subcommand("progress", "progress lines of a running in.biaxial job (and its fdem: messages)");
+  prog->add_option("run_dir", run_dir, "the job's OUT_DIR")->required();
+  prog->add_option("--pid", pid, "the job's process; progress ends with it (without: at Ctrl-C)")
+      ->check(CLI::PositiveNumber);
+  prog->add_option("--target", progress_target, "eps_a the shear goes to")->capture_default_str();
+  prog->add_option("--log", log, "the job's LIGGGHTS log, for its fdem: messages");
+  prog->add_option("--every", every, "seconds between lines")->check(CLI::PositiveNumber)->capture_default_str();
+  prog->add_option("--name", progress_name, "prefix of the lines")->capture_default_str();
+
   auto* ts = app.add_subcommand("time-step", "the time step the run printed in its LIGGGHTS log");
   ts->add_option("log", log, "LIGGGHTS log file")->required();
 
@@ -235,6 +282,8 @@ int main(int argc, char** argv) {
       return stage_times(action, case_dir, since, run_dir);
     } else if (*mon) {
       return run_monitor(case_dir, run_dir, name, pid, poll, target);
+    } else if (*prog) {
+      return run_progress(run_dir, log, progress_name, pid, every, progress_target);
     } else if (*ts) {
       fmt::print("{}\n", time_step_from_log(log).text);
     } else if (*nr) {

@@ -94,4 +94,18 @@ std::string newest_restart(const std::string& case_dir) {
   return "";
 }
 
+std::vector<std::string> new_fdem_messages(const std::string& path, std::uintmax_t& offset) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  in.seekg(static_cast<std::streamoff>(offset));
+  std::vector<std::string> out;
+  std::string line;
+  // Only complete lines: the solver may be half way through writing the last one.
+  while (std::getline(in, line) && !in.eof()) {
+    offset += line.size() + 1;
+    if (line.rfind("fdem: ", 0) == 0) out.push_back(line);
+  }
+  return out;
+}
+
 }  // namespace fdem::study

@@ -2,8 +2,10 @@
 // What the batch runner needs from a finished or interrupted solver run (fdem_case
 // time-step / newest-restart): the time step it printed and the restart file to resume
 // from.
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace fdem::study {
 
@@ -30,5 +32,10 @@ TimeStepLine time_step_from_log(const std::string& path);
 // steps: the latest attempt's), else CASE/run/consolidated.restart, else "" (the run
 // never wrote one). FILE.tmp files (killed while writing) never count.
 std::string newest_restart(const std::string& case_dir);
+
+// The project's messages ("fdem: ..." lines: settings checked, time step, consolidated,
+// errors of its styles) that the log at `path` gained since byte `offset`, which is
+// advanced past the last complete line read. A log that does not exist yet has none.
+std::vector<std::string> new_fdem_messages(const std::string& path, std::uintmax_t& offset);
 
 }  // namespace fdem::study

@@ -7,8 +7,8 @@
 //              [--chart-data DIR]
 //
 // The tolerance of the knee is half the seed scatter of a study-sized sample: from the
-// n_grains sweep's cases of --study-grains grains if given and finished, else the
-// reference's scatter scaled by sqrt(n / study-grains).
+// n_grains sweep's cases of --study-grains grains if given and finished, else the seed
+// scatter pooled over the knob's values, scaled by sqrt(n / study-grains).
 #include "postproc/sweep/sweep_report.h"
 
 #include <CLI/CLI.hpp>
@@ -47,8 +47,9 @@ int main(int argc, char** argv) {
     if (!size_csv.empty() && std::filesystem::exists(size_csv))
       tolerance = tolerance_from_size_sweep(read_sweep_csv(size_csv), study_grains);
     for (const auto& p : points)
-      if (same_value(p.value, std::stod(labels.reference_text)) && !tolerance.count(p.d3) && p.stats.at("peak_qp").n >= 2)
-        tolerance[p.d3] = tolerance_from_reference(p, cases.front().n_grains, study_grains);
+      if (!tolerance.count(p.d3))
+        if (const auto t = tolerance_from_pooled_scatter(points, p.d3, cases.front().n_grains, study_grains))
+          tolerance[p.d3] = *t;
     Knee knee;
     if (!no_knee) knee = find_knee(points, tolerance);
     std::cout << sweep_markdown(labels, points, tolerance, no_knee ? nullptr : &knee);

@@ -74,17 +74,15 @@ std::string sweep_markdown(const SweepLabels& labels, const std::vector<SweepPoi
   if (!knee->value_text) {
     out += "\n**Knee: none qualifies** (not even the reference: its seeds failed).\n";
   } else {
-    const double knee_value = std::stod(*knee->value_text);
     const double def_cost = summed_cost(points, def), ref_cost = summed_cost(points, reference);
-    out += fmt::format("\n**Knee: {}** ({:.0f} s per unit strain over the D3 values; the reference costs {:.1f}× that). ",
+    out += fmt::format("\n**Knee: {}** ({:.0f} s per unit strain over the D3 values; the reference costs {:.1f}× that).\n",
                        *knee->value_text, knee->cost, ref_cost / knee->cost);
-    if (same_value(knee_value, def))
-      out += fmt::format("It is the default: {} stays.\n", labels.default_text);
-    else if (std::isnan(def_cost))
-      out += fmt::format("The default {} has no finished case.\n", labels.default_text);
+    const DefaultDecision d = decide_default(points, tolerance, *knee, def);
+    if (!d.moves)
+      out += fmt::format("**Default: {} stays** ({}).\n", labels.default_text, d.reason);
     else
-      out += fmt::format("The default {} costs {:.0f}: moving it to {} makes the shear {:.2f}× {}.\n",
-                         labels.default_text, def_cost, *knee->value_text,
+      out += fmt::format("**Default: {} → {}** ({}; the shear becomes {:.2f}× {}).\n", labels.default_text,
+                         *knee->value_text, d.reason,
                          def_cost >= knee->cost ? def_cost / knee->cost : knee->cost / def_cost,
                          def_cost >= knee->cost ? "faster" : "slower");
   }

@@ -99,11 +99,41 @@ std::map<double, Tolerance> tolerance_from_size_sweep(const std::vector<SweepCas
   return out;
 }
 
-Tolerance tolerance_from_reference(const SweepPoint& reference, int n, int n_study) {
+std::optional<Tolerance> tolerance_from_pooled_scatter(const std::vector<SweepPoint>& points, double d3, int n,
+                                                       int n_study) {
+  double ss_peak = 0, ss_post = 0;
+  int dof = 0, values = 0;
+  for (const auto& p : points) {
+    if (!same_value(p.d3, d3) || !p.all_ok() || p.stats.at("peak_qp").n < 2) continue;
+    const auto& a = p.stats.at("peak_qp");
+    const auto& b = p.stats.at("post_peak_qp");
+    ss_peak += a.sd * a.sd * (a.n - 1);
+    ss_post += b.sd * b.sd * (b.n - 1);
+    dof += a.n - 1;
+    ++values;
+  }
+  if (values < 2) return std::nullopt;
   const double scale = std::sqrt(static_cast<double>(n) / n_study);
-  return {0.5 * scale * reference.stats.at("peak_qp").sd, 0.5 * scale * reference.stats.at("post_peak_qp").sd,
-          fmt::format("half the reference's sd over {} seeds of {} grains, scaled by sqrt({}/{})",
-                      reference.stats.at("peak_qp").n, n, n, n_study)};
+  return Tolerance{0.5 * scale * std::sqrt(ss_peak / dof), 0.5 * scale * std::sqrt(ss_post / dof),
+                   fmt::format("half the seed sd of {} grains pooled over {} values ({} degrees of freedom), "
+                               "scaled by sqrt({}/{})",
+                               n, values, dof, n, n_study)};
+}
+
+ErrorVerdict error_verdict(const study::SampleStats& e, double tolerance) {
+  if (std::abs(e.mean) < tolerance) return ErrorVerdict::within;
+  if (!std::isnan(e.half_width) && e.n >= 2 && std::abs(e.mean) - e.half_width > tolerance)
+    return ErrorVerdict::beyond;
+  return ErrorVerdict::not_resolved;
+}
+
+const char* verdict_name(ErrorVerdict v) {
+  switch (v) {
+    case ErrorVerdict::within: return "within";
+    case ErrorVerdict::beyond: return "beyond";
+    case ErrorVerdict::not_resolved: return "not resolved";
+  }
+  return "?";
 }
 
 Knee find_knee(const std::vector<SweepPoint>& points, const std::map<double, Tolerance>& tolerance) {
@@ -128,10 +158,15 @@ Knee find_knee(const std::vector<SweepPoint>& points, const std::map<double, Tol
       } else if (tol == tolerance.end()) {
         c.why_not = fmt::format("no tolerance for D3 = {}", p.d3);
       } else {
-        const double ep = p.error.at("peak_qp").mean, er = p.error.at("post_peak_qp").mean;
-        if (p.error.at("peak_qp").n == 0 || !(std::abs(ep) < tol->second.peak) || !(std::abs(er) < tol->second.post_peak))
-          c.why_not = fmt::format("D3 = {}: error {:+.4f} peak, {:+.4f} post-peak against ±{:.4f}, ±{:.4f}", p.d3,
-                                  ep, er, tol->second.peak, tol->second.post_peak);
+        const auto& ep = p.error.at("peak_qp");
+        const auto& er = p.error.at("post_peak_qp");
+        const ErrorVerdict vp = error_verdict(ep, tol->second.peak), vr = error_verdict(er, tol->second.post_peak);
+        if (ep.n == 0)
+          c.why_not = fmt::format("D3 = {}: no seed to compare with the reference", p.d3);
+        else if (vp != ErrorVerdict::within || vr != ErrorVerdict::within)
+          c.why_not = fmt::format("D3 = {}: error {:+.4f} peak ({}), {:+.4f} post-peak ({}) against ±{:.4f}, ±{:.4f}",
+                                  p.d3, ep.mean, verdict_name(vp), er.mean, verdict_name(vr), tol->second.peak,
+                                  tol->second.post_peak);
       }
       if (!c.why_not.empty()) break;
       c.cost += p.cost_per_strain;
@@ -149,6 +184,33 @@ Knee find_knee(const std::vector<SweepPoint>& points, const std::map<double, Tol
   for (const auto& c : candidates)
     if (!c.why_not.empty()) knee.rejected.push_back(fmt::format("{}: {}", c.text, c.why_not));
   return knee;
+}
+
+DefaultDecision decide_default(const std::vector<SweepPoint>& points, const std::map<double, Tolerance>& tolerance,
+                               const Knee& knee, double default_value) {
+  double default_cost = 0;
+  bool failed = false, beyond = false, unresolved = false;
+  for (const auto& p : points) {
+    if (!same_value(p.value, default_value)) continue;
+    default_cost += p.cost_per_strain;
+    if (!p.all_ok()) failed = true;
+    const auto tol = tolerance.find(p.d3);
+    if (tol == tolerance.end() || p.error.at("peak_qp").n == 0) continue;
+    for (const auto v : {error_verdict(p.error.at("peak_qp"), tol->second.peak),
+                         error_verdict(p.error.at("post_peak_qp"), tol->second.post_peak)}) {
+      beyond = beyond || v == ErrorVerdict::beyond;
+      unresolved = unresolved || v == ErrorVerdict::not_resolved;
+    }
+  }
+  if (!knee.value_text) return {false, "no value qualifies as a knee"};
+  const bool is_knee = same_value(std::stod(*knee.value_text), default_value);
+  if (is_knee) return {false, "it is the knee"};
+  if (failed) return {true, "seeds failed at the default"};
+  if (beyond) return {true, "an error of the default lies beyond the tolerance"};
+  if (knee.cost < default_cost) return {true, "the knee is cheaper and within the tolerance"};
+  return {false, unresolved ? "its errors are not resolved from the realisation floor at this number of seeds "
+                              "(neither within nor beyond the tolerance), and the knee costs more"
+                            : "its errors are within the tolerance"};
 }
 
 }  // namespace fdem::sweep

@@ -49,9 +49,12 @@ struct Tolerance {
 // grains, per D3 (nullopt for a D3 with fewer than 2 ok seeds at that size).
 std::map<double, Tolerance> tolerance_from_size_sweep(const std::vector<SweepCase>& n_grains_cases, int n_grains);
 
-// Without that sweep: the reference point's sd scaled by sqrt(n / n_study) (a seed mean's
-// scatter falls as 1/sqrt(N) for N independent grains), halved.
-Tolerance tolerance_from_reference(const SweepPoint& reference, int n, int n_study);
+// Without that sweep: the seed sd at the sweep's own size, pooled over every value whose
+// seeds all finished (more degrees of freedom than the reference's few seeds), scaled by
+// sqrt(n / n_study) (a sample mean's scatter falls as 1/sqrt(N) for N grains), halved.
+// nullopt if fewer than two values have two seeds.
+std::optional<Tolerance> tolerance_from_pooled_scatter(const std::vector<SweepPoint>& points, double d3, int n,
+                                                       int n_study);
 
 struct Knee {
   std::optional<std::string> value_text;  // nullopt: no value qualifies
@@ -59,9 +62,27 @@ struct Knee {
   std::vector<std::string> rejected;      // "VALUE: why" for every value that does not qualify
 };
 
+// How an error compares with its tolerance: within (|mean| < tol), beyond (the 95 %
+// t-interval of the mean lies wholly outside ±tol: a real effect), not resolved (neither:
+// the seeds cannot tell the knob's effect from the realisation scatter).
+enum class ErrorVerdict { within, beyond, not_resolved };
+ErrorVerdict error_verdict(const study::SampleStats& error, double tolerance);
+const char* verdict_name(ErrorVerdict v);
+
 // The cheapest value (cost summed over D3) at which, for every D3, every seed finished ok
-// and |paired mean error| of peak and post-peak q/p is below the D3's tolerance. The
-// reference value always qualifies.
+// and the peak and post-peak q/p errors are within the D3's tolerance. The reference
+// value always qualifies. Each rejected value says whether it is beyond or not resolved.
 Knee find_knee(const std::vector<SweepPoint>& points, const std::map<double, Tolerance>& tolerance);
+
+// What becomes of the default: it moves to the knee when the knee is cheaper, or when the
+// default itself is shown wrong (a failed seed, or an error beyond the tolerance); else it
+// stays, its errors within the tolerance or not resolved (the seeds cannot tell it from
+// the reference: staying is then the choice that needs no claim).
+struct DefaultDecision {
+  bool moves = false;
+  std::string reason;
+};
+DefaultDecision decide_default(const std::vector<SweepPoint>& points, const std::map<double, Tolerance>& tolerance,
+                               const Knee& knee, double default_value);
 
 }  // namespace fdem::sweep

@@ -445,6 +445,26 @@ TEST(CaseTiming, ProgressLineAsTheRunnerPrintsIt) {
   p.t_prev_eps = 4000;
   EXPECT_EQ(progress_line(p),
             "[d3_0.12] shear       step     20100     1000 steps/s  eps_a 0.1000 / 0.300  ETA 1h06m");
+  p.q_over_p = 0.4567;
+  EXPECT_EQ(progress_line(p),
+            "[d3_0.12] shear       step     20100     1000 steps/s  eps_a 0.1000 / 0.300  q/p 0.457  ETA 1h06m");
+  p.stage = Stage::consolidate;
+  p.p = 9.1e5;
+  p.stress_error = 0.0912;
+  EXPECT_EQ(progress_line(p), "[d3_0.12] consolidate step     20100     1000 steps/s  p 9.1e+05 Pa  stress error 0.0912");
+}
+
+TEST(SolverLog, NewFdemMessagesSinceTheLastReadCompleteLinesOnly) {
+  const fs::path d = fresh_dir("messages");
+  const std::string log = (d / "log").string();
+  std::uintmax_t offset = 0;
+  EXPECT_TRUE(new_fdem_messages(log, offset).empty());  // no log yet
+  put(log, "LIGGGHTS\nfdem: settings checked\nrun 0\nfdem: critical time");
+  EXPECT_EQ(new_fdem_messages(log, offset), std::vector<std::string>{"fdem: settings checked"});
+  EXPECT_TRUE(new_fdem_messages(log, offset).empty());  // the half-written line waits
+  put(log, "LIGGGHTS\nfdem: settings checked\nrun 0\nfdem: critical time step 1 s\nfdem: consolidated\n");
+  EXPECT_EQ(new_fdem_messages(log, offset),
+            (std::vector<std::string>{"fdem: critical time step 1 s", "fdem: consolidated"}));
 }
 
 TEST(CaseTiming, MonitorPollsAddTheirIntervalToTheRunsStage) {
@@ -455,7 +475,8 @@ TEST(CaseTiming, MonitorPollsAddTheirIntervalToTheRunsStage) {
   s.name = "x";
   s.target = 0.05;
   s.t_prev = s.t_prev_eps = 100;
-  EXPECT_EQ(monitor_poll(s, c.string(), run.string(), 102), "[x] consolidate step       100        0 steps/s");
+  EXPECT_EQ(monitor_poll(s, c.string(), run.string(), 102),
+            "[x] consolidate step       100        0 steps/s  p 5e+05 Pa");
   EXPECT_EQ(read_timing(c.string()).consolidate_s.text(), "2.000");
   put(run / "shear.csv.part", std::string(kHeader) + shear_rows(1000, 1100, 1) + "1110,0.0");  // being written
   EXPECT_EQ(monitor_poll(s, c.string(), run.string(), 103),

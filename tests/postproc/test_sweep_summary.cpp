@@ -113,10 +113,14 @@ TEST(SweepSummary, ToleranceIsHalfTheScatterOfTheStudySize) {
   EXPECT_NEAR(tol.at(0.12).peak, 0.005, 1e-12);
   EXPECT_NEAR(tol.at(0.12).post_peak, 0.01, 1e-12);
   EXPECT_TRUE(tolerance_from_size_sweep(read_sweep_csv(d / "n.csv"), 8000).empty());
-  // Scaled from the reference: sd 0.02 of 400-grain samples → 0.02 · sqrt(400/2000) / 2.
+  // Pooled over the values whose seeds all finished (0.05, 0.1: sd 0.02; 0.2: sd 0.021),
+  // 400-grain samples → scaled by sqrt(400/2000), halved; 0.35 (failures) left out.
   const auto points = summarize_sweep(read_sweep_csv(write(d / "dt.csv", dt_sweep(0.004))), 0.05, 0.15);
-  const Tolerance t = tolerance_from_reference(point(points, 0.05, 0.12), 400, 2000);
-  EXPECT_NEAR(t.peak, 0.5 * 0.02 * std::sqrt(0.2), 1e-12);
+  const auto t = tolerance_from_pooled_scatter(points, 0.12, 400, 2000);
+  ASSERT_TRUE(t);
+  EXPECT_NEAR(t->peak, 0.5 * std::sqrt((0.02 * 0.02 * 2 * 2 + 0.021 * 0.021 * 2) / 6) * std::sqrt(0.2), 1e-12);
+  EXPECT_NE(t->source.find("pooled over 3 values (6 degrees of freedom)"), std::string::npos) << t->source;
+  EXPECT_FALSE(tolerance_from_pooled_scatter(points, 0.5, 400, 2000));  // no such D3
 }
 
 TEST(SweepSummary, KneeIsTheCheapestValueWithinTolerance) {
@@ -133,7 +137,10 @@ TEST(SweepSummary, KneeIsTheCheapestValueWithinTolerance) {
   knee = find_knee(summarize_sweep(read_sweep_csv(write(d / "b.csv", dt_sweep(0.006))), 0.05, 0.15), tol);
   ASSERT_TRUE(knee.value_text);
   EXPECT_EQ(*knee.value_text, "0.1");
-  EXPECT_EQ(knee.rejected.size(), 2u);
+  ASSERT_EQ(knee.rejected.size(), 2u);
+  // +0.006 ± 0.0025 (95 % half-width, 3 seeds) against ±0.005: outside, but not surely.
+  EXPECT_NE(knee.rejected[0].find("0.2: D3 = 0.12: error +0.0060 peak (not resolved)"), std::string::npos)
+      << knee.rejected[0];
   // Without a tolerance for D3 = 0 no value qualifies, the reference included.
   knee = find_knee(summarize_sweep(read_sweep_csv(d / "a.csv"), 0.05, 0.15), {{0.12, tol.at(0.12)}});
   EXPECT_FALSE(knee.value_text);
@@ -151,12 +158,42 @@ TEST(SweepSummary, TableNamesTheKneeAndTheSpeedUp) {
   EXPECT_NE(stays.find("**Knee: 0.2** (300 s per unit strain over the D3 values; the reference costs 4.0× that)"),
             std::string::npos)
       << stays;
-  EXPECT_NE(stays.find("It is the default: 0.2 stays."), std::string::npos) << stays;
+  EXPECT_NE(stays.find("**Default: 0.2 stays** (it is the knee)."), std::string::npos) << stays;
   const std::string moves = sweep_markdown({"dt_safety", "0.05", "0.1"}, points, tol, &knee);
-  EXPECT_NE(moves.find("The default 0.1 costs 600: moving it to 0.2 makes the shear 2.00× faster."),
+  EXPECT_NE(moves.find("**Default: 0.1 → 0.2** (the knee is cheaper and within the tolerance; the shear becomes "
+                       "2.00× faster)."),
             std::string::npos)
       << moves;
   EXPECT_EQ(sweep_markdown({"dt_safety", "0.05", "0.1"}, points, tol, nullptr).find("Knee"), std::string::npos);
+}
+
+TEST(SweepSummary, ErrorVerdictTellsEffectFromScatter) {
+  fdem::study::SampleStats e = fdem::study::sample_stats({0.010, 0.012, 0.011});  // mean 0.011, tight
+  EXPECT_EQ(error_verdict(e, 0.02), ErrorVerdict::within);
+  EXPECT_EQ(error_verdict(e, 0.005), ErrorVerdict::beyond);  // 0.011 ± 0.0025 is outside ±0.005
+  e = fdem::study::sample_stats({-0.02, 0.05, 0.003});       // mean 0.011, scattered
+  EXPECT_EQ(error_verdict(e, 0.005), ErrorVerdict::not_resolved);
+}
+
+TEST(SweepSummary, DefaultStaysUnlessShownWrongOrBeaten) {
+  const auto d = temp_dir("decision");
+  const auto tol = tolerance_from_size_sweep(read_sweep_csv(write(d / "n.csv", size_sweep())), 2000);
+  // 0.2 errs by 0.006 ± 0.0025: not resolved; the knee 0.1 costs more: 0.2 stays.
+  const auto unresolved = summarize_sweep(read_sweep_csv(write(d / "a.csv", dt_sweep(0.006))), 0.05, 0.15);
+  auto knee = find_knee(unresolved, tol);
+  auto decision = decide_default(unresolved, tol, knee, 0.2);
+  EXPECT_FALSE(decision.moves);
+  EXPECT_NE(decision.reason.find("not resolved"), std::string::npos) << decision.reason;
+  // 0.2 errs by 0.03 ± 0.0025: beyond: it moves to the knee 0.1 although 0.1 costs more.
+  const auto beyond = summarize_sweep(read_sweep_csv(write(d / "b.csv", dt_sweep(0.03))), 0.05, 0.15);
+  knee = find_knee(beyond, tol);
+  decision = decide_default(beyond, tol, knee, 0.2);
+  EXPECT_TRUE(decision.moves);
+  EXPECT_EQ(decision.reason, "an error of the default lies beyond the tolerance");
+  // A default whose seeds failed moves too.
+  decision = decide_default(beyond, tol, knee, 0.35);
+  EXPECT_TRUE(decision.moves);
+  EXPECT_EQ(decision.reason, "seeds failed at the default");
 }
 
 TEST(SweepSummary, UnpairedSizeSweepComparesSeedMeans) {

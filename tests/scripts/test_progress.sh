@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# scripts/progress.sh against a stand-in job (no MPI, no LIGGGHTS): a loop that writes
+# scripts/progress.sh (fdem_case progress) against a stand-in job (no MPI, no LIGGGHTS): a loop that writes
 # consolidation.csv.part / shear.csv.part rows the way fix fdem/csv does (renamed at the
 # end of each stage) and "fdem: ..." log lines. Expects the consolidation line, the shear
 # lines with eps_a / target, steps/s and an ETA, the log messages, and an exit when the job ends.
@@ -30,8 +30,8 @@ cat "$W/out.txt"
 fail() { echo "test_progress: $*" >&2; exit 1; }
 grep -q '^\[stand-in\] fdem: settings checked$' "$W/out.txt" || fail "no log message"
 grep -q '^\[stand-in\] fdem: consolidated' "$W/out.txt" || fail "no consolidated message"
-grep -Eq '^\[stand-in\] +[0-9]+s consolidate +step +[0-9]+ .*steps/s  p 9.1e\+05 Pa  stress error 0.09' "$W/out.txt" ||
+grep -Eq '^\[stand-in\] consolidate +step +[0-9]+ .*steps/s  p 9.1e\+05 Pa  stress error 0.09' "$W/out.txt" ||
   fail "no consolidation line"
-grep -Eq 'shear +step +[0-9]+ +[1-9][0-9]* steps/s  eps_a 0.00[1-6]0 / 0.01  q/p 0.2[1-6]0  ETA [0-9]+m[0-9]{2}s' "$W/out.txt" ||
+grep -Eq 'shear +step +[0-9]+ +[1-9][0-9]* steps/s  eps_a 0.00[1-6]0 / 0.010  q/p 0.2[1-6]0  ETA [0-9]+h[0-9]{2}m' "$W/out.txt" ||
   fail "no shear line with steps/s and ETA"
-grep -q 'eps_a 0.0060 / 0.01' "$W/out.txt" || fail "the last row (after the rename) is not reported"
+grep -q 'eps_a 0.0060 / 0.010' "$W/out.txt" || fail "the last row (after the rename) is not reported"
