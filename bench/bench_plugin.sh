@@ -58,28 +58,10 @@ run_case() {
   echo "$loop $pair ${styles:-0}"
 }
 
-# state_packing ORIGINAL GRAINS_DUMP OUT: a packing folder of ORIGINAL's grains at the
-# positions and orientations of a fix fdem/dump grain file, in its cell. It lists no
-# contours (they would be at the old places), so it is not checked for overlaps.
-state_packing() {
-  local orig=$1 dump=$2 out=$3 lx ly
-  mkdir -p "$out"
-  lx=$(head -1 "$dump" | sed 's/.* lx=\([^ ]*\).*/\1/')
-  ly=$(head -1 "$dump" | sed 's/.* ly=\([^ ]*\).*/\1/')
-  field() { grep -o "\"$1\": *[0-9.eE+-]*" "$orig/packing.json" | head -1 | sed 's/.*: *//'; }
-  for f in grains circles; do
-    # dump rows: body id (grain + 1), x, y, angle; grains.csv: id,x,y,theta,...;
-    # circles.csv: id,x,y,r (a disc's circle is at its centroid)
-    awk -F, -v OFS=, -v file="$f" 'NR == FNR { if (FNR > 2) { x[$1 - 1] = $2; y[$1 - 1] = $3; a[$1 - 1] = $4 } next }
-      FNR == 1 { print; next } { $2 = x[$1]; $3 = y[$1]; if (file == "grains") $4 = a[$1]; print }' \
-      "$dump" "$orig/$f.csv" > "$out/$f.csv"
-  done
-  printf '{"format": "fdem_packing", "format_version": 1, "Lx": %s, "Ly": %s, "thickness": %s, "density": %s, "n_grains": %s, "generator": "bench_plugin.sh consolidated state", "files": {"grains": "grains.csv", "circles": "circles.csv"}}\n' \
-    "$lx" "$ly" "$(field thickness)" "$(field density)" "$(field n_grains)" > "$out/packing.json"
-}
-
 if [[ $DISC -eq 1 ]]; then
-  state_packing "$WORK/packing" "$(ls "$WORK"/state/grains.*.csv | tail -1)" "$WORK/state_packing"
+  # The consolidated grains at their dumped poses, as a packing each integrator inserts.
+  "$GEN" restate "$WORK/packing" "$(ls "$WORK"/state/grains.*.csv | tail -1)" --out "$WORK/state_packing" --force \
+    > "$WORK/restate.log"
   for integrator in spheres multisphere; do
     "$DRIVER" -in bench/in.bench_state -var packing "$WORK/state_packing" -var out "$WORK" \
       -var integrator "$integrator" -log "$WORK/state_$integrator.log" -screen none > /dev/null

@@ -1,0 +1,80 @@
+// fourier_gen restate: a packing folder of a packing's grains at the poses of a grain dump
+// of fix fdem/dump, in the dump's cell (core/packing_restate.h). Written all or nothing.
+// The folder holds packing.json, grains.csv and circles.csv. No contours: a state of a
+// run has its grains in contact, their circles overlapping by the contact overlaps, and
+// contours (which enclose the circles) would overlap too, which a packing must not; the
+// state is the circles' (fdem/insert inserts circles).
+#include "core/atomic_file.h"
+#include "core/micro_dump.h"
+#include "core/packing_restate.h"
+#include "fourier_gen/cli_commands.h"
+#include "fourier_gen/packing_writer.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+namespace fdem::cli {
+namespace {
+
+struct Opts {
+  std::string packing, dump, out;
+  bool force = false;
+};
+
+std::string number(double v) { return fmt::format("{}", v); }  // shortest exact form
+
+void run(const Opts& o) {
+  const Packing original = read_packing(o.packing, {/*contours=*/false});
+  const GrainDump state = read_grain_dump(o.dump);
+  const Packing p = restate_packing(original, state);
+  check_packing_target(o.out, o.force);
+  std::filesystem::create_directories(o.out);
+
+  nlohmann::json meta = p.meta;
+  meta["Lx"] = p.Lx;
+  meta["Ly"] = p.Ly;
+  meta["files"] = {{"grains", "grains.csv"}, {"circles", "circles.csv"}};
+  meta["restated"] = {{"from", o.packing}, {"dump", o.dump}, {"step", state.cell.step}};
+  // The generator's statistics describe its shapes, still these, and its cell, no longer.
+  if (meta.contains("stats") && meta["stats"].contains("solid_fraction")) {
+    double area = 0;
+    for (const PackingGrain& g : p.grains) area += g.area;
+    meta["stats"]["solid_fraction"] = area / (p.Lx * p.Ly);
+  }
+  std::string grains = "id,x,y,theta,r0,area,mass,inertia\n", circles = "id,x,y,r\n";
+  for (std::size_t i = 0; i < p.grains.size(); ++i) {
+    const PackingGrain& g = p.grains[i];
+    grains += fmt::format("{},{},{},{},{},{},{},{}\n", g.id, number(g.x), number(g.y), number(g.theta),
+                          number(g.r0), number(g.area), number(g.mass), number(g.inertia));
+    for (const PackingCircle& c : p.circles[i])
+      circles += fmt::format("{},{},{},{}\n", c.id, number(c.x), number(c.y), number(c.r));
+  }
+  AtomicFileSet files;
+  files.add(o.out + "/packing.json", meta.dump(2) + "\n");
+  files.add(o.out + "/grains.csv", std::move(grains));
+  files.add(o.out + "/circles.csv", std::move(circles));
+  files.commit();
+  std::cout << fmt::format("restate: {} grains of {} at step {} of {}, cell {} x {} m: {}\n", p.grains.size(),
+                           o.packing, state.cell.step, o.dump, p.Lx, p.Ly, o.out);
+}
+
+}  // namespace
+
+void add_restate_command(CLI::App& app) {
+  auto opts = std::make_shared<Opts>();
+  auto* cmd = app.add_subcommand(
+      "restate", "a packing's grains at the poses of a fix fdem/dump grain file, in its cell (a new run from a "
+                 "state of another); each grain moved rigidly");
+  cmd->add_option("packing", opts->packing, "the packing folder the run started from")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("grains_dump", opts->dump, "grains.STEP.csv of fix fdem/dump")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", opts->out, "packing folder to write")->required();
+  cmd->add_flag("--force", opts->force, "replace an existing packing folder");
+  cmd->callback([opts] { run(*opts); });
+}
+
+}  // namespace fdem::cli
