@@ -48,6 +48,14 @@ if(TARGET liggghts_fdem)
       DiscPath.SpheresAndMultisphereGiveTheSameSample DiscPath.SpheresStayInThePlane
       DiscPath.SpheresOnOneAndTwoRanksAgree DiscPath.ResumedSphereShearContinuesTheCurve
       DiscPath.SpheresRefuseAPackingOfClumps)
+  # A TEST of the file missing from the list would never run: refuse to configure.
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_runs.cpp declared REGEX "^TEST\\([A-Za-z0-9_]+, *[A-Za-z0-9_]+\\)")
+  foreach(line ${declared})
+    string(REGEX REPLACE "^TEST\\(([A-Za-z0-9_]+), *([A-Za-z0-9_]+)\\).*" "\\1.\\2" name "${line}")
+    if(NOT name IN_LIST cases)
+      message(FATAL_ERROR "tests/plugin/CMakeLists.txt: ${name} (test_plugin_runs.cpp) is not in the list of cases")
+    endif()
+  endforeach()
   foreach(case ${cases})
     add_test(NAME ${case} COMMAND test_plugin_runs --gtest_filter=${case})
     set_tests_properties(${case} PROPERTIES LABELS "long;plugin" RUN_SERIAL TRUE TIMEOUT 600)
