@@ -30,6 +30,7 @@ struct ReportArgs {
   std::string study_dir, markdown = "docs/study.md", figures_dir = "docs/figures",
                          summary = "docs/study_summary.csv", scripts = FDEM_FIGURE_SCRIPTS_DIR;
   bool no_figures = false;
+  bool timing_only = false;
   MetricOptions mo;
   ClaimOptions co;
 };
@@ -43,6 +44,8 @@ void add_options(CLI::App& app, ReportArgs& a) {
   app.add_option("--summary", a.summary, "per-case summary CSV to write")->capture_default_str();
   app.add_option("--scripts", a.scripts, "folder of the gnuplot scripts")->capture_default_str();
   app.add_flag("--no-figures", a.no_figures, "skip gnuplot (tables and claims only)");
+  app.add_flag("--timing", a.timing_only,
+               "only print the wall-time table of the cases (bench/bench_study.sh) and write nothing");
   app.add_option("--stiffness-strain", a.mo.stiffness_strain,
                  "ε_a up to which the secant stiffness of q is taken")
       ->capture_default_str();
@@ -163,6 +166,16 @@ int main(int argc, char** argv) {
   try {
     std::vector<std::string> notes;
     std::vector<StudyCase> cases = load_cases(args, notes);
+    if (args.timing_only) {
+      double total = 0;
+      for (const auto& c : cases)
+        for (const auto& [stage, t] : c.stages) total += t.wall_s;
+      std::cout << timing_table(cases)
+                << fmt::format("\ntotal study wall time: {:.1f} s ({:.2f} h) over {} cases (sum of the cases; with "
+                               "--jobs > 1 the elapsed time is shorter)\n",
+                               total, total / 3600, cases.size());
+      return 0;
+    }
     const fs::path md_dir = fs::absolute(args.markdown).parent_path();
     StudyReportInput in;
     fill_report_input(args, std::move(cases), std::move(notes), md_dir, in);

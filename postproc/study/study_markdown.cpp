@@ -219,6 +219,9 @@ std::string rate_table(const std::vector<RateComparison>& rates) {
   return s;
 }
 
+
+}  // namespace
+
 std::string timing_table(const std::vector<StudyCase>& cases) {
   std::string s =
       "| case | pack (s) | consolidate (s) | consolidate steps | shear (s) | shear steps | "
@@ -239,8 +242,6 @@ std::string timing_table(const std::vector<StudyCase>& cases) {
   s += fmt::format("| **all** | | | | | | | {:.1f} |\n", grand);
   return s;
 }
-
-}  // namespace
 
 std::string study_markdown(const StudyReportInput& in) {
   const auto& mo = in.metric_options;

@@ -33,4 +33,8 @@ struct StudyReportInput {
 
 std::string study_markdown(const StudyReportInput& in);
 
+// The report's "Wall time" table: per case the stages' wall seconds and steps (case.json),
+// shear steps/s and the total; a last row with the sum over the cases.
+std::string timing_table(const std::vector<StudyCase>& cases);
+
 }  // namespace fdem::study
