@@ -92,7 +92,7 @@ std::map<double, Tolerance> tolerance_from_size_sweep(const std::vector<SweepCas
   std::map<double, Tolerance> out;
   for (const auto& [d3, v] : peak) {
     const auto sp = study::sample_stats(v), sr = study::sample_stats(post[d3]);
-    if (sp.n < 2) continue;
+    if (sp.n < 3) continue;  // the sd of two seeds can be anything from 0 up
     out[d3] = {0.5 * sp.sd, 0.5 * sr.sd,
                fmt::format("half the sd of {} seeds of {} grains (n_grains sweep)", sp.n, n_grains)};
   }

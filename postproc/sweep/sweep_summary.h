@@ -46,7 +46,7 @@ struct Tolerance {
 };
 
 // From a sweep over n_grains: half the sd over the seeds of the cases with `n_grains`
-// grains, per D3 (nullopt for a D3 with fewer than 2 ok seeds at that size).
+// grains, per D3 (none for a D3 with fewer than 3 ok seeds at that size).
 std::map<double, Tolerance> tolerance_from_size_sweep(const std::vector<SweepCase>& n_grains_cases, int n_grains);
 
 // Without that sweep: the seed sd at the sweep's own size, pooled over every value whose

@@ -113,6 +113,10 @@ TEST(SweepSummary, ToleranceIsHalfTheScatterOfTheStudySize) {
   EXPECT_NEAR(tol.at(0.12).peak, 0.005, 1e-12);
   EXPECT_NEAR(tol.at(0.12).post_peak, 0.01, 1e-12);
   EXPECT_TRUE(tolerance_from_size_sweep(read_sweep_csv(d / "n.csv"), 8000).empty());
+  // Two seeds are not enough to take an sd from (it can be anything from 0 up).
+  const std::string two = std::string(kHeader) + row("n_grains", "2000", 0.12, 1, 2000, 400, 0.60, 0.40) +
+                          row("n_grains", "2000", 0.12, 2, 2000, 400, 0.61, 0.40);
+  EXPECT_TRUE(tolerance_from_size_sweep(read_sweep_csv(write(d / "two.csv", two)), 2000).empty());
   // Pooled over the values whose seeds all finished (0.05, 0.1: sd 0.02; 0.2: sd 0.021),
   // 400-grain samples → scaled by sqrt(400/2000), halved; 0.35 (failures) left out.
   const auto points = summarize_sweep(read_sweep_csv(write(d / "dt.csv", dt_sweep(0.004))), 0.05, 0.15);
