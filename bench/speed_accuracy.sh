@@ -11,8 +11,9 @@
 #
 #   bench/speed_accuracy.sh [--quick] [--knobs "dt_safety rate ..."] [--seeds "1 2 3"]
 #                           [--d3 "0.12 0"] [--n 400] [--jobs 2] [--build DIR]
-# --quick: 2 values per knob, 1 seed, 100 grains, eps_a = 0.02 (a smoke run, into
-# out/speed_accuracy_quick, CSVs not under docs/).
+# --quick: 2 values per knob, 1 seed, 100 grains, eps_a = 0.02 (a smoke run of the
+# machinery, into out/speed_accuracy_quick, CSVs not under docs/; its tables and charts
+# take the default as the reference, the finest value not being run).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=$ROOT/build
@@ -182,12 +183,17 @@ for knob in $KNOBS; do
   csv=$CSV_DIR/$knob.csv
   [[ -f $csv ]] || continue
   ref=$(reference_of "$knob") def=$(default_of "$knob")
+  [[ $QUICK == 1 ]] && ref=$def
   bash "$ROOT/bench/speed_accuracy_chart.sh" "$csv" "$ref" "$def" "$FIG_DIR/speed_accuracy_$knob.png" "$TARGET" \
     "$BUILD" || true
   # n_grains is not a default (the study's size is the paper's) and its values share no
   # packings: seed means are compared, no knee is sought.
   size_opts=(--size-sweep "$CSV_DIR/n_grains.csv")
   [[ $knob == n_grains ]] && size_opts=(--unpaired --no-knee)
-  "$SWEEP" "$csv" --reference "$ref" --default "$def" --strain "$TARGET" "${size_opts[@]}" \
-    > "$CSV_DIR/$knob.md.tmp" && mv "$CSV_DIR/$knob.md.tmp" "$CSV_DIR/$knob.md" && echo "table: $CSV_DIR/$knob.md"
+  if "$SWEEP" "$csv" --reference "$ref" --default "$def" --strain "$TARGET" "${size_opts[@]}" \
+      > "$CSV_DIR/$knob.md.tmp"; then
+    mv "$CSV_DIR/$knob.md.tmp" "$CSV_DIR/$knob.md" && echo "table: $CSV_DIR/$knob.md"
+  else
+    rm -f "$CSV_DIR/$knob.md.tmp"
+  fi
 done
