@@ -72,7 +72,7 @@ std::string sweep_markdown(const SweepLabels& labels, const std::vector<SweepPoi
                        t.source);
   if (!knee) return out;
   if (!knee->value_text) {
-    out += "\n**Knee: none qualifies** (not even the reference: its seeds failed).\n";
+    out += "\n**Knee: none qualifies**, not even the reference (why: below).\n";
   } else {
     const double def_cost = summed_cost(points, def), ref_cost = summed_cost(points, reference);
     out += fmt::format("\n**Knee: {}** ({:.0f} s per unit strain over the D3 values; the reference costs {:.1f}× that).\n",
