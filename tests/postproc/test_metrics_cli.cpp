@@ -1,0 +1,65 @@
+// fdem_metrics as the sweep uses it: columns by name, in the order asked; an unknown
+// name is refused; the metrics of a hand-made curve whose answers are known.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Output {
+  int status = 0;
+  std::string text;
+};
+
+Output metrics(const std::string& args) {
+  const fs::path log = fs::temp_directory_path() / fmt::format("fdem_metrics_cli_{}.log", getpid());
+  const int rc = std::system(fmt::format("timeout 60 {} {} > {} 2>&1", FDEM_METRICS_EXE, args, log.string()).c_str());
+  std::ifstream in(log);
+  std::ostringstream s;
+  s << in.rdbuf();
+  fs::remove(log);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, s.str()};
+}
+
+// q/p rises to 0.5 at eps_a 0.01 and settles at 0.3; sigma_xx leaves 1 MPa ± 5 % in one
+// row of four; psi6 of the first row 0.8.
+std::string curve() {
+  const fs::path p = fs::temp_directory_path() / fmt::format("fdem_metrics_cli_{}.csv", getpid());
+  std::ofstream(p) << "step,eps_a,eps_v,sxx,q_over_p,psi6_local,psi6_global\n"
+                      "0,0,0,1e6,0,0.8,0.3\n"
+                      "100,0.01,0.001,1.01e6,0.5,0.7,0.2\n"
+                      "200,0.02,-0.001,1.2e6,0.3,0.7,0.2\n"
+                      "300,0.03,-0.003,0.99e6,0.3,0.7,0.2\n";
+  return p.string();
+}
+
+}  // namespace
+
+TEST(MetricsCli, ColumnsByNameInTheOrderAsked) {
+  const std::string csv = curve();
+  const Output o = metrics(fmt::format("--no-header --columns lateral_off_target,peak_qp,psi6_local_initial {}", csv));
+  EXPECT_EQ(o.status, 0) << o.text;
+  EXPECT_EQ(o.text, "0.25,0.5,0.8\n");
+  const Output h = metrics(fmt::format("--columns peak_qp,psi6_global_initial {}", csv));
+  EXPECT_EQ(h.text, "peak_qp,psi6_global_initial\n0.5,0.3\n");
+  const Output all = metrics(csv);  // without --columns: the file name and every metric
+  EXPECT_EQ(all.text.rfind("file,eps_a_reached,peak_qp,", 0), 0u) << all.text;
+  fs::remove(csv);
+}
+
+TEST(MetricsCli, UnknownColumnIsRefused) {
+  const std::string csv = curve();
+  const Output o = metrics(fmt::format("--columns peak_qp,peak_q {}", csv));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.text.find("--columns: no metric 'peak_q'"), std::string::npos) << o.text;
+  fs::remove(csv);
+}
