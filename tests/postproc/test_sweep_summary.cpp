@@ -2,6 +2,7 @@
 // answers are known: paired errors, failures, the tolerance from a size sweep, the knee,
 // the table and the chart data.
 #include "postproc/sweep/sweep_report.h"
+#include "temp_dir.h"  // tests/core
 
 #include <gtest/gtest.h>
 
@@ -22,12 +23,6 @@ const char* kHeader =
     "knob,value,d3,seed,n_grains,ranks,steps,wall_s,peak_qp,post_peak_qp,max_contraction,final_eps_v,mb_plateau,"
     "peak_ac,status\n";
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("fdem_sweep_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 std::string write(const fs::path& path, const std::string& text) {
   std::ofstream(path) << text;
@@ -83,7 +78,7 @@ const SweepPoint& point(const std::vector<SweepPoint>& points, double value, dou
 }  // namespace
 
 TEST(SweepSummary, PairedErrorsCostsAndFailures) {
-  const auto d = temp_dir("paired");
+  const fdem::test::TempDir d("sweep_paired");
   const auto points = summarize_sweep(read_sweep_csv(write(d / "dt.csv", dt_sweep(0.004))), 0.05, 0.15);
   ASSERT_EQ(points.size(), 8u);
   EXPECT_DOUBLE_EQ(points.front().d3, 0.12);  // clumps first, values ascending
@@ -107,7 +102,7 @@ TEST(SweepSummary, PairedErrorsCostsAndFailures) {
 }
 
 TEST(SweepSummary, ToleranceIsHalfTheScatterOfTheStudySize) {
-  const auto d = temp_dir("tolerance");
+  const fdem::test::TempDir d("sweep_tolerance");
   const auto tol = tolerance_from_size_sweep(read_sweep_csv(write(d / "n.csv", size_sweep())), 2000);
   ASSERT_EQ(tol.size(), 2u);
   EXPECT_NEAR(tol.at(0.12).peak, 0.005, 1e-12);
@@ -128,7 +123,7 @@ TEST(SweepSummary, ToleranceIsHalfTheScatterOfTheStudySize) {
 }
 
 TEST(SweepSummary, KneeIsTheCheapestValueWithinTolerance) {
-  const auto d = temp_dir("knee");
+  const fdem::test::TempDir d("sweep_knee");
   const auto tol = tolerance_from_size_sweep(read_sweep_csv(write(d / "n.csv", size_sweep())), 2000);
   // 0.2 errs by 0.004 < 0.005: the knee, and 0.35 (cheaper) has failures.
   auto knee = find_knee(summarize_sweep(read_sweep_csv(write(d / "a.csv", dt_sweep(0.004))), 0.05, 0.15), tol);
@@ -151,7 +146,7 @@ TEST(SweepSummary, KneeIsTheCheapestValueWithinTolerance) {
 }
 
 TEST(SweepSummary, TableNamesTheKneeAndTheSpeedUp) {
-  const auto d = temp_dir("table");
+  const fdem::test::TempDir d("sweep_table");
   const auto tol = tolerance_from_size_sweep(read_sweep_csv(write(d / "n.csv", size_sweep())), 2000);
   const auto points = summarize_sweep(read_sweep_csv(write(d / "a.csv", dt_sweep(0.004))), 0.05, 0.15);
   const Knee knee = find_knee(points, tol);
@@ -180,7 +175,7 @@ TEST(SweepSummary, ErrorVerdictTellsEffectFromScatter) {
 }
 
 TEST(SweepSummary, DefaultStaysUnlessShownWrongOrBeaten) {
-  const auto d = temp_dir("decision");
+  const fdem::test::TempDir d("sweep_decision");
   const auto tol = tolerance_from_size_sweep(read_sweep_csv(write(d / "n.csv", size_sweep())), 2000);
   // 0.2 errs by 0.006 ± 0.0025: not resolved; the knee 0.1 costs more: 0.2 stays.
   const auto unresolved = summarize_sweep(read_sweep_csv(write(d / "a.csv", dt_sweep(0.006))), 0.05, 0.15);
@@ -201,7 +196,7 @@ TEST(SweepSummary, DefaultStaysUnlessShownWrongOrBeaten) {
 }
 
 TEST(SweepSummary, UnpairedSizeSweepComparesSeedMeans) {
-  const auto d = temp_dir("unpaired");
+  const fdem::test::TempDir d("sweep_unpaired");
   const auto points = summarize_sweep(read_sweep_csv(write(d / "n.csv", size_sweep())), 2000, 0.15, false);
   const auto& p = point(points, 400, 0.12);
   EXPECT_NEAR(p.error.at("peak_qp").mean, 0.56 - 0.61, 1e-12);  // seed means 0.56 and 0.61
@@ -209,9 +204,9 @@ TEST(SweepSummary, UnpairedSizeSweepComparesSeedMeans) {
 }
 
 TEST(SweepSummary, ChartDataSortedByCostAndFailuresListed) {
-  const auto d = temp_dir("chart");
-  write_chart_data(summarize_sweep(read_sweep_csv(write(d / "a.csv", dt_sweep(0.004))), 0.05, 0.15), (d / "c").string());
-  std::ifstream in(d / "c" / "d3_0.12.dat");
+  const fdem::test::TempDir d("sweep_chart");
+  write_chart_data(summarize_sweep(read_sweep_csv(write(d / "a.csv", dt_sweep(0.004))), 0.05, 0.15), d / "c");
+  std::ifstream in(d.path / "c" / "d3_0.12.dat");
   std::vector<double> cost;
   std::vector<std::string> label;
   for (std::string line; std::getline(in, line);) {
@@ -224,13 +219,13 @@ TEST(SweepSummary, ChartDataSortedByCostAndFailuresListed) {
   }
   EXPECT_EQ(label, (std::vector<std::string>{"0.35", "0.2", "0.1", "0.05"}));
   EXPECT_TRUE(std::is_sorted(cost.begin(), cost.end()));
-  std::ifstream f(d / "c" / "failed.txt");
+  std::ifstream f(d.path / "c" / "failed.txt");
   std::string all((std::istreambuf_iterator<char>(f)), {});
   EXPECT_NE(all.find("0.35: servo oscillation (d3 0.12)"), std::string::npos) << all;
 }
 
 TEST(SweepSummary, MalformedRowsNameFileLineAndColumn) {
-  const auto d = temp_dir("bad");
+  const fdem::test::TempDir d("sweep_bad");
   std::string s = dt_sweep(0.004);
   s += "dt_safety,0.1,0.12,x,400,1,1000,45,0.6,0.4,0.002,-0.05,0.1,0.3,ok\n";
   const std::string path = write(d / "bad.csv", s);
