@@ -15,11 +15,14 @@
 # the machine's speed drifts by tens of percent within minutes, and a pair of runs made
 # back to back sees nearly the same machine. Every case starts from the same sample
 # consolidated to 1 MPa (bench/in.bench_prepare).
-# DISC=1: the disc case instead. A D3 = 0 packing (one circle per grain) is consolidated,
-# its consolidated grains are inserted anew once as multisphere bodies and once as plain
-# spheres (bench/in.bench_state: the same positions, at rest), and the shear stage runs
-# from both, interleaved, on 1 and 2 ranks: steps/s of each and the ratio spheres /
-# multisphere (median of the paired ratios, with their range).
+# COMPARE="NEW OLD": two integrators of the grains on the same state instead. The packing
+# is consolidated, its consolidated grains are inserted anew once with each integrator
+# (bench/in.bench_state: the same positions, at rest), and the shear stage runs from
+# both, interleaved, on 1 and 2 ranks: steps/s of each, the share of each step in the pair
+# style, and the ratio NEW / OLD (median of the paired ratios, with their range).
+# COMPARE="rigid2d multisphere": the planar engine against fix multisphere (clumps).
+# DISC=1: the disc case, COMPARE="spheres multisphere" on a D3 = 0 packing (one circle
+# per grain).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
@@ -35,7 +38,13 @@ MPI=(mpirun --oversubscribe)
 
 DISC=${DISC:-0}
 D3=0.12
-[[ $DISC -eq 1 ]] && D3=0
+COMPARE=${COMPARE:-}
+if [[ $DISC -eq 1 ]]; then
+  D3=0
+  COMPARE=${COMPARE:-spheres multisphere}
+fi
+read -r -a PAIR_OF <<< "$COMPARE"
+[[ -z $COMPARE || ${#PAIR_OF[@]} -eq 2 ]] || { echo "COMPARE needs two integrators, got '$COMPARE'" >&2; exit 2; }
 "$GEN" pack --n "$NGRAINS" --d3 "$D3" --seed 1 --out "$WORK/packing" > /dev/null
 "${MPI[@]}" -np 2 "$DRIVER" -in bench/in.bench_prepare -var packing "$WORK/packing" \
   -var out "$WORK" -log "$WORK/prepare.log" -screen none > /dev/null
@@ -58,31 +67,37 @@ run_case() {
   echo "$loop $pair ${styles:-0}"
 }
 
-if [[ $DISC -eq 1 ]]; then
+if [[ -n $COMPARE ]]; then
+  NEW=${PAIR_OF[0]} OLD=${PAIR_OF[1]}
   # The consolidated grains at their dumped poses, as a packing each integrator inserts.
   "$GEN" restate "$WORK/packing" "$(ls "$WORK"/state/grains.*.csv | tail -1)" --out "$WORK/state_packing" --force \
     > "$WORK/restate.log"
-  for integrator in spheres multisphere; do
+  for integrator in "$NEW" "$OLD"; do
     "$DRIVER" -in bench/in.bench_state -var packing "$WORK/state_packing" -var out "$WORK" \
       -var integrator "$integrator" -log "$WORK/state_$integrator.log" -screen none > /dev/null
   done
-  printf '%-6s %5s %14s %18s %7s %13s\n' stage ranks spheres-st/s multisphere-st/s ratio ratio-range
+  printf '%-6s %5s %12s %12s %6s %6s %7s %13s\n' stage ranks "$NEW-st/s" "$OLD-st/s" \
+    "pair%" "pair%" ratio ratio-range
   for np in 1 2; do
-    : > "$WORK/spheres.txt"; : > "$WORK/multisphere.txt"
+    : > "$WORK/$NEW.txt"; : > "$WORK/$OLD.txt"
     for k in $(seq "$REPEAT"); do
-      for integrator in spheres multisphere; do
+      for integrator in "$NEW" "$OLD"; do
         RESUME="$WORK/state_$integrator.restart" run_case "$np" shear 1 "${integrator}$k" >> "$WORK/$integrator.txt"
       done
     done
-    paste -d ' ' "$WORK/multisphere.txt" "$WORK/spheres.txt" | awk '{print $1 / $4}' > "$WORK/ratios.txt"
-    s=$(awk '{print $1}' "$WORK/spheres.txt" | median)
-    m=$(awk '{print $1}' "$WORK/multisphere.txt" | median)
+    paste -d ' ' "$WORK/$OLD.txt" "$WORK/$NEW.txt" | awk '{print $1 / $4}' > "$WORK/ratios.txt"
+    s=$(awk '{print $1}' "$WORK/$NEW.txt" | median)
+    m=$(awk '{print $1}' "$WORK/$OLD.txt" | median)
+    ps=$(awk '{print 100 * $2 / $1}' "$WORK/$NEW.txt" | median)
+    pm=$(awk '{print 100 * $2 / $1}' "$WORK/$OLD.txt" | median)
     r=$(median < "$WORK/ratios.txt")
     range=$(sort -g "$WORK/ratios.txt" | awk 'NR == 1 {lo = $1} {hi = $1} END {printf "%.3f-%.3f", lo, hi}')
-    awk -v st="$STEPS" -v s="$s" -v m="$m" -v r="$r" -v g="$range" -v np="$np" \
-      'BEGIN { printf "%-6s %5d %14.0f %18.0f %7.3f %13s\n", "shear", np, st / s, st / m, r, g }'
+    awk -v st="$STEPS" -v s="$s" -v m="$m" -v ps="$ps" -v pm="$pm" -v r="$r" -v g="$range" -v np="$np" \
+      'BEGIN { printf "%-6s %5d %12.0f %12.0f %6.1f %6.1f %7.3f %13s\n", "shear", np, st / s, st / m, ps, pm, r, g }'
   done
-  echo "ratio = multisphere loop time / spheres loop time of the same repeat (> 1: spheres faster)"
+  echo "ratio = $OLD loop time / $NEW loop time of the same repeat (> 1: $NEW faster);"
+  echo "pair% = the pair style's share of the loop time ($NEW, then $OLD): a step costs"
+  echo "100 / pair% times the pair style alone"
   exit 0
 fi
 

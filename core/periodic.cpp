@@ -9,6 +9,4 @@ double wrap_periodic(double x, double L) {
   return x >= L ? 0.0 : x;
 }
 
-double minimum_image(double d, double L) { return d - L * std::nearbyint(d / L); }
-
 }  // namespace fdem

@@ -31,6 +31,7 @@ add_library(fdem_styles STATIC
   fix_fdem_corner_ghost_reset.cpp
   fix_fdem_damping.cpp
   fix_fdem_nve_disc.cpp
+  fix_fdem_rigid2d.cpp
   fix_fdem_csv.cpp
   compute_fdem_stress.cpp
   compute_fdem_stress_virial.cpp

@@ -3,6 +3,7 @@
 #include "liggghts_plugin/allgather_doubles.h"
 #include "liggghts_plugin/box_servo.h"
 #include "liggghts_plugin/fix_fdem_nve_disc.h"
+#include "liggghts_plugin/fix_fdem_rigid2d.h"
 #include "liggghts_plugin/liggghts_internals.h"
 
 #include "core/periodic.h"
@@ -29,11 +30,22 @@ using namespace LAMMPS_NS;
 BodyView::BodyView(LAMMPS* lmp, const char* caller) : lmp_(lmp) {
   const int n_ms = lmp->modify->n_fixes_style("multisphere");
   const int n_discs = lmp->modify->n_fixes_style("fdem/nve/disc");
-  if (n_ms + n_discs != 1)
+  const int n_rigid = lmp->modify->n_fixes_style("fdem/rigid2d");
+  if (n_ms + n_discs + n_rigid != 1)
     lmp->error->all(FLERR, fmt::format("{} requires exactly one integrator of the grains: fix "
-                                       "multisphere or fix fdem/nve/disc (found {} and {})",
-                                       caller, n_ms, n_discs).c_str());
-  if (n_ms == 1) {
+                                       "multisphere, fdem/nve/disc or fdem/rigid2d (found {}, "
+                                       "{} and {})", caller, n_ms, n_discs, n_rigid).c_str());
+  if (n_rigid == 1) {
+    rigid_ = static_cast<FixFdemRigid2d*>(lmp->modify->find_fix_style("fdem/rigid2d", 0));
+    n_ = rigid_->n_bodies();
+    owned_begin_ = rigid_->first_owned();
+    owned_end_ = owned_begin_ + rigid_->n_owned();
+    xcm_ = rigid_->centres();
+    vcm_ = rigid_->velocities();
+    fcm_ = rigid_->forces();
+    torque_ = rigid_->torques();
+    omega_ = rigid_->omegas();
+  } else if (n_ms == 1) {
     ms_ = static_cast<FixMultisphere*>(lmp->modify->find_fix_style("multisphere", 0));
     const internals::BodyArrays a = internals::body_arrays(lmp, *ms_);
     n_ = a.n;
@@ -59,28 +71,36 @@ BodyView::BodyView(LAMMPS* lmp, const char* caller) : lmp_(lmp) {
 }
 
 Fix* BodyView::integrator_fix() const {
+  if (rigid_) return rigid_;
   return ms_ ? static_cast<Fix*>(ms_) : static_cast<Fix*>(discs_);
 }
 
 std::int64_t BodyView::id(int b) const {
+  if (rigid_) return b + 1;
   return ms_ ? internals::body_tag(*ms_, b) : lmp_->atom->tag[b];
 }
 
 double BodyView::mass(int b) const {
+  if (rigid_) return rigid_->mass(b);
   return ms_ ? internals::body_mass(*ms_, b) : lmp_->atom->rmass[b];
 }
 
 // fdem/insert keeps a body's z axis along the world z axis, so its third principal
 // moment is the one about z.
-double BodyView::inertia_z(int b) const { return ms_ ? inertia_[b][2] : discs_->inertia(b); }
+double BodyView::inertia_z(int b) const {
+  if (rigid_) return rigid_->inertia(b);
+  return ms_ ? inertia_[b][2] : discs_->inertia(b);
+}
 
 double BodyView::angle(int b) const {
+  if (rigid_) return std::remainder(rigid_->angle(b), 2.0 * M_PI);
   return ms_ ? std::atan2(ex_space_[b][1], ex_space_[b][0])
              : std::remainder(discs_->angle(b), 2.0 * M_PI);
 }
 
 std::int64_t BodyView::n_all() const {
   if (ms_) return ms_->n_body_all();
+  if (rigid_) return rigid_->n_bodies();
   return lmp_->atom->natoms;
 }
 
@@ -96,7 +116,7 @@ void BodyView::add_after_final_kick(int b, double fx, double fy, double tz, doub
     angmom_[b][2] += dtf * tz;
     omega_[b][2] = angmom_[b][2] / inertia_[b][2];
   } else {
-    omega_[b][2] += dtf * tz / discs_->inertia(b);
+    omega_[b][2] += dtf * tz / inertia_z(b);
   }
 }
 
@@ -107,12 +127,19 @@ void BodyView::set_force(int b, double fx, double fy, double tz) const {
 }
 
 std::int64_t BodyView::body_of_atom(int i) const {
+  if (rigid_) return rigid_->body_id(i);
   return ms_ ? ms_->belongs_to(i) : lmp_->atom->tag[i];
 }
 
 void BodyView::for_each_sphere_of_local_bodies(
     const std::function<void(int, const double*)>& visit) const {
   Atom* atom = lmp_->atom;
+  if (rigid_) {
+    double** centres = rigid_->centres();
+    for (int i = 0; i < atom->nlocal; ++i)
+      if (const int id = rigid_->body_id(i); id > 0) visit(i, centres[id - 1]);
+    return;
+  }
   if (!ms_) {
     for (int i = 0; i < atom->nlocal; ++i) visit(i, atom->x[i]);
     return;
@@ -131,6 +158,14 @@ void BodyView::for_each_sphere_of_local_bodies(
 
 void BodyView::map_centres_affinely(const double lo[2], const double len[2],
                                     const double len_new[2]) const {
+  if (rigid_) {
+    // Every rank maps all bodies the same way, so the copies stay identical.
+    double** centres = rigid_->centres();
+    for (int k = 0; k < rigid_->n_bodies(); ++k)
+      for (int d = 0; d < 2; ++d)
+        centres[k][d] = affine_map(centres[k][d], lo[d], len[d], lo[d], len_new[d]);
+    return;
+  }
   if (!ms_) return;
   // Velocities, orientations and image flags are left alone: fix multisphere
   // regenerates the atoms from xcm at the next step.
@@ -154,9 +189,10 @@ void require_after_integrator(LAMMPS* lmp, const Fix* fix, const char* caller) {
 std::vector<BodyState> local_bodies(LAMMPS* lmp, const char* caller) {
   const BodyView view(lmp, caller);
   const Domain* domain = lmp->domain;
-  std::vector<BodyState> out(view.n());
+  std::vector<BodyState> out;
   for (int b = 0; b < view.n(); ++b) {
-    BodyState& s = out[b];
+    if (!view.owns(b)) continue;
+    BodyState& s = out.emplace_back();
     s.id = view.id(b);
     // A plain sphere is wrapped into the box only when atoms are re-neighboured.
     s.xcm = {domain->boxlo[0] + wrap_periodic(view.centre(b)[0] - domain->boxlo[0], domain->xprd),

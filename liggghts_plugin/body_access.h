@@ -3,7 +3,8 @@
 // project's styles, whichever integrator moves them:
 //   multisphere  fix multisphere's clumps (any packing);
 //   spheres      plain spheres of fix fdem/nve/disc, one per grain (a D3 = 0 packing,
-//                every grain one circle): the sphere is the body.
+//                every grain one circle): the sphere is the body;
+//   rigid2d      fix fdem/rigid2d's planar bodies (any packing), held by every rank.
 // Every style reads and changes bodies through BodyView, so none of them branches on
 // the integrator.
 //
@@ -20,12 +21,13 @@ namespace LAMMPS_NS {
 class LAMMPS;
 class FixMultisphere;
 class FixFdemNveDisc;
+class FixFdemRigid2d;
 class Fix;
 }  // namespace LAMMPS_NS
 
 namespace fdem {
 
-enum class Integrator { kMultisphere, kSpheres };
+enum class Integrator { kMultisphere, kSpheres, kRigid2d };
 
 struct BodyState {
   std::int64_t id = -1;           // body id (= grain id + 1)
@@ -38,19 +40,28 @@ struct BodyState {
 // This rank's bodies and the spheres that make them up. A view: construct it where it
 // is used (it reads the integrator's current arrays, which move when atoms are exchanged
 // or bodies added). The constructor is error->all naming `caller` unless the run has
-// exactly one integrator of the grains (one fix multisphere, or one fix fdem/nve/disc).
+// exactly one integrator of the grains (one fix multisphere, fdem/nve/disc or
+// fdem/rigid2d).
 class BodyView {
  public:
   BodyView(LAMMPS_NS::LAMMPS* lmp, const char* caller);
 
-  Integrator integrator() const { return ms_ ? Integrator::kMultisphere : Integrator::kSpheres; }
+  Integrator integrator() const {
+    return ms_ ? Integrator::kMultisphere : rigid_ ? Integrator::kRigid2d : Integrator::kSpheres;
+  }
   // The fix that integrates the bodies (for styles that must come after it).
   LAMMPS_NS::Fix* integrator_fix() const;
   LAMMPS_NS::FixMultisphere* multisphere() const { return ms_; }  // nullptr for spheres
-  LAMMPS_NS::FixFdemNveDisc* discs() const { return discs_; }     // nullptr for multisphere
+  LAMMPS_NS::FixFdemNveDisc* discs() const { return discs_; }     // nullptr unless spheres
+  LAMMPS_NS::FixFdemRigid2d* rigid2d() const { return rigid_; }   // nullptr unless rigid2d
 
-  // Bodies owned by this rank, 0 <= b < n() (each body is owned by exactly one rank).
+  // The bodies this rank holds, 0 <= b < n(): those it owns for fix multisphere and plain
+  // spheres; every body of the run for fdem/rigid2d, whose copies every rank advances
+  // alike. A style that changes bodies changes all n() of them (the same change on every
+  // rank); a per-body sum over ranks counts body b only where owns(b) (each body is owned
+  // by exactly one rank).
   int n() const { return n_; }
+  bool owns(int b) const { return !rigid_ || (b >= owned_begin_ && b < owned_end_); }
   std::int64_t id(int b) const;
   double mass(int b) const;
   double inertia_z(int b) const;
@@ -74,14 +85,16 @@ class BodyView {
 
   // Body id of atom i (local or ghost), −1 if it belongs to no body.
   std::int64_t body_of_atom(int i) const;
-  // Calls visit(i, centre) once for every sphere of every body this rank owns (the local
-  // atom or, for a multisphere body, the copy fix multisphere sums its force from),
-  // centre being its body's centre, which may lie in another periodic image.
+  // Calls visit(i, centre) for spheres i of this rank, centre being its body's centre,
+  // which may lie in another periodic image; over all ranks, every sphere of the run is
+  // visited exactly once (a multisphere body's spheres by the body's owner, through the
+  // copy fix multisphere sums its force from; otherwise each local atom).
   void for_each_sphere_of_local_bodies(
       const std::function<void(int i, const double* centre)>& visit) const;
-  // The box move: every local body centre keeps its fractional coordinates (old box
-  // lo, len → new len, origin fixed). A plain sphere is its own centre: fix fdem/biaxial
-  // moves it with the spheres (the same affine map), so there is nothing to do here.
+  // The box move: every body centre this rank holds keeps its fractional coordinates (old
+  // box lo, len → new len, origin fixed). A plain sphere is its own centre: fix
+  // fdem/biaxial moves it with the spheres (the same affine map), so there is nothing to
+  // do here.
   void map_centres_affinely(const double lo[2], const double len[2],
                             const double len_new[2]) const;
 
@@ -89,7 +102,9 @@ class BodyView {
   LAMMPS_NS::LAMMPS* lmp_;
   LAMMPS_NS::FixMultisphere* ms_ = nullptr;
   LAMMPS_NS::FixFdemNveDisc* discs_ = nullptr;
+  LAMMPS_NS::FixFdemRigid2d* rigid_ = nullptr;
   int n_ = 0;
+  int owned_begin_ = 0, owned_end_ = 0;  // rigid2d: the bodies this rank owns
   double **xcm_ = nullptr, **vcm_ = nullptr, **fcm_ = nullptr, **torque_ = nullptr;
   double **omega_ = nullptr, **angmom_ = nullptr, **inertia_ = nullptr, **ex_space_ = nullptr;
 };

@@ -100,10 +100,13 @@ void ComputeFdemStress::compute_vector() {
   // sxx, syx, sxy, syy, n_contacts, sum |f_contact|, sum |F_body|, n_bodies
   double local[8] = {s_local(0, 0), s_local(1, 0), s_local(0, 1), s_local(1, 1),
                      static_cast<double>(contacts.size()), 0.0, 0.0,
-                     static_cast<double>(bodies.n())};
+                     0.0};
   for (const fdem::Contact& c : contacts) local[5] += c.force.norm();
-  for (int b = 0; b < bodies.n(); ++b)
+  for (int b = 0; b < bodies.n(); ++b) {
+    if (!bodies.owns(b)) continue;
     local[6] += std::hypot(bodies.force(b)[0], bodies.force(b)[1]);
+    local[7] += 1.0;
+  }
   double global[8];
   MPI_Allreduce(local, global, 8, MPI_DOUBLE, MPI_SUM, world);
   Eigen::Matrix2d s;

@@ -4,6 +4,7 @@
 #include "liggghts_plugin/fdem_integrator.h"
 #include "liggghts_plugin/fix_fdem_nve_disc.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
+#include "liggghts_plugin/fix_fdem_rigid2d.h"
 #include "liggghts_plugin/liggghts_internals.h"
 
 #include "core/packing_validation.h"
@@ -77,31 +78,19 @@ void set_periodic_cell(LAMMPS* lmp, const fdem::Packing& pk) {
   domain->set_local_box();
 }
 
-// One grain owned by this rank: its spheres (tags tag0.., at exactly the positions fix
-// multisphere will regenerate) and its body (tag grain id + 1, set by finish_insertion).
-void insert_grain(LAMMPS* lmp, FixMultisphere& fms, const fdem::PackingGrain& g,
-                  const std::vector<fdem::PackingCircle>& circles, bigint tag0, int type,
-                  double density) {
+// The spheres of one grain owned by this rank, tags tag0.., at exactly the positions the
+// integrator regenerates from the body, x + R(θ)·d; returns the offsets d (body frame) in
+// circle order. The caller makes them a body.
+std::vector<fdem::Vec2> create_grain_spheres(LAMMPS* lmp, const fdem::PackingGrain& g,
+                                             const std::vector<fdem::PackingCircle>& circles,
+                                             bigint tag0, int type, double density) {
   Atom* atom = lmp->atom;
   const double c = std::cos(g.theta), s = std::sin(g.theta);
-  double ex[3] = {c, s, 0.0}, ey[3] = {-s, c, 0.0}, ez[3] = {0.0, 0.0, 1.0};
-  std::vector<double> disp(3 * circles.size());
-  std::vector<double*> disp_rows(circles.size());
-  double r_bound = 0.0;
+  std::vector<fdem::Vec2> disp(circles.size());
   for (std::size_t k = 0; k < circles.size(); ++k) {
-    const fdem::Vec2 b = fdem::circle_in_grain_frame(g, circles[k]);
-    disp[3 * k] = b.x();
-    disp[3 * k + 1] = b.y();
-    disp[3 * k + 2] = 0.0;
-    disp_rows[k] = &disp[3 * k];
-    r_bound = std::max(r_bound, std::hypot(b.x(), b.y()) + circles[k].r);
-  }
-
-  const int first_local = atom->nlocal;
-  for (std::size_t k = 0; k < circles.size(); ++k) {
-    // Exactly the position fix multisphere will regenerate: xcm + R(theta)·displace.
-    double x[3] = {g.x + c * disp[3 * k] - s * disp[3 * k + 1],
-                   g.y + s * disp[3 * k] + c * disp[3 * k + 1], 0.0};
+    disp[k] = fdem::circle_in_grain_frame(g, circles[k]);
+    double x[3] = {g.x + c * disp[k].x() - s * disp[k].y(),
+                   g.y + s * disp[k].x() + c * disp[k].y(), 0.0};
     atom->avec->create_atom(type, x);
     const int m = atom->nlocal - 1;
     atom->tag[m] = static_cast<int>(tag0 + static_cast<bigint>(k));
@@ -112,6 +101,28 @@ void insert_grain(LAMMPS* lmp, FixMultisphere& fms, const fdem::PackingGrain& g,
       atom->v[m][d] = atom->omega[m][d] = atom->f[m][d] = atom->torque[m][d] = 0.0;
     for (int f = 0; f < lmp->modify->nfix; ++f)
       if (lmp->modify->fix[f]->create_attribute) lmp->modify->fix[f]->set_arrays(m);
+  }
+  return disp;
+}
+
+// One grain owned by this rank as a multisphere body: its spheres and its body (tag
+// grain id + 1, set by finish_insertion).
+void insert_grain(LAMMPS* lmp, FixMultisphere& fms, const fdem::PackingGrain& g,
+                  const std::vector<fdem::PackingCircle>& circles, bigint tag0, int type,
+                  double density) {
+  const int first_local = lmp->atom->nlocal;
+  const std::vector<fdem::Vec2> d = create_grain_spheres(lmp, g, circles, tag0, type, density);
+  const double c = std::cos(g.theta), s = std::sin(g.theta);
+  double ex[3] = {c, s, 0.0}, ey[3] = {-s, c, 0.0}, ez[3] = {0.0, 0.0, 1.0};
+  std::vector<double> disp(3 * circles.size());
+  std::vector<double*> disp_rows(circles.size());
+  double r_bound = 0.0;
+  for (std::size_t k = 0; k < circles.size(); ++k) {
+    disp[3 * k] = d[k].x();
+    disp[3 * k + 1] = d[k].y();
+    disp[3 * k + 2] = 0.0;
+    disp_rows[k] = &disp[3 * k];
+    r_bound = std::max(r_bound, d[k].norm() + circles[k].r);
   }
 
   // Quasi-2D: translation in x, y and rotation about z only; z is a principal axis by
@@ -124,6 +135,24 @@ void insert_grain(LAMMPS* lmp, FixMultisphere& fms, const fdem::PackingGrain& g,
   const int body_tag = g.id + 1;
   for (std::size_t k = 0; k < circles.size(); ++k)
     fms.set_body_displace(first_local + static_cast<int>(k), disp_rows[k], body_tag, 1.0);
+}
+
+// One grain owned by this rank as a body of fix fdem/rigid2d (which every rank has set
+// from the packing already): its spheres, each told its body and offset.
+void insert_rigid_grain(LAMMPS* lmp, FixFdemRigid2d& rigid, const fdem::PackingGrain& g,
+                        const std::vector<fdem::PackingCircle>& circles, bigint tag0, int type,
+                        double density) {
+  const int first_local = lmp->atom->nlocal;
+  const std::vector<fdem::Vec2> d = create_grain_spheres(lmp, g, circles, tag0, type, density);
+  for (std::size_t k = 0; k < d.size(); ++k)
+    rigid.add_sphere(first_local + static_cast<int>(k), g.id, d[k].x(), d[k].y());
+}
+
+// Every rank holds every fdem/rigid2d body, body k = grain k.
+void create_rigid_bodies(FixFdemRigid2d& rigid, const fdem::Packing& pk) {
+  rigid.create_bodies(static_cast<int>(pk.grains.size()));
+  for (const fdem::PackingGrain& g : pk.grains)
+    rigid.set_body(g.id, g.x, g.y, g.theta, g.mass, g.inertia);
 }
 
 // One grain owned by this rank as a plain sphere (fix fdem/nve/disc): the grain's one
@@ -169,6 +198,8 @@ void finish_insertion(LAMMPS* lmp, const fdem::BodyView& bodies,
   if (fms) {
     fms->add_body_finalize();
     fdem::internals::keep_inserted_values(*fms);
+  } else if (FixFdemRigid2d* rigid = bodies.rigid2d()) {
+    fdem::internals::keep_inserted_values(*rigid);
   } else {
     fdem::internals::keep_inserted_values(bodies.discs()->property());
   }
@@ -216,6 +247,7 @@ void FdemInsert::command(int narg, char** arg) {
   const fdem::Packing pk = read_valid_packing(lmp, dir);
   if (bodies.discs()) require_discs(lmp, pk, dir);
   set_periodic_cell(lmp, pk);
+  if (bodies.rigid2d()) create_rigid_bodies(*bodies.rigid2d(), pk);
 
   // Sphere tags: 1.. in grain order, so they do not depend on the number of ranks.
   bigint first_tag = 1;
@@ -229,6 +261,8 @@ void FdemInsert::command(int narg, char** arg) {
     if (!owns(domain, g.x, g.y)) continue;
     if (bodies.discs())
       insert_disc(lmp, *bodies.discs(), g, circles[0], type, pk.density);
+    else if (bodies.rigid2d())
+      insert_rigid_grain(lmp, *bodies.rigid2d(), g, circles, tag0, type, pk.density);
     else
       insert_grain(lmp, *bodies.multisphere(), g, circles, tag0, type, pk.density);
     local_body_tags.push_back(g.id + 1);

@@ -1,6 +1,7 @@
 #include "liggghts_plugin/fix_fdem_biaxial.h"
 
 #include "core/cell_strain.h"
+#include "core/periodic.h"
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
@@ -285,7 +286,6 @@ void FixFdemBiaxial::streaming_velocities(double move_dt) {
   const fdem::BodyView bodies(lmp, kStyle);
   const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
   const double len[2] = {domain->xprd, domain->yprd};
-  const double inv_len[2] = {1.0 / len[0], 1.0 / len[1]};
   const double rate[2] = {axis_[0].rate, axis_[1].rate};
   double** x = atom->x;
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -293,7 +293,7 @@ void FixFdemBiaxial::streaming_velocities(double move_dt) {
     if (bodies.body_of_atom(i) < 0) continue;
     const Eigen::Vector2d c = centres_.centre(i);
     for (int d = 0; d < 2; ++d) {
-      const double k = std::nearbyint((x[i][d] - c[d]) * inv_len[d]);
+      const double k = fdem::periods_in(x[i][d] - c[d], len[d]);
       const double u = rate[d] * (c[d] + k * len[d] - lo[d]);
       stream_[i][d] = u;
       x[i][d] += u * move_dt;
@@ -348,7 +348,7 @@ void FixFdemBiaxial::remove_streaming_velocities() {
   const double len[2] = {domain->xprd, domain->yprd};
   for (int i = 0; i < atom->nlocal; ++i)
     for (int d = 0; d < 2; ++d) {
-      const double k = std::nearbyint((stream_[i][2 + d] - x[i][d]) / len[d]);
+      const double k = fdem::periods_in(stream_[i][2 + d] - x[i][d], len[d]);
       v[i][d] -= stream_[i][d] - k * box_rate_[d];
     }
 }

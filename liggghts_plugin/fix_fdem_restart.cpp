@@ -88,8 +88,9 @@ void FixFdemRestart::write_restart(FILE* fp) {
   std::vector<double> mine;
   mine.reserve(kPerBody * bodies.n());
   for (int b = 0; b < bodies.n(); ++b)
-    mine.insert(mine.end(), {double(bodies.id(b)), bodies.force(b)[0], bodies.force(b)[1],
-                             bodies.torque_z(b)});
+    if (bodies.owns(b))
+      mine.insert(mine.end(), {double(bodies.id(b)), bodies.force(b)[0], bodies.force(b)[1],
+                               bodies.torque_z(b)});
   const std::vector<double> all = fdem::allgather_doubles(mine, world);
   if (comm->me != 0) return;
   const double head[3] = {kLayoutVersion, double(update->ntimestep),
@@ -127,7 +128,7 @@ void FixFdemRestart::setup(int) {
     const auto it = local.find(static_cast<std::int64_t>(restored_[k]));
     if (it == local.end()) continue;
     bodies.set_force(it->second, restored_[k + 1], restored_[k + 2], restored_[k + 3]);
-    ++found_local;
+    found_local += bodies.owns(it->second);
   }
   MPI_Allreduce(&found_local, &found, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   const bigint stored = static_cast<bigint>(restored_.size() / kPerBody);

@@ -1,6 +1,7 @@
 #include "liggghts_plugin/sphere_body_centres.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/fix_fdem_rigid2d.h"
 #include "liggghts_plugin/liggghts_internals.h"
 
 #include "atom.h"
@@ -85,6 +86,14 @@ void SphereBodyCentres::update(bool with_ghosts) {
   const BodyView view(lmp_, caller_);
   double** x = lmp_->atom->x;
   const int nlocal = lmp_->atom->nlocal, nall = nlocal + lmp_->atom->nghost;
+  rigid_centres_ = nullptr;
+  rigid_body_ = nullptr;
+  if (const FixFdemRigid2d* rigid = view.rigid2d()) {
+    // Every rank holds every body; ghosts know their body since the last neighbour build.
+    rigid_centres_ = rigid->centres();
+    rigid_body_ = rigid->body_ids();
+    return;
+  }
   centre_.assign(2 * nall, 0.0);
   known_.assign(nall, 0);
   FixMultisphere* fms = view.multisphere();

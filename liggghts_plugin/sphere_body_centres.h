@@ -11,6 +11,8 @@
 // far closer to its centre than half a box length); displacements of it do not.
 // A plain sphere (fix fdem/nve/disc) is its own body: its centre is its position, on
 // every copy, without communication.
+// With fix fdem/rigid2d every rank holds every body: no communication either, and no copy
+// (centre() reads the body table).
 #include <Eigen/Core>
 
 #include <memory>
@@ -38,7 +40,14 @@ class SphereBodyCentres {
   // naming the sphere, the body and the positions.
   void update(bool with_ghosts);
 
-  Eigen::Vector2d centre(int i) const { return {centre_[2 * i], centre_[2 * i + 1]}; }
+  Eigen::Vector2d centre(int i) const {
+    if (rigid_centres_) {
+      const int id = rigid_body_[i];
+      return id > 0 ? Eigen::Vector2d(rigid_centres_[id - 1][0], rigid_centres_[id - 1][1])
+                    : Eigen::Vector2d(0, 0);
+    }
+    return {centre_[2 * i], centre_[2 * i + 1]};
+  }
 
  private:
   friend class SphereBodyCentreComm;
@@ -47,6 +56,9 @@ class SphereBodyCentres {
   std::unique_ptr<SphereBodyCentreComm> comm_;
   std::vector<double> centre_;  // 2 per atom (local + ghost)
   std::vector<char> known_;     // 1 once centre_ holds the atom's value
+  // fdem/rigid2d: its body table and per-atom body ids, as of the last update()
+  double** rigid_centres_ = nullptr;
+  const int* rigid_body_ = nullptr;
 };
 
 }  // namespace fdem

@@ -29,6 +29,7 @@
 #include "liggghts_plugin/fix_fdem_packing.h"
 #include "liggghts_plugin/fix_fdem_quasistatic.h"
 #include "liggghts_plugin/fix_fdem_restart.h"
+#include "liggghts_plugin/fix_fdem_rigid2d.h"
 #include "liggghts_plugin/fix_fdem_rotation.h"
 
 #include "input.h"
@@ -106,6 +107,7 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #include "liggghts_plugin/fix_fdem_packing.h"
 #include "liggghts_plugin/fix_fdem_quasistatic.h"
 #include "liggghts_plugin/fix_fdem_restart.h"
+#include "liggghts_plugin/fix_fdem_rigid2d.h"
 #include "liggghts_plugin/fix_fdem_rotation.h"
 #undef FixStyle
 #undef FIX_CLASS

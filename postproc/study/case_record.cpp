@@ -122,6 +122,7 @@ class CaseJsonView {
     return it->second;
   }
   std::string str(const std::string& key) const { return at(key, 's').text; }
+  bool has(const std::string& key) const { return values_.count("/" + key) > 0; }
   JsonNumber number(const std::string& key) const {
     try {
       return JsonNumber::parse(at(key, 'n').text, key);
@@ -221,7 +222,7 @@ std::string format_case_json(const CaseRecord& r) {
       "  \"name\": {}, \"d3\": {}, \"seed\": {}, \"role\": {}, \"reference\": {},\n"
       "  \"n_grains\": {}, \"ranks\": {}, \"strain_rate\": {}, \"rate_factor\": {},\n"
       "  \"target_strain\": {}, \"inertial_target\": {}, \"status\": {},\n"
-      "  \"attempts\": {},\n"
+      "  {}\"attempts\": {},\n"
       "  \"stages\": {{\n"
       "    \"pack\": {{\"wall_s\": {}, \"steps\": 0}},\n"
       "    \"consolidate\": {{\"wall_s\": {}, \"steps\": {}}},\n"
@@ -230,7 +231,9 @@ std::string format_case_json(const CaseRecord& r) {
       "}}\n",
       quoted(r.name), r.d3.text(), r.seed, quoted(r.role), quoted(r.reference), r.n_grains, r.ranks,
       r.strain_rate.text(), r.rate_factor.text(), r.target_strain.text(), r.inertial_target.text(),
-      quoted(r.status), t.attempts, t.pack_s.text(), t.consolidate_s.text(), t.consolidate_steps,
+      quoted(r.status),
+      r.integrator.empty() ? std::string() : fmt::format("\"integrator\": {}, ", quoted(r.integrator)),
+      t.attempts, t.pack_s.text(), t.consolidate_s.text(), t.consolidate_steps,
       t.shear_s.text(), t.shear_steps);
 }
 
@@ -249,6 +252,7 @@ CaseRecord parse_case_json(const std::string& text, const std::string& path) {
   r.target_strain = j.number("target_strain");
   r.inertial_target = j.number("inertial_target");
   r.status = j.str("status");
+  if (j.has("integrator")) r.integrator = j.str("integrator");
   r.timing.attempts = static_cast<int>(j.integer("attempts"));
   j.at("stages", 'o');
   r.timing.pack_s = j.number("stages/pack/wall_s");

@@ -60,6 +60,10 @@ struct CaseRecord {
   int n_grains = 0, ranks = 0;
   JsonNumber strain_rate, rate_factor, target_strain, inertial_target;
   std::string status;  // running | done
+  // The integrator of the grains the solver chose (its log's "fdem/integrator: X" line:
+  // rigid2d, multisphere or spheres); "" while unknown (not run yet, or a case.json
+  // written before the field existed).
+  std::string integrator;
   CaseTiming timing;   // attempts, stage wall times and steps (the solver_* are not written)
 };
 
@@ -68,7 +72,7 @@ struct CaseRecord {
 //     "name": "d3_0.12", "d3": 0.12, "seed": 1, "role": "main", "reference": "",
 //     "n_grains": 2000, "ranks": 2, "strain_rate": 1.00117, "rate_factor": 1,
 //     "target_strain": 0.30, "inertial_target": 6.7e-4, "status": "done",
-//     "attempts": 1,
+//     "integrator": "rigid2d", "attempts": 1,         (no "integrator" while it is "")
 //     "stages": {
 //       "pack": {"wall_s": 2.223, "steps": 0},
 //       "consolidate": {"wall_s": 151.145, "steps": 46000},

@@ -30,6 +30,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <ctime>
 #include <regex>
@@ -41,6 +42,7 @@
 #include <time.h>
 
 using namespace fdem::study;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -177,7 +179,8 @@ int main(int argc, char** argv) {
   // write-case-json: numbers are kept as given (validated as JSON numbers).
   std::string d3, seed, role = "main", reference, n_grains, ranks, strain_rate, rate_factor, target_strain,
                        inertial_target, status;
-  auto* wcj = app.add_subcommand("write-case-json", "write CASE/case.json (timings from CASE/timing.env)");
+  auto* wcj = app.add_subcommand("write-case-json", "write CASE/case.json (timings from CASE/timing.env, the "
+                                                   "integrator from the solver's attempt logs)");
   wcj->add_option("case_dir", case_dir, "case folder")->required()->check(CLI::ExistingDirectory);
   wcj->add_option("--name", name, "case name")->required();
   wcj->add_option("--d3", d3, "D3 of the packing")->required();
@@ -191,6 +194,13 @@ int main(int argc, char** argv) {
   wcj->add_option("--target-strain", target_strain, "eps_a to reach")->required();
   wcj->add_option("--inertial-target", inertial_target, "inertial number the rate was chosen for")->required();
   wcj->add_option("--status", status, "running | done")->required();
+
+  std::string unreported = "multisphere";
+  auto* ri = app.add_subcommand("record-integrator", "CASE/case.json := itself with the integrator its attempt logs report");
+  ri->add_option("case_dir", case_dir, "case folder")->required()->check(CLI::ExistingDirectory);
+  ri->add_option("--unreported", unreported,
+                 "what logs that report none ran with (a plugin older than fdem/integrator)")
+      ->capture_default_str();
 
   CaseIdentity want;
   auto* same = app.add_subcommand("same-case", "exit 0 if CASE_DIR is this run, finished (else 1)");
@@ -270,6 +280,13 @@ int main(int argc, char** argv) {
       r.inertial_target = JsonNumber::parse(inertial_target, "--inertial-target");
       r.status = status;
       r.timing = read_timing(case_dir);
+      r.integrator = case_integrator(case_dir);
+      const fs::path old = fs::path(case_dir) / "case.json";
+      if (r.integrator.empty() && fs::exists(old)) r.integrator = read_case_json(old.string()).integrator;
+      write_case_json(case_dir, r);
+    } else if (*ri) {
+      CaseRecord r = read_case_json((fs::path(case_dir) / "case.json").string());
+      r.integrator = case_integrator(case_dir, unreported);
       write_case_json(case_dir, r);
     } else if (*same) {
       try {

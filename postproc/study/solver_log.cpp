@@ -94,6 +94,29 @@ std::string newest_restart(const std::string& case_dir) {
   return "";
 }
 
+std::string integrator_in_log(const std::string& log_text) {
+  static const std::regex line(R"((?:^|\n)fdem/integrator: ([a-z0-9]+) \()");
+  std::string found;
+  for (auto it = std::sregex_iterator(log_text.begin(), log_text.end(), line);
+       it != std::sregex_iterator(); ++it)
+    found = (*it)[1];
+  return found;
+}
+
+std::string case_integrator(const std::string& case_dir, const std::string& unreported) {
+  const auto attempt_log = [&](int k) {
+    return (fs::path(case_dir) / fmt::format("liggghts.log.attempt{}", k)).string();
+  };
+  int n = 0;
+  while (fs::exists(attempt_log(n + 1))) ++n;
+  if (n == 0) return "";
+  // Newest attempt first: a resumed attempt continues with the integrator of the first.
+  for (int k = n; k >= 1; --k)
+    if (std::string chosen = integrator_in_log(read_text_file(attempt_log(k))); !chosen.empty())
+      return chosen;
+  return unreported;
+}
+
 std::vector<std::string> new_fdem_messages(const std::string& path, std::uintmax_t& offset) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return {};

@@ -38,4 +38,15 @@ std::string newest_restart(const std::string& case_dir);
 // advanced past the last complete line read. A log that does not exist yet has none.
 std::vector<std::string> new_fdem_messages(const std::string& path, std::uintmax_t& offset);
 
+// The integrator of the grains a solver log reports, from the line
+//   fdem/integrator: CHOSEN (MODE requested)
+// (the last such line); "" if the log text has none.
+std::string integrator_in_log(const std::string& log_text);
+
+// The integrator of a case's solver: that of the newest attempt log
+// CASE/liggghts.log.attempt<k> that reports one. `unreported` if attempt logs exist but
+// none reports one (a plugin older than the fdem/integrator command), "" if the case has
+// no attempt log yet.
+std::string case_integrator(const std::string& case_dir, const std::string& unreported = "");
+
 }  // namespace fdem::study

@@ -24,7 +24,8 @@ target_link_libraries(test_plugin_math PRIVATE fdem_plugin_math fdem_test_packin
 gtest_discover_tests(test_plugin_math)
 
 if(TARGET liggghts_fdem)
-  add_executable(test_plugin_runs test_plugin_runs.cpp test_disc_path.cpp run_helpers.cpp)
+  add_executable(test_plugin_runs test_plugin_runs.cpp test_disc_path.cpp test_rigid2d.cpp
+                 integrator_runs.cpp run_helpers.cpp)
   target_link_libraries(test_plugin_runs PRIVATE fdem_test_packing fdem_core fdem_study GTest::gtest_main)
   target_compile_definitions(test_plugin_runs PRIVATE
     FDEM_DRIVER="$<TARGET_FILE:liggghts_fdem>"
@@ -47,13 +48,21 @@ if(TARGET liggghts_fdem)
       PluginFailures.ShearFasterThanQuasiStaticStops
       DiscPath.SpheresAndMultisphereGiveTheSameSample DiscPath.SpheresStayInThePlane
       DiscPath.SpheresOnOneAndTwoRanksAgree DiscPath.ResumedSphereShearContinuesTheCurve
-      DiscPath.SpheresRefuseAPackingOfClumps)
-  # A TEST of the file missing from the list would never run: refuse to configure.
-  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_runs.cpp declared REGEX "^TEST\\([A-Za-z0-9_]+, *[A-Za-z0-9_]+\\)")
+      DiscPath.SpheresRefuseAPackingOfClumps
+      Rigid2d.DiffersFromMultisphereAsRealisationsDo Rigid2d.SpheresStayInThePlane
+      Rigid2d.ResumedShearContinuesTheCurve)
+  # A TEST of the files missing from the list would never run: refuse to configure.
+  set(declared "")
+  foreach(src test_plugin_runs.cpp test_disc_path.cpp test_rigid2d.cpp)
+    file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${src} found REGEX "^TEST\\([A-Za-z0-9_]+, *[A-Za-z0-9_]+\\)")
+    # Only the TEST(...) part: the rest of a line may hold a ';', a CMake list separator.
+    string(REGEX MATCHALL "TEST\\([A-Za-z0-9_]+, *[A-Za-z0-9_]+\\)" names "${found}")
+    list(APPEND declared ${names})
+  endforeach()
   foreach(line ${declared})
     string(REGEX REPLACE "^TEST\\(([A-Za-z0-9_]+), *([A-Za-z0-9_]+)\\).*" "\\1.\\2" name "${line}")
     if(NOT name IN_LIST cases)
-      message(FATAL_ERROR "tests/plugin/CMakeLists.txt: ${name} (test_plugin_runs.cpp) is not in the list of cases")
+      message(FATAL_ERROR "tests/plugin/CMakeLists.txt: ${name} is declared but not in the list of cases")
     endif()
   endforeach()
   foreach(case ${cases})

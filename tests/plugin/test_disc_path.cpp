@@ -4,109 +4,27 @@
 // The two integrators advance the same equations (same mass, polar inertia, contact law,
 // box control); DEM is chaotic, so after the first contact events they are two
 // realisations of one loading and are compared statistically.
+#include "integrator_runs.h"
 #include "run_helpers.h"
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <map>
+#include <string>
 
 namespace {
 
-using fdem::CsvTable;
-using fdem::test::read_output_csv;
-using fdem::test::run_driver;
-using fdem::test::work_dir;
+using namespace fdem::test;
 
 constexpr int kGrains = 150;
-constexpr int kOutputEvery = 200;
-const std::string kShearStrain = "0.01";
 
-// A packing folder written by `fourier_gen pack` (anew, into a folder it creates).
-std::string generated_packing(const std::string& name, int n, const std::string& d3) {
-  const std::string dir = work_dir("disc_packings") + "/" + name;
-  std::filesystem::remove_all(dir);
-  const std::string cmd = std::string(FDEM_FOURIER_GEN) + " pack --n " + std::to_string(n) +
-                          " --d3 " + d3 + " --seed 4 --radius-min 0.004 --radius-max 0.008 --out " +
-                          dir + " > " + dir + ".log 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  return dir;
-}
-
-std::string disc_packing() { return generated_packing("discs", kGrains, "0"); }
-
-// in.biaxial with a dump of the out-of-plane degrees of freedom during the shear.
-const char* kScript = R"(variable scripts index input_scripts
-include ${scripts}/in.fdem_defaults
-fdem/check_settings
-include ${scripts}/in.fdem_setup
-include ${scripts}/in.fdem_consolidate
-dump planar all custom ${output_every} ${out}/planar.dump id z vz omegax omegay
-dump_modify planar format "%d %.17g %.17g %.17g %.17g"
-include ${scripts}/in.fdem_shear
-)";
-
-struct DiscRun {
-  std::string out;
-  CsvTable consolidation, shear;
-};
-
-// The run `name` with this integrator on `nprocs` ranks (run once per test binary run).
-const DiscRun& disc_run(const std::string& integrator, int nprocs) {
-  static std::map<std::string, DiscRun> runs;
-  const std::string name = integrator + "_np" + std::to_string(nprocs);
-  if (runs.count(name)) return runs[name];
-  DiscRun& r = runs[name];
-  r.out = work_dir("disc_" + name);
-  std::filesystem::remove_all(r.out);
-  const std::string script = r.out + ".in";
-  fdem::test::write_file(script, kScript);
-  const auto res = run_driver(script,
-                              {{"packing", disc_packing()}, {"out", r.out},
-                               {"integrator", integrator}, {"target_strain", kShearStrain},
-                               {"output_every", std::to_string(kOutputEvery)},
-                               {"thermo_every", "5000"}, {"restart_every", "1000"}},
-                              nprocs, r.out + ".log");
-  EXPECT_EQ(res.exit_code, 0) << res.output.substr(res.output.size() > 4000 ? res.output.size() - 4000 : 0);
-  EXPECT_EQ(res.output.find("ERROR"), std::string::npos) << res.output;
-  EXPECT_NE(res.output.find("fdem/integrator: " + integrator), std::string::npos);
-  r.consolidation = read_output_csv(r.out + "/consolidation.csv");
-  r.shear = read_output_csv(r.out + "/shear.csv");
-  return r;
-}
-
-// Solid fraction relative to the packing's: the grains' area is fixed, so
-// φ/φ0 = 1/(1 − ε_v), at the end of the consolidation.
-double consolidated_solid_fraction(const DiscRun& r) {
-  return 1.0 / (1.0 - r.consolidation.rows.back()[r.consolidation.column("eps_v")]);
-}
-
-// The largest and the mean |Δ(q/p)| between two shear curves, row by row: both shears
-// start from a consolidated state on a multiple of the output interval and run at the
-// same rate and time step, so row k is at the same axial strain in both.
-struct CurveDifference {
-  double max = 0.0, mean = 0.0;
-};
-CurveDifference compare_shear(const CsvTable& a, const CsvTable& b) {
-  EXPECT_EQ(a.rows.size(), b.rows.size());
-  CurveDifference d;
-  const std::size_t n = std::min(a.rows.size(), b.rows.size());
-  for (std::size_t k = 0; k < n; ++k) {
-    EXPECT_NEAR(a.at(k, "eps_a"), b.at(k, "eps_a"), 1e-9) << "row " << k;
-    const double dq = std::fabs(a.at(k, "q_over_p") - b.at(k, "q_over_p"));
-    d.max = std::max(d.max, dq);
-    d.mean += dq / n;
-  }
-  return d;
+const IntegratorRun& disc_run(const std::string& integrator, int nprocs) {
+  return integrator_run("discs", kGrains, "0", integrator, nprocs);
 }
 
 TEST(DiscPath, SpheresAndMultisphereGiveTheSameSample) {
-  const DiscRun& s = disc_run("spheres", 1);
-  const DiscRun& m = disc_run("multisphere", 1);
+  const IntegratorRun& s = disc_run("spheres", 1);
+  const IntegratorRun& m = disc_run("multisphere", 1);
   ASSERT_FALSE(HasFailure());
   // The same CSV files whichever the integrator.
   EXPECT_EQ(s.consolidation.header, m.consolidation.header);
@@ -139,24 +57,16 @@ TEST(DiscPath, SpheresAndMultisphereGiveTheSameSample) {
 // Plain spheres stay in the plane exactly: created at z = 0 at rest, every contact
 // normal is in the plane, and fix fdem/nve/disc never writes z, v_z, ω_x, ω_y.
 TEST(DiscPath, SpheresStayInThePlane) {
-  const DiscRun& s = disc_run("spheres", 1);
+  const IntegratorRun& s = disc_run("spheres", 1);
   ASSERT_FALSE(HasFailure());
-  const auto snaps = fdem::test::read_dump(s.out + "/planar.dump");
-  ASSERT_GT(snaps.size(), 5u);
-  for (const auto& snap : snaps) {
-    ASSERT_EQ(snap.rows.size(), static_cast<std::size_t>(kGrains));
-    for (const auto& row : snap.rows)
-      for (int c = 1; c <= 4; ++c)
-        ASSERT_EQ(row[c], 0.0) << snap.columns[c] << " of atom " << row[0] << " at step "
-                               << snap.step;
-  }
+  expect_planar(s, kGrains);
 }
 
 // 1 and 2 ranks: round-off of the domain decomposition, then chaos. Same tolerances as
 // the comparison of the integrators, for the same reason.
 TEST(DiscPath, SpheresOnOneAndTwoRanksAgree) {
-  const DiscRun& a = disc_run("spheres", 1);
-  const DiscRun& b = disc_run("spheres", 2);
+  const IntegratorRun& a = disc_run("spheres", 1);
+  const IntegratorRun& b = disc_run("spheres", 2);
   ASSERT_FALSE(HasFailure());
   EXPECT_EQ(a.consolidation.at(0, "n_contacts"), b.consolidation.at(0, "n_contacts"));
   const double phi_a = consolidated_solid_fraction(a), phi_b = consolidated_solid_fraction(b);
@@ -177,41 +87,9 @@ TEST(DiscPath, SpheresOnOneAndTwoRanksAgree) {
 // 6e-6 after 8400. Required 1e-8 over the 2500 steps after the restart, as for clumps.
 TEST(DiscPath, ResumedSphereShearContinuesTheCurve) {
   constexpr long kExactSteps = 2500;
-  const DiscRun& full = disc_run("spheres", 1);
+  const IntegratorRun& full = disc_run("spheres", 1);
   ASSERT_FALSE(HasFailure());
-  const CsvTable& f = full.shear;
-  long restart_step = -1;
-  for (std::size_t k = 1; k + 3 < f.rows.size() && restart_step < 0; ++k) {
-    const long st = static_cast<long>(f.at(k, "step"));
-    if (std::filesystem::exists(full.out + "/shear." + std::to_string(st) + ".restart"))
-      restart_step = st;
-  }
-  ASSERT_GT(restart_step, 0) << "no shear restart file in " << full.out;
-  const std::string out = work_dir("disc_resumed");
-  std::filesystem::remove_all(out);
-  const auto r = run_driver("input_scripts/in.biaxial_resume",
-                            {{"resume", full.out + "/shear." + std::to_string(restart_step) + ".restart"},
-                             {"out", out}, {"target_strain", kShearStrain},
-                             {"output_every", std::to_string(kOutputEvery)},
-                             {"thermo_every", "5000"}, {"restart_every", "1000"}},
-                            1, out + ".log");
-  ASSERT_EQ(r.exit_code, 0) << r.output.substr(r.output.size() > 4000 ? r.output.size() - 4000 : 0);
-  EXPECT_NE(r.output.find("fdem/integrator: spheres"), std::string::npos);
-  const CsvTable part = read_output_csv(out + "/shear.csv");
-  ASSERT_GT(part.rows.size(), 2u);
-  std::map<long, std::size_t> row_of_step;
-  for (std::size_t k = 0; k < f.rows.size(); ++k) row_of_step[static_cast<long>(f.at(k, "step"))] = k;
-  double worst = 0.0;
-  for (std::size_t k = 0; k < part.rows.size(); ++k) {
-    const long st = static_cast<long>(part.at(k, "step"));
-    ASSERT_TRUE(row_of_step.count(st)) << "step " << st << " not in the full run";
-    if (st > restart_step + kExactSteps) break;
-    for (const char* col : {"eps_a", "sxx", "syy", "q_over_p", "n_contacts", "a_c"}) {
-      const double ref = f.at(row_of_step[st], col), v = part.at(k, col);
-      worst = std::max(worst, std::fabs(v - ref) / std::max(std::fabs(ref), 1e-3));
-    }
-  }
-  EXPECT_EQ(part.rows.back()[part.column("step")], f.rows.back()[f.column("step")]);
+  const double worst = resumed_difference(full, kExactSteps, "spheres");
   std::printf("[disc] resumed vs uninterrupted sphere shear: worst relative difference %.3g over "
               "%ld steps\n", worst, kExactSteps);
   EXPECT_LT(worst, 1e-8);
@@ -219,7 +97,7 @@ TEST(DiscPath, ResumedSphereShearContinuesTheCurve) {
 
 // An explicit `spheres` on a packing of clumps names the grain, before anything runs.
 TEST(DiscPath, SpheresRefuseAPackingOfClumps) {
-  const std::string pk = generated_packing("clumps", 20, "0.12");
+  const std::string pk = generated_packing("few_clumps", 20, "0.12");
   const std::string out = work_dir("disc_refused");
   const auto r = run_driver("input_scripts/in.biaxial",
                             {{"packing", pk}, {"out", out}, {"integrator", "spheres"}}, 1,

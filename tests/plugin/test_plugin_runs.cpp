@@ -317,7 +317,7 @@ newton off
 atom_modify map array
 read_restart ${resume}
 # The stock compute must exist before the restarted fixes are restored.
-compute pgl all pair/gran/local pos id force ms_id
+compute pgl all pair/gran/local pos id force
 include ${scripts}/in.fdem_contact_model
 timestep ${dt}
 compute s all fdem/stress
@@ -325,8 +325,8 @@ fix damp all fdem/damping alpha 0.7
 variable lx equal lx
 variable ly equal ly
 fix csv all fdem/csv 100 ${out}/stress.csv step step sxx c_s[1] syy c_s[2] sxy c_s[3] lx v_lx ly v_ly
-dump dc all local 100 ${out}/contacts.dump c_pgl[1] c_pgl[2] c_pgl[3] c_pgl[4] c_pgl[5] c_pgl[6] c_pgl[7] c_pgl[8] c_pgl[9] c_pgl[10] c_pgl[11] c_pgl[12] c_pgl[13] c_pgl[14]
-dump_modify dc format "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g"
+dump dc all local 100 ${out}/contacts.dump c_pgl[1] c_pgl[2] c_pgl[3] c_pgl[4] c_pgl[5] c_pgl[6] c_pgl[7] c_pgl[8] c_pgl[9] c_pgl[10] c_pgl[11] c_pgl[12]
+dump_modify dc format "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g"
 dump da all custom 100 ${out}/atoms.dump id x y
 dump_modify da format "%d %.17g %.17g"
 run 300
@@ -359,8 +359,9 @@ run 300
     };
     double sxx = 0, syy = 0, sxy = 0, syx = 0;
     for (const auto& row : cd.rows) {
-      // columns: x1 y1 z1 x2 y2 z2 id1 id2 periodic fx fy fz ms_id1 ms_id2
-      const long b1 = static_cast<long>(row[12]), b2 = static_cast<long>(row[13]);
+      // columns: x1 y1 z1 x2 y2 z2 id1 id2 periodic fx fy fz; the body of a sphere from
+      // its tag (the stock column ms_id exists for fix multisphere only)
+      const long b1 = (static_cast<long>(row[6]) + 1) / 2, b2 = (static_cast<long>(row[7]) + 1) / 2;
       if (b1 == b2) continue;
       const auto c1 = centroid(b1), c2 = centroid(b2);
       const double lxb = minimum_image(c2.first - c1.first, lx);
@@ -601,8 +602,9 @@ print "BOX1 ${lx} ${ly}"
 // flag is one box length off (and the sphere is lost for good if it then crosses the
 // boundary, as in the study's d3_0.02 case), unless fix fdem/corner_ghost_reset runs after
 // it (docs/fix_fdem_corner_ghost_reset.md). The run without the reset shows that this
-// case reaches the bug; the run with it tests the cure. The unwrapped distance between
-// the dimer's two spheres (xu = x + ix·Lx) must stay the dimer's length.
+// case reaches the bug; the run with it tests the cure. fix fdem/rigid2d needs no reset:
+// it runs the same case without one. The unwrapped distance between the dimer's two
+// spheres (xu = x + ix·Lx) must stay the dimer's length.
 TEST(PluginMultisphere, BodyMigratingAtPeriodicCornerKeepsItsSpheres) {
   const std::string pk = work_dir("corner_packing");
   const double lx = 0.1, ly = 0.05;  // 2 ranks split x: sub-domains [0, lx/2), [lx/2, lx)
@@ -622,9 +624,12 @@ variable natoms equal atoms
 run 300
 print "AFTER ${natoms}"
 )");
-  for (int reset : {1, 0}) {
+  // reset 2: fix fdem/rigid2d, which has no fix msghost to keep or remove.
+  for (int reset : {1, 0, 2}) {
     std::filesystem::remove_all(out);
+    const char* integrator = reset == 2 ? "rigid2d" : "multisphere";
     const auto r = run_driver(script, {{"packing", pk}, {"out", out}, {"dt", "1e-5"},
+                                       {"integrator", integrator},
                                        {"reset", std::to_string(reset)}}, 2, out + ".log");
     expect_ok(r);
     std::smatch m;
@@ -642,7 +647,7 @@ print "AFTER ${natoms}"
     EXPECT_GT(last_x1 + shape.half_gap, lx / 2) << "reset " << reset;
     EXPECT_LT(last_x1 + shape.half_gap, lx) << "reset " << reset;
     if (reset)
-      EXPECT_LT(worst, 1e-9);
+      EXPECT_LT(worst, 1e-9) << integrator;
     else
       EXPECT_GT(worst, lx / 2) << "fix multisphere no longer misplaces this sphere: is the "
                                   "reset still needed?";

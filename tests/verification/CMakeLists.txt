@@ -19,10 +19,11 @@ if(TARGET liggghts_fdem)
     FDEM_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/verification_runs")
   add_dependencies(test_verification liggghts_fdem)
   # Each case is a LIGGGHTS run of a few seconds: one at a time, as the plugin runs.
-  # Twice: the disc packings as one-sphere multisphere bodies, and with the input scripts'
-  # default integrator, auto, which runs them as plain spheres (fix fdem/nve/disc) and the
-  # clumps as multisphere bodies (tests/plugin/run_helpers.h, FDEM_INTEGRATOR).
-  foreach(integrator multisphere auto)
+  # Three times: every packing (discs too, as one-sphere bodies) with fix multisphere and
+  # with fix fdem/rigid2d, and with the input scripts' default integrator, auto, which
+  # runs discs as plain spheres (fix fdem/nve/disc) and clumps as fdem/rigid2d bodies
+  # (tests/plugin/run_helpers.h, FDEM_INTEGRATOR).
+  foreach(integrator multisphere rigid2d auto)
     gtest_discover_tests(test_verification TEST_PREFIX "${integrator}."
                          PROPERTIES LABELS "verification;long" RUN_SERIAL TRUE TIMEOUT 600
                          ENVIRONMENT FDEM_INTEGRATOR=${integrator})

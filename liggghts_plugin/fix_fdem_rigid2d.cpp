@@ -1,0 +1,383 @@
+#include "liggghts_plugin/fix_fdem_rigid2d.h"
+
+#include "liggghts_plugin/style_timer.h"
+
+#include "core/periodic.h"
+#include "core/planar_rigid_body.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <mpi.h>
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+constexpr const char* kStyle = "fix fdem/rigid2d";
+constexpr int kPerAtom = 3;  // body id, offset x, y: exchanged and in restart files
+enum BodyField { X, Y, THETA, VX, VY, OMEGA, MASS, INERTIA, FX, FY, TORQUE, kBodyFields };
+constexpr double kRestartLayout = 2.0e9 + 201;  // "fdem/rigid2d restart, layout 1"
+}  // namespace
+
+// fix ID group fdem/rigid2d
+//
+// Why every rank holds every body: a clump's spheres may sit on any rank, and the body
+// force is their sum. Replicating a few thousand bodies costs one sum of 3 numbers per
+// body and step over the ranks, instead of the per-body bookkeeping of fix multisphere
+// and fix rigid/small (which body lives where, which ghosts relay it). The copies stay
+// identical because every rank applies the same operations to the same numbers: the sums
+// are added up in rank order on every rank, never reduced in a rank-dependent order.
+FixFdemRigid2d::FixFdemRigid2d(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  if (narg != 3)
+    error->all(FLERR, fmt::format("Illegal {} command: expected 'fix ID group fdem/rigid2d' "
+                                  "(no arguments)", kStyle).c_str());
+  if (!atom->sphere_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, fmt::format("{} needs atom_style granular (radius, rmass, omega, "
+                                  "torque)", kStyle).c_str());
+  if (atom->molecular || atom->molecule_flag)
+    error->all(FLERR, fmt::format("{}: the atom style must not have molecule ids (the fix "
+                                  "stores each sphere's body there)", kStyle).c_str());
+  // Spheres of one body never touch each other: the neighbour lists exclude pairs of the
+  // same molecule, and the molecule id of a sphere is its body id (the pattern of LAMMPS's
+  // rigid-body fixes; the array stays this fix's, Atom frees it at the end).
+  atom->molecule_flag = 1;
+  time_integrate = 1;
+  create_attribute = 1;
+  restart_global = 1;
+  restart_peratom = 1;
+  comm_forward = 1;
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  atom->add_callback(1);
+  char* exclude[3] = {const_cast<char*>("exclude"), const_cast<char*>("molecule"), arg[1]};
+  neighbor->modify_params(3, exclude);
+}
+
+FixFdemRigid2d::~FixFdemRigid2d() {
+  atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
+  memory->destroy(displace_);
+  for (double** a : {x_, v_, f_, torque_, omega_}) memory->destroy(a);
+  // body_ is atom->molecule: Atom destroys it.
+}
+
+int FixFdemRigid2d::setmask() {
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | PRE_NEIGHBOR;
+}
+
+void FixFdemRigid2d::create_bodies(int n) {
+  for (double** a : {x_, v_, f_, torque_, omega_}) memory->destroy(a);
+  nbody_ = n;
+  for (double*** a : {&x_, &v_, &f_, &torque_, &omega_})
+    memory->create(*a, n > 0 ? n : 1, 3, "fdem/rigid2d:bodies");
+  for (int k = 0; k < n; ++k)
+    for (int d = 0; d < 3; ++d) x_[k][d] = v_[k][d] = f_[k][d] = torque_[k][d] = omega_[k][d] = 0.0;
+  for (std::vector<double>* a : {&theta_, &mass_, &inertia_, &cos_, &sin_}) a->assign(n, 0.0);
+  sums_.assign(3 * static_cast<std::size_t>(n), 0.0);
+  set_owned_range();
+}
+
+void FixFdemRigid2d::set_body(int k, double x, double y, double theta, double mass,
+                              double inertia) {
+  x_[k][0] = x;
+  x_[k][1] = y;
+  theta_[k] = theta;
+  mass_[k] = mass;
+  inertia_[k] = inertia;
+}
+
+void FixFdemRigid2d::add_sphere(int i, int k, double dx, double dy) {
+  body_[i] = k + 1;
+  displace_[i][0] = dx;
+  displace_[i][1] = dy;
+}
+
+void FixFdemRigid2d::set_owned_range() {
+  const int p = comm->nprocs, me = comm->me;
+  owned_begin_ = static_cast<int>(static_cast<long long>(nbody_) * me / p);
+  owned_end_ = static_cast<int>(static_cast<long long>(nbody_) * (me + 1) / p);
+}
+
+void FixFdemRigid2d::init() {
+  if (modify->n_fixes_style("multisphere") + modify->n_fixes_style("fdem/nve/disc") > 0 ||
+      modify->n_fixes_style("fdem/rigid2d") > 1)
+    error->all(FLERR, fmt::format("{}: the grains need exactly one integrator (found another "
+                                  "fdem/rigid2d, multisphere or fdem/nve/disc)", kStyle).c_str());
+  if (force->newton_pair)
+    error->all(FLERR, fmt::format("{} needs 'newton off': each rank sums the forces of its "
+                                  "own spheres", kStyle).c_str());
+  for (int k = 0; k < nbody_; ++k)
+    if (!(mass_[k] > 0.0) || !(inertia_[k] > 0.0))
+      error->all(FLERR, fmt::format("{}: body {} has mass {} and inertia {} (insert the "
+                                    "packing with fdem/insert)", kStyle, k + 1, mass_[k],
+                                    inertia_[k]).c_str());
+  set_owned_range();
+  dtv_ = update->dt;
+  dtf_ = 0.5 * update->dt * force->ftm2v;
+}
+
+// The run starts from the stored body state: sphere positions and velocities are the
+// bodies' already (insertion, restart file), and the forces just computed used them.
+void FixFdemRigid2d::setup(int) {
+  check_bodies_complete("at the start of the run");
+  update_rotations();
+  sum_forces();
+}
+
+// A body whose spheres are not all in the run would silently lose mass and contacts.
+void FixFdemRigid2d::check_bodies_complete(const char* when) {
+  bigint loose_local = 0, loose = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if ((atom->mask[i] & groupbit) && (body_[i] < 1 || body_[i] > nbody_)) ++loose_local;
+  MPI_Allreduce(&loose_local, &loose, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (loose > 0)
+    error->all(FLERR, fmt::format("{}: {} spheres {} belong to none of the {} bodies (insert "
+                                  "the packing with fdem/insert)", kStyle, loose, when,
+                                  nbody_).c_str());
+}
+
+// Ghost spheres need their body id before the neighbour lists are built, which exclude
+// pairs of one body: ghosts are new after every exchange.
+void FixFdemRigid2d::setup_pre_neighbor() { pre_neighbor(); }
+
+void FixFdemRigid2d::pre_neighbor() {
+  const fdem::ScopedStyleTime timer(kStyle);
+  comm->forward_comm_fix(this);
+}
+
+// Velocity Verlet: the opening half kick with the forces of the step before, the drift
+// of every body, and the spheres moved with their bodies.
+void FixFdemRigid2d::initial_integrate(int) {
+  const fdem::ScopedStyleTime timer(kStyle);
+  half_kick_bodies();
+  const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
+  const double len[2] = {domain->xprd, domain->yprd};
+  for (int k = 0; k < nbody_; ++k) {
+    theta_[k] += dtv_ * omega_[k][2];
+    for (int d = 0; d < 2; ++d) {
+      x_[k][d] += dtv_ * v_[k][d];
+      // Centres stay in the box, whatever image their spheres are in.
+      if (x_[k][d] < lo[d] || x_[k][d] >= lo[d] + len[d])
+        x_[k][d] = lo[d] + fdem::wrap_periodic(x_[k][d] - lo[d], len[d]);
+    }
+  }
+  update_rotations();
+  place_spheres();
+}
+
+// The closing half kick with this step's forces, and the sphere velocities of the
+// kicked bodies (what the step's outputs and the next force computation start from).
+void FixFdemRigid2d::final_integrate() {
+  const fdem::ScopedStyleTime timer(kStyle);
+  sum_forces();
+  half_kick_bodies();
+  set_sphere_velocities();
+}
+
+void FixFdemRigid2d::update_rotations() {
+  for (int k = 0; k < nbody_; ++k) {
+    cos_[k] = std::cos(theta_[k]);
+    sin_[k] = std::sin(theta_[k]);
+  }
+}
+
+void FixFdemRigid2d::half_kick_bodies() {
+  for (int k = 0; k < nbody_; ++k) {
+    const double dtfm = dtf_ / mass_[k];
+    v_[k][0] += dtfm * f_[k][0];
+    v_[k][1] += dtfm * f_[k][1];
+    omega_[k][2] += dtf_ * torque_[k][2] / inertia_[k];
+  }
+}
+
+// Each sphere goes to its body's new position in the periodic image nearest its old
+// one (LAMMPS wraps atoms only when it rebuilds the neighbour lists), with its body's
+// velocity there. The body rows are contiguous (memory->create): indexed directly.
+void FixFdemRigid2d::place_spheres() {
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const double len[2] = {domain->xprd, domain->yprd};
+  const double *xb = x_[0], *vb = v_[0], *wb = omega_[0];
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int k = body_[i] - 1;
+    if (k < 0) continue;
+    const Eigen::Vector2d r =
+        fdem::rotate(cos_[k], sin_[k], {displace_[i][0], displace_[i][1]});
+    x[i][0] = fdem::image_nearest(xb[3 * k] + r.x(), x[i][0], len[0]);
+    x[i][1] = fdem::image_nearest(xb[3 * k + 1] + r.y(), x[i][1], len[1]);
+    const double w = wb[3 * k + 2];
+    const Eigen::Vector2d u = fdem::point_velocity({vb[3 * k], vb[3 * k + 1]}, w, r);
+    v[i][0] = u.x();
+    v[i][1] = u.y();
+    omega[i][2] = w;
+  }
+}
+
+void FixFdemRigid2d::set_sphere_velocities() {
+  double **v = atom->v, **omega = atom->omega;
+  const double *vb = v_[0], *wb = omega_[0];
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int k = body_[i] - 1;
+    if (k < 0) continue;
+    const Eigen::Vector2d r =
+        fdem::rotate(cos_[k], sin_[k], {displace_[i][0], displace_[i][1]});
+    const double w = wb[3 * k + 2];
+    const Eigen::Vector2d u = fdem::point_velocity({vb[3 * k], vb[3 * k + 1]}, w, r);
+    v[i][0] = u.x();
+    v[i][1] = u.y();
+    omega[i][2] = w;
+  }
+}
+
+// F = Σ f_i, T = Σ (R·d_i × f_i + τ_i) over the body's spheres, wherever they are.
+void FixFdemRigid2d::sum_forces() {
+  std::fill(sums_.begin(), sums_.end(), 0.0);
+  double **f = atom->f, **torque = atom->torque;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int k = body_[i] - 1;
+    if (k < 0) continue;
+    const Eigen::Vector2d r =
+        fdem::rotate(cos_[k], sin_[k], {displace_[i][0], displace_[i][1]});
+    double* s = &sums_[3 * static_cast<std::size_t>(k)];
+    s[0] += f[i][0];
+    s[1] += f[i][1];
+    s[2] += fdem::torque_about_centre(r, {f[i][0], f[i][1]}) + torque[i][2];
+  }
+  if (comm->nprocs > 1) {
+    // Every rank adds the ranks' shares in rank order: every copy gets the same bits, in
+    // one collective.
+    const int n = static_cast<int>(sums_.size()), p = comm->nprocs;
+    gathered_.resize(static_cast<std::size_t>(n) * p);
+    MPI_Allgather(sums_.data(), n, MPI_DOUBLE, gathered_.data(), n, MPI_DOUBLE, world);
+    for (int j = 0; j < n; ++j) {
+      double sum = 0.0;
+      for (int r = 0; r < p; ++r) sum += gathered_[static_cast<std::size_t>(r) * n + j];
+      sums_[j] = sum;
+    }
+  }
+  for (int k = 0; k < nbody_; ++k) {
+    f_[k][0] = sums_[3 * k];
+    f_[k][1] = sums_[3 * k + 1];
+    torque_[k][2] = sums_[3 * k + 2];
+  }
+}
+
+// ---- per-atom data: body id (atom->molecule) and offset ----
+
+void FixFdemRigid2d::grow_arrays(int nmax) {
+  memory->grow(body_, nmax, "fdem/rigid2d:body");
+  memory->grow(displace_, nmax, 2, "fdem/rigid2d:displace");
+  atom->molecule = body_;
+}
+
+void FixFdemRigid2d::copy_arrays(int i, int j, int) {
+  body_[j] = body_[i];
+  displace_[j][0] = displace_[i][0];
+  displace_[j][1] = displace_[i][1];
+}
+
+void FixFdemRigid2d::set_arrays(int i) {
+  body_[i] = -1;
+  displace_[i][0] = displace_[i][1] = 0.0;
+}
+
+int FixFdemRigid2d::pack_exchange(int i, double* buf) {
+  buf[0] = body_[i];
+  buf[1] = displace_[i][0];
+  buf[2] = displace_[i][1];
+  return kPerAtom;
+}
+
+int FixFdemRigid2d::unpack_exchange(int nlocal, double* buf) {
+  body_[nlocal] = static_cast<int>(buf[0]);
+  displace_[nlocal][0] = buf[1];
+  displace_[nlocal][1] = buf[2];
+  return kPerAtom;
+}
+
+// LAMMPS's per-atom restart layout: the count of values (itself included) first.
+int FixFdemRigid2d::pack_restart(int i, double* buf) {
+  buf[0] = kPerAtom + 1;
+  pack_exchange(i, buf + 1);
+  return kPerAtom + 1;
+}
+
+void FixFdemRigid2d::unpack_restart(int nlocal, int nth) {
+  double** extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);
+  unpack_exchange(nlocal, &extra[nlocal][m + 1]);
+}
+
+int FixFdemRigid2d::size_restart(int) { return kPerAtom + 1; }
+int FixFdemRigid2d::maxsize_restart() { return kPerAtom + 1; }
+
+int FixFdemRigid2d::pack_comm(int n, int* list, double* buf, int, int*) {
+  for (int k = 0; k < n; ++k) buf[k] = body_[list[k]];
+  return 1;
+}
+
+void FixFdemRigid2d::unpack_comm(int n, int first, double* buf) {
+  for (int k = 0; k < n; ++k) body_[first + k] = static_cast<int>(buf[k]);
+}
+
+// ---- the bodies in restart files ----
+
+void FixFdemRigid2d::write_restart(FILE* fp) {
+  if (comm->me != 0) return;
+  std::vector<double> data(2 + static_cast<std::size_t>(kBodyFields) * nbody_);
+  data[0] = kRestartLayout;
+  data[1] = nbody_;
+  for (int k = 0; k < nbody_; ++k) {
+    double* b = &data[2 + static_cast<std::size_t>(kBodyFields) * k];
+    b[X] = x_[k][0];
+    b[Y] = x_[k][1];
+    b[THETA] = theta_[k];
+    b[VX] = v_[k][0];
+    b[VY] = v_[k][1];
+    b[OMEGA] = omega_[k][2];
+    b[MASS] = mass_[k];
+    b[INERTIA] = inertia_[k];
+    b[FX] = f_[k][0];
+    b[FY] = f_[k][1];
+    b[TORQUE] = torque_[k][2];
+  }
+  const int size = static_cast<int>(data.size() * sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(data.data(), sizeof(double), data.size(), fp);
+}
+
+void FixFdemRigid2d::restart(char* buf) {
+  const double* data = reinterpret_cast<const double*>(buf);
+  if (data[0] != kRestartLayout || !(data[1] >= 0))
+    error->all(FLERR, fmt::format("{} {}: the restart file holds fix data of another layout "
+                                  "(written by another version of the plugin)", kStyle,
+                                  id).c_str());
+  create_bodies(static_cast<int>(data[1]));
+  for (int k = 0; k < nbody_; ++k) {
+    const double* b = &data[2 + static_cast<std::size_t>(kBodyFields) * k];
+    set_body(k, b[X], b[Y], b[THETA], b[MASS], b[INERTIA]);
+    v_[k][0] = b[VX];
+    v_[k][1] = b[VY];
+    omega_[k][2] = b[OMEGA];
+    f_[k][0] = b[FX];
+    f_[k][1] = b[FY];
+    torque_[k][2] = b[TORQUE];
+  }
+}
+
+double FixFdemRigid2d::memory_usage() {
+  return atom->nmax * (sizeof(int) + 2 * sizeof(double)) +
+         nbody_ * (5 * 3 + 5 + 3 * (1 + comm->nprocs)) * sizeof(double);
+}

@@ -1,0 +1,94 @@
+// The planar rigid-body engine (docs/fix_fdem_rigid2d.md): a D3 = 0.12 packing of clumps
+// run with fix fdem/rigid2d against the same packing run with fix multisphere, through
+// the project's own input scripts, on 1 and 2 ranks, and resumed from a restart file.
+// Both integrate the same equations (mass, polar inertia, contact law, box control);
+// their round-off differs (quaternions and 3D inertia in fix multisphere), so after the
+// first contact events they are two realisations of one loading (integrator_runs.h).
+#include "integrator_runs.h"
+#include "run_helpers.h"
+
+#include "core/packing_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace {
+
+using namespace fdem::test;
+
+constexpr int kGrains = 120;
+const char* kPacking = "clumps";
+
+const IntegratorRun& clump_run(const std::string& integrator, int nprocs) {
+  return integrator_run(kPacking, kGrains, "0.12", integrator, nprocs);
+}
+
+std::size_t n_spheres() {
+  std::size_t n = 0;
+  for (const auto& cs : fdem::read_packing(work_dir("integrator_packings") + "/" + kPacking,
+                                           {false}).circles)
+    n += cs.size();
+  return n;
+}
+
+// Two integrators of the same equations differ, after the first contact events, as much
+// as two realisations of one loading do; a 120-grain sample of irregular clumps is small
+// enough for those to differ by a few hundredths in q/p. The yardstick is measured on the
+// same sample: the difference between 1 and 2 ranks of each integrator (round-off of the
+// domain decomposition, then chaos). The integrators must differ by no more than twice
+// the larger of the two, and by less than 0.05 in q/p anywhere; the inserted sample (step
+// 0) is the same to round-off, and the consolidated solid fraction within 1e-3.
+TEST(Rigid2d, DiffersFromMultisphereAsRealisationsDo) {
+  const IntegratorRun& r1 = clump_run("rigid2d", 1);
+  const IntegratorRun& m1 = clump_run("multisphere", 1);
+  const IntegratorRun& r2 = clump_run("rigid2d", 2);
+  const IntegratorRun& m2 = clump_run("multisphere", 2);
+  ASSERT_FALSE(HasFailure());
+  EXPECT_EQ(r1.consolidation.header, m1.consolidation.header);
+  EXPECT_EQ(r1.shear.header, m1.shear.header);
+  ASSERT_GT(r1.shear.rows.size(), 10u);
+  EXPECT_EQ(r1.consolidation.at(0, "step"), 0.0);
+  EXPECT_EQ(r1.consolidation.at(0, "n_contacts"), m1.consolidation.at(0, "n_contacts"));
+  EXPECT_NEAR(r1.consolidation.at(0, "p"), m1.consolidation.at(0, "p"),
+              1e-9 * std::fabs(m1.consolidation.at(0, "p")) + 1e-9);
+  const double phi_r = consolidated_solid_fraction(r1), phi_m = consolidated_solid_fraction(m1);
+  EXPECT_NEAR(phi_r / phi_m, 1.0, 1e-3);
+  const CurveDifference between = compare_shear(r1.shear, m1.shear);
+  const CurveDifference ranks_r = compare_shear(r1.shear, r2.shear);
+  const CurveDifference ranks_m = compare_shear(m1.shear, m2.shear);
+  std::printf("[rigid2d] q/p |diff| max / mean: rigid2d vs multisphere %.4f / %.4f; 1 vs 2 "
+              "ranks: rigid2d %.4f / %.4f, multisphere %.4f / %.4f; phi/phi0 %.6f vs %.6f; "
+              "final q/p %.4f vs %.4f\n", between.max, between.mean, ranks_r.max, ranks_r.mean,
+              ranks_m.max, ranks_m.mean, phi_r, phi_m,
+              r1.shear.rows.back()[r1.shear.column("q_over_p")],
+              m1.shear.rows.back()[m1.shear.column("q_over_p")]);
+  EXPECT_LT(between.mean, 2.0 * std::max(ranks_r.mean, ranks_m.mean));
+  EXPECT_LT(between.max, 0.05);
+  EXPECT_LT(ranks_r.max, 0.05);
+  EXPECT_GT(r1.shear.rows.back()[r1.shear.column("q_over_p")], 0.2);  // it did shear
+}
+
+// fix fdem/rigid2d never writes z, v_z, ω_x, ω_y of a sphere: they stay 0.0 exactly.
+TEST(Rigid2d, SpheresStayInThePlane) {
+  const IntegratorRun& r = clump_run("rigid2d", 1);
+  ASSERT_FALSE(HasFailure());
+  expect_planar(r, n_spheres());
+}
+
+// The bodies are global restart data, each sphere's body and offset per-atom restart
+// data: a resumed shear continues the curve to round-off (as for the other integrators).
+TEST(Rigid2d, ResumedShearContinuesTheCurve) {
+  constexpr long kExactSteps = 2500;
+  const IntegratorRun& full = clump_run("rigid2d", 1);
+  ASSERT_FALSE(HasFailure());
+  const double worst = resumed_difference(full, kExactSteps, "rigid2d");
+  std::printf("[rigid2d] resumed vs uninterrupted: worst relative difference %.3g over %ld "
+              "steps\n", worst, kExactSteps);
+  EXPECT_LT(worst, 1e-8);
+}
+
+}  // namespace
