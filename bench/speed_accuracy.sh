@@ -9,6 +9,10 @@
 # the same command and finished cases are skipped), and one chart per knob,
 # docs/figures/speed_accuracy_KNOB.png (bench/speed_accuracy_chart.sh).
 #
+# The knob integrator (not in the default list) is the integrator of the clumps, named by
+# the dimension of its bodies: 2 = fix fdem/rigid2d (planar, the default), 3 = fix
+# multisphere (3D bodies, the reference), at 2000 grains, run with --d3 0.12.
+#
 #   bench/speed_accuracy.sh [--quick] [--knobs "dt_safety rate ..."] [--seeds "1 2 3"]
 #                           [--d3 "0.12 0"] [--n 400] [--jobs 2] [--build DIR]
 # --quick: 2 values per knob, 1 seed, 100 grains, eps_a = 0.02 (a smoke run of the
@@ -64,6 +68,7 @@ values_of() {
     servo_gain) echo "240 60 120 480 960 1920" ;;           # shear servo gain (1/s), servo_every 2
     damping_shear) echo "0 0.02 0.05 0.1 0.2" ;;
     skin) echo "1e-3 2.5e-4 5e-4 2e-3 4e-3" ;;               # neighbour skin (m)
+    integrator) echo "2 3" ;;                                # body dimension: rigid2d, multisphere
     *) echo "speed_accuracy.sh: unknown knob '$1'" >&2; return 1 ;;
   esac
 }
@@ -71,7 +76,7 @@ default_of() { local v; read -r v _ <<< "$(values_of "$1")"; echo "$v"; }
 reference_of() {
   case $1 in
     circles) echo 0.005 ;; dt_safety) echo 0.05 ;; rate) echo 3e-5 ;; n_grains) echo 8000 ;;
-    servo_gain) echo 240 ;; damping_shear) echo 0 ;; skin) echo 1e-3 ;;
+    servo_gain) echo 240 ;; damping_shear) echo 0 ;; skin) echo 1e-3 ;; integrator) echo 3 ;;
   esac
 }
 
@@ -94,6 +99,9 @@ run_case() {
     servo_gain) vars+=(-var servo_gain_shear "$value") ;;
     damping_shear) vars+=(-var damping_shear "$value") ;;
     skin) vars+=(-var skin "$value") ;;
+    # The study's size: the tolerance is the 2000-grain seed scatter, so the comparison is
+    # made at 2000 grains (paired by seed: the same packing for both integrators).
+    integrator) n=2000; vars+=(-var integrator "$([[ $value == 3 ]] && echo multisphere || echo rigid2d)") ;;
   esac
   local dir=$OUT/$knob/$value/d3_${d3}_seed$seed pk=$OUT/packings/n${n}_d3_${d3}_seed${seed}_dmin$d_min
   [[ -f $dir/ROW ]] && return 0

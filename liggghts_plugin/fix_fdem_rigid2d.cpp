@@ -51,7 +51,7 @@ FixFdemRigid2d::FixFdemRigid2d(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
                                   "stores each sphere's body there)", kStyle).c_str());
   // Spheres of one body never touch each other: the neighbour lists exclude pairs of the
   // same molecule, and the molecule id of a sphere is its body id (the pattern of LAMMPS's
-  // rigid-body fixes; the array stays this fix's, Atom frees it at the end).
+  // rigid-body fixes: the fix grows and fills the array, Atom frees it at the end).
   atom->molecule_flag = 1;
   time_integrate = 1;
   create_attribute = 1;
@@ -136,7 +136,7 @@ void FixFdemRigid2d::setup(int) {
   sum_forces();
 }
 
-// A body whose spheres are not all in the run would silently lose mass and contacts.
+// A sphere of the group outside every body would sit still with nothing to move it.
 void FixFdemRigid2d::check_bodies_complete(const char* when) {
   bigint loose_local = 0, loose = 0;
   for (int i = 0; i < atom->nlocal; ++i)

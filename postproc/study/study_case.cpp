@@ -75,6 +75,7 @@ StudyCase load_study_case(const std::string& dir, const MetricOptions& opt) {
     c.seed = j.at("seed").get<int>();
     c.n_grains = j.value("n_grains", 0);
     c.ranks = j.value("ranks", 0);
+    c.integrator = j.value("integrator", std::string());
     c.role = parse_role(j.value("role", std::string("main")), json_path);
     c.reference = j.value("reference", std::string());
     c.strain_rate = j.value("strain_rate", kNaN);

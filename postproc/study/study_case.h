@@ -28,6 +28,7 @@ struct StudyCase {
   int seed = 0;
   int n_grains = 0;
   int ranks = 0;
+  std::string integrator;  // of the grains (case.json; "" if not recorded)
   CaseRole role = CaseRole::main;
   std::string reference;  // for scatter/rate cases: the case they repeat
   double strain_rate = 0, rate_factor = 1, target_strain = 0;

@@ -7,20 +7,47 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
+#include <string>
+#include <vector>
 
 namespace fdem::study {
 namespace {
 
 std::string cases_table(const std::vector<StudyCase>& cases) {
   std::string s =
-      "| case | role | D3 | seed | grains | ranks | strain rate (1/s) | ε_a reached | mean I "
-      "| finished |\n|---|---|---|---|---|---|---|---|---|---|\n";
+      "| case | role | D3 | seed | grains | ranks | integrator | strain rate (1/s) | ε_a reached "
+      "| mean I | finished |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cases)
-    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", c.name,
+    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", c.name,
                      role_name(c.role), c.d3, c.seed, c.n_grains, c.ranks,
+                     c.integrator.empty() ? "?" : c.integrator,
                      fmt_num(c.strain_rate), fmt_num(c.metrics.eps_a_reached),
                      fmt_num(c.metrics.inertial_number_mean), c.done ? "yes" : "**no**");
   return s;
+}
+
+// The D3 values whose cases ran with more than one integrator of the grains: their
+// ensemble mixes integrators, which the tests show to agree within the scatter of
+// realisations (docs/fdem_integrator.md); the report says so rather than hide it.
+std::string mixed_integrator_note(const std::vector<StudyCase>& cases) {
+  std::map<double, std::map<std::string, std::vector<std::string>>> by_d3;
+  for (const auto& c : cases) by_d3[c.d3][c.integrator.empty() ? "?" : c.integrator].push_back(c.name);
+  std::string s;
+  for (const auto& [d3, groups] : by_d3) {
+    if (groups.size() < 2) continue;
+    std::string parts;
+    for (const auto& [integrator, names] : groups) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      parts += fmt::format("{}{} ({})", parts.empty() ? "" : "; ", integrator, list);
+    }
+    s += fmt::format("- D3 = {}: the cases ran with different integrators of the grains: {}. "
+                     "The integrators integrate the same equations and agree within the "
+                     "scatter of realisations (tests/plugin/test_disc_path.cpp, "
+                     "test_rigid2d.cpp); the ensemble counts them alike.\n", d3, parts);
+  }
+  return s.empty() ? s : "\n" + s;
 }
 
 // Metrics transposed (one row per metric, one column per case): 26 metrics do not fit
@@ -253,7 +280,7 @@ std::string study_markdown(const StudyReportInput& in) {
       "`input_scripts/run_study.sh` (or `fdem_study_report`). How to run it: "
       "[study_howto.md](study_howto.md). Per-case numbers: [{}]({}).\n\n",
       in.study_dir, in.summary_csv, in.summary_csv);
-  s += "## Cases\n\n" + cases_table(in.cases) + "\n";
+  s += "## Cases\n\n" + cases_table(in.cases) + mixed_integrator_note(in.cases) + "\n";
   s += "## Consolidated samples\n\n" + consolidated_section(in.cases) + "\n";
   s += "## Ensemble\n\n" + ensemble_section(in);
   s += "## The paper's claims\n\n";
