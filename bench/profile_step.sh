@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Where a step of the biaxial job goes: perf samples of the shear stage (bench/in.bench_plugin,
-# project styles on) grouped into the pair style (contact forces), fix multisphere (the
-# rigid-body integration: sphere positions and velocities from the bodies, force and
-# torque sums, quaternion updates, its virial), the project's styles, neighbour lists,
+# project styles on) grouped into the pair style (contact forces), the integrator of the
+# grains (fix multisphere: sphere positions and velocities from the bodies, force and
+# torque sums, quaternion updates, its virial; or fix fdem/rigid2d, fdem/nve/disc), the
+# project's other styles, neighbour lists,
 # communication and the rest. Prints one row per (grains, ranks) case, as percentages of
 # all samples, and the largest possible speed-up of a step whose
-# rigid-body integration cost nothing: 1 / (1 - multisphere share). With several ranks the
+# rigid-body integration cost nothing: 1 / (1 - integrator share). With several ranks the
 # shares are the mean over the ranks (time a rank waits in MPI counts as comm).
+# INTEGRATOR=rigid2d|multisphere|spheres: the integrator (default: the input scripts'
+# auto, i.e. rigid2d for clumps).
 # Usage: bench/profile_step.sh [BUILD_DIR] [GRAIN_COUNTS] [RANK_COUNTS] [STEPS] [D3]
 #   e.g. bench/profile_step.sh build "200 2000" "1 2" 1500 0.12   (needs perf)
 set -euo pipefail
@@ -32,12 +35,12 @@ classify() {
     { pct = $1; sub(/%/, "", pct); name = $0
       g = "other"
       if (name ~ /PairStyles::|ContactModels::|Pair::ev_tally/) g = "pair"
-      else if (name ~ /Multisphere|MathExtra::|Fix::v_tally/) g = "multisphere"
+      else if (name ~ /Multisphere|MathExtra::|Fix::v_tally|FixFdemRigid2d|FixFdemNveDisc/) g = "integrator"
       else if (name ~ /Fdem|fdem::|nearbyint/) g = "project"
       else if (name ~ /Neighbor::/) g = "neighbour"
       else if (name ~ /Comm|pack_comm|unpack_comm|pack_reverse|unpack_reverse|libopen-pal|libopen-rte|libmpi|mca_|ompi_|opal_|MPI/) g = "comm"
       share[g] += pct }
-    END { print share["pair"] + 0, share["multisphere"] + 0, share["project"] + 0,
+    END { print share["pair"] + 0, share["integrator"] + 0, share["project"] + 0,
           share["neighbour"] + 0, share["comm"] + 0, share["other"] + 0 }'
 }
 # Mean of classify's columns over the ranks, then the best gain.
@@ -48,13 +51,14 @@ mean_row() {
                  1 / (1 - m[2] / 100) }'
 }
 
-printf '%6s %5s %6s %11s %7s %9s %6s %6s %9s\n' grains ranks pair% multisphere% project% \
+printf '%6s %5s %6s %11s %7s %9s %6s %6s %9s\n' grains ranks pair% integrator% project% \
   neighbour% comm% other% best-gain
 for n in $GRAINS; do
   "$GEN" pack --n "$n" --d3 "$D3" --seed 1 --out "$WORK/packing$n" > /dev/null
   mkdir -p "$WORK/prep$n"
   "${MPI[@]}" -np 2 "$DRIVER" -in bench/in.bench_prepare -var packing "$WORK/packing$n" \
-    -var out "$WORK/prep$n" -log "$WORK/prepare$n.log" -screen none > /dev/null
+    -var out "$WORK/prep$n" ${INTEGRATOR:+-var integrator "$INTEGRATOR"} -log "$WORK/prepare$n.log" \
+    -screen none > /dev/null
   dt=$(grep -m1 '^BENCH dt' "$WORK/prepare$n.log" | awk '{print $3}')
   for np in $RANKS; do
     data="$WORK/perf_${n}_$np"
