@@ -196,7 +196,9 @@ for knob in $KNOBS; do
     "$BUILD" || true
   # n_grains is not a default (the study's size is the paper's) and its values share no
   # packings: seed means are compared, no knee is sought.
-  size_opts=(--size-sweep "$CSV_DIR/n_grains.csv")
+  # The study-size scatter pools every 2000-grain run that changes no physics: the
+  # n_grains seeds and both integrators' runs of the integrator knob.
+  size_opts=(--size-sweep "$CSV_DIR/n_grains.csv" --size-sweep "$CSV_DIR/integrator.csv")
   [[ $knob == n_grains ]] && size_opts=(--unpaired --no-knee)
   if "$SWEEP" "$csv" --reference "$ref" --default "$def" --strain "$TARGET" "${size_opts[@]}" \
       > "$CSV_DIR/$knob.md.tmp"; then

@@ -3,7 +3,8 @@
 // chart (bench/speed_accuracy_chart.sh).
 //
 //   fdem_sweep KNOB.csv --reference V --default V [--strain 0.15]
-//              [--size-sweep n_grains.csv] [--study-grains 2000] [--unpaired] [--no-knee]
+//              [--size-sweep n_grains.csv [--size-sweep other.csv ...]] [--study-grains 2000]
+//              [--unpaired] [--no-knee]
 //              [--chart-data DIR]
 //
 // The tolerance of the knee is half the seed scatter of a study-sized sample: from the
@@ -17,12 +18,15 @@
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 using namespace fdem::sweep;
 
 int main(int argc, char** argv) {
   CLI::App app{"One knob's speed-accuracy sweep as a table, its knee and its chart data"};
-  std::string csv, size_csv, chart_dir;
+  std::string csv, chart_dir;
+  std::vector<std::string> size_csvs;
   SweepLabels labels;
   double strain = 0.15;
   int study_grains = 2000;
@@ -31,7 +35,9 @@ int main(int argc, char** argv) {
   app.add_option("--reference", labels.reference_text, "the reference (finest) value")->required();
   app.add_option("--default", labels.default_text, "the current default value")->required();
   app.add_option("--strain", strain, "axial strain the cases were sheared to")->check(CLI::PositiveNumber);
-  app.add_option("--size-sweep", size_csv, "n_grains.csv, for the scatter of a study-sized sample");
+  app.add_option("--size-sweep", size_csvs,
+                 "n_grains.csv (and other sweeps at the study's size, pooled), for the scatter of a "
+                 "study-sized sample");
   app.add_option("--study-grains", study_grains, "grains of a study sample")->check(CLI::PositiveNumber);
   app.add_flag("--unpaired", unpaired, "the values do not share packings (n_grains)");
   app.add_flag("--no-knee", no_knee, "do not look for a knee (a knob that is not a default)");
@@ -44,8 +50,15 @@ int main(int argc, char** argv) {
     labels.knob = cases.front().knob;
     const auto points = summarize_sweep(cases, std::stod(labels.reference_text), strain, labels.paired);
     std::map<double, Tolerance> tolerance;
-    if (!size_csv.empty() && std::filesystem::exists(size_csv))
-      tolerance = tolerance_from_size_sweep(read_sweep_csv(size_csv), study_grains);
+    std::vector<SweepCase> sized;
+    std::string from;
+    for (const auto& f : size_csvs) {
+      if (!std::filesystem::exists(f)) continue;
+      const auto part = read_sweep_csv(f);
+      sized.insert(sized.end(), part.begin(), part.end());
+      from += (from.empty() ? "" : ", ") + std::filesystem::path(f).filename().string();
+    }
+    if (!sized.empty()) tolerance = tolerance_from_size_sweep(sized, study_grains, from);
     for (const auto& p : points)
       if (!tolerance.count(p.d3))
         if (const auto t = tolerance_from_pooled_scatter(points, p.d3, cases.front().n_grains, study_grains))

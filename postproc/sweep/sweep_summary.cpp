@@ -82,9 +82,10 @@ std::vector<SweepPoint> summarize_sweep(const std::vector<SweepCase>& cases, dou
   return points;
 }
 
-std::map<double, Tolerance> tolerance_from_size_sweep(const std::vector<SweepCase>& n_grains_cases, int n_grains) {
+std::map<double, Tolerance> tolerance_from_size_sweep(const std::vector<SweepCase>& cases, int n_grains,
+                                                      const std::string& from) {
   std::map<double, std::vector<double>> peak, post;
-  for (const auto& c : n_grains_cases)
+  for (const auto& c : cases)
     if (c.ok() && c.n_grains == n_grains) {
       peak[c.d3].push_back(c.metric.at("peak_qp"));
       post[c.d3].push_back(c.metric.at("post_peak_qp"));
@@ -94,7 +95,7 @@ std::map<double, Tolerance> tolerance_from_size_sweep(const std::vector<SweepCas
     const auto sp = study::sample_stats(v), sr = study::sample_stats(post[d3]);
     if (sp.n < 3) continue;  // the sd of two seeds can be anything from 0 up
     out[d3] = {0.5 * sp.sd, 0.5 * sr.sd,
-               fmt::format("half the sd of {} seeds of {} grains (n_grains sweep)", sp.n, n_grains)};
+               fmt::format("half the sd of {} runs of {} grains ({})", sp.n, n_grains, from)};
   }
   return out;
 }
@@ -207,7 +208,10 @@ DefaultDecision decide_default(const std::vector<SweepPoint>& points, const std:
   if (is_knee) return {false, "it is the knee"};
   if (failed) return {true, "seeds failed at the default"};
   if (beyond) return {true, "an error of the default lies beyond the tolerance"};
-  if (knee.cost < default_cost) return {true, "the knee is cheaper and within the tolerance"};
+  if (knee.cost * kMinSpeedup <= default_cost) return {true, "the knee is cheaper and within the tolerance"};
+  if (knee.cost < default_cost)
+    return {false, fmt::format("the knee is cheaper by less than {:.1f}×, which the machine's speed drift "
+                               "can give: no gain to claim", kMinSpeedup)};
   return {false, unresolved ? "its errors are not resolved from the realisation floor at this number of seeds "
                               "(neither within nor beyond the tolerance), and the knee costs more"
                             : "its errors are within the tolerance"};

@@ -45,9 +45,14 @@ struct Tolerance {
   std::string source;  // how it was obtained, for the report
 };
 
-// From a sweep over n_grains: half the sd over the seeds of the cases with `n_grains`
-// grains, per D3 (none for a D3 with fewer than 3 ok seeds at that size).
-std::map<double, Tolerance> tolerance_from_size_sweep(const std::vector<SweepCase>& n_grains_cases, int n_grains);
+// From sweeps at the study's size: half the sd over every ok case with `n_grains` grains,
+// per D3 (none for a D3 with fewer than 3 such cases). The cases may come from several
+// sweeps (the n_grains sweep's seeds, and other knobs run at that size with settings that
+// change no physics, e.g. the integrator knob): a single run's result carries the
+// realisation scatter as well as the packing's, and 3 seeds alone can understate both.
+// `from` names the sweeps in the tolerance's source text.
+std::map<double, Tolerance> tolerance_from_size_sweep(const std::vector<SweepCase>& cases, int n_grains,
+                                                      const std::string& from = "n_grains sweep");
 
 // Without that sweep: the seed sd at the sweep's own size, pooled over every value whose
 // seeds all finished (more degrees of freedom than the reference's few seeds), scaled by
@@ -74,10 +79,13 @@ const char* verdict_name(ErrorVerdict v);
 // value always qualifies. Each rejected value says whether it is beyond or not resolved.
 Knee find_knee(const std::vector<SweepPoint>& points, const std::map<double, Tolerance>& tolerance);
 
-// What becomes of the default: it moves to the knee when the knee is cheaper, or when the
-// default itself is shown wrong (a failed seed, or an error beyond the tolerance); else it
-// stays, its errors within the tolerance or not resolved (the seeds cannot tell it from
-// the reference: staying is then the choice that needs no claim).
+// What becomes of the default: it moves to the knee when the knee is cheaper by at least
+// kMinSpeedup, or when the default itself is shown wrong (a failed seed, or an error
+// beyond the tolerance); else it stays, its errors within the tolerance or not resolved
+// (the seeds cannot tell it from the reference: staying is then the choice that needs no
+// claim). Below kMinSpeedup a knee is not "cheaper": the machine's speed drifts by ±15 %
+// between cases, so a smaller gain cannot be told from the drift.
+constexpr double kMinSpeedup = 1.2;
 struct DefaultDecision {
   bool moves = false;
   std::string reason;

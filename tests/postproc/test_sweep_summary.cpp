@@ -112,6 +112,17 @@ TEST(SweepSummary, ToleranceIsHalfTheScatterOfTheStudySize) {
   const std::string two = std::string(kHeader) + row("n_grains", "2000", 0.12, 1, 2000, 400, 0.60, 0.40) +
                           row("n_grains", "2000", 0.12, 2, 2000, 400, 0.61, 0.40);
   EXPECT_TRUE(tolerance_from_size_sweep(read_sweep_csv(write(d / "two.csv", two)), 2000).empty());
+  // Cases of several sweeps at the study's size pool: two seeds here and a third run
+  // elsewhere make an sd, named by where they came from.
+  auto pooled = read_sweep_csv(d / "two.csv");
+  const std::string other = std::string(kHeader) + row("integrator", "3", 0.12, 1, 2000, 400, 0.64, 0.46);
+  const auto more = read_sweep_csv(write(d / "other.csv", other));
+  pooled.insert(pooled.end(), more.begin(), more.end());
+  const auto from_both = tolerance_from_size_sweep(pooled, 2000, "two.csv, other.csv");
+  ASSERT_EQ(from_both.count(0.12), 1u);
+  EXPECT_NEAR(from_both.at(0.12).post_peak, 0.5 * std::sqrt(0.0012), 1e-12);  // sd of 0.40, 0.40, 0.46
+  EXPECT_NE(from_both.at(0.12).source.find("3 runs of 2000 grains (two.csv, other.csv)"), std::string::npos)
+      << from_both.at(0.12).source;
   // Pooled over the values whose seeds all finished (0.05, 0.1: sd 0.02; 0.2: sd 0.021),
   // 400-grain samples → scaled by sqrt(400/2000), halved; 0.35 (failures) left out.
   const auto points = summarize_sweep(read_sweep_csv(write(d / "dt.csv", dt_sweep(0.004))), 0.05, 0.15);
@@ -164,6 +175,15 @@ TEST(SweepSummary, TableNamesTheKneeAndTheSpeedUp) {
             std::string::npos)
       << moves;
   EXPECT_EQ(sweep_markdown({"dt_safety", "0.05", "0.1"}, points, tol, nullptr).find("Knee"), std::string::npos);
+  // A knee only 1.1× cheaper than the default buys nothing the machine's drift could not.
+  double cost_01 = 0;
+  for (const auto& p : points)
+    if (same_value(p.value, 0.1)) cost_01 += p.cost_per_strain;
+  Knee slight = knee;
+  slight.cost = cost_01 / 1.1;
+  const DefaultDecision slight_decision = decide_default(points, tol, slight, 0.1);
+  EXPECT_FALSE(slight_decision.moves);
+  EXPECT_NE(slight_decision.reason.find("cheaper by less than 1.2×"), std::string::npos) << slight_decision.reason;
 }
 
 TEST(SweepSummary, ErrorVerdictTellsEffectFromScatter) {
