@@ -45,7 +45,8 @@ std::string mixed_integrator_note(const std::vector<StudyCase>& cases) {
     s += fmt::format("- D3 = {}: the cases ran with different integrators of the grains: {}. "
                      "The integrators integrate the same equations and agree within the "
                      "scatter of realisations (tests/plugin/test_disc_path.cpp, "
-                     "test_rigid2d.cpp); the ensemble counts them alike.\n", d3, parts);
+                     "test_rigid2d.cpp; at 2000 grains docs/speed_accuracy.md, knob "
+                     "integrator); the ensemble counts them alike.\n", d3, parts);
   }
   return s.empty() ? s : "\n" + s;
 }

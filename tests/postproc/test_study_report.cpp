@@ -5,6 +5,7 @@
 #include "postproc/study/gnuplot_figures.h"
 #include "postproc/study/machine_info.h"
 #include "postproc/study/study_case.h"
+#include "postproc/study/study_markdown.h"
 #include "postproc/study/summary_table.h"
 
 #include "test_study_synthetic.h"
@@ -44,6 +45,30 @@ fs::path write_default_study(const fs::path& root) {
 }
 
 }  // namespace
+
+// The integrator of each case is read from case.json and shown; a D3 whose cases ran with
+// different integrators is named, with its cases, so that a mixed ensemble is never hidden.
+TEST(StudyReport, CasesShowTheirIntegratorAndMixedOnesAreNamed) {
+  const fs::path d = fresh_dir("integrators");
+  auto cases = synthetic::default_study(synthetic::Law{});
+  for (auto& c : cases) c.integrator = c.d3 == 0 ? "spheres" : "rigid2d";
+  for (auto& c : cases)
+    if (c.name == "d3_0.12_seed2") c.integrator = "multisphere";
+  for (const auto& c : cases) synthetic::write_case_folder((d / "study").string(), c);
+  StudyReportInput in;
+  in.study_dir = (d / "study").string();
+  in.cases = load_study(in.study_dir);
+  ASSERT_EQ(in.cases.size(), cases.size());
+  for (const auto& c : in.cases) EXPECT_FALSE(c.integrator.empty()) << c.name;
+  const std::string md = study_markdown(in);
+  EXPECT_NE(md.find("| d3_0.12_seed2 | scatter | 0.12 | 2 | 4 | 2 | multisphere |"), std::string::npos) << md;
+  EXPECT_NE(md.find("- D3 = 0.12: the cases ran with different integrators of the grains: multisphere "
+                    "(d3_0.12_seed2); rigid2d (d3_0.12"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("- D3 = 0: the cases ran with different"), std::string::npos) << md;
+  fs::remove_all(d);
+}
 
 TEST(StudyCsv, ColumnsByNameAndErrorsNameTheLine) {
   const fs::path d = fresh_dir("csv");

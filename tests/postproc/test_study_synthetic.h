@@ -155,11 +155,11 @@ inline void write_case_folder(const std::string& study, const StudyCase& c) {
       << "2,0,0,0,0.1,0.0425,1,1\n3,0,0,0,0.1,0.0425,1,1\n";
   std::ofstream((dir / "case.json").string()) << fmt::format(
       R"({{"name":"{}","d3":{},"seed":{},"n_grains":4,"ranks":2,"role":"{}","reference":"{}",)"
-      R"("strain_rate":{},"rate_factor":{},"target_strain":0.3,)"
+      R"("strain_rate":{},"rate_factor":{},"target_strain":0.3,{})"
       R"("stages":{{"pack":{{"wall_s":1.5,"steps":0}},"consolidate":{{"wall_s":10,"steps":20000}},)"
       R"("shear":{{"wall_s":100,"steps":50000}}}}}})",
       c.name, c.d3, c.seed, role_name(c.role), c.reference, 1.5 * c.rate_factor,
-      c.rate_factor);
+      c.rate_factor, c.integrator.empty() ? "" : fmt::format(R"("integrator":"{}",)", c.integrator));
   std::ofstream((dir / "DONE").string()) << "done\n";
 }
 
