@@ -174,7 +174,7 @@ void FixFdemRigid2d::initial_integrate(int) {
     }
   }
   update_rotations();
-  place_spheres();
+  set_spheres(true);
 }
 
 // The closing half kick with this step's forces, and the sphere velocities of the
@@ -183,7 +183,7 @@ void FixFdemRigid2d::final_integrate() {
   const fdem::ScopedStyleTime timer(kStyle);
   sum_forces();
   half_kick_bodies();
-  set_sphere_velocities();
+  set_spheres(false);
 }
 
 void FixFdemRigid2d::update_rotations() {
@@ -202,10 +202,11 @@ void FixFdemRigid2d::half_kick_bodies() {
   }
 }
 
-// Each sphere goes to its body's new position in the periodic image nearest its old
-// one (LAMMPS wraps atoms only when it rebuilds the neighbour lists), with its body's
-// velocity there. The body rows are contiguous (memory->create): indexed directly.
-void FixFdemRigid2d::place_spheres() {
+// Each local sphere with its body's velocity at its offset, and with `move` also at its
+// body's new position, in the periodic image nearest its old one (LAMMPS wraps atoms
+// only when it rebuilds the neighbour lists). The body rows are contiguous
+// (memory->create): indexed directly.
+void FixFdemRigid2d::set_spheres(bool move) {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const double len[2] = {domain->xprd, domain->yprd};
   const double *xb = x_[0], *vb = v_[0], *wb = omega_[0];
@@ -214,24 +215,10 @@ void FixFdemRigid2d::place_spheres() {
     if (k < 0) continue;
     const Eigen::Vector2d r =
         fdem::rotate(cos_[k], sin_[k], {displace_[i][0], displace_[i][1]});
-    x[i][0] = fdem::image_nearest(xb[3 * k] + r.x(), x[i][0], len[0]);
-    x[i][1] = fdem::image_nearest(xb[3 * k + 1] + r.y(), x[i][1], len[1]);
-    const double w = wb[3 * k + 2];
-    const Eigen::Vector2d u = fdem::point_velocity({vb[3 * k], vb[3 * k + 1]}, w, r);
-    v[i][0] = u.x();
-    v[i][1] = u.y();
-    omega[i][2] = w;
-  }
-}
-
-void FixFdemRigid2d::set_sphere_velocities() {
-  double **v = atom->v, **omega = atom->omega;
-  const double *vb = v_[0], *wb = omega_[0];
-  for (int i = 0; i < atom->nlocal; ++i) {
-    const int k = body_[i] - 1;
-    if (k < 0) continue;
-    const Eigen::Vector2d r =
-        fdem::rotate(cos_[k], sin_[k], {displace_[i][0], displace_[i][1]});
+    if (move) {
+      x[i][0] = fdem::image_nearest(xb[3 * k] + r.x(), x[i][0], len[0]);
+      x[i][1] = fdem::image_nearest(xb[3 * k + 1] + r.y(), x[i][1], len[1]);
+    }
     const double w = wb[3 * k + 2];
     const Eigen::Vector2d u = fdem::point_velocity({vb[3 * k], vb[3 * k + 1]}, w, r);
     v[i][0] = u.x();

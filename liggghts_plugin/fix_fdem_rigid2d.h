@@ -81,8 +81,7 @@ class FixFdemRigid2d : public Fix {
  private:
   void sum_forces();         // body forces and torques from the spheres, over all ranks
   void half_kick_bodies();   // v, ω of every body by ½ dt
-  void place_spheres();      // local spheres' x, v, ω from their bodies
-  void set_sphere_velocities();
+  void set_spheres(bool move);  // local spheres' v, ω (and with move x) from their bodies
   void update_rotations();   // cos θ, sin θ of every body
   void set_owned_range();
   void check_bodies_complete(const char* when);

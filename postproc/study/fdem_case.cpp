@@ -281,8 +281,6 @@ int main(int argc, char** argv) {
       r.status = status;
       r.timing = read_timing(case_dir);
       r.integrator = case_integrator(case_dir);
-      const fs::path old = fs::path(case_dir) / "case.json";
-      if (r.integrator.empty() && fs::exists(old)) r.integrator = read_case_json(old.string()).integrator;
       write_case_json(case_dir, r);
     } else if (*ri) {
       CaseRecord r = read_case_json((fs::path(case_dir) / "case.json").string());

@@ -66,6 +66,16 @@ const IntegratorRun& integrator_run(const std::string& packing, int n, const std
   return r;
 }
 
+void expect_same_start(const IntegratorRun& a, const IntegratorRun& b) {
+  EXPECT_EQ(a.consolidation.header, b.consolidation.header);
+  EXPECT_EQ(a.shear.header, b.shear.header);
+  ASSERT_GT(a.shear.rows.size(), 10u);
+  ASSERT_EQ(a.consolidation.at(0, "step"), 0.0);
+  EXPECT_EQ(a.consolidation.at(0, "n_contacts"), b.consolidation.at(0, "n_contacts"));
+  EXPECT_NEAR(a.consolidation.at(0, "p"), b.consolidation.at(0, "p"),
+              1e-9 * std::fabs(b.consolidation.at(0, "p")) + 1e-9);
+}
+
 double consolidated_solid_fraction(const IntegratorRun& r) {
   return 1.0 / (1.0 - r.consolidation.rows.back()[r.consolidation.column("eps_v")]);
 }

@@ -28,6 +28,11 @@ struct IntegratorRun {
 const IntegratorRun& integrator_run(const std::string& packing, int n, const std::string& d3,
                                     const std::string& integrator, int nprocs);
 
+// Two runs of one packing with different integrators (or ranks) start from the same
+// sample: the same CSV columns, a shear of more than 10 rows, and at step 0 the same
+// contacts and pressure (to 1e-9 relative: only round-off of the insertion differs).
+void expect_same_start(const IntegratorRun& a, const IntegratorRun& b);
+
 // Solid fraction relative to the packing's at the end of the consolidation: the grains'
 // area is fixed, so φ/φ0 = 1/(1 − ε_v).
 double consolidated_solid_fraction(const IntegratorRun& r);

@@ -26,13 +26,9 @@ TEST(DiscPath, SpheresAndMultisphereGiveTheSameSample) {
   const IntegratorRun& s = disc_run("spheres", 1);
   const IntegratorRun& m = disc_run("multisphere", 1);
   ASSERT_FALSE(HasFailure());
-  // The same CSV files whichever the integrator.
-  EXPECT_EQ(s.consolidation.header, m.consolidation.header);
-  EXPECT_EQ(s.shear.header, m.shear.header);
-  ASSERT_GT(s.shear.rows.size(), 10u);
-  // The same sample at the start: contacts of the inserted packing (step 0).
-  EXPECT_EQ(s.consolidation.at(0, "step"), 0.0);
-  EXPECT_EQ(s.consolidation.at(0, "n_contacts"), m.consolidation.at(0, "n_contacts"));
+  // The same CSV files and the same sample at the start, whichever the integrator.
+  expect_same_start(s, m);
+  ASSERT_FALSE(HasFailure());
   // Consolidated solid fraction and q/p: the integrators differ in round-off (fix
   // multisphere turns a quaternion and places the sphere at xcm + R·0), which the
   // sign-switching damping and the contact events amplify, so after a few thousand steps
@@ -68,7 +64,7 @@ TEST(DiscPath, SpheresOnOneAndTwoRanksAgree) {
   const IntegratorRun& a = disc_run("spheres", 1);
   const IntegratorRun& b = disc_run("spheres", 2);
   ASSERT_FALSE(HasFailure());
-  EXPECT_EQ(a.consolidation.at(0, "n_contacts"), b.consolidation.at(0, "n_contacts"));
+  expect_same_start(a, b);
   const double phi_a = consolidated_solid_fraction(a), phi_b = consolidated_solid_fraction(b);
   EXPECT_NEAR(phi_a / phi_b, 1.0, 1e-4);
   const CurveDifference d = compare_shear(a.shear, b.shear);

@@ -48,13 +48,8 @@ TEST(Rigid2d, DiffersFromMultisphereAsRealisationsDo) {
   const IntegratorRun& r2 = clump_run("rigid2d", 2);
   const IntegratorRun& m2 = clump_run("multisphere", 2);
   ASSERT_FALSE(HasFailure());
-  EXPECT_EQ(r1.consolidation.header, m1.consolidation.header);
-  EXPECT_EQ(r1.shear.header, m1.shear.header);
-  ASSERT_GT(r1.shear.rows.size(), 10u);
-  EXPECT_EQ(r1.consolidation.at(0, "step"), 0.0);
-  EXPECT_EQ(r1.consolidation.at(0, "n_contacts"), m1.consolidation.at(0, "n_contacts"));
-  EXPECT_NEAR(r1.consolidation.at(0, "p"), m1.consolidation.at(0, "p"),
-              1e-9 * std::fabs(m1.consolidation.at(0, "p")) + 1e-9);
+  expect_same_start(r1, m1);
+  ASSERT_FALSE(HasFailure());
   const double phi_r = consolidated_solid_fraction(r1), phi_m = consolidated_solid_fraction(m1);
   EXPECT_NEAR(phi_r / phi_m, 1.0, 1e-3);
   const CurveDifference between = compare_shear(r1.shear, m1.shear);
