@@ -27,7 +27,10 @@
 # into NAME/resume<k>/; when it finishes, NAME/run/shear.csv becomes the whole curve
 # (the first attempt's file is kept as NAME/run/shear.attempt1.csv). A run interrupted
 # before any restart file is moved to NAME/run.interrupted<k>/ and started again; an
-# unfinished packing is regenerated from scratch.
+# unfinished packing is regenerated from scratch. A finished case is published to
+# DOCS/study_data/NAME/ (to be committed); on a machine whose study folder lacks it, it
+# is restored from there rather than run again (restore_case), so a study continues from
+# a checkout and `--report-only` rebuilds the report from the committed cases alone.
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -311,10 +314,51 @@ publish_case() {  # dir name
   local dst=$DOCS/study_data/$2 tmp=$DOCS/study_data/.$2.partial
   rm -rf "$tmp"; mkdir -p "$tmp"
   cp "$1/run/shear.csv" "$1/run/consolidation.csv" "$1/case.json" "$tmp/"
-  cp "$1/packing/packing.json" "$tmp/"
+  cp "$1/packing/packing.json" "$1/DONE" "$1/attempts.log" "$tmp/"
   # Cases run before shear.csv had psi6 (input_scripts/consolidated_micro.sh).
   [[ -f $1/consolidated_micro.csv ]] && cp "$1/consolidated_micro.csv" "$tmp/"
   rm -rf "$dst"; mv "$tmp" "$dst"
+}
+
+# A finished case that the study folder lacks but DOCS/study_data holds (a fresh checkout,
+# another machine, the next cluster allocation) is restored from there instead of run
+# again: its curves, case.json, DONE and attempts.log (when they were published), and the
+# packing regenerated from its seed, which must reproduce the committed packing.json. A
+# committed case of other parameters (grains, strain, rate) is not this study's: left alone.
+restore_case() {  # folder d3 seed rate_factor
+  local name=$1 src=$DOCS/study_data/$1 dir=$STUDY/$1 tmp=$STUDY/.$1.restoring f
+  [[ ! -e $dir && -f $src/case.json && -f $src/shear.csv ]] || return 0
+  rm -rf "$tmp"; mkdir -p "$tmp/run"
+  cp "$src/case.json" "$tmp/"
+  cp "$src/shear.csv" "$src/consolidation.csv" "$tmp/run/"
+  for f in consolidated_micro.csv attempts.log DONE; do [[ -f $src/$f ]] && cp "$src/$f" "$tmp/"; done
+  [[ -f $tmp/DONE ]] || echo "restored from $src" > "$tmp/DONE"
+  if ! fdem_case same-case "$tmp" --d3 "$2" --seed "$3" --n-grains "$N_GRAINS" --target-strain "$TARGET" \
+      --rate-factor "$4" --strain-rate "$(case_rate "$4")" 2> /dev/null; then
+    rm -rf "$tmp"; return 0
+  fi
+  echo "[$name] restoring the finished case from $src (packing regenerated: n=$N_GRAINS d3=$2 seed=$3)"
+  "$FOURIER_GEN" pack --n "$N_GRAINS" --d3 "$2" --seed "$3" --out "$tmp/packing" > "$tmp/pack.log" 2>&1 ||
+    { echo "[$name] fourier_gen pack failed, see $tmp/pack.log" >&2; return 1; }
+  fdem_case same-packing "$src/packing.json" "$tmp/packing/packing.json" || {
+    echo "[$name] not restored: the packing regenerated from seed $3 is not the one the committed case sheared (the generator changed?); run the case again after removing $src" >&2
+    rm -rf "$tmp"; return 1
+  }
+  mv "$tmp" "$dir"
+}
+
+# Every folder a case of the list may have been committed under: its own name and, in an
+# ensemble, the single-seed study's name of the same case (reused_case).
+restore_committed_cases() {
+  local c name d3 seed role ref factor base
+  for c in "${CASES[@]}"; do
+    read -r name d3 seed role ref factor <<< "$c"
+    restore_case "$name" "$d3" "$seed" "$factor" || return 1
+    [[ -n $SEEDS ]] || continue
+    base=${name%_s$seed}
+    restore_case "$base" "$d3" "$seed" "$factor" || return 1
+    [[ $role == rate ]] || restore_case "${base}_seed$seed" "$d3" "$seed" "$factor" || return 1
+  done
 }
 
 # Ensembles: the old-style folder (single-seed studies) that holds the very same case as
@@ -366,12 +410,6 @@ make_report() {
 }
 
 mkdir -p "$STUDY"
-[[ $REPORT_ONLY == 1 ]] && { make_report; exit 0; }
-[[ -f $INPUT ]] || die "$INPUT not found"
-for exe in "$FOURIER_GEN" "$LIGGGHTS" "$CASE_TOOL"; do
-  [[ -x $exe ]] || die "$exe not found or not executable (build first: bash scripts/build.sh, or --build DIR)"
-done
-
 mapfile -t CASES < <(case_list)
 if [[ -n $ONLY_CASE ]]; then
   sel=()
@@ -382,6 +420,13 @@ if [[ -n $ONLY_CASE ]]; then
   [[ ${#sel[@]} -eq 1 ]] || die "no case '$ONLY_CASE' (see --list)"
   CASES=("${sel[@]}")
 fi
+for exe in "$FOURIER_GEN" "$CASE_TOOL"; do
+  [[ -x $exe ]] || die "$exe not found or not executable (build first: bash scripts/build.sh, or --build DIR)"
+done
+restore_committed_cases || die "a committed case could not be restored (see above)"
+[[ $REPORT_ONLY == 1 ]] && { make_report; exit 0; }
+[[ -f $INPUT ]] || die "$INPUT not found"
+[[ -x $LIGGGHTS ]] || die "$LIGGGHTS not found or not executable (build first: bash scripts/build.sh, or --build DIR)"
 echo "study $STUDY: ${#CASES[@]} cases${SEEDS:+ (seeds $SEED..$((SEED + ${SEEDS:-1} - 1)) per D3)}, n=$N_GRAINS, eps_a=$TARGET, rate $RATE 1/s (I=$INERTIAL at d=$DIAMETER m, p=$PRESSURE Pa), $RANKS ranks x $JOBS jobs"
 
 failed=0

@@ -15,12 +15,15 @@
 //   fdem_case time-step LOG                     the time step the run printed
 //   fdem_case newest-restart CASE_DIR           the restart file to resume from
 //   fdem_case check-target CASE_DIR --target E  exit 0: eps_a reached 0.999 E
+//   fdem_case same-packing COMMITTED REGENERATED   exit 0: a regenerated packing.json is
+//                                               the committed one (else 1, what differs)
 //
 // Exit status: 0 done (or "yes"), 1 "no" or an error (message on stderr), 2 same-case
 // could not read the case; CLI11's codes for a bad command line.
 #include "postproc/study/case_csv.h"
 #include "postproc/study/case_record.h"
 #include "postproc/study/case_timing.h"
+#include "postproc/study/packing_identity.h"
 #include "postproc/study/solver_log.h"
 
 #include <CLI/CLI.hpp>
@@ -253,6 +256,12 @@ int main(int argc, char** argv) {
   ct->add_option("case_dir", case_dir, "case folder")->required()->check(CLI::ExistingDirectory);
   ct->add_option("--target", target, "eps_a to reach")->required();
 
+  std::string committed_packing, regenerated_packing;
+  auto* sp = app.add_subcommand("same-packing", "exit 0 if a regenerated packing.json is the committed one "
+                                                "(else 1 and what differs)");
+  sp->add_option("committed", committed_packing, "packing.json of the committed case")->required();
+  sp->add_option("regenerated", regenerated_packing, "packing.json of the regenerated packing")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -308,6 +317,11 @@ int main(int argc, char** argv) {
       const auto eps = final_axial_strain(case_dir);
       fmt::print("{}\n", eps ? fmt::format("{}", *eps) : std::string("none"));
       return reached_target(eps, target) ? 0 : 1;
+    } else if (*sp) {
+      if (const auto d = packing_file_difference(committed_packing, regenerated_packing)) {
+        fmt::print(stderr, "{} and {} differ at {}\n", committed_packing, regenerated_packing, *d);
+        return 1;
+      }
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "fdem_case {}: {}\n", app.get_subcommands().front()->get_name(), e.what());

@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <ctime>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <limits>
 #include <stdexcept>
 #include <tuple>
@@ -24,6 +27,19 @@ nlohmann::json read_json(const std::string& path) {
   } catch (const std::exception& e) {
     throw std::runtime_error(fmt::format("{}: {}", path, e.what()));
   }
+}
+
+// The first "YYYY-MM-DDTHH:MM:SSZ" (date -u +%FT%TZ, as the runner writes it) of the
+// file's first line, s since the epoch.
+std::optional<double> utc_stamp_of_first_line(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line)) return std::nullopt;
+  std::tm tm{};
+  std::istringstream ss(line);
+  ss >> std::get_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
+  if (ss.fail()) return std::nullopt;
+  return static_cast<double>(timegm(&tm));
 }
 
 CaseRole parse_role(const std::string& s, const std::string& path) {
@@ -88,6 +104,11 @@ StudyCase load_study_case(const std::string& dir, const MetricOptions& opt) {
     throw std::runtime_error(fmt::format("{}: {}", json_path, e.what()));
   }
   c.done = fs::exists(fs::path(dir) / "DONE");
+  if (c.done) c.finished_s = utc_stamp_of_first_line(fs::path(dir) / "DONE");
+  if (const auto first_attempt = utc_stamp_of_first_line(fs::path(dir) / "attempts.log")) {
+    const auto pack = c.stages.find("pack");
+    c.started_s = *first_attempt - (pack == c.stages.end() ? 0.0 : pack->second.wall_s);
+  }
   c.shear = read_csv_columns((fs::path(dir) / "run" / "shear.csv").string());
   if (c.shear.rows() == 0)
     throw std::runtime_error(fmt::format("{}: no data rows", c.shear.path));

@@ -8,6 +8,7 @@
 #include "postproc/study/csv_columns.h"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,10 @@ struct StudyCase {
   double strain_rate = 0, rate_factor = 1, target_strain = 0;
   bool done = false;
   std::map<std::string, StageTiming> stages;  // pack, consolidate, shear
+  // When the case started (the time stamp of its first attempt in attempts.log, less the
+  // pack time before it) and finished (the time stamp in DONE), s since the epoch; nullopt
+  // where the file is missing or holds no UTC time stamp (cases published without them).
+  std::optional<double> started_s, finished_s;
   CsvColumns shear;
   CaseMetrics metrics;
 };

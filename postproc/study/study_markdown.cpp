@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -268,6 +269,25 @@ std::string timing_table(const std::vector<StudyCase>& cases) {
                      h.wall_s > 0 ? fmt_num(h.steps / h.wall_s) : "n/a", total);
   }
   s += fmt::format("| **all** | | | | | | | {:.1f} |\n", grand);
+  // The study's own wall time: cases run side by side (--jobs, array tasks), so it is
+  // less than their sum; and what a run took, if it stopped and resumed, includes the gap.
+  double first = 0, last = 0, timed_sum = 0;
+  int timed = 0;
+  for (const auto& c : cases) {
+    if (!c.started_s || !c.finished_s) continue;
+    first = timed ? std::min(first, *c.started_s) : *c.started_s;
+    last = timed ? std::max(last, *c.finished_s) : *c.finished_s;
+    for (const auto& [stage, t] : c.stages) timed_sum += t.wall_s;
+    ++timed;
+  }
+  if (timed > 0 && last > first)
+    s += fmt::format(
+        "\nElapsed from the first case's start to the last case's finish (attempts.log, "
+        "DONE): **{:.0f} s = {:.2f} h** for the {} of {} cases with both time stamps, whose "
+        "own wall times add up to {:.0f} s ({:.2f} cases at a time on average). A study "
+        "that was stopped and resumed counts the pause too.\n",
+        last - first, (last - first) / 3600, timed, cases.size(), timed_sum,
+        timed_sum / (last - first));
   return s;
 }
 

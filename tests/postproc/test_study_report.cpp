@@ -112,6 +112,37 @@ TEST(StudyFolder, LoadsCasesWithRolesTimingsAndSolidFraction) {
   fs::remove_all(root);
 }
 
+// The study's elapsed time: first attempt (less the pack time) to the last DONE, over the
+// cases that have both stamps; a case without them (DONE "done", no attempts.log) is left
+// out, and so is the elapsed line when no case has them.
+TEST(StudyFolder, ElapsedTimeRunsFromTheFirstStartToTheLastFinish) {
+  const fs::path root = fresh_dir("elapsed");
+  const fs::path study = write_default_study(root);
+  EXPECT_EQ(timing_table(load_study(study.string())).find("Elapsed"), std::string::npos);
+  // d3_0.00 from 10:00:00 (attempt at 10:00:01.5, after 1.5 s of packing) to 10:30;
+  // d3_0.12 from 10:10 to 11:00 (the last); the others keep no stamps.
+  std::ofstream(study / "d3_0.00" / "attempts.log") << "2026-12-18T10:00:01Z attempt 1 \n";
+  std::ofstream(study / "d3_0.00" / "DONE") << "2026-12-18T10:30:00Z\n";
+  std::ofstream(study / "d3_0.12" / "attempts.log")
+      << "2026-12-18T10:10:01Z attempt 1 \n2026-12-18T10:20:00Z attempt 2 -var resume x\n";
+  std::ofstream(study / "d3_0.12" / "DONE") << "2026-12-18T11:00:00Z\n";
+  std::ofstream(study / "d3_0.02" / "attempts.log") << "garbage\n";
+  const auto cases = load_study(study.string());
+  const auto& c = cases.front();
+  ASSERT_EQ(c.name, "d3_0.00");
+  ASSERT_TRUE(c.started_s && c.finished_s);
+  EXPECT_DOUBLE_EQ(*c.finished_s - *c.started_s, 1800 - 1 + 1.5);
+  EXPECT_FALSE(cases[1].started_s);  // d3_0.02: no stamp in its attempts.log
+  EXPECT_FALSE(cases[1].finished_s);
+  const std::string t = timing_table(cases);
+  // 10:00:01 − 1.5 s to 11:00:00: 3600.5 s; the two cases' own times add up to 2 × 111.5 s.
+  EXPECT_NE(t.find("**3600 s = 1.00 h** for the 2 of 7 cases with both time stamps, whose own "
+                   "wall times add up to 223 s (0.06 cases at a time"),
+            std::string::npos)
+      << t;
+  fs::remove_all(root);
+}
+
 TEST(StudyFolder, MalformedCaseJsonNamesTheFile) {
   const fs::path root = fresh_dir("badjson");
   const fs::path study = write_default_study(root);

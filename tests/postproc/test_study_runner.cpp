@@ -497,3 +497,64 @@ TEST_F(RunnerFixture, EnsembleReusesTheSameCaseFinishedUnderItsOldName) {
   EXPECT_TRUE(fs::exists(root / "study" / "d3_0.12_s1" / "DONE"))
       << slurp(root / "runner.log");
 }
+
+TEST_F(RunnerFixture, CommittedCasesAreRestoredOnAFreshMachineNotRunAgain) {
+  const std::string args = "--seeds 2 --d3 '0 0.12' --target-strain 0.01 --no-report";
+  ASSERT_EQ(run(args), 0) << slurp(root / "runner.log");
+  const fs::path published = root / "docs" / "study_data" / "d3_0.12_s2";
+  for (const char* f : {"case.json", "shear.csv", "consolidation.csv", "packing.json", "DONE",
+                        "attempts.log"})
+    EXPECT_TRUE(fs::exists(published / f)) << f;
+  // Another machine: the checkout's docs/study_data, no study folder.
+  fs::rename(root / "study", root / "study.first");
+  fs::remove(root / "runner.log");
+  ASSERT_EQ(run("--report-only " + args), 0) << slurp(root / "runner.log");
+  const std::string log = slurp(root / "runner.log");
+  for (const char* c : {"d3_0.00_s1", "d3_0.12_s1", "d3_0.00_s2", "d3_0.12_s2",
+                        "d3_0.12_slow4_s1", "d3_0.12_slow4_s2"}) {
+    EXPECT_NE(log.find(fmt::format("[{}] restoring the finished case", c)), std::string::npos)
+        << log;
+    const fs::path dir = root / "study" / c;
+    EXPECT_TRUE(fs::exists(dir / "DONE")) << c;
+    EXPECT_TRUE(fs::exists(dir / "packing" / "grains.csv")) << c;  // regenerated
+    EXPECT_FALSE(fs::exists(dir / "liggghts.log.attempt1")) << c;  // not run again
+    EXPECT_EQ(slurp(dir / "run" / "shear.csv"),
+              slurp(root / "study.first" / c / "run" / "shear.csv")) << c;
+    EXPECT_EQ(slurp(dir / "case.json"), slurp(root / "study.first" / c / "case.json")) << c;
+  }
+  // The report of the restored folder is the report of the original one.
+  const std::string md = slurp(root / "docs" / "study.md");
+  EXPECT_NE(md.find("| D3=0 | D3=0.12 | D3=0.12 rate/4 |"), std::string::npos) << md;
+  // Nothing is left to run: the next run skips every case.
+  ASSERT_EQ(run(args), 0);
+  EXPECT_EQ(slurp(root / "runner.log").find("biaxial: strain rate"), std::string::npos);
+}
+
+TEST_F(RunnerFixture, ACommittedCaseWhosePackingIsNotReproducedIsNotRestored) {
+  const std::string args = "--seeds 1 --d3 0.12 --target-strain 0.01 --no-rate --no-report";
+  ASSERT_EQ(run(args), 0) << slurp(root / "runner.log");
+  fs::remove_all(root / "study");
+  // The committed packing.json says token 5; the generator now makes token 0.
+  const fs::path committed = root / "docs" / "study_data" / "d3_0.12_s1" / "packing.json";
+  std::string text = slurp(committed);
+  text.replace(text.find("\"token\": 0"), 10, "\"token\": 5");
+  std::ofstream(committed) << text;
+  fs::remove(root / "runner.log");
+  EXPECT_NE(run(args), 0);
+  const std::string log = slurp(root / "runner.log");
+  EXPECT_NE(log.find("differ at token: committed 5, regenerated 0"), std::string::npos) << log;
+  EXPECT_NE(log.find("[d3_0.12_s1] not restored"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(root / "study" / "d3_0.12_s1"));
+  EXPECT_FALSE(fs::exists(root / "study" / ".d3_0.12_s1.restoring"));
+  EXPECT_EQ(slurp(committed), text);  // the committed case is left as it was
+}
+
+TEST_F(RunnerFixture, ACommittedCaseOfOtherParametersIsLeftAloneAndTheCaseRuns) {
+  ASSERT_EQ(run("--seeds 1 --d3 0.12 --target-strain 0.02 --no-rate --no-report"), 0);
+  fs::remove_all(root / "study");
+  fs::remove(root / "runner.log");
+  ASSERT_EQ(run("--seeds 1 --d3 0.12 --target-strain 0.01 --no-rate --no-report"), 0);
+  const std::string log = slurp(root / "runner.log");
+  EXPECT_EQ(log.find("restoring"), std::string::npos) << log;
+  EXPECT_TRUE(fs::exists(root / "study" / "d3_0.12_s1" / "liggghts.log.attempt1")) << log;
+}
