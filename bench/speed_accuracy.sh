@@ -6,7 +6,8 @@
 # max contraction, final eps_v, M_b plateau, peak a_c (fdem_metrics), the shear stage's
 # wall time and steps, and a status (ok, or what failed). One CSV per knob,
 # docs/speed_accuracy/KNOB.csv, a row appended as each case finishes (resumable: rerun
-# the same command and finished cases are skipped), and one chart per knob,
+# the same command and every case that has its row in the CSV is skipped, on this
+# machine or on any other with the committed CSVs), and one chart per knob,
 # docs/figures/speed_accuracy_KNOB.png (bench/speed_accuracy_chart.sh).
 #
 # The knob integrator (not in the default list) is the integrator of the clumps, named by
@@ -105,6 +106,13 @@ run_case() {
   esac
   local dir=$OUT/$knob/$value/d3_${d3}_seed$seed pk=$OUT/packings/n${n}_d3_${d3}_seed${seed}_dmin$d_min
   [[ -f $dir/ROW ]] && return 0
+  # A case the committed CSV already has (run on another machine, whose OUT is gone) is
+  # not run again: the CSV is the sweep's state.
+  if [[ -f $CSV_DIR/$knob.csv ]] && awk -F, -v k="$knob" -v v="$value" -v d="$d3" -v s="$seed" -v n="$n" \
+      '$1 == k && $2 == v && $3 == d && $4 == s && $5 == n { found = 1 } END { exit !found }' "$CSV_DIR/$knob.csv"; then
+    echo "[$knob=$value d3=$d3 seed=$seed] in $CSV_DIR/$knob.csv already: skipped"
+    return 0
+  fi
   mkdir -p "$OUT/packings"
   rm -rf "$dir"; mkdir -p "$dir"
   local status=ok
