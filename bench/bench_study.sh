@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Wall time of a study (input_scripts/run_study.sh), total and per case, broken down by
 # stage (pack, consolidate, shear) from each case's case.json, with steps and shear
-# steps/s: the report's "Wall time" table (fdem_study_report --timing).
+# steps/s, and the study's elapsed time from the first case's start to the last case's
+# finish (attempts.log, DONE): the report's "Wall time" table (fdem_study_report --timing).
 # Usage: bench/bench_study.sh [STUDY_DIR] [BUILD_DIR]   (default out/study, build)
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
