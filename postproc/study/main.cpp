@@ -29,6 +29,7 @@ namespace {
 struct ReportArgs {
   std::string study_dir, markdown = "docs/study.md", figures_dir = "docs/figures",
                          summary = "docs/study_summary.csv", scripts = FDEM_FIGURE_SCRIPTS_DIR;
+  std::string rerun_dir;
   bool no_figures = false;
   bool timing_only = false;
   MetricOptions mo;
@@ -44,6 +45,10 @@ void add_options(CLI::App& app, ReportArgs& a) {
   app.add_option("--summary", a.summary, "per-case summary CSV to write")->capture_default_str();
   app.add_option("--scripts", a.scripts, "folder of the gnuplot scripts")->capture_default_str();
   app.add_flag("--no-figures", a.no_figures, "skip gnuplot (tables and claims only)");
+  app.add_option("--rerun", a.rerun_dir,
+                 "folder of a second, independent run of the same study: its claim verdicts "
+                 "are set beside this run's")
+      ->check(CLI::ExistingDirectory);
   app.add_flag("--timing", a.timing_only,
                "only print the wall-time table of the cases (bench/bench_study.sh) and write nothing");
   app.add_option("--stiffness-strain", a.mo.stiffness_strain,
@@ -59,12 +64,13 @@ void add_options(CLI::App& app, ReportArgs& a) {
 
 // The study's cases with duplicate seeds dropped; each drop is printed as a note and
 // returned in `notes`. Throws if no case is left.
-std::vector<StudyCase> load_cases(const ReportArgs& a, std::vector<std::string>& notes) {
-  auto dedup = drop_duplicate_seeds(load_study(a.study_dir, a.mo));
+std::vector<StudyCase> load_cases(const std::string& study_dir, const MetricOptions& mo,
+                                  std::vector<std::string>& notes) {
+  auto dedup = drop_duplicate_seeds(load_study(study_dir, mo));
   for (const auto& n : dedup.notes) fmt::print("note: {}\n", n);
   if (dedup.kept.empty())
     throw std::runtime_error(fmt::format(
-        "{}: no case folder with case.json and run/shear.csv", a.study_dir));
+        "{}: no case folder with case.json and run/shear.csv", study_dir));
   notes = std::move(dedup.notes);
   return std::move(dedup.kept);
 }
@@ -91,6 +97,13 @@ void fill_report_input(const ReportArgs& a, std::vector<StudyCase> cases, std::v
   in.summary_csv = relative_to(md_dir, a.summary);
   in.metric_options = a.mo;
   in.claim_options = a.co;
+  if (!a.rerun_dir.empty()) {
+    std::vector<std::string> rerun_notes;
+    const std::vector<StudyCase> rerun = load_cases(a.rerun_dir, a.mo, rerun_notes);
+    in.rerun_dir = a.rerun_dir;
+    in.rerun_cases = rerun.size();
+    in.rerun_claims = evaluate_paper_claims(rerun, a.co);
+  }
 }
 
 // The gnuplot figures, rendered, their png paths made relative to the report. Ensembles:
@@ -165,7 +178,7 @@ int main(int argc, char** argv) {
 
   try {
     std::vector<std::string> notes;
-    std::vector<StudyCase> cases = load_cases(args, notes);
+    std::vector<StudyCase> cases = load_cases(args.study_dir, args.mo, notes);
     if (args.timing_only) {
       double total = 0;
       for (const auto& c : cases)

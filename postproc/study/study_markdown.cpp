@@ -251,6 +251,34 @@ std::string rate_table(const std::vector<RateComparison>& rates) {
 
 }  // namespace
 
+std::string rerun_section(const std::vector<Claim>& claims, const std::vector<Claim>& rerun,
+                          const std::string& rerun_dir, std::size_t rerun_cases) {
+  std::string s = fmt::format(
+      "The same study run again, independently, in `{}` ({} cases): other realisations of "
+      "the same packings (a granular sample turns any difference of round-off, of ranks or of "
+      "integrator into another trajectory). A verdict that differs between the two runs "
+      "does not survive a re-run.\n\n| claim | this run | re-run | same verdict |\n"
+      "|---|---|---|---|\n",
+      rerun_dir, rerun_cases);
+  int same = 0, compared = 0;
+  for (const auto& c : claims) {
+    const auto r = std::find_if(rerun.begin(), rerun.end(),
+                                [&](const Claim& x) { return x.number == c.number; });
+    if (r == rerun.end()) {
+      s += fmt::format("| {}. {} | {} | not evaluated | |\n", c.number, c.statement,
+                       verdict_name(c.verdict));
+      continue;
+    }
+    ++compared;
+    same += r->verdict == c.verdict;
+    s += fmt::format("| {}. {} | {} | {} | {} |\n", c.number, c.statement,
+                     verdict_name(c.verdict), verdict_name(r->verdict),
+                     r->verdict == c.verdict ? "yes" : "**no**");
+  }
+  s += fmt::format("\n{} of {} verdicts are the same in both runs.\n", same, compared);
+  return s;
+}
+
 std::string timing_table(const std::vector<StudyCase>& cases) {
   std::string s =
       "| case | pack (s) | consolidate (s) | consolidate steps | shear (s) | shear steps | "
@@ -322,6 +350,9 @@ std::string study_markdown(const StudyReportInput& in) {
         "marked {}.\n\n",
         kSingleSampleMark);
   s += claims_list(in.claims) + "\n";
+  if (!in.rerun_claims.empty())
+    s += "## The verdicts on a re-run\n\n" +
+         rerun_section(in.claims, in.rerun_claims, in.rerun_dir, in.rerun_cases) + "\n";
   s += "## Per-group statistics\n\n";
   s += "Cases grouped by D3 and rate (finished cases only). Each cell: mean ± half-width "
        "of the 95 % confidence interval of the mean (Student t-interval, mean ± "

@@ -188,14 +188,50 @@ TEST(StudyFigures, GnuplotWordListsRejectSpaces) {
 
 #ifdef FDEM_STUDY_REPORT_EXE
 // fdem_study_report on `study` into `docs` (study.md, figures/, study_summary.csv, log.txt).
-int run_report(const fs::path& study, const fs::path& docs) {
+int run_report(const fs::path& study, const fs::path& docs, const std::string& extra = "") {
   fs::create_directories(docs);
   const std::string cmd =
-      fmt::format("'{}' '{}' --markdown '{}' --figures '{}' --summary '{}' > '{}' 2>&1",
+      fmt::format("'{}' '{}' --markdown '{}' --figures '{}' --summary '{}' {} > '{}' 2>&1",
                   FDEM_STUDY_REPORT_EXE, study.string(), (docs / "study.md").string(),
-                  (docs / "figures").string(), (docs / "study_summary.csv").string(),
+                  (docs / "figures").string(), (docs / "study_summary.csv").string(), extra,
                   (docs / "log.txt").string());
   return std::system(cmd.c_str());
+}
+
+// --rerun: the claims of a second run of the study beside this one's. The re-run here has
+// no shape effect on peak q/p (peak_slope 0): claim 1 must change and be marked.
+TEST(StudyReportExe, RerunSetsTheOtherRunsVerdictsBesideAndMarksTheChangedOnes) {
+  const fs::path root = fresh_dir("report_rerun");
+  synthetic::Law law;
+  law.seed_noise = 0.02;
+  for (const auto& c : synthetic::ensemble_study(law, 4))
+    synthetic::write_case_folder((root / "study").string(), c);
+  synthetic::Law flat = law;
+  flat.peak_slope = 0;
+  for (const auto& c : synthetic::ensemble_study(flat, 4))
+    synthetic::write_case_folder((root / "rerun").string(), c);
+  const fs::path docs = root / "docs";
+  ASSERT_EQ(run_report(root / "study", docs, fmt::format("--no-figures --rerun '{}'",
+                                                          (root / "rerun").string())),
+            0)
+      << slurp(docs / "log.txt");
+  const std::string md = slurp(docs / "study.md");
+  const auto at = md.find("## The verdicts on a re-run");
+  ASSERT_NE(at, std::string::npos) << md;
+  const std::string section = md.substr(at, md.find("## Per-group", at) - at);
+  EXPECT_NE(section.find("(24 cases)"), std::string::npos) << section;
+  EXPECT_NE(section.find("| 1. higher D3 gives a higher peak q/p | holds | not resolved at this "
+                         "ensemble size | **no** |"),
+            std::string::npos)
+      << section;
+  EXPECT_NE(section.find("| 9. higher D3 gives a lower rotation mobility | holds | holds | yes |"),
+            std::string::npos) << section;
+  EXPECT_NE(section.find("7 of 9 verdicts are the same in both runs."), std::string::npos) << section;
+  // Without --rerun there is no such section; a rerun folder that does not exist is refused.
+  ASSERT_EQ(run_report(root / "study", docs, "--no-figures"), 0);
+  EXPECT_EQ(slurp(docs / "study.md").find("## The verdicts on a re-run"), std::string::npos);
+  EXPECT_NE(run_report(root / "study", docs, "--no-figures --rerun /nonexistent/study"), 0);
+  fs::remove_all(root);
 }
 
 TEST(StudyReportExe, WritesMarkdownSummaryAndFiguresDeterministically) {
