@@ -63,6 +63,7 @@ WITH_RATE=1
 ONLY_CASE=""
 REPORT=1
 REPORT_ONLY=0
+RESTORE_ONLY=0
 LIST_ONLY=0
 POLL=10
 DUMP_EVERY=20000   # per-grain/contact dumps (snapshot, ParaView series); 0: none
@@ -100,6 +101,7 @@ Usage: input_scripts/run_study.sh [options]
   --dump-every N       micromechanics dumps every N steps, 0 = none (default $DUMP_EVERY)
   --poll S             progress interval in seconds (default $POLL)
   --no-report | --report-only
+  --restore-only       restore the committed cases (DOCS/study_data) into the study folder, run nothing
 EOF
 }
 
@@ -135,6 +137,7 @@ while [[ $# -gt 0 ]]; do
     --dump-every) DUMP_EVERY=$2; shift 2 ;;
     --no-report) REPORT=0; shift ;;
     --report-only) REPORT_ONLY=1; shift ;;
+    --restore-only) RESTORE_ONLY=1; shift ;;
     -h|--help) usage; exit 0 ;;
     *) usage >&2; die "unknown option '$1'" ;;
   esac
@@ -424,6 +427,7 @@ for exe in "$FOURIER_GEN" "$CASE_TOOL"; do
   [[ -x $exe ]] || die "$exe not found or not executable (build first: bash scripts/build.sh, or --build DIR)"
 done
 restore_committed_cases || die "a committed case could not be restored (see above)"
+[[ $RESTORE_ONLY == 1 ]] && exit 0
 [[ $REPORT_ONLY == 1 ]] && { make_report; exit 0; }
 [[ -f $INPUT ]] || die "$INPUT not found"
 [[ -x $LIGGGHTS ]] || die "$LIGGGHTS not found or not executable (build first: bash scripts/build.sh, or --build DIR)"

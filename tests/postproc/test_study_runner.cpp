@@ -528,6 +528,11 @@ TEST_F(RunnerFixture, CommittedCasesAreRestoredOnAFreshMachineNotRunAgain) {
   // Nothing is left to run: the next run skips every case.
   ASSERT_EQ(run(args), 0);
   EXPECT_EQ(slurp(root / "runner.log").find("biaxial: strain rate"), std::string::npos);
+  // --restore-only restores into another folder and neither runs nor reports.
+  fs::remove(root / "docs" / "study.md");
+  ASSERT_EQ(run("--restore-only " + args + " --study '" + (root / "other").string() + "'"), 0);
+  EXPECT_TRUE(fs::exists(root / "other" / "d3_0.12_slow4_s2" / "DONE"));
+  EXPECT_FALSE(fs::exists(root / "docs" / "study.md"));
 }
 
 TEST_F(RunnerFixture, ACommittedCaseWhosePackingIsNotReproducedIsNotRestored) {
