@@ -99,10 +99,9 @@ void fill_report_input(const ReportArgs& a, std::vector<StudyCase> cases, std::v
   in.claim_options = a.co;
   if (!a.rerun_dir.empty()) {
     std::vector<std::string> rerun_notes;
-    const std::vector<StudyCase> rerun = load_cases(a.rerun_dir, a.mo, rerun_notes);
     in.rerun_dir = a.rerun_dir;
-    in.rerun_cases = rerun.size();
-    in.rerun_claims = evaluate_paper_claims(rerun, a.co);
+    in.rerun_cases = load_cases(a.rerun_dir, a.mo, rerun_notes);
+    in.rerun_claims = evaluate_paper_claims(in.rerun_cases, a.co);
   }
 }
 

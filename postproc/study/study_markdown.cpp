@@ -251,20 +251,50 @@ std::string rate_table(const std::vector<RateComparison>& rates) {
 
 }  // namespace
 
-std::string rerun_section(const std::vector<Claim>& claims, const std::vector<Claim>& rerun,
-                          const std::string& rerun_dir, std::size_t rerun_cases) {
+namespace {
+
+// Equal values, NaN equal to NaN (a column a run leaves empty).
+bool same_values(const std::vector<double>& a, const std::vector<double>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](double x, double y) {
+    return x == y || (std::isnan(x) && std::isnan(y));
+  });
+}
+
+bool same_curve(const CsvColumns& a, const CsvColumns& b) {
+  if (a.names != b.names || a.values.size() != b.values.size()) return false;
+  for (std::size_t j = 0; j < a.values.size(); ++j)
+    if (!same_values(a.values[j], b.values[j])) return false;
+  return true;
+}
+
+}  // namespace
+
+std::string rerun_section(const StudyReportInput& in) {
+  int shared = 0, identical = 0;
+  for (const auto& c : in.cases) {
+    if (!c.done) continue;
+    for (const auto& r : in.rerun_cases)
+      if (r.done && r.seed == c.seed && std::fabs(r.d3 - c.d3) < 1e-9 &&
+          std::fabs(r.rate_factor - c.rate_factor) < 1e-9) {
+        ++shared;
+        identical += same_curve(c.shear, r.shear);
+        break;
+      }
+  }
   std::string s = fmt::format(
-      "The same study run again, independently, in `{}` ({} cases): other realisations of "
-      "the same packings (a granular sample turns any difference of round-off, of ranks or of "
-      "integrator into another trajectory). A verdict that differs between the two runs "
-      "does not survive a re-run.\n\n| claim | this run | re-run | same verdict |\n"
-      "|---|---|---|---|\n",
-      rerun_dir, rerun_cases);
+      "The same study run a second time, in `{}` ({} cases). Of the {} finished cases the "
+      "two runs share (same D3, seed and rate), {} have the very same shear curve, number "
+      "for number: the same run on 1 rank with the same integrator reproduces itself bit "
+      "for bit, so those are no independent realisations; the other {} are (a granular "
+      "sample turns any difference of ranks or integrator into another trajectory of the "
+      "same packing). A verdict that differs between the two runs does not survive a "
+      "re-run.\n\n| claim | this run | re-run | same verdict |\n|---|---|---|---|\n",
+      in.rerun_dir, in.rerun_cases.size(), shared, identical, shared - identical);
   int same = 0, compared = 0;
-  for (const auto& c : claims) {
-    const auto r = std::find_if(rerun.begin(), rerun.end(),
+  for (const auto& c : in.claims) {
+    const auto r = std::find_if(in.rerun_claims.begin(), in.rerun_claims.end(),
                                 [&](const Claim& x) { return x.number == c.number; });
-    if (r == rerun.end()) {
+    if (r == in.rerun_claims.end()) {
       s += fmt::format("| {}. {} | {} | not evaluated | |\n", c.number, c.statement,
                        verdict_name(c.verdict));
       continue;
@@ -352,7 +382,7 @@ std::string study_markdown(const StudyReportInput& in) {
   s += claims_list(in.claims) + "\n";
   if (!in.rerun_claims.empty())
     s += "## The verdicts on a re-run\n\n" +
-         rerun_section(in.claims, in.rerun_claims, in.rerun_dir, in.rerun_cases) + "\n";
+         rerun_section(in) + "\n";
   s += "## Per-group statistics\n\n";
   s += "Cases grouped by D3 and rate (finished cases only). Each cell: mean ± half-width "
        "of the 95 % confidence interval of the mean (Student t-interval, mean ± "

@@ -29,17 +29,18 @@ struct StudyReportInput {
   std::string summary_csv;  // relative path of the summary CSV
   MetricOptions metric_options;
   ClaimOptions claim_options;
-  // A second, independent run of the same study (fdem_study_report --rerun DIR): its
-  // folder, case count and claims, set beside this run's; empty claims: none given.
+  // A second run of the same study (fdem_study_report --rerun DIR): its folder, cases
+  // and claims, set beside this run's; empty claims: none given.
   std::string rerun_dir;
-  std::size_t rerun_cases = 0;
+  std::vector<StudyCase> rerun_cases;
   std::vector<Claim> rerun_claims;
 };
 
-// The report's re-run section: per claim this run's verdict, the re-run's and whether
+// The report's re-run section: how many cases the two runs share (same D3, seed and rate)
+// and how many of those have the very same shear curve (a case reproduced bit for bit is
+// no independent realisation), then per claim this run's verdict, the re-run's and whether
 // they agree, and the count of those that do.
-std::string rerun_section(const std::vector<Claim>& claims, const std::vector<Claim>& rerun,
-                          const std::string& rerun_dir, std::size_t rerun_cases);
+std::string rerun_section(const StudyReportInput& in);
 
 std::string study_markdown(const StudyReportInput& in);
 

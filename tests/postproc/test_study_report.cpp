@@ -219,7 +219,12 @@ TEST(StudyReportExe, RerunSetsTheOtherRunsVerdictsBesideAndMarksTheChangedOnes) 
   const auto at = md.find("## The verdicts on a re-run");
   ASSERT_NE(at, std::string::npos) << md;
   const std::string section = md.substr(at, md.find("## Per-group", at) - at);
-  EXPECT_NE(section.find("(24 cases)"), std::string::npos) << section;
+  // Same names, seeds and rates: 24 shared cases, the 4 disc cases (peak_slope · D3 = 0)
+  // with the very same curve.
+  EXPECT_NE(section.find("(24 cases). Of the 24 finished cases the two runs share (same D3, "
+                         "seed and rate), 4 have the very same shear curve"),
+            std::string::npos) << section;
+  EXPECT_NE(section.find("the other 20 are"), std::string::npos) << section;
   EXPECT_NE(section.find("| 1. higher D3 gives a higher peak q/p | holds | not resolved at this "
                          "ensemble size | **no** |"),
             std::string::npos)
