@@ -5,9 +5,10 @@
 #
 # Cases (default list; `--list` prints it): d3_<D3> for each --d3 value (seed 1, default
 # rate), d3_<S>_seed2 (the same D3 with seed 2: sample scatter) and d3_<R>_slow4 (the
-# same packing as d3_<R>, 4× slower: rate sensitivity).
+# consolidated sample of d3_<R> sheared 4× slower: rate sensitivity; the same packing
+# consolidated anew when d3_<R> has no consolidated.restart, e.g. restored elsewhere).
 # Ensemble (`--seeds N`): d3_<D3>_s<k> for seeds k = 1..N at every D3 (seed-major: all
-# D3 of seed 1, then seed 2, ...), then d3_<R>_slow4_s<k> (the packing of d3_<R>_s<k>,
+# D3 of seed 1, then seed 2, ...), then d3_<R>_slow4_s<k> (the sample of d3_<R>_s<k>,
 # 4× slower) for the same seeds; no separate scatter case (the seeds are the scatter).
 # A case of an earlier single-seed run in the same folder that is the very same case
 # (d3_<D3> for seed 1, d3_<D3>_seed<k>, d3_<R>_slow4; same D3, seed, grains, strain,
@@ -219,8 +220,8 @@ mpirun_cmd() {
   return 0
 }
 
-run_case() {  # name d3 seed role reference rate_factor
-  local name=$1 d3=$2 seed=$3 role=$4 ref=$5 factor=$6
+run_case() {  # name d3 seed role reference rate_factor [folder of the reference]
+  local name=$1 d3=$2 seed=$3 role=$4 ref=$5 factor=$6 ref_dir=${7:+$STUDY/$7}
   local dir=$STUDY/$name attempts
   if [[ -f $dir/DONE ]]; then echo "[$name] finished earlier: skipped"; return 0; fi
   mkdir -p "$dir"
@@ -268,6 +269,18 @@ run_case() {  # name d3 seed role reference rate_factor
     mv "$out" "$dir/run.interrupted$attempts"
     echo "[$name] no restart file yet: starting again (earlier run kept in $dir/run.interrupted$attempts)"
   fi
+  # A rate case shears the consolidated state of its reference (the same sample; on 1 rank
+  # its own consolidation would repeat the reference's bit for bit), when there is one;
+  # the reference's consolidation.csv becomes its own when it finishes.
+  if [[ -z $restart && $role == rate && -n $ref_dir && -f $ref_dir/run/consolidated.restart ]]; then
+    local dt_ref
+    if dt_ref=$(fdem_case time-step "$ref_dir/liggghts.log.attempt1" 2> /dev/null); then
+      input=$ROOT/input_scripts/in.biaxial_resume
+      resume=(-var resume "$ref_dir/run/consolidated.restart" -var dt "$dt_ref")
+      cp "$ref_dir/run/consolidation.csv" "$dir/consolidation_of_reference.csv"
+      echo "[$name] shearing the consolidated state of $7 ($ref_dir/run/consolidated.restart)"
+    fi
+  fi
   mkdir -p "$out"
   local rate; rate=$(case_rate "$factor")
   echo "[$name] biaxial: strain rate $rate 1/s, target eps_a $TARGET, $RANKS ranks"
@@ -299,6 +312,11 @@ run_case() {  # name d3 seed role reference rate_factor
   # file is kept as NAME/run/shear.attempt1.csv).
   fdem_case merge-attempts "$dir" || return 1
   fdem_case stage-times count-steps "$dir" || return 1
+  # After the count: the reference's consolidation is not this case's work.
+  if [[ -f $dir/consolidation_of_reference.csv && ! -f $dir/run/consolidation.csv ]]; then
+    cp "$dir/consolidation_of_reference.csv" "$dir/run/consolidation.csv.tmp" &&
+      mv "$dir/run/consolidation.csv.tmp" "$dir/run/consolidation.csv"
+  fi
   local eps
   if ! eps=$(fdem_case check-target "$dir" --target "$TARGET"); then
     echo "[$name] solver stopped at eps_a=${eps:-none} < $TARGET: not finished" >&2
@@ -435,7 +453,7 @@ echo "study $STUDY: ${#CASES[@]} cases${SEEDS:+ (seeds $SEED..$((SEED + ${SEEDS:
 
 failed=0
 run_one() {  # case line [pid of the job that runs its reference case]
-  local name d3 seed role ref factor folder ref_folder
+  local name d3 seed role ref factor folder ref_folder=""
   read -r name d3 seed role ref factor <<< "$1"
   folder=$(case_folder "$name" "$d3" "$seed" "$role" "$factor")
   if [[ $folder != "$name" ]]; then
@@ -444,20 +462,21 @@ run_one() {  # case line [pid of the job that runs its reference case]
   fi
   if [[ $role == rate ]]; then
     ref_folder=$(case_folder "$ref" "$d3" "$seed" main 1)
-    # With --jobs > 1 the reference may still be packing: wait for its packing (or its end).
+    # With --jobs > 1 the reference may still be consolidating: wait for its consolidated
+    # state (or its end).
     if [[ -n ${2:-} ]]; then
-      while kill -0 "$2" 2>/dev/null && [[ ! -f $STUDY/$ref_folder/packing/packing.json ]]; do
+      while kill -0 "$2" 2>/dev/null && [[ ! -f $STUDY/$ref_folder/run/consolidated.restart ]]; do
         sleep 0.2
       done
     fi
     prepare_rate_packing "$name" "$ref_folder"
   fi
-  run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor" && return 0
+  run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor" "$ref_folder" && return 0
   # A multisphere body can be lost in LIGGGHTS's body exchange between ranks
   # (docs/known_issues.md): continue such a case from its newest restart on fewer ranks.
   [[ $RETRY_RANKS -gt 0 && $RETRY_RANKS -lt $RANKS ]] || return 1
   echo "[$name] retrying from its newest restart on $RETRY_RANKS rank(s), see docs/known_issues.md" >&2
-  RANKS=$RETRY_RANKS run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor"
+  RANKS=$RETRY_RANKS run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor" "$ref_folder"
 }
 # Rate cases wait for their reference's packing, so they go last.
 ordered=()

@@ -331,7 +331,7 @@ TEST_F(RunnerFixture, CaseIndexRunsOnlyThatCaseOfTheList) {
   EXPECT_NE(slurp(root / "runner.log").find("no case '#5' (see --list)"), std::string::npos);
 }
 
-TEST_F(RunnerFixture, RateCaseWithTwoJobsShearsItsReferencesPacking) {
+TEST_F(RunnerFixture, RateCaseWithTwoJobsShearsItsReferencesConsolidatedSample) {
   // Both cases start at once; the reference takes 1 s to pack.
   const std::string args = "--d3 0.12 --no-scatter --target-strain 0.01 --strain-rate 2 --jobs 2 --no-report";
   ASSERT_EQ(run(args, "FAKE_GEN_UNIQUE=1"), 0) << slurp(root / "runner.log");
@@ -346,6 +346,29 @@ TEST_F(RunnerFixture, RateCaseWithTwoJobsShearsItsReferencesPacking) {
   const std::string json = slurp(slow / "case.json");
   EXPECT_NE(json.find("\"seed\": 1, \"role\": \"rate\", \"reference\": \"d3_0.12\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"strain_rate\": 0.5, \"rate_factor\": 0.25,"), std::string::npos) << json;
+  // It sheared the reference's consolidated state, with the reference's time step, and
+  // took the reference's consolidation curve, not its work: 0 consolidation steps.
+  EXPECT_NE(slurp(root / "runner.log").find("[d3_0.12_slow4] shearing the consolidated state of "
+                                            "d3_0.12"),
+            std::string::npos) << slurp(root / "runner.log");
+  EXPECT_EQ(trimmed(slurp(slow / "run" / "dt_given")), "3e-06");
+  EXPECT_EQ(slurp(slow / "run" / "consolidation.csv"), slurp(ref / "run" / "consolidation.csv"));
+  const auto cons = json.find("\"consolidate\": {\"wall_s\": ");
+  ASSERT_NE(cons, std::string::npos) << json;
+  EXPECT_EQ(json.substr(json.find(", ", cons), 13), ", \"steps\": 0}") << json;
+}
+
+TEST_F(RunnerFixture, RateCaseWhoseReferenceHasNoConsolidatedStateConsolidatesItsPacking) {
+  ASSERT_EQ(run("--d3 0.12 --no-scatter --no-rate --target-strain 0.01 --no-report"), 0);
+  // The reference as a restored case has it: curves, no restart files.
+  fs::remove(root / "study" / "d3_0.12" / "run" / "consolidated.restart");
+  ASSERT_EQ(run("--d3 0.12 --no-scatter --target-strain 0.01 --no-report"), 0)
+      << slurp(root / "runner.log");
+  const fs::path slow = root / "study" / "d3_0.12_slow4";
+  ASSERT_TRUE(fs::exists(slow / "DONE")) << slurp(root / "runner.log");
+  EXPECT_EQ(slurp(root / "runner.log").find("shearing the consolidated state"), std::string::npos);
+  EXPECT_FALSE(fs::exists(slow / "run" / "dt_given"));  // a run from the start
+  EXPECT_TRUE(fs::exists(slow / "run" / "consolidated.restart"));
 }
 
 namespace {
