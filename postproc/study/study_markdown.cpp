@@ -282,7 +282,7 @@ std::string rerun_section(const StudyReportInput& in) {
       }
   }
   std::string s = fmt::format(
-      "The same study run a second time, in `{}` ({} cases). Of the {} finished cases the "
+      "Another run of the same study, in `{}` ({} cases). Of the {} finished cases the "
       "two runs share (same D3, seed and rate), {} have the very same shear curve, number "
       "for number: the same run on 1 rank with the same integrator reproduces itself bit "
       "for bit, so those are no independent realisations; the other {} are (a granular "
