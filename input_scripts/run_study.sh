@@ -354,10 +354,11 @@ restore_case() {  # folder d3 seed rate_factor
   cp "$src/shear.csv" "$src/consolidation.csv" "$tmp/run/"
   for f in consolidated_micro.csv attempts.log DONE; do [[ -f $src/$f ]] && cp "$src/$f" "$tmp/"; done
   [[ -f $tmp/DONE ]] || echo "restored from $src" > "$tmp/DONE"
-  if ! fdem_case same-case "$tmp" --d3 "$2" --seed "$3" --n-grains "$N_GRAINS" --target-strain "$TARGET" \
-      --rate-factor "$4" --strain-rate "$(case_rate "$4")" 2> /dev/null; then
-    rm -rf "$tmp"; return 0
-  fi
+  local rc=0
+  fdem_case same-case "$tmp" --d3 "$2" --seed "$3" --n-grains "$N_GRAINS" --target-strain "$TARGET" \
+    --rate-factor "$4" --strain-rate "$(case_rate "$4")" || rc=$?
+  # 1: another case (not restored); 2: a case.json that cannot be read (said on stderr).
+  if [[ $rc -ne 0 ]]; then rm -rf "$tmp"; [[ $rc -eq 1 ]] && return 0; return 1; fi
   echo "[$name] restoring the finished case from $src (packing regenerated: n=$N_GRAINS d3=$2 seed=$3)"
   "$FOURIER_GEN" pack --n "$N_GRAINS" --d3 "$2" --seed "$3" --out "$tmp/packing" > "$tmp/pack.log" 2>&1 ||
     { echo "[$name] fourier_gen pack failed, see $tmp/pack.log" >&2; return 1; }
@@ -478,7 +479,7 @@ run_one() {  # case line [pid of the job that runs its reference case]
   echo "[$name] retrying from its newest restart on $RETRY_RANKS rank(s), see docs/known_issues.md" >&2
   RANKS=$RETRY_RANKS run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor" "$ref_folder"
 }
-# Rate cases wait for their reference's packing, so they go last.
+# Rate cases wait for their reference's consolidated state, so they go last.
 ordered=()
 for c in "${CASES[@]}"; do [[ $c == *" rate "* ]] || ordered+=("$c"); done
 for c in "${CASES[@]}"; do [[ $c == *" rate "* ]] && ordered+=("$c"); done
