@@ -63,7 +63,7 @@ rate_of_inertial() { awk -v i="$1" 'BEGIN { printf "%.6g", i / (0.013 * sqrt(265
 values_of() {
   case $1 in
     circles) echo "0.015 0.005 0.04 0.08 0.15 0.3" ;;       # ODEC d_min (x r0): larger = fewer circles
-    dt_safety) echo "0.2 0.05 0.1 0.35 0.5 0.7 1.0" ;;      # time step / critical step
+    dt_safety) echo "0.2 0.05 0.1 0.3 0.35 0.5 0.7 1.0" ;;  # time step / critical step
     rate) echo "6.7e-4 3e-5 1e-4 3e-4 2e-3 1e-2" ;;          # inertial number I
     n_grains) echo "400 250 1000 2000 4000 8000" ;;
     servo_gain) echo "240 60 120 480 960 1920" ;;           # shear servo gain (1/s), servo_every 2
@@ -92,6 +92,9 @@ run_case() {
     # gain 240 oscillates (docs/speed_accuracy/circles_servo240.csv). The servo_gain sweep
     # found the results unchanged from 60 to 960, so this knob runs every value at 120.
     circles) d_min=$value; vars+=(-var servo_gain_shear 120) ;;
+    # The shear servo's gain follows the step (servo_gain_shear 0 = 48/dt_safety, a constant
+    # loop gain per update); with G fixed at 240 the servo alone oscillated from 0.35 on
+    # (docs/speed_accuracy/dt_safety_servo240.csv), which hid the integration's limit.
     dt_safety) vars+=(-var dt_safety "$value") ;;
     # The rate knob charts what the results lose up to I = 1e-2, so its runs are not
     # stopped by the quasi-static guard (fix fdem/quasistatic, default limit 1e-2).

@@ -204,10 +204,23 @@ fdem_case() { "$CASE_TOOL" "$@"; }
 # The strain rate of a case: the study's rate times the case's factor.
 case_rate() { awk -v r="$RATE" -v f="$1" 'BEGIN { printf "%.6g", r * f }'; }
 
+# The time step factor the solver runs with: the first --var dt_safety (LIGGGHTS keeps
+# the first definition of a variable), else in.fdem_defaults'. A case of another factor
+# is another run (same-case).
+dt_safety_of_run() {
+  local k
+  for ((k = 0; k + 2 < ${#EXTRA_VARS[@]}; k += 3)); do
+    [[ ${EXTRA_VARS[k+1]} == dt_safety ]] && { echo "${EXTRA_VARS[k+2]}"; return 0; }
+  done
+  awk '$1 == "variable" && $2 == "dt_safety" { print $4; exit }' "$ROOT/input_scripts/in.fdem_defaults"
+}
+DT_SAFETY=$(dt_safety_of_run)
+[[ -n $DT_SAFETY ]] || die "no dt_safety in --var or input_scripts/in.fdem_defaults"
+
 write_case_json() {  # dir name d3 seed role reference rate_factor status
   fdem_case write-case-json "$1" --name "$2" --d3 "$3" --seed "$4" --role "$5" --reference "$6" \
     --n-grains "$N_GRAINS" --ranks "$RANKS" --strain-rate "$(case_rate "$7")" --rate-factor "$7" \
-    --target-strain "$TARGET" --inertial-target "$INERTIAL" --status "$8"
+    --target-strain "$TARGET" --inertial-target "$INERTIAL" --status "$8" --dt-safety "$DT_SAFETY"
 }
 
 mpirun_cmd() {
@@ -356,7 +369,7 @@ restore_case() {  # folder d3 seed rate_factor
   [[ -f $tmp/DONE ]] || echo "restored from $src" > "$tmp/DONE"
   local rc=0
   fdem_case same-case "$tmp" --d3 "$2" --seed "$3" --n-grains "$N_GRAINS" --target-strain "$TARGET" \
-    --rate-factor "$4" --strain-rate "$(case_rate "$4")" || rc=$?
+    --rate-factor "$4" --strain-rate "$(case_rate "$4")" --dt-safety "$DT_SAFETY" || rc=$?
   # 1: another case (not restored); 2: a case.json that cannot be read (said on stderr).
   if [[ $rc -ne 0 ]]; then rm -rf "$tmp"; [[ $rc -eq 1 ]] && return 0; return 1; fi
   echo "[$name] restoring the finished case from $src (packing regenerated: n=$N_GRAINS d3=$2 seed=$3)"
@@ -393,7 +406,8 @@ reused_case() {  # name d3 seed role rate_factor
   for old in "${candidates[@]}"; do
     [[ $old != "$name" ]] || continue
     if fdem_case same-case "$STUDY/$old" --d3 "$d3" --seed "$seed" --n-grains "$N_GRAINS" \
-        --target-strain "$TARGET" --rate-factor "$factor" --strain-rate "$(case_rate "$factor")"; then
+        --target-strain "$TARGET" --rate-factor "$factor" --strain-rate "$(case_rate "$factor")" \
+        --dt-safety "$DT_SAFETY"; then
       echo "$old"; return 0
     fi
   done

@@ -49,7 +49,7 @@ const std::vector<SettingRule>& biaxial_setting_rules() {
       interval("max_inertial", 0.0, 1.0, true, false, "largest inertial number of the shear"),
       positive("pressure", "confining stress (Pa)"),
       positive("servo_gain", "consolidation servo gain (1/s)"),
-      positive("servo_gain_shear", "shear servo gain (1/s)"),
+      non_negative("servo_gain_shear", "shear servo gain (1/s), 0 = 48/dt_safety"),
       positive("servo_max_rate", "consolidation servo rate limit (1/s)"),
       positive("servo_max_rate_shear", "shear servo rate limit (1/s)"),
       non_negative("servo_integral_time", "PI integral time of the shear servo (s)"),

@@ -222,7 +222,7 @@ std::string format_case_json(const CaseRecord& r) {
       "  \"name\": {}, \"d3\": {}, \"seed\": {}, \"role\": {}, \"reference\": {},\n"
       "  \"n_grains\": {}, \"ranks\": {}, \"strain_rate\": {}, \"rate_factor\": {},\n"
       "  \"target_strain\": {}, \"inertial_target\": {}, \"status\": {},\n"
-      "  {}\"attempts\": {},\n"
+      "  {}{}\"attempts\": {},\n"
       "  \"stages\": {{\n"
       "    \"pack\": {{\"wall_s\": {}, \"steps\": 0}},\n"
       "    \"consolidate\": {{\"wall_s\": {}, \"steps\": {}}},\n"
@@ -233,6 +233,7 @@ std::string format_case_json(const CaseRecord& r) {
       r.strain_rate.text(), r.rate_factor.text(), r.target_strain.text(), r.inertial_target.text(),
       quoted(r.status),
       r.integrator.empty() ? std::string() : fmt::format("\"integrator\": {}, ", quoted(r.integrator)),
+      r.dt_safety ? fmt::format("\"dt_safety\": {}, ", r.dt_safety->text()) : std::string(),
       t.attempts, t.pack_s.text(), t.consolidate_s.text(), t.consolidate_steps,
       t.shear_s.text(), t.shear_steps);
 }
@@ -253,6 +254,7 @@ CaseRecord parse_case_json(const std::string& text, const std::string& path) {
   r.inertial_target = j.number("inertial_target");
   r.status = j.str("status");
   if (j.has("integrator")) r.integrator = j.str("integrator");
+  if (j.has("dt_safety")) r.dt_safety = j.number("dt_safety");
   r.timing.attempts = static_cast<int>(j.integer("attempts"));
   j.at("stages", 'o');
   r.timing.pack_s = j.number("stages/pack/wall_s");
@@ -310,6 +312,13 @@ bool is_same_finished_case(const std::string& case_dir, const CaseIdentity& want
     return no(fmt::format("target_strain {} != {}", target, want.target_strain));
   if (!near(factor, want.rate_factor)) return no(fmt::format("rate_factor {} != {}", factor, want.rate_factor));
   if (!near(rate, want.strain_rate)) return no(fmt::format("strain_rate {} != {}", rate, want.strain_rate));
+  if (want.dt_safety) {
+    double dt_safety = kDtSafetyBeforeRecorded;
+    if (j.contains("dt_safety") && !num("dt_safety", dt_safety))
+      return no(fmt::format("{}: dt_safety is not a number", path));
+    if (!near(dt_safety, *want.dt_safety))
+      return no(fmt::format("dt_safety {} != {}", dt_safety, *want.dt_safety));
+  }
   if (why) why->clear();
   return true;
 }

@@ -64,6 +64,10 @@ struct CaseRecord {
   // rigid2d, multisphere or spheres); "" while unknown (not run yet, or a case.json
   // written before the field existed).
   std::string integrator;
+  // The time step over the critical step the runner gave the solver (in.fdem_defaults
+  // dt_safety); nullopt in a case.json written before the field existed, all of which
+  // ran at 0.2 (kDtSafetyBeforeRecorded).
+  std::optional<JsonNumber> dt_safety;
   CaseTiming timing;   // attempts, stage wall times and steps (the solver_* are not written)
 };
 
@@ -72,7 +76,8 @@ struct CaseRecord {
 //     "name": "d3_0.12", "d3": 0.12, "seed": 1, "role": "main", "reference": "",
 //     "n_grains": 2000, "ranks": 2, "strain_rate": 1.00117, "rate_factor": 1,
 //     "target_strain": 0.30, "inertial_target": 6.7e-4, "status": "done",
-//     "integrator": "rigid2d", "attempts": 1,         (no "integrator" while it is "")
+//     "integrator": "rigid2d", "dt_safety": 0.2, "attempts": 1,
+//                                   (no "integrator" while it is "", no "dt_safety" if unset)
 //     "stages": {
 //       "pack": {"wall_s": 2.223, "steps": 0},
 //       "consolidate": {"wall_s": 151.145, "steps": 46000},
@@ -97,10 +102,16 @@ struct CaseIdentity {
   double d3 = 0;
   int seed = 0, n_grains = 0;
   double target_strain = 0, rate_factor = 1, strain_rate = 0;
+  std::optional<double> dt_safety;  // unset: any time step
 };
 
+// The time step factor of every case whose case.json has no "dt_safety": the only
+// default in.fdem_defaults had until the field was recorded.
+inline constexpr double kDtSafetyBeforeRecorded = 0.2;
+
 // Whether `case_dir` holds that run, finished: CASE/DONE and CASE/case.json exist, seed
-// and n_grains are equal, d3, target_strain, rate_factor and strain_rate equal to 1e-5
+// and n_grains are equal, d3, target_strain, rate_factor and strain_rate (and dt_safety
+// when `want` has one; kDtSafetyBeforeRecorded for a case.json without it) equal to 1e-5
 // relative (plus 1e-12). Any case.json the report reads is accepted (a missing key means
 // "not the same"); `why` says what differs. Throws std::runtime_error for malformed JSON.
 bool is_same_finished_case(const std::string& case_dir, const CaseIdentity& want,

@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
 
   // write-case-json: numbers are kept as given (validated as JSON numbers).
   std::string d3, seed, role = "main", reference, n_grains, ranks, strain_rate, rate_factor, target_strain,
-                       inertial_target, status;
+                       inertial_target, status, dt_safety;
   auto* wcj = app.add_subcommand("write-case-json", "write CASE/case.json (timings from CASE/timing.env, the "
                                                    "integrator from the solver's attempt logs)");
   wcj->add_option("case_dir", case_dir, "case folder")->required()->check(CLI::ExistingDirectory);
@@ -197,6 +197,7 @@ int main(int argc, char** argv) {
   wcj->add_option("--target-strain", target_strain, "eps_a to reach")->required();
   wcj->add_option("--inertial-target", inertial_target, "inertial number the rate was chosen for")->required();
   wcj->add_option("--status", status, "running | done")->required();
+  wcj->add_option("--dt-safety", dt_safety, "time step over the critical step the solver was given");
 
   std::string unreported = "multisphere";
   auto* ri = app.add_subcommand("record-integrator", "CASE/case.json := itself with the integrator its attempt logs report");
@@ -214,6 +215,7 @@ int main(int argc, char** argv) {
   same->add_option("--target-strain", want.target_strain)->required();
   same->add_option("--rate-factor", want.rate_factor)->required();
   same->add_option("--strain-rate", want.strain_rate)->required();
+  same->add_option("--dt-safety", want.dt_safety, "time step factor (a case.json without one: 0.2)");
 
   std::optional<double> since;
   double since_value = 0;
@@ -290,6 +292,7 @@ int main(int argc, char** argv) {
       r.status = status;
       r.timing = read_timing(case_dir);
       r.integrator = case_integrator(case_dir);
+      if (!dt_safety.empty()) r.dt_safety = JsonNumber::parse(dt_safety, "--dt-safety");
       write_case_json(case_dir, r);
     } else if (*ri) {
       CaseRecord r = read_case_json((fs::path(case_dir) / "case.json").string());

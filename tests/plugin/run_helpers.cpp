@@ -13,7 +13,10 @@
 namespace fdem::test {
 
 std::string work_dir(const std::string& sub) {
-  const std::string dir = std::string(FDEM_TEST_WORKDIR) + "/" + sub;
+  // The same test runs once per integrator (FDEM_INTEGRATOR): each keeps its own files.
+  const char* integrator = std::getenv("FDEM_INTEGRATOR");
+  const std::string dir = std::string(FDEM_TEST_WORKDIR) + "/" +
+                          (integrator && *integrator ? std::string(integrator) + "/" : "") + sub;
   std::filesystem::create_directories(dir);
   return dir;
 }

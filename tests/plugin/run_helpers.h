@@ -10,7 +10,8 @@
 
 namespace fdem::test {
 
-// Directory of the test runs (build tree), created on demand.
+// Directory of the test runs (build tree), created on demand; under a subfolder named
+// for FDEM_INTEGRATOR when that is set.
 std::string work_dir(const std::string& sub);
 
 struct RunResult {

@@ -34,7 +34,7 @@ foreach(src ${FDEM_POSTPROC_TESTS})
 endforeach()
 
 # In-run compute fdem/micro against fdem_reduce: small LIGGGHTS runs of seconds each
-# (label long), one at a time.
+# (label plugin), one at a time.
 if(TARGET liggghts_fdem AND TARGET fdem_test_packing)
   add_executable(test_in_run_equals_offline test_in_run_equals_offline.cpp)
   target_link_libraries(test_in_run_equals_offline PRIVATE fdem_test_packing GTest::gtest_main)
@@ -43,6 +43,9 @@ if(TARGET liggghts_fdem AND TARGET fdem_test_packing)
     FDEM_REDUCE="$<TARGET_FILE:fdem_reduce>"
     FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_in_run_equals_offline liggghts_fdem fdem_reduce)
-  gtest_discover_tests(test_in_run_equals_offline PROPERTIES LABELS "long;plugin" RUN_SERIAL TRUE
-                       DISCOVERY_TIMEOUT 30 TIMEOUT 600)
+  # One label only: gtest_discover_tests would split a list value and lose RUN_SERIAL.
+  # (TIMEOUT outside PROPERTIES would be the discovery's own timeout, its old name.)
+  gtest_discover_tests(test_in_run_equals_offline
+                       PROPERTIES LABELS plugin RUN_SERIAL TRUE TIMEOUT 600
+                       DISCOVERY_TIMEOUT 30)
 endif()

@@ -568,6 +568,38 @@ TEST(CaseJson, IntegratorIsWrittenOnceKnownAndReadBack) {
   EXPECT_EQ(format_case_json(parse_case_json(text, "case.json")), text);
 }
 
+TEST(CaseJson, DtSafetyIsRecordedAndAnotherTimeStepIsAnotherRun) {
+  CaseRecord r = parse_case_json(kCaseJson, "case.json");
+  EXPECT_FALSE(r.dt_safety.has_value());  // a case.json from before the field
+  r.integrator = "rigid2d";
+  r.dt_safety = JsonNumber::parse("0.35", "dt_safety");
+  const std::string text = format_case_json(r);
+  EXPECT_NE(text.find("  \"integrator\": \"rigid2d\", \"dt_safety\": 0.35, \"attempts\": 1,\n"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(parse_case_json(text, "case.json").dt_safety->text(), "0.35");
+  EXPECT_EQ(format_case_json(parse_case_json(text, "case.json")), text);
+
+  const fs::path c = fresh_dir("same_dt") / "d3_0.12_seed2";
+  fs::create_directories(c);
+  put(c / "DONE", "x\n");
+  CaseIdentity want{0.12, 2, 2000, 0.3, 1, 1.00117};
+  std::string why;
+  put(c / "case.json", text);
+  EXPECT_TRUE(is_same_finished_case(c.string(), want, &why)) << why;  // no factor asked: any
+  want.dt_safety = 0.35;
+  EXPECT_TRUE(is_same_finished_case(c.string(), want, &why)) << why;
+  want.dt_safety = 0.2;
+  EXPECT_FALSE(is_same_finished_case(c.string(), want, &why));
+  EXPECT_NE(why.find("dt_safety 0.35 != 0.2"), std::string::npos) << why;
+  // Without the field: a case of the factor every earlier case ran at.
+  put(c / "case.json", kCaseJson);
+  EXPECT_TRUE(is_same_finished_case(c.string(), want, &why)) << why;
+  want.dt_safety = 0.35;
+  EXPECT_FALSE(is_same_finished_case(c.string(), want, &why));
+  EXPECT_NE(why.find("dt_safety 0.2 != 0.35"), std::string::npos) << why;
+}
+
 // --- the fdem_case executable -----------------------------------------------------------
 
 namespace {
@@ -669,4 +701,6 @@ TEST(CaseTool, SubcommandsWriteFilesAndAnswerWithTheirStatus) {
                            "--rate-factor 1 --strain-rate 1.00117";
   EXPECT_EQ(fdem_case(d, fmt::format(same, c.string(), 1)).status, 0);
   EXPECT_EQ(fdem_case(d, fmt::format(same, c.string(), 2)).status, 1);
+  EXPECT_EQ(fdem_case(d, fmt::format(same + " --dt-safety 0.2", c.string(), 1)).status, 0);
+  EXPECT_EQ(fdem_case(d, fmt::format(same + " --dt-safety 0.35", c.string(), 1)).status, 1);
 }

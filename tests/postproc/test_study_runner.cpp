@@ -586,3 +586,17 @@ TEST_F(RunnerFixture, ACommittedCaseOfOtherParametersIsLeftAloneAndTheCaseRuns) 
   EXPECT_EQ(log.find("restoring"), std::string::npos) << log;
   EXPECT_TRUE(fs::exists(root / "study" / "d3_0.12_s1" / "liggghts.log.attempt1")) << log;
 }
+
+TEST_F(RunnerFixture, ACommittedCaseOfAnotherTimeStepFactorIsNotRestored) {
+  ASSERT_EQ(run("--seeds 1 --d3 0.12 --target-strain 0.01 --no-rate --no-report"), 0);
+  const std::string committed = slurp(root / "docs" / "study_data" / "d3_0.12_s1" / "case.json");
+  EXPECT_NE(committed.find("\"dt_safety\": 0.2, "), std::string::npos) << committed;  // in.fdem_defaults'
+  fs::remove_all(root / "study");
+  fs::remove(root / "runner.log");
+  ASSERT_EQ(run("--seeds 1 --d3 0.12 --target-strain 0.01 --no-rate --no-report --var dt_safety 0.35"), 0);
+  const std::string log = slurp(root / "runner.log");
+  EXPECT_EQ(log.find("restoring"), std::string::npos) << log;
+  EXPECT_TRUE(fs::exists(root / "study" / "d3_0.12_s1" / "liggghts.log.attempt1")) << log;
+  const std::string rerun = slurp(root / "study" / "d3_0.12_s1" / "case.json");
+  EXPECT_NE(rerun.find("\"dt_safety\": 0.35, "), std::string::npos) << rerun;
+}

@@ -23,9 +23,13 @@ if(TARGET liggghts_fdem)
   # with fix fdem/rigid2d, and with the input scripts' default integrator, auto, which
   # runs discs as plain spheres (fix fdem/nve/disc) and clumps as fdem/rigid2d bodies
   # (tests/plugin/run_helpers.h, FDEM_INTEGRATOR).
+  # gtest_discover_tests flattens its PROPERTIES into name/value pairs, so a list value
+  # ("verification;long") would shift every later pair and RUN_SERIAL would be lost: the
+  # labels are the directory's instead (every test here is a verification run).
+  set_property(DIRECTORY PROPERTY LABELS verification long)
   foreach(integrator multisphere rigid2d auto)
     gtest_discover_tests(test_verification TEST_PREFIX "${integrator}."
-                         PROPERTIES LABELS "verification;long" RUN_SERIAL TRUE TIMEOUT 600
+                         PROPERTIES RUN_SERIAL TRUE TIMEOUT 600
                          ENVIRONMENT FDEM_INTEGRATOR=${integrator})
   endforeach()
 endif()
