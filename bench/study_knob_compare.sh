@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# One knob's setting against another at the study's size: two study folders of the same
+# cases (input_scripts/run_study.sh, e.g. the committed ensemble docs/study_data and a
+# rerun with --var KNOB VALUE), paired by D3 and seed, through postproc/sweep/fdem_sweep.
+# The tolerance is half the seed sd of the reference folder's cases (2000 grains); only
+# the D3 values both folders hold are compared. Writes OUT.csv (sweep rows,
+# bench/study_sweep_rows.sh) and OUT.md (the table and the verdict), and prints OUT.md.
+# Usage: bench/study_knob_compare.sh KNOB REF_VALUE REF_DIR VALUE DIR OUT [BUILD]
+#   e.g. bench/study_knob_compare.sh dt_safety 0.2 docs/study_data \
+#          0.3 docs/speed_accuracy/dt_safety_2000/study_data_dt030 docs/speed_accuracy/dt_safety_2000
+# Wall times are each case's own; when the folders ran on different machines compare the
+# steps instead (the cost column then mixes machines).
+set -euo pipefail
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+[[ $# -ge 6 ]] || { sed -n 2,12p "$0" >&2; exit 2; }
+KNOB=$1 REF_VALUE=$2 REF_DIR=$3 VALUE=$4 DIR=$5 OUT=$6 BUILD=${7:-$ROOT/build}
+ROWS=$ROOT/bench/study_sweep_rows.sh
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+bash "$ROWS" "$DIR" "$KNOB" "$VALUE" "$BUILD" > "$tmp/value.csv"
+# The reference's cases of the D3 values the other folder has.
+bash "$ROWS" "$REF_DIR" "$KNOB" "$REF_VALUE" "$BUILD" |
+  awk -F, 'NR == FNR { if (FNR > 1) d3[$3] = 1; next } FNR == 1 || ($3 in d3)' "$tmp/value.csv" - > "$tmp/ref.csv"
+{ cat "$tmp/ref.csv"; tail -n +2 "$tmp/value.csv"; } > "$OUT.csv.tmp" && mv "$OUT.csv.tmp" "$OUT.csv"
+# The axial strain of the shear (for the cost per unit strain): the cases' target.
+first=$(ls "$DIR"/*/case.json | head -1)
+strain=$(grep -o '"target_strain": [^,]*' "$first" | sed 's/.*: //')
+"$BUILD/postproc/sweep/fdem_sweep" "$OUT.csv" --reference "$REF_VALUE" --default "$REF_VALUE" \
+  --strain "$strain" --size-sweep "$tmp/ref.csv" > "$OUT.md.tmp"
+mv "$OUT.md.tmp" "$OUT.md"
+cat "$OUT.md"
