@@ -137,10 +137,11 @@ run_case() {
   local TIMEFORMAT='%R %U %S'
   [[ $status == ok ]] && { { time (cd "$ROOT" && timeout 7200 "$SOLVER" -in input_scripts/in.biaxial -var packing "$pk" \
      -var out "$dir/run" -var target_strain "$TARGET" -var restart_every 100000000 \
-     "${vars[@]}" -log "$dir/log" -screen none > /dev/null 2>&1) ; } 2> "$dir/time" || status=failed; }
-  # What failed, from the log: the first LIGGGHTS error, named by its kind.
+     "${vars[@]}" -log "$dir/log" -screen "$dir/screen" > /dev/null 2>&1) ; } 2> "$dir/time" || status=failed; }
+  # What failed: the first LIGGGHTS error, named by its kind. An error found on one rank
+  # (error->one, e.g. a neighbour-list overflow) is printed to the screen only.
   if [[ $status == failed ]]; then
-    local err; err=$(grep -m1 '^ERROR' "$dir/log" 2>/dev/null || true)
+    local err; err=$(grep -h -m1 '^ERROR' "$dir/log" "$dir/screen" 2>/dev/null | head -1 || true)
     case $err in
       *"exceeds the critical step"*) status="unstable: dt above critical" ;;
       *"oscillates"*) status="servo oscillation" ;;

@@ -43,8 +43,10 @@ if(TARGET liggghts_fdem)
       PluginBiaxial.AffineRemapIsExact
       PluginMultisphere.BodyMigratingAtPeriodicCornerKeepsItsSpheres
       PluginSettings.BadSettingRefusedBeforeTheFirstStep
+      PluginSettings.ShearServoGainFollowsTheTimeStepFactor
       PluginPacking.ThicknessAndDensityComeFromThePacking PluginPacking.RecordFromThePackingFolder
       PluginFailures.TimeStepAboveTheCriticalStepStops PluginFailures.OscillatingServoStops
+      PluginFailures.ErrorOnOneRankIsPrintedBeforeTheAbort
       PluginFailures.ShearFasterThanQuasiStaticStops
       DiscPath.SpheresAndMultisphereGiveTheSameSample DiscPath.SpheresStayInThePlane
       DiscPath.SpheresOnOneAndTwoRanksAgree DiscPath.ResumedSphereShearContinuesTheCurve
@@ -74,5 +76,6 @@ if(TARGET liggghts_fdem)
       PluginShear.SameCurveOnOneAndTwoRanks PluginRestart.ResumedShearContinuesTheCurve
       PluginStress.EqualsOfflineReductionOfStockContactDump PluginStress.VirialFormEqualsContactSum
       PluginFailures.OscillatingServoStops PluginFailures.ShearFasterThanQuasiStaticStops
+      PluginSettings.ShearServoGainFollowsTheTimeStepFactor
       PROPERTIES FIXTURES_REQUIRED plugin_main)
 endif()

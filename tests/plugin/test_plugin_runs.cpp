@@ -783,6 +783,30 @@ TEST(PluginSettings, BadSettingRefusedBeforeTheFirstStep) {
   EXPECT_EQ(r.output.find("fdem/insert"), std::string::npos) << "ran past the check";
 }
 
+// The shear servo's loop gain per update grows with G · dt: by default (servo_gain_shear 0)
+// in.fdem_shear gives fix fdem/biaxial G = 48/dt_safety; a positive gain is used as given.
+TEST(PluginSettings, ShearServoGainFollowsTheTimeStepFactor) {
+  const auto gain_in_log = [](const std::string& log) {
+    std::ifstream in(log);
+    static const std::regex fix_line(R"(^fix shear all fdem/biaxial .* gain ([0-9.e+-]+) )");
+    std::string line, gain;
+    std::smatch m;
+    while (std::getline(in, line))
+      if (std::regex_search(line, m, fix_line)) gain = m[1];
+    return gain;
+  };
+  for (const auto& [vars, gain] :
+       std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>>{
+           {{}, "240"},
+           {{{"dt_safety", "0.4"}}, "120"},
+           {{{"dt_safety", "0.4"}, {"servo_gain_shear", "300"}}, "300"}}) {
+    const std::string out = work_dir("servo_gain_follows_dt");
+    const auto r = resume(main_dir() + "/consolidated.restart", out, 1, vars);
+    expect_ok(r);
+    EXPECT_EQ(gain_in_log(out + ".log"), gain) << (vars.empty() ? "defaults" : vars[0].second);
+  }
+}
+
 // Runs that leave the regime the results assume stop with a message naming the cause,
 // the step and the setting to change, instead of writing a result.
 TEST(PluginFailures, TimeStepAboveTheCriticalStepStops) {
@@ -793,6 +817,31 @@ TEST(PluginFailures, TimeStepAboveTheCriticalStepStops) {
   EXPECT_NE(r.output.find("the integration is unstable"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(out + "/consolidated.restart"));
   EXPECT_FALSE(std::filesystem::exists(out + "/shear.csv"));
+}
+
+// An error LIGGGHTS finds on one rank ends the run through MPI_Abort; its message (which
+// error->one prints to the screen only, not to the log file) must reach the screen
+// rather than die in its buffer.
+TEST(PluginFailures, ErrorOnOneRankIsPrintedBeforeTheAbort) {
+  const std::string dir = work_dir("error_one");
+  const std::string script = dir + "/in.error_one";
+  fdem::test::write_file(script, R"(units si
+atom_style granular
+atom_modify map array
+boundary p p f
+newton off
+region cell block 0 1 0 1 -0.02 0.02 units box
+create_box 1 cell
+fix c all fdem/csv 10 /nonexistent_fdem_dir/x.csv step step
+)");
+  for (int np : {1, 2}) {
+    const auto r = run_driver(script, {}, np, dir + "/log");
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.output.find("ERROR on proc 0: fix fdem/csv: cannot open "
+                            "'/nonexistent_fdem_dir/x.csv.part' for writing"),
+              std::string::npos)
+        << np << " ranks:\n" << r.output;
+  }
 }
 
 TEST(PluginFailures, OscillatingServoStops) {
