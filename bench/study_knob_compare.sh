@@ -8,16 +8,18 @@
 # Usage: bench/study_knob_compare.sh KNOB REF_VALUE REF_DIR VALUE DIR OUT [BUILD]
 #   e.g. bench/study_knob_compare.sh dt_safety 0.2 docs/study_data \
 #          0.3 docs/speed_accuracy/dt_safety_2000/study_data_dt030 docs/speed_accuracy/dt_safety_2000
-# Wall times are each case's own; when the folders ran on different machines compare the
-# steps instead (the cost column then mixes machines).
+# VALUE_ROLE=rate compares DIR's rate cases (d3_*_slow4_s*) with REF_DIR's main cases of
+# the same D3 and seed (e.g. KNOB rate_factor, values 1 and 0.25). Wall times are each
+# case's own; when the folders ran on different machines compare the steps instead (the
+# cost column then mixes machines).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-[[ $# -ge 6 ]] || { sed -n 2,12p "$0" >&2; exit 2; }
+[[ $# -ge 6 ]] || { sed -n 2,16p "$0" >&2; exit 2; }
 KNOB=$1 REF_VALUE=$2 REF_DIR=$3 VALUE=$4 DIR=$5 OUT=$6 BUILD=${7:-$ROOT/build}
 ROWS=$ROOT/bench/study_sweep_rows.sh
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-bash "$ROWS" "$DIR" "$KNOB" "$VALUE" "$BUILD" > "$tmp/value.csv"
+bash "$ROWS" "$DIR" "$KNOB" "$VALUE" "$BUILD" "${VALUE_ROLE:-main}" > "$tmp/value.csv"
 # The reference's cases of the D3 values the other folder has.
 bash "$ROWS" "$REF_DIR" "$KNOB" "$REF_VALUE" "$BUILD" |
   awk -F, 'NR == FNR { if (FNR > 1) d3[$3] = 1; next } FNR == 1 || ($3 in d3)' "$tmp/value.csv" - > "$tmp/ref.csv"

@@ -303,7 +303,8 @@ run_case() {  # name d3 seed role reference rate_factor [folder of the reference
   "${MPI[@]}" "$LIGGGHTS" -in "$input" -var scripts "$ROOT/input_scripts" \
     -var packing "$dir/packing" -var out "$out" -var target_strain "$TARGET" \
     -var strain_rate "$rate" -var dump_every "$DUMP_EVERY" "${resume[@]}" "${EXTRA_VARS[@]}" \
-    -log "$dir/liggghts.log.attempt$attempts" -screen none > "$dir/mpirun.log.attempt$attempts" 2>&1 &
+    -log "$dir/liggghts.log.attempt$attempts" -screen "$dir/screen.attempt$attempts" \
+    > "$dir/mpirun.log.attempt$attempts" 2>&1 &
   local pid=$!
   # Progress lines every --poll seconds; the time between them goes to the stage the run is in.
   # (Not through the fdem_case function: $! must be the monitor itself, which kill stops.)
@@ -318,7 +319,9 @@ run_case() {  # name d3 seed role reference rate_factor [folder of the reference
   # add up to the attempt's wall time.
   fdem_case stage-times solver-end "$dir" --run "$out" || return 1
   if [[ $rc -ne 0 ]]; then
-    echo "[$name] solver failed (exit $rc), see $dir/mpirun.log.attempt$attempts and $dir/liggghts.log.attempt$attempts" >&2
+    # An error found on one rank (error->one) is on the screen only, not in the log.
+    local err; err=$(grep -h -m1 '^ERROR' "$dir/liggghts.log.attempt$attempts" "$dir/screen.attempt$attempts" 2>/dev/null | head -1 || true)
+    echo "[$name] solver failed (exit $rc)${err:+: $err}, see $dir/screen.attempt$attempts, $dir/mpirun.log.attempt$attempts and $dir/liggghts.log.attempt$attempts" >&2
     return 1
   fi
   # After a resumed run NAME/run/shear.csv becomes the whole curve (the first attempt's

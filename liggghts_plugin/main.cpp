@@ -15,9 +15,9 @@
 // LIGGGHTS reports an error found on one rank (error->one: "Neighbor list overflow", a
 // file that cannot be opened) by printing it to the screen (not to the log file) and
 // calling MPI_Abort, which ends the process with the screen and the log still in their
-// buffers: the run stopped and said nothing. This MPI_Abort (the MPI profiling interface: PMPI_Abort is
-// the library's) flushes every stream first. libliggghts's calls resolve to it, as the
-// executable's definitions come first.
+// buffers: the run stopped and said nothing. This MPI_Abort flushes every stream first
+// (the MPI profiling interface: PMPI_Abort is the library's own). libliggghts's calls
+// resolve to it, as the executable's definitions come first.
 extern "C" int MPI_Abort(MPI_Comm comm, int errorcode) {
   std::fflush(nullptr);
   return PMPI_Abort(comm, errorcode);

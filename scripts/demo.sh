@@ -19,7 +19,7 @@ rm -f "$OUT"/run/{consolidation,shear}.csv{,.part} "$OUT/run.log"
 echo "DEM run: consolidation to 1 MPa, then shear to eps_a = 0.05 on 2 ranks (log: $OUT/run.log)"
 "${MPIRUN[@]}" "$BIN/liggghts_plugin/liggghts_fdem" -in input_scripts/in.biaxial \
   -var packing "$OUT/packing" -var out "$OUT/run" -var target_strain 0.05 \
-  -log "$OUT/run.log" -screen none > "$OUT/mpirun.log" 2>&1 &
+  -log "$OUT/run.log" -screen "$OUT/screen.log" > "$OUT/mpirun.log" 2>&1 &
 pid=$!
 trap 'kill -TERM $pid 2>/dev/null; wait $pid 2>/dev/null; exit 130' INT TERM
 bash scripts/progress.sh "$OUT/run" --pid "$pid" --target 0.05 --log "$OUT/run.log" --name demo
@@ -27,8 +27,9 @@ rc=0
 wait "$pid" || rc=$?
 trap - INT TERM
 if [[ $rc -ne 0 ]]; then
-  echo "DEM run failed (exit $rc): see $OUT/mpirun.log and $OUT/run.log" >&2
-  tail -5 "$OUT/mpirun.log" >&2
+  echo "DEM run failed (exit $rc): see $OUT/screen.log, $OUT/mpirun.log and $OUT/run.log" >&2
+  # An error found on one rank (error->one) is on the screen only, not in the log.
+  grep -h -m1 '^ERROR' "$OUT/run.log" "$OUT/screen.log" >&2 || tail -5 "$OUT/mpirun.log" >&2
   exit "$rc"
 fi
 echo "shear curve: $OUT/run/shear.csv"
