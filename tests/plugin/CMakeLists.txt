@@ -44,6 +44,7 @@ if(TARGET liggghts_fdem)
       PluginMultisphere.BodyMigratingAtPeriodicCornerKeepsItsSpheres
       PluginSettings.BadSettingRefusedBeforeTheFirstStep
       PluginSettings.ShearServoGainFollowsTheTimeStepFactor
+      PluginBench.BenchInputRunsEveryStageWithTheStudysServoGain
       PluginPacking.ThicknessAndDensityComeFromThePacking PluginPacking.RecordFromThePackingFolder
       PluginFailures.TimeStepAboveTheCriticalStepStops PluginFailures.OscillatingServoStops
       PluginFailures.ErrorOnOneRankIsPrintedBeforeTheAbort
@@ -77,5 +78,6 @@ if(TARGET liggghts_fdem)
       PluginStress.EqualsOfflineReductionOfStockContactDump PluginStress.VirialFormEqualsContactSum
       PluginFailures.OscillatingServoStops PluginFailures.ShearFasterThanQuasiStaticStops
       PluginSettings.ShearServoGainFollowsTheTimeStepFactor
+      PluginBench.BenchInputRunsEveryStageWithTheStudysServoGain
       PROPERTIES FIXTURES_REQUIRED plugin_main)
 endif()

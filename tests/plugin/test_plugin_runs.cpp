@@ -783,18 +783,21 @@ TEST(PluginSettings, BadSettingRefusedBeforeTheFirstStep) {
   EXPECT_EQ(r.output.find("fdem/insert"), std::string::npos) << "ran past the check";
 }
 
+// The gain of the last fix fdem/biaxial with ID `fix_id` that LIGGGHTS echoed to `log`.
+std::string servo_gain_in_log(const std::string& log, const std::string& fix_id) {
+  std::ifstream in(log);
+  const std::regex fix_line("^fix " + fix_id + R"( all fdem/biaxial .* gain ([0-9.e+-]+) )");
+  std::string line, gain;
+  std::smatch m;
+  while (std::getline(in, line))
+    if (std::regex_search(line, m, fix_line)) gain = m[1];
+  return gain;
+}
+
 // The shear servo's loop gain per update grows with G · dt: by default (servo_gain_shear 0)
 // in.fdem_shear gives fix fdem/biaxial G = 48/dt_safety; a positive gain is used as given.
 TEST(PluginSettings, ShearServoGainFollowsTheTimeStepFactor) {
-  const auto gain_in_log = [](const std::string& log) {
-    std::ifstream in(log);
-    static const std::regex fix_line(R"(^fix shear all fdem/biaxial .* gain ([0-9.e+-]+) )");
-    std::string line, gain;
-    std::smatch m;
-    while (std::getline(in, line))
-      if (std::regex_search(line, m, fix_line)) gain = m[1];
-    return gain;
-  };
+  const auto gain_in_log = [](const std::string& log) { return servo_gain_in_log(log, "shear"); };
   for (const auto& [vars, gain] :
        std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>>{
            {{}, "240"},
@@ -805,6 +808,30 @@ TEST(PluginSettings, ShearServoGainFollowsTheTimeStepFactor) {
     expect_ok(r);
     EXPECT_EQ(gain_in_log(out + ".log"), gain) << (vars.empty() ? "defaults" : vars[0].second);
   }
+}
+
+// bench/in.bench_plugin (bench_plugin.sh, profile_step.sh) runs both stages with and
+// without the project's styles from a consolidated sample, its shear servo with the
+// study's gain: the benchmarks measure the scripts the study runs.
+TEST(PluginBench, BenchInputRunsEveryStageWithTheStudysServoGain) {
+  for (const std::string stage : {"consolidation", "shear"})
+    for (const std::string styles : {"0", "1"}) {
+      const std::string out = work_dir("bench_" + stage + styles);
+      std::filesystem::remove_all(out);
+      std::filesystem::create_directories(out);
+      const auto r = run_driver("bench/in.bench_plugin",
+                                {{"resume", main_dir() + "/consolidated.restart"}, {"out", out},
+                                 {"dt", main_dt()}, {"stage", stage}, {"styles", styles},
+                                 {"steps", "20"}},
+                                1, out + ".log");
+      expect_ok(r);
+      std::ifstream in(out + ".log");
+      const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      EXPECT_NE(log.find("Loop time"), std::string::npos) << stage << " styles " << styles;
+      if (stage == "shear" && styles == "1") {
+        EXPECT_EQ(servo_gain_in_log(out + ".log", "bx"), "240");
+      }
+    }
 }
 
 // Runs that leave the regime the results assume stop with a message naming the cause,
