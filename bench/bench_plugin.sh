@@ -23,6 +23,10 @@
 # COMPARE="rigid2d multisphere": the planar engine against fix multisphere (clumps).
 # DISC=1: the disc case, COMPARE="spheres multisphere" on a D3 = 0 packing (one circle
 # per grain).
+# LOOPS=1: the two force loops of pair_style gran (docs/pair_gran_fdem.md) on the same
+# consolidated sample instead: consolidation and shear with the project's styles, lean and
+# packaged interleaved, on 1 and 2 ranks; ratio = packaged loop time / lean loop time of
+# the same repeat (median, range). With DISC=1 on the disc packing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
@@ -39,9 +43,10 @@ MPI=(mpirun --oversubscribe)
 DISC=${DISC:-0}
 D3=0.12
 COMPARE=${COMPARE:-}
+LOOPS=${LOOPS:-0}
 if [[ $DISC -eq 1 ]]; then
   D3=0
-  COMPARE=${COMPARE:-spheres multisphere}
+  [[ $LOOPS -eq 1 ]] || COMPARE=${COMPARE:-spheres multisphere}
 fi
 read -r -a PAIR_OF <<< "$COMPARE"
 [[ -z $COMPARE || ${#PAIR_OF[@]} -eq 2 ]] || { echo "COMPARE needs two integrators, got '$COMPARE'" >&2; exit 2; }
@@ -59,13 +64,48 @@ run_case() {
   local tag="np$1_$2_styles$3_$4" driver=${5:-$DRIVER}
   FDEM_STYLE_TIMES=1 "${MPI[@]}" -np "$1" "$driver" -in bench/in.bench_plugin \
     -var resume "${RESUME:-$WORK/consolidated.restart}" -var out "$WORK" -var dt "$DT" -var stage "$2" \
-    -var styles "$3" -var steps "$STEPS" -log "$WORK/$tag.log" -screen none > "$WORK/$tag.out"
+    -var styles "$3" -var steps "$STEPS" ${LOOP:+-var contact_loop "$LOOP"} -log "$WORK/$tag.log" \
+    -screen none > "$WORK/$tag.out"
   local loop pair styles
   loop=$(grep 'Loop time' "$WORK/$tag.log" | tail -1 | awk '{print $4}')
   pair=$(grep 'Pair  time' "$WORK/$tag.log" | tail -1 | awk '{print $5}')
   styles=$(awk '/^fdem style time total/ {print $5}' "$WORK/$tag.out")
   echo "$loop $pair ${styles:-0}"
 }
+
+# compare_row STAGE NP NEW_TIMES OLD_TIMES: steps/s of each (median), the pair style's
+# share of each, and the median and range of the paired ratios old / new.
+compare_row() {
+  paste -d ' ' "$4" "$3" | awk '{print $1 / $4}' > "$WORK/ratios.txt"
+  local s m ps pm r range
+  s=$(awk '{print $1}' "$3" | median)
+  m=$(awk '{print $1}' "$4" | median)
+  ps=$(awk '{print 100 * $2 / $1}' "$3" | median)
+  pm=$(awk '{print 100 * $2 / $1}' "$4" | median)
+  r=$(median < "$WORK/ratios.txt")
+  range=$(sort -g "$WORK/ratios.txt" | awk 'NR == 1 {lo = $1} {hi = $1} END {printf "%.3f-%.3f", lo, hi}')
+  awk -v st="$STEPS" -v s="$s" -v m="$m" -v ps="$ps" -v pm="$pm" -v r="$r" -v g="$range" -v np="$2" \
+    -v stage="$1" 'BEGIN { printf "%-14s %5d %12.0f %12.0f %6.1f %6.1f %7.3f %13s\n", stage, np, st / s, st / m, ps, pm, r, g }'
+}
+
+if [[ $LOOPS -eq 1 ]]; then
+  printf '%-14s %5s %12s %12s %6s %6s %7s %13s\n' stage ranks lean-st/s packaged-st/s pair% pair% \
+    ratio ratio-range
+  for np in 1 2; do
+    for stage in consolidation shear; do
+      : > "$WORK/lean.txt"; : > "$WORK/packaged.txt"
+      for k in $(seq "$REPEAT"); do
+        for loop in lean packaged; do
+          LOOP=$loop run_case "$np" "$stage" 1 "$loop$k" >> "$WORK/$loop.txt"
+        done
+      done
+      compare_row "$stage" "$np" "$WORK/lean.txt" "$WORK/packaged.txt"
+    done
+  done
+  echo "ratio = packaged loop time / lean loop time of the same repeat (> 1: lean faster);"
+  echo "pair% = the pair style's share of the loop time (lean, then packaged)"
+  exit 0
+fi
 
 if [[ -n $COMPARE ]]; then
   NEW=${PAIR_OF[0]} OLD=${PAIR_OF[1]}
@@ -76,7 +116,7 @@ if [[ -n $COMPARE ]]; then
     "$DRIVER" -in bench/in.bench_state -var packing "$WORK/state_packing" -var out "$WORK" \
       -var integrator "$integrator" -log "$WORK/state_$integrator.log" -screen none > /dev/null
   done
-  printf '%-6s %5s %12s %12s %6s %6s %7s %13s\n' stage ranks "$NEW-st/s" "$OLD-st/s" \
+  printf '%-14s %5s %12s %12s %6s %6s %7s %13s\n' stage ranks "$NEW-st/s" "$OLD-st/s" \
     "pair%" "pair%" ratio ratio-range
   for np in 1 2; do
     : > "$WORK/$NEW.txt"; : > "$WORK/$OLD.txt"
@@ -85,15 +125,7 @@ if [[ -n $COMPARE ]]; then
         RESUME="$WORK/state_$integrator.restart" run_case "$np" shear 1 "${integrator}$k" >> "$WORK/$integrator.txt"
       done
     done
-    paste -d ' ' "$WORK/$OLD.txt" "$WORK/$NEW.txt" | awk '{print $1 / $4}' > "$WORK/ratios.txt"
-    s=$(awk '{print $1}' "$WORK/$NEW.txt" | median)
-    m=$(awk '{print $1}' "$WORK/$OLD.txt" | median)
-    ps=$(awk '{print 100 * $2 / $1}' "$WORK/$NEW.txt" | median)
-    pm=$(awk '{print 100 * $2 / $1}' "$WORK/$OLD.txt" | median)
-    r=$(median < "$WORK/ratios.txt")
-    range=$(sort -g "$WORK/ratios.txt" | awk 'NR == 1 {lo = $1} {hi = $1} END {printf "%.3f-%.3f", lo, hi}')
-    awk -v st="$STEPS" -v s="$s" -v m="$m" -v ps="$ps" -v pm="$pm" -v r="$r" -v g="$range" -v np="$np" \
-      'BEGIN { printf "%-6s %5d %12.0f %12.0f %6.1f %6.1f %7.3f %13s\n", "shear", np, st / s, st / m, ps, pm, r, g }'
+    compare_row shear "$np" "$WORK/$NEW.txt" "$WORK/$OLD.txt"
   done
   echo "ratio = $OLD loop time / $NEW loop time of the same repeat (> 1: $NEW faster);"
   echo "pair% = the pair style's share of the loop time ($NEW, then $OLD): a step costs"

@@ -41,9 +41,12 @@ add_library(fdem_styles STATIC
   fix_fdem_dump.cpp
   fix_fdem_restart.cpp
   fix_fdem_quasistatic.cpp
+  pair_gran_fdem.cpp
   liggghts_internals.cpp)
 target_include_directories(fdem_styles PUBLIC ${LIGGGHTS_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(fdem_styles PUBLIC LAMMPS_VTK LAMMPS_JPEG)
+# The packaged headers of the granular pair styles include generated lists they do not ship.
+target_include_directories(fdem_styles PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_generated)
 target_link_libraries(fdem_styles PUBLIC fdem_plugin_math fdem_core ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
 # LIGGGHTS headers are noisy; keep warnings for our code only where they help.
 target_compile_options(fdem_styles PRIVATE -Wall -Wno-unused-parameter -Wno-deprecated-declarations)

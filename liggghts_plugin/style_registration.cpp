@@ -31,7 +31,9 @@
 #include "liggghts_plugin/fix_fdem_restart.h"
 #include "liggghts_plugin/fix_fdem_rigid2d.h"
 #include "liggghts_plugin/fix_fdem_rotation.h"
+#include "liggghts_plugin/pair_gran_fdem.h"
 
+#include "force.h"
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
@@ -82,6 +84,9 @@ Compute* make_compute(LAMMPS* lmp, int iarg, int narg, char** arg) {
 }
 
 template <class T>
+Pair* make_pair(LAMMPS* lmp) { return new T(lmp); }
+
+template <class T>
 void run_command(LAMMPS* lmp, int narg, char** arg) {
   T cmd(lmp);
   cmd.command(narg, arg);
@@ -95,6 +100,7 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
   auto& fixes = *(lmp->modify->*MemberPointer<FixMapTag>::value);
   auto& computes = *(lmp->modify->*MemberPointer<ComputeMapTag>::value);
   auto& commands = *(lmp->input->*MemberPointer<CommandMapTag>::value);
+  auto& pairs = *lmp->force->pair_map;  // public in Force
 
 #define FIX_CLASS
 #define FixStyle(key, Class) fixes[#key] = &make_fix<Class>;
@@ -120,6 +126,12 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #include "liggghts_plugin/compute_fdem_stress_virial.h"
 #undef ComputeStyle
 #undef COMPUTE_CLASS
+
+#define PAIR_CLASS
+#define PairStyle(key, Class) pairs[#key] = &make_pair<Class>;
+#include "liggghts_plugin/pair_gran_fdem.h"
+#undef PairStyle
+#undef PAIR_CLASS
 
 #define COMMAND_CLASS
 #define CommandStyle(key, Class) commands[#key] = &run_command<Class>;

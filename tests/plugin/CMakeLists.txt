@@ -45,6 +45,8 @@ if(TARGET liggghts_fdem)
       PluginSettings.BadSettingRefusedBeforeTheFirstStep
       PluginSettings.ShearServoGainFollowsTheTimeStepFactor
       PluginBench.BenchInputRunsEveryStageWithTheStudysServoGain
+      PluginContactLoop.LeanLoopGivesThePackagedLoopsBitsOnOneAndTwoRanks
+      PluginContactLoop.OtherModelsRunThePackagedLoop
       PluginPacking.ThicknessAndDensityComeFromThePacking PluginPacking.RecordFromThePackingFolder
       PluginFailures.TimeStepAboveTheCriticalStepStops PluginFailures.OscillatingServoStops
       PluginFailures.ErrorOnOneRankIsPrintedBeforeTheAbort
@@ -79,5 +81,6 @@ if(TARGET liggghts_fdem)
       PluginFailures.OscillatingServoStops PluginFailures.ShearFasterThanQuasiStaticStops
       PluginSettings.ShearServoGainFollowsTheTimeStepFactor
       PluginBench.BenchInputRunsEveryStageWithTheStudysServoGain
+      PluginContactLoop.OtherModelsRunThePackagedLoop
       PROPERTIES FIXTURES_REQUIRED plugin_main)
 endif()

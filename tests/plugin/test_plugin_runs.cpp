@@ -834,6 +834,67 @@ TEST(PluginBench, BenchInputRunsEveryStageWithTheStudysServoGain) {
     }
 }
 
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The project's force loop of pair_style gran (docs/pair_gran_fdem.md) does the packaged
+// loop's arithmetic in its order: consolidation and shear give the same bytes with
+// either loop, on 1 and on 2 ranks (where ghost pairs are computed on both ranks).
+TEST(PluginContactLoop, LeanLoopGivesThePackagedLoopsBitsOnOneAndTwoRanks) {
+  for (const int np : {1, 2}) {
+    std::map<std::string, std::string> dirs;
+    for (const std::string loop : {"packaged", "lean"}) {
+      const std::string out = work_dir("loop_" + loop + std::to_string(np));
+      std::filesystem::remove_all(out);
+      auto vars = base_vars(out);
+      vars.push_back({"packing", packing_dir()});
+      vars.push_back({"contact_loop", loop});
+      const auto r = run_driver(kScripts + "/in.biaxial", vars, np, out + ".log");
+      expect_ok(r);
+      EXPECT_NE(file_text(out + ".log").find("fdem: pair gran force loop " + loop), std::string::npos)
+          << loop << " on " << np << " ranks";
+      dirs[loop] = out;
+    }
+    for (const char* csv : {"/consolidation.csv", "/shear.csv"}) {
+      const std::string a = file_text(dirs["packaged"] + csv), b = file_text(dirs["lean"] + csv);
+      ASSERT_FALSE(a.empty()) << csv;
+      EXPECT_TRUE(a == b) << csv << " differs between the loops on " << np << " ranks";
+    }
+  }
+}
+
+// Any other model, or an option of this one, runs LIGGGHTS's packaged loop; the loop
+// keyword takes only its two values.
+TEST(PluginContactLoop, OtherModelsRunThePackagedLoop) {
+  const std::string out = work_dir("loop_other_model");
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out);
+  const std::string script = out + "/in.other";
+  fdem::test::write_file(script,
+      "include ${scripts}/in.fdem_defaults\natom_modify map array\nread_restart ${resume}\n"
+      "newton off\ninclude ${scripts}/in.fdem_contact_model\ntimestep ${dt}\n"
+      "pair_style gran model hooke/stiffness tangential history tangential_damping off\n"
+      "pair_coeff * *\nrun 10\n");
+  const auto r = run_driver(script, {{"scripts", kScripts}, {"resume", main_dir() + "/consolidated.restart"},
+                                     {"dt", main_dt()}, {"out", out}}, 1, out + "/log");
+  expect_ok(r);
+  const std::string log = file_text(out + "/log");
+  const auto lean = log.find("fdem: pair gran force loop lean");
+  const auto packaged = log.find("fdem: pair gran force loop packaged");
+  EXPECT_NE(packaged, std::string::npos) << log;
+  EXPECT_TRUE(lean == std::string::npos || lean < packaged) << "the last run must be packaged";
+
+  fdem::test::write_file(script, "include ${scripts}/in.fdem_defaults\natom_modify map array\n"
+                                 "read_restart ${resume}\nnewton off\n"
+                                 "include ${scripts}/in.fdem_contact_model\n");
+  const auto bad = run_driver(script, {{"scripts", kScripts}, {"resume", main_dir() + "/consolidated.restart"},
+                                       {"out", out}, {"contact_loop", "fast"}}, 1, out + "/bad.log");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("fdem_loop needs 'packaged' or 'lean'"), std::string::npos) << bad.output;
+}
+
 // Runs that leave the regime the results assume stop with a message naming the cause,
 // the step and the setting to change, instead of writing a result.
 TEST(PluginFailures, TimeStepAboveTheCriticalStepStops) {
