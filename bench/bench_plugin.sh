@@ -21,7 +21,7 @@
 # both, interleaved, on 1 and 2 ranks: steps/s of each, the share of each step in the pair
 # style, and the ratio NEW / OLD (median of the paired ratios, with their range).
 # COMPARE="rigid2d multisphere": the planar engine against fix multisphere (clumps).
-# DISC=1: the disc case, COMPARE="spheres multisphere" on a D3 = 0 packing (one circle
+# DISC=1: the disc case, COMPARE="spheres multisphere" (COMPARE= for none) on a D3 = 0 packing (one circle
 # per grain).
 # LOOPS=1: the two force loops of pair_style gran (docs/pair_gran_fdem.md) on the same
 # consolidated sample instead: consolidation and shear with the project's styles, lean and
@@ -46,7 +46,7 @@ COMPARE=${COMPARE:-}
 LOOPS=${LOOPS:-0}
 if [[ $DISC -eq 1 ]]; then
   D3=0
-  [[ $LOOPS -eq 1 ]] || COMPARE=${COMPARE:-spheres multisphere}
+  [[ $LOOPS -eq 1 ]] || COMPARE=${COMPARE-spheres multisphere}
 fi
 read -r -a PAIR_OF <<< "$COMPARE"
 [[ -z $COMPARE || ${#PAIR_OF[@]} -eq 2 ]] || { echo "COMPARE needs two integrators, got '$COMPARE'" >&2; exit 2; }

@@ -131,15 +131,17 @@ std::int64_t BodyView::body_of_atom(int i) const {
   return ms_ ? ms_->belongs_to(i) : lmp_->atom->tag[i];
 }
 
-void BodyView::for_each_sphere_of_local_bodies(
+const int* BodyView::rigid_body_ids() const {
+  return rigid_ ? rigid_->body_ids() : nullptr;
+}
+
+double* const* BodyView::rigid_centres() const { return rigid_ ? rigid_->centres() : nullptr; }
+
+int BodyView::n_local_atoms() const { return lmp_->atom->nlocal; }
+
+void BodyView::for_each_sphere_of_other_bodies(
     const std::function<void(int, const double*)>& visit) const {
   Atom* atom = lmp_->atom;
-  if (rigid_) {
-    double** centres = rigid_->centres();
-    for (int i = 0; i < atom->nlocal; ++i)
-      if (const int id = rigid_->body_id(i); id > 0) visit(i, centres[id - 1]);
-    return;
-  }
   if (!ms_) {
     for (int i = 0; i < atom->nlocal; ++i) visit(i, atom->x[i]);
     return;

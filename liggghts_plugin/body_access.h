@@ -89,8 +89,17 @@ class BodyView {
   // which may lie in another periodic image; over all ranks, every sphere of the run is
   // visited exactly once (a multisphere body's spheres by the body's owner, through the
   // copy fix multisphere sums its force from; otherwise each local atom).
-  void for_each_sphere_of_local_bodies(
-      const std::function<void(int i, const double* centre)>& visit) const;
+  // Inline for fix fdem/rigid2d (a pass over the local spheres every servo step).
+  template <class Visit>
+  void for_each_sphere_of_local_bodies(Visit&& visit) const {
+    if (const int* ids = rigid_body_ids()) {
+      double* const* centres = rigid_centres();
+      for (int i = 0, n = n_local_atoms(); i < n; ++i)
+        if (const int id = ids[i]; id > 0) visit(i, centres[id - 1]);
+      return;
+    }
+    for_each_sphere_of_other_bodies(visit);
+  }
   // The box move: every body centre this rank holds keeps its fractional coordinates (old
   // box lo, len → new len, origin fixed). A plain sphere is its own centre: fix
   // fdem/biaxial moves it with the spheres (the same affine map), so there is nothing to
@@ -99,6 +108,14 @@ class BodyView {
                             const double len_new[2]) const;
 
  private:
+  // fix fdem/rigid2d's per-atom body ids (atom->molecule) and body centres, nullptr for
+  // the other integrators; the local atom count.
+  const int* rigid_body_ids() const;
+  double* const* rigid_centres() const;
+  int n_local_atoms() const;
+  // for_each_sphere_of_local_bodies for fix multisphere and plain spheres.
+  void for_each_sphere_of_other_bodies(
+      const std::function<void(int i, const double* centre)>& visit) const;
   LAMMPS_NS::LAMMPS* lmp_;
   LAMMPS_NS::FixMultisphere* ms_ = nullptr;
   LAMMPS_NS::FixFdemNveDisc* discs_ = nullptr;

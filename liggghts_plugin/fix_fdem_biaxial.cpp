@@ -152,6 +152,7 @@ void FixFdemBiaxial::init() {
   // and the pbc wrap add the box-length rate h_rate to an image's velocity when
   // deform_vremap is set (as for LAMMPS's `fix deform ... remap v`). Domain::init clears the
   // flag every run and AtomVec keeps a copy, so both are set again here, after them.
+  velocities_from_bodies_ = bodies.integrator() == fdem::Integrator::kRigid2d;
   domain->deform_vremap = 1;
   domain->deform_groupbit = groupbit;
   atom->avec->init();
@@ -329,9 +330,13 @@ void FixFdemBiaxial::post_integrate() {
 // Images get the box rate only while this step's contact forces are computed: at any
 // other time (fix multisphere's own communication, contact gathers of the computes,
 // output) sphere velocities are the bodies' peculiar ones, and so must their images' be.
+// With fix fdem/rigid2d no style reads a sphere velocity between this hook and the
+// integrator's final_integrate, which sets them all from the bodies: the pass that takes
+// the streaming velocities off is skipped (the same bits, PluginContactLoop and the
+// rigid2d tests).
 void FixFdemBiaxial::post_force(int) {
   const fdem::ScopedStyleTime timer(kStyle);
-  remove_streaming_velocities();
+  if (!velocities_from_bodies_) remove_streaming_velocities();
   set_box_velocity(false);
 }
 

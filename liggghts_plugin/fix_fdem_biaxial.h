@@ -75,6 +75,9 @@ class FixFdemBiaxial : public Fix {
   bigint stream_step_ = -1;
   // The rates of the box lengths (m/s).
   bool box_moved_ = false;  // by this fix, or by the run its restart data comes from
+  // The integrator sets every sphere's velocity from its body in final_integrate
+  // (fix fdem/rigid2d): taking the streaming velocity off again in post_force is then moot.
+  bool velocities_from_bodies_ = false;
   double box_rate_[2] = {0.0, 0.0};
 };
 

@@ -888,9 +888,10 @@ TEST(PluginContactLoop, OtherModelsRunThePackagedLoop) {
 
   fdem::test::write_file(script, "include ${scripts}/in.fdem_defaults\natom_modify map array\n"
                                  "read_restart ${resume}\nnewton off\n"
-                                 "include ${scripts}/in.fdem_contact_model\n");
+                                 "include ${scripts}/in.fdem_contact_model\n"
+                                 "pair_modify fdem_loop fast\n");
   const auto bad = run_driver(script, {{"scripts", kScripts}, {"resume", main_dir() + "/consolidated.restart"},
-                                       {"out", out}, {"contact_loop", "fast"}}, 1, out + "/bad.log");
+                                       {"out", out}}, 1, out + "/bad.log");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.output.find("fdem_loop needs 'packaged' or 'lean'"), std::string::npos) << bad.output;
 }
