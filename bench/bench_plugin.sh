@@ -21,8 +21,8 @@
 # both, interleaved, on 1 and 2 ranks: steps/s of each, the share of each step in the pair
 # style, and the ratio NEW / OLD (median of the paired ratios, with their range).
 # COMPARE="rigid2d multisphere": the planar engine against fix multisphere (clumps).
-# DISC=1: the disc case, COMPARE="spheres multisphere" (COMPARE= for none) on a D3 = 0 packing (one circle
-# per grain).
+# DISC=1: the disc case, COMPARE="spheres multisphere" (COMPARE= for none) on a D3 = 0
+# packing (one circle per grain).
 # LOOPS=1: the two force loops of pair_style gran (docs/pair_gran_fdem.md) on the same
 # consolidated sample instead: consolidation and shear with the project's styles, lean and
 # packaged interleaved, on 1 and 2 ranks; ratio = packaged loop time / lean loop time of

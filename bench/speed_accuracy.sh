@@ -208,9 +208,12 @@ for knob in $KNOBS; do
     "$BUILD" || true
   # n_grains is not a default (the study's size is the paper's) and its values share no
   # packings: seed means are compared, no knee is sought.
-  # The study-size scatter pools every 2000-grain run that changes no physics: the
-  # n_grains seeds and both integrators' runs of the integrator knob.
-  size_opts=(--size-sweep "$CSV_DIR/n_grains.csv" --size-sweep "$CSV_DIR/integrator.csv")
+  # The study-size scatter pools every distinct 2000-grain run that changes no physics:
+  # both integrators' runs of the integrator knob and the first n_grains sweep's 2000-grain
+  # seeds, which ran fix multisphere (n_grains_multisphere.csv). The n_grains sweep now runs
+  # rigid2d: its 2000-grain rows repeat the integrator knob's rigid2d runs bit for bit and
+  # would count them twice.
+  size_opts=(--size-sweep "$CSV_DIR/n_grains_multisphere.csv" --size-sweep "$CSV_DIR/integrator.csv")
   [[ $knob == n_grains ]] && size_opts=(--unpaired --no-knee)
   if "$SWEEP" "$csv" --reference "$ref" --default "$def" --strain "$TARGET" "${size_opts[@]}" \
       > "$CSV_DIR/$knob.md.tmp"; then

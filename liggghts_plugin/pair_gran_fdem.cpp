@@ -111,6 +111,7 @@ void PairGranFdem::compute_force(int eflag, int vflag, int addflag) {
 void PairGranFdem::lean_force_loop(int eflag, int vflag) {
   if (eflag || vflag) ev_setup(eflag, vflag);
   else evflag = vflag_fdotr = 0;
+  if (list->inum == 0) return;  // a rank without atoms may have no per-atom arrays yet
 
   // Per-atom arrays of 3 are contiguous rows (memory->create): one load per value instead
   // of a row pointer and the value.
@@ -170,6 +171,7 @@ void PairGranFdem::lean_force_loop(int eflag, int vflag) {
       const double vtr1 = vt1 - (delz * wr2 - dely * wr3);
       const double vtr2 = vt2 - (delx * wr3 - delz * wr1);
       const double vtr3 = vt3 - (dely * wr1 - delx * wr2);
+
       // Normal force: spring on the overlap, dashpot on the normal velocity.
       flags[jj] |= kTouchFlags;
       const double kn = at(kn_, itype, jtype), kt = at(kt_, itype, jtype);
