@@ -148,11 +148,11 @@ void FixFdemBiaxial::init() {
   if (modify->n_fixes_style("fdem/biaxial") > 1)
     error->all(FLERR, fmt::format("{}: only one fix fdem/biaxial may control the box",
                                   kStyle).c_str());
+  velocities_from_bodies_ = bodies.integrator() == fdem::Integrator::kRigid2d;
   // Ghost images across a periodic boundary must move with the box: velocity communication
   // and the pbc wrap add the box-length rate h_rate to an image's velocity when
   // deform_vremap is set (as for LAMMPS's `fix deform ... remap v`). Domain::init clears the
   // flag every run and AtomVec keeps a copy, so both are set again here, after them.
-  velocities_from_bodies_ = bodies.integrator() == fdem::Integrator::kRigid2d;
   domain->deform_vremap = 1;
   domain->deform_groupbit = groupbit;
   atom->avec->init();
