@@ -198,7 +198,8 @@ void PairGranFdem::lean_force_loop(int eflag, int vflag) {
         shear[1] -= rsht * eny;
         shear[2] -= rsht * enz;
       }
-      const double shrmag = std::sqrt(shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]);
+      const double shrmag =
+          std::sqrt(shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]);
       double ft1 = -(kt * shear[0]), ft2 = -(kt * shear[1]), ft3 = -(kt * shear[2]);
       const double ft_shear = kt * shrmag;
       const double ft_friction = at(mu_, itype, jtype) * std::fabs(fn);
@@ -247,7 +248,8 @@ void PairGranFdem::lean_force_loop(int eflag, int vflag) {
           }
         }
       }
-      if (evflag) ev_tally_xyz(i, j, nlocal, newton, 0.0, 0.0, fi[0], fi[1], fi[2], delx, dely, delz);
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton, 0.0, 0.0, fi[0], fi[1], fi[2], delx, dely, delz);
     }
   }
 }
