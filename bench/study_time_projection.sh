@@ -24,9 +24,10 @@ for json in "$DATA"/*/case.json; do
 done
 [[ ${#rows[@]} -gt 0 ]] || { echo "study_time_projection.sh: no case.json under $DATA" >&2; exit 1; }
 # Non-rate cases first, then the rate cases, as run_study.sh orders them.
-printf '%s\n' "${rows[@]}" | awk '$3 != "rate"' > /tmp/fdem_projection.$$
-printf '%s\n' "${rows[@]}" | awk '$3 == "rate"' >> /tmp/fdem_projection.$$
-trap 'rm -f /tmp/fdem_projection.$$' EXIT
+ordered=$(mktemp)
+trap 'rm -f "$ordered"' EXIT
+printf '%s\n' "${rows[@]}" | awk '$3 != "rate"' > "$ordered"
+printf '%s\n' "${rows[@]}" | awk '$3 == "rate"' >> "$ordered"
 awk -v cc="$CC" -v cs="$CS" -v dc="$DC" -v ds="$DS" -v jobs="$JOBS" '
   { clumps = ($2 + 0 > 0)
     rc = clumps ? cc : dc; rs = clumps ? cs : ds
@@ -44,5 +45,5 @@ awk -v cc="$CC" -v cs="$CS" -v dc="$DC" -v ds="$DS" -v jobs="$JOBS" '
         for (j = 1; j <= jobs; ++j) { if (busy[j] > span) span = busy[j]; if (busy_old[j] > span_old) span_old = busy_old[j] }
         printf "all %d cases: recorded %.0f s, projected %.0f s of solver time (%.2fx)\n", NR, sum_old, sum_new, sum_old / sum_new
         printf "elapsed on %d jobs in run_study.sh order: recorded cases %.0f s = %.2f h, projected %.0f s = %.2f h\n",
-               jobs, span_old, span_old / 3600, span, span / 3600 }' /tmp/fdem_projection.$$
+               jobs, span_old, span_old / 3600, span, span / 3600 }' "$ordered"
 echo "ratios: clumps consolidation $CC, shear $CS; discs consolidation $DC, shear $DS (old / new loop time)"

@@ -57,11 +57,16 @@ void expect_ok(const fdem::test::RunResult& r) {
   EXPECT_EQ(r.output.find("ERROR"), std::string::npos) << r.output;
 }
 
+// The whole file (empty if it cannot be read).
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 // Time step the main run printed, to resume from consolidated.restart with the same
 // step: read as the batch runner reads it (postproc/study/solver_log.h).
 std::string main_dt() {
-  std::ifstream in(main_dir() + "/log");
-  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string log = file_text(main_dir() + "/log");
   const auto dt = fdem::study::find_time_step(log, main_dir() + "/log");
   return dt ? dt->text : "";
 }
@@ -825,18 +830,11 @@ TEST(PluginBench, BenchInputRunsEveryStageWithTheStudysServoGain) {
                                  {"steps", "20"}},
                                 1, out + ".log");
       expect_ok(r);
-      std::ifstream in(out + ".log");
-      const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      EXPECT_NE(log.find("Loop time"), std::string::npos) << stage << " styles " << styles;
+      EXPECT_NE(file_text(out + ".log").find("Loop time"), std::string::npos) << stage << " styles " << styles;
       if (stage == "shear" && styles == "1") {
         EXPECT_EQ(servo_gain_in_log(out + ".log", "bx"), "240");
       }
     }
-}
-
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 // The project's force loop of pair_style gran (docs/pair_gran_fdem.md) does the packaged
