@@ -230,6 +230,9 @@ mpirun_cmd() {
   MPI=("$MPIRUN" -np "$RANKS")
   [[ $(id -u) -eq 0 ]] && MPI+=(--allow-run-as-root)
   [[ $RANKS -gt $(nproc) ]] && MPI+=(--oversubscribe)
+  # OpenMPI binds rank 0 of every mpirun to core 0: the cases of --jobs 2 --ranks 1 would
+  # share one core and leave the other idle (bench/bench_job_binding.sh measures it).
+  [[ $JOBS -gt 1 ]] && MPI+=(--bind-to none)
   return 0
 }
 

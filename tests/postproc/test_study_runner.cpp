@@ -91,14 +91,17 @@ for ((i = start; i <= n; i++)); do
 done
 )SH";
 
-// Stand-in for mpirun: records -np N (one line per call in FAKE_MPIRUN_LOG) and runs the
-// command with FAKE_NP=N.
+// Stand-in for mpirun: records -np N, and " bind B" for --bind-to B (one line per call in
+// FAKE_MPIRUN_LOG), and runs the command with FAKE_NP=N.
 const char* kFakeMpirun = R"SH(#!/usr/bin/env bash
-np=
+np= bind=
 while [[ $# -gt 0 ]]; do
-  case $1 in -np) np=$2; shift 2;; --allow-run-as-root|--oversubscribe) shift;; *) break;; esac
+  case $1 in
+    -np) np=$2; shift 2;; --bind-to) bind=" bind $2"; shift 2;;
+    --allow-run-as-root|--oversubscribe) shift;; *) break;;
+  esac
 done
-echo "$np" >> "$FAKE_MPIRUN_LOG"
+echo "$np$bind" >> "$FAKE_MPIRUN_LOG"
 FAKE_NP=$np exec "$@"
 )SH";
 
@@ -300,6 +303,22 @@ TEST_F(RunnerFixture, AFailedCaseIsRetriedOnFewerRanksFromItsNewestRestart) {
   const std::string json = slurp(c / "case.json");
   EXPECT_NE(json.find("\"ranks\": 1,"), std::string::npos) << json;  // the run that finished it
   EXPECT_NE(json.find("\"attempts\": 2"), std::string::npos) << json;
+}
+
+// Two 1-rank cases at once must not be bound to the same core, which OpenMPI's default
+// (rank 0 of each mpirun on core 0) does.
+TEST_F(RunnerFixture, CasesRunTogetherAreNotBoundToOneCore) {
+  const std::string mpi = fmt::format("FDEM_NO_MPI=0 FDEM_MPIRUN='{0}/fake_mpirun' FAKE_MPIRUN_LOG='{0}/np.log'",
+                                      root.string());
+  ASSERT_EQ(run("--d3 '0 0.06' --no-scatter --no-rate --target-strain 0.01 --ranks 1 --jobs 2 --no-report", mpi), 0)
+      << slurp(root / "runner.log");
+  EXPECT_EQ(slurp(root / "np.log"), "1 bind none\n1 bind none\n");
+  // One case at a time keeps mpirun's own binding (another D3: the finished cases are
+  // restored from the docs folder, not run again).
+  fs::remove(root / "np.log");
+  ASSERT_EQ(run("--d3 0.12 --no-scatter --no-rate --target-strain 0.01 --ranks 1 --jobs 1 --no-report", mpi), 0)
+      << slurp(root / "runner.log");
+  EXPECT_EQ(slurp(root / "np.log"), "1\n") << slurp(root / "runner.log");
 }
 
 TEST_F(RunnerFixture, WithoutRetryRanksAFailedCaseStaysFailed) {

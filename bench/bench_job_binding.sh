@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Two 1-rank cases at once, as input_scripts/run_study.sh --jobs 2 --ranks 1 runs them:
+# with OpenMPI's default binding (rank 0 of every mpirun on core 0) and with
+# --bind-to none, against one case alone. Each run is STEPS shear steps of the same
+# consolidated D3 = 0.12 sample with the study's styles (bench/in.bench_plugin). Prints
+# each setting's steps/s per case and the pair's throughput over the lone case's (2.0 =
+# the second core fully used), medians over REPEAT rounds (default 3), the settings
+# interleaved within a round.
+# Usage: bench/bench_job_binding.sh [BUILD_DIR] [N_GRAINS] [STEPS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${1:-build} NGRAINS=${2:-2000} STEPS=${3:-2000} REPEAT=${REPEAT:-3}
+DRIVER=$BUILD/liggghts_plugin/liggghts_fdem
+WORK=$(mktemp -d /tmp/fdem_binding.XXXXXX)
+trap 'rm -rf "$WORK"' EXIT
+MPI=(mpirun -np 1)
+[[ $(id -u) -eq 0 ]] && MPI+=(--allow-run-as-root)
+
+"$BUILD/fourier_gen/fourier_gen" pack --n "$NGRAINS" --d3 0.12 --seed 1 --out "$WORK/packing" > /dev/null
+"${MPI[@]}" "$DRIVER" -in bench/in.bench_prepare -var packing "$WORK/packing" -var out "$WORK" \
+  -log "$WORK/prepare.log" -screen none > /dev/null
+DT=$(grep -m1 '^BENCH dt' "$WORK/prepare.log" | awk '{print $3}')
+echo "$NGRAINS grains (D3 = 0.12), $STEPS shear steps per case, median of $REPEAT rounds, $(nproc) cores"
+
+# shear TAG [mpirun options]: one 1-rank shear run in the background; its log is TAG.log.
+shear() {
+  local tag=$1; shift
+  "${MPI[@]}" "$@" "$DRIVER" -in bench/in.bench_plugin -var resume "$WORK/consolidated.restart" \
+    -var out "$WORK" -var dt "$DT" -var stage shear -var styles 1 -var steps "$STEPS" \
+    -log "$WORK/$tag.log" -screen none > /dev/null &
+}
+rate() { grep 'Loop time' "$WORK/$1.log" | tail -1 | awk '{print $9 / $4}'; }
+median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : 0.5 * (a[NR / 2] + a[NR / 2 + 1])}'; }
+
+for k in $(seq "$REPEAT"); do
+  shear alone; wait
+  rate alone >> "$WORK/alone.txt"
+  shear bound_a; shear bound_b; wait
+  echo "$(rate bound_a) $(rate bound_b)" >> "$WORK/bound.txt"
+  shear free_a --bind-to none; shear free_b --bind-to none; wait
+  echo "$(rate free_a) $(rate free_b)" >> "$WORK/free.txt"
+done
+
+alone=$(median < "$WORK/alone.txt")
+printf '%-38s %10s %12s\n' setting "steps/s" "throughput"
+printf '%-38s %10.1f %12.2f\n' "one case alone" "$alone" 1
+for s in bound free; do
+  per=$(awk '{print ($1 + $2) / 2}' "$WORK/$s.txt" | median)
+  label=$([[ $s == bound ]] && echo "two at once, OpenMPI's binding" || echo "two at once, --bind-to none")
+  printf '%-38s %10.1f %12.2f\n' "$label" "$per" "$(awk -v p="$per" -v a="$alone" 'BEGIN {print 2 * p / a}')"
+done
