@@ -29,16 +29,22 @@ shear() {
     -var out "$WORK" -var dt "$DT" -var stage shear -var styles 1 -var steps "$STEPS" \
     -log "$WORK/$tag.log" -screen none > /dev/null &
 }
-rate() { grep 'Loop time' "$WORK/$1.log" | tail -1 | awk '{print $9 / $4}'; }
+# rate TAG: steps/s of run TAG; a run that wrote no loop time failed, and stops the bench.
+rate() {
+  grep 'Loop time' "$WORK/$1.log" 2>/dev/null | tail -1 | awk '{print $9 / $4} END {exit NR == 0}' ||
+    { echo "bench_job_binding.sh: run $1 failed (no loop time in $WORK/$1.log)" >&2; exit 1; }
+}
 median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : 0.5 * (a[NR / 2] + a[NR / 2 + 1])}'; }
 
 for k in $(seq "$REPEAT"); do
   shear alone; wait
   rate alone >> "$WORK/alone.txt"
-  shear bound_a; shear bound_b; wait
-  echo "$(rate bound_a) $(rate bound_b)" >> "$WORK/bound.txt"
-  shear free_a --bind-to none; shear free_b --bind-to none; wait
-  echo "$(rate free_a) $(rate free_b)" >> "$WORK/free.txt"
+  for s in bound free; do
+    opts=(); [[ $s == free ]] && opts=(--bind-to none)
+    shear ${s}_a "${opts[@]}"; shear ${s}_b "${opts[@]}"; wait
+    a=$(rate ${s}_a); b=$(rate ${s}_b)
+    echo "$a $b" >> "$WORK/$s.txt"
+  done
 done
 
 alone=$(median < "$WORK/alone.txt")
