@@ -271,8 +271,10 @@ run_case() {  # name d3 seed role reference rate_factor [folder of the reference
     rm -rf "$out"
     input=$ROOT/input_scripts/in.biaxial_resume
     resume=(-var resume "$restart")
-    # Restart files hold no time step: shear restarts restore it through fix fdem/biaxial,
-    # consolidated.restart does not, so pass the step the first attempt printed.
+    # Restart files hold no time step; in.biaxial_resume restores it (and the time) from
+    # fix fdem/biaxial's record in the file. The step the first attempt printed is passed
+    # as well, so that a restart file whose record is not handed over still resumes with
+    # the very same step.
     if [[ $restart == */consolidated.restart ]]; then
       local dt_first
       dt_first=$(fdem_case time-step "$dir/liggghts.log.attempt1") ||

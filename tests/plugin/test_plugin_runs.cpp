@@ -245,7 +245,9 @@ TEST(PluginShear, FrictionlessShearIsMuchWeaker) {
 }
 
 // The same shear on 1 rank (resumed from the consolidated sample) and on 2 ranks (the
-// main run): DEM is chaotic, so the curves agree to a tolerance, not bit for bit.
+// main run): DEM is chaotic, so the curves agree to a tolerance, not bit for bit. The
+// time column continues the consolidation's in both (in.biaxial_resume hands the
+// consolidation's record of it to the new shear).
 TEST(PluginShear, SameCurveOnOneAndTwoRanks) {
   const std::string out = work_dir("np1");
   const auto r = resume(main_dir() + "/consolidated.restart", out, 1);
@@ -255,6 +257,8 @@ TEST(PluginShear, SameCurveOnOneAndTwoRanks) {
   double dqp = 0.0, dsyy = 0.0;
   for (std::size_t k = 0; k < a.rows.size(); ++k) {
     EXPECT_EQ(a.at(k, "step"), b.at(k, "step"));
+    EXPECT_NEAR(a.at(k, "time"), b.at(k, "time"), 1e-9 * std::fabs(b.at(k, "time")))
+        << "step " << b.at(k, "step");
     dqp = std::max(dqp, std::fabs(a.at(k, "q_over_p") - b.at(k, "q_over_p")));
     dsyy = std::max(dsyy, std::fabs(a.at(k, "syy") - b.at(k, "syy")) / kPressure);
   }
@@ -292,7 +296,7 @@ TEST(PluginRestart, ResumedShearContinuesTheCurve) {
     const long st = static_cast<long>(part.at(k, "step"));
     ASSERT_TRUE(row_of_step.count(st)) << "step " << st << " not in the full run";
     const std::size_t j = row_of_step[st];
-    for (const char* col : {"eps_a", "sxx", "syy", "q_over_p"}) {
+    for (const char* col : {"time", "eps_a", "sxx", "syy", "q_over_p"}) {
       const double ref = full.at(j, col), v = part.at(k, col);
       worst = std::max(worst, std::fabs(v - ref) / std::max(std::fabs(ref), 1e-3));
     }
