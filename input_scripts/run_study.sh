@@ -270,17 +270,9 @@ run_case() {  # name d3 seed role reference rate_factor [folder of the reference
     out=$dir/resume$attempts
     rm -rf "$out"
     input=$ROOT/input_scripts/in.biaxial_resume
+    # The time step and the simulation time come from fix fdem/biaxial's record in the
+    # restart file (in.biaxial_resume).
     resume=(-var resume "$restart")
-    # Restart files hold no time step; in.biaxial_resume restores it (and the time) from
-    # fix fdem/biaxial's record in the file. The step the first attempt printed is passed
-    # as well, so that a restart file whose record is not handed over still resumes with
-    # the very same step.
-    if [[ $restart == */consolidated.restart ]]; then
-      local dt_first
-      dt_first=$(fdem_case time-step "$dir/liggghts.log.attempt1") ||
-        { echo "[$name] no time step in $dir/liggghts.log.attempt1" >&2; return 1; }
-      resume+=(-var dt "$dt_first")
-    fi
     echo "[$name] resuming from $restart into $out"
   elif [[ -d $out ]]; then
     # Interrupted before the first restart file: nothing to resume from, start again.
@@ -291,13 +283,10 @@ run_case() {  # name d3 seed role reference rate_factor [folder of the reference
   # its own consolidation would repeat the reference's bit for bit), when there is one;
   # the reference's consolidation.csv becomes its own when it finishes.
   if [[ -z $restart && $role == rate && -n $ref_dir && -f $ref_dir/run/consolidated.restart ]]; then
-    local dt_ref
-    if dt_ref=$(fdem_case time-step "$ref_dir/liggghts.log.attempt1" 2> /dev/null); then
-      input=$ROOT/input_scripts/in.biaxial_resume
-      resume=(-var resume "$ref_dir/run/consolidated.restart" -var dt "$dt_ref")
-      cp "$ref_dir/run/consolidation.csv" "$dir/consolidation_of_reference.csv"
-      echo "[$name] shearing the consolidated state of $7 ($ref_dir/run/consolidated.restart)"
-    fi
+    input=$ROOT/input_scripts/in.biaxial_resume
+    resume=(-var resume "$ref_dir/run/consolidated.restart")
+    cp "$ref_dir/run/consolidation.csv" "$dir/consolidation_of_reference.csv"
+    echo "[$name] shearing the consolidated state of $7 ($ref_dir/run/consolidated.restart)"
   fi
   mkdir -p "$out"
   local rate; rate=$(case_rate "$factor")

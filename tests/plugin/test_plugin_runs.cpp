@@ -222,13 +222,13 @@ TEST(PluginMain, ConsolidateAndShear) {
   EXPECT_TRUE(std::filesystem::exists(main_dir() + "/consolidated.restart"));
 }
 
-// Resumes a shear from a restart of the main run into `out`.
+// Resumes a shear from a restart of the main run into `out`, with the time step the
+// restart file's record restores (no -var dt, as the batch runner resumes).
 fdem::test::RunResult resume(const std::string& restart, const std::string& out, int nprocs,
                              std::vector<std::pair<std::string, std::string>> extra = {}) {
   std::filesystem::remove_all(out);
   auto vars = base_vars(out);
   vars.push_back({"resume", restart});
-  vars.push_back({"dt", main_dt()});
   for (auto& e : extra) vars.push_back(e);
   return run_driver(kScripts + "/in.biaxial_resume", vars, nprocs, out + ".log");
 }

@@ -1,7 +1,7 @@
 // input_scripts/run_study.sh with stand-in generator, solver and mpirun (shell scripts
 // written here; FDEM_NO_MPI=1 or FDEM_MPIRUN): case list, skipping finished cases,
 // resuming an interrupted case from its newest restart file (of any attempt, or
-// consolidated.restart with the first attempt's time step) without losing or duplicating
+// consolidated.restart) without losing or duplicating
 // rows, the retry on fewer ranks, --case-index, rate cases with --jobs 2, the stage times,
 // and the final report.
 #include "postproc/study/case_record.h"
@@ -43,7 +43,7 @@ printf 'id,x,y,theta,r0,area,mass,inertia\n0,0,0,0,1,0.4,1,1\n1,0,0,0,1,0.4,1,1\
 )SH";
 
 // Stand-in for liggghts_fdem with in.biaxial / in.biaxial_resume: the time step line of
-// in.fdem_setup in the -log file (not with FAKE_NO_DT_LINE=1), consolidation rows and
+// in.fdem_setup in the -log file, consolidation rows and
 // consolidated.restart, then one shear row (and shear.<step>.restart every 5 rows) per
 // 0.02 s; with FAKE_DIE_AT=K it is killed (SIGKILL) at row K, like a lost node (with
 // FAKE_DIE_WRITING=1 while writing a restart file: a partial FILE.tmp is left; with
@@ -52,7 +52,7 @@ printf 'id,x,y,theta,r0,area,mass,inertia\n0,0,0,0,1,0.4,1,1\n1,0,0,0,1,0.4,1,1\
 // more than one rank (FAKE_NP, set by the stand-in mpirun). -var resume FILE continues
 // from it into the new OUT_DIR, whose shear.csv starts at the restart step, as
 // in.biaxial_resume does. The -var dt and strain_rate it got go to OUT_DIR/dt_given and
-// OUT_DIR/strain_rate_given.
+// OUT_DIR/strain_rate_given (the runner gives no dt: a restart file restores the step).
 const char* kFakeSolver = R"SH(#!/usr/bin/env bash
 set -e
 log=/dev/null
@@ -62,7 +62,7 @@ done
 mkdir -p "$v_out"
 {
   echo 'print "fdem: critical time step ${dtcrit} s, time step ${dt_run} s (dt_safety ${dt_safety})"'
-  if [[ -z ${FAKE_NO_DT_LINE:-} ]]; then echo "fdem: critical time step 1.5e-05 s, time step 3e-06 s (dt_safety 0.2)"; fi
+  echo "fdem: critical time step 1.5e-05 s, time step 3e-06 s (dt_safety 0.2)"
 } > "$log"
 if [[ -n ${v_dt:-} ]]; then echo "$v_dt" > "$v_out/dt_given"; fi
 echo "$v_strain_rate" > "$v_out/strain_rate_given"
@@ -257,7 +257,7 @@ TEST_F(RunnerFixture, InterruptedTwiceResumesFromTheNewestRestartOfAnyAttempt) {
   EXPECT_NE(json.find(", \"steps\": 500}"), std::string::npos) << json;
 }
 
-TEST_F(RunnerFixture, ResumesFromConsolidatedRestartWithTheFirstAttemptsTimeStep) {
+TEST_F(RunnerFixture, ResumesFromConsolidatedRestart) {
   const std::string args = "--case d3_0.06 --d3 0.06 --target-strain 0.05 --retry-ranks 0";
   const fs::path c = root / "study" / "d3_0.06";
   // Killed at shear row 2: only the end-of-consolidation restart exists.
@@ -268,22 +268,10 @@ TEST_F(RunnerFixture, ResumesFromConsolidatedRestartWithTheFirstAttemptsTimeStep
   const std::string log = slurp(root / "runner.log");
   EXPECT_NE(log.find("resuming from " + (c / "run" / "consolidated.restart").string()), std::string::npos)
       << log;
-  // The restart holds no time step: the runner passed the one attempt 1 printed.
-  EXPECT_EQ(trimmed(slurp(c / "resume2" / "dt_given")), "3e-06");
+  // The restart file's record restores the time step: no -var dt overrides it.
+  EXPECT_FALSE(fs::exists(c / "resume2" / "dt_given"));
   expect_whole_curve(c / "run" / "shear.csv");
   EXPECT_NE(slurp(c / "case.json").find("\"attempts\": 2"), std::string::npos);
-}
-
-TEST_F(RunnerFixture, ConsolidatedRestartWithoutATimeStepInTheLogIsNotResumed) {
-  const std::string args = "--case d3_0.06 --d3 0.06 --target-strain 0.05 --retry-ranks 0";
-  const fs::path c = root / "study" / "d3_0.06";
-  EXPECT_NE(run(args, "FAKE_DIE_AT=2 FAKE_NO_DT_LINE=1"), 0);
-  EXPECT_EQ(run(args), 1);
-  const std::string log = slurp(root / "runner.log");
-  EXPECT_NE(log.find("[d3_0.06] no time step in " + (c / "liggghts.log.attempt1").string()), std::string::npos)
-      << log;
-  EXPECT_FALSE(fs::exists(c / "resume2"));  // the solver was not started without it
-  EXPECT_FALSE(fs::exists(c / "DONE"));
 }
 
 TEST_F(RunnerFixture, AFailedCaseIsRetriedOnFewerRanksFromItsNewestRestart) {
@@ -365,12 +353,13 @@ TEST_F(RunnerFixture, RateCaseWithTwoJobsShearsItsReferencesConsolidatedSample) 
   const std::string json = slurp(slow / "case.json");
   EXPECT_NE(json.find("\"seed\": 1, \"role\": \"rate\", \"reference\": \"d3_0.12\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"strain_rate\": 0.5, \"rate_factor\": 0.25,"), std::string::npos) << json;
-  // It sheared the reference's consolidated state, with the reference's time step, and
-  // took the reference's consolidation curve, not its work: 0 consolidation steps.
+  // It sheared the reference's consolidated state (whose record restores the time step:
+  // no -var dt) and took the reference's consolidation curve, not its work: 0
+  // consolidation steps.
   EXPECT_NE(slurp(root / "runner.log").find("[d3_0.12_slow4] shearing the consolidated state of "
                                             "d3_0.12"),
             std::string::npos) << slurp(root / "runner.log");
-  EXPECT_EQ(trimmed(slurp(slow / "run" / "dt_given")), "3e-06");
+  EXPECT_FALSE(fs::exists(slow / "run" / "dt_given"));
   EXPECT_EQ(slurp(slow / "run" / "consolidation.csv"), slurp(ref / "run" / "consolidation.csv"));
   const auto cons = json.find("\"consolidate\": {\"wall_s\": ");
   ASSERT_NE(cons, std::string::npos) << json;
@@ -386,7 +375,6 @@ TEST_F(RunnerFixture, RateCaseWhoseReferenceHasNoConsolidatedStateConsolidatesIt
   const fs::path slow = root / "study" / "d3_0.12_slow4";
   ASSERT_TRUE(fs::exists(slow / "DONE")) << slurp(root / "runner.log");
   EXPECT_EQ(slurp(root / "runner.log").find("shearing the consolidated state"), std::string::npos);
-  EXPECT_FALSE(fs::exists(slow / "run" / "dt_given"));  // a run from the start
   EXPECT_TRUE(fs::exists(slow / "run" / "consolidated.restart"));
 }
 
