@@ -100,6 +100,8 @@ void add_analyze_command(CLI::App& app) {
     if (o->contour.empty() && o->image.empty()) throw CLI::RequiredError("--in or --image");
     if (o->n_max > o->n_angles / 2)
       throw CLI::ValidationError("--nmax", fmt::format("{} exceeds --angles/2 = {}", o->n_max, o->n_angles / 2));
+    refuse_output_over_input({{"--in", o->contour}, {"--image", o->image}},
+                             {{"--out", o->out}, {"--grains", o->grains}, {"--spectrum-out", o->spectrum_out}});
     run(*o);
   });
 }

@@ -8,6 +8,7 @@
 #include "fourier_gen/cli_commands.h"
 #include "fourier_gen/cli_output.h"
 #include "fourier_gen/packing_stats.h"
+#include "fourier_gen/packing_writer.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -126,7 +127,12 @@ void add_check_command(CLI::App& app) {
                "(fdem/insert refuses the same folders)");
   cmd->add_option("packing", o->dir, "packing folder")->required()->check(CLI::ExistingDirectory);
   cmd->add_option("--json", o->json, "also write the figures as JSON")->check(output_file());
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o] {
+    std::vector<OptionFile> inputs;
+    for (const std::string& name : packing_file_names()) inputs.push_back({"packing", o->dir + "/" + name});
+    refuse_output_over_input(inputs, {{"--json", o->json}});
+    run(*o);
+  });
 }
 
 }  // namespace fdem::cli

@@ -37,6 +37,9 @@ struct Opts {
   bool quality = true;
 };
 
+// The files of --liggghts PREFIX: PREFIX.spheres and PREFIX.fix.
+constexpr const char* kLiggghtsExtensions[] = {".spheres", ".fix"};
+
 struct Grain {
   Polygon contour;  // grain frame
   double r0;
@@ -50,14 +53,14 @@ void centre_on_centroid(Polygon& contour, std::vector<Circle>& circles) {
 }
 
 void write_liggghts_files(const std::string& prefix, const TemplateEntry& e, const Opts& o) {
-  const std::string spheres = prefix + ".spheres";
+  const std::string spheres = prefix + kLiggghtsExtensions[0];
   write_liggghts_spheres_file(spheres, e.circles);
   LiggghtsTemplateSpec spec;
   spec.density = o.density;
   spec.spheres_file = spheres;
   spec.n_spheres = static_cast<int>(e.circles.size());
   const std::string line = liggghts_particletemplate_line(spec, e.body);
-  write_file_atomically(prefix + ".fix", [&](std::ostream& out) {
+  write_file_atomically(prefix + kLiggghtsExtensions[1], [&](std::ostream& out) {
     out << "# fourier_gen cluster: stock LIGGGHTS multisphere template (mass, inertia of the true contour)\n"
         << line << "\n";
   });
@@ -156,7 +159,7 @@ void add_cluster_command(CLI::App& app) {
                   "for the first grain")
       ->check(CLI::Validator(
           [](std::string& prefix) -> std::string {
-            for (const char* ext : {".spheres", ".fix"}) {
+            for (const char* ext : kLiggghtsExtensions) {
               std::string path = prefix + ext;
               const std::string e = output_file().operator()(path);
               if (!e.empty()) return e;
@@ -170,6 +173,10 @@ void add_cluster_command(CLI::App& app) {
     if (o->in.empty() && o->count == 0) throw CLI::RequiredError("--in or --count (with --d3/--spectrum)");
     if (o->count > 1 && !o->out.empty())
       throw CLI::ValidationError("--out", "writes one grain's circles; with --count > 1 use --library");
+    std::vector<OptionFile> outputs{{"--out", o->out}, {"--library", o->library}, {"--report", o->report}};
+    if (!o->liggghts.empty())
+      for (const char* ext : kLiggghtsExtensions) outputs.push_back({"--liggghts", o->liggghts + ext});
+    refuse_output_over_input({{"--in", o->in}, {"--spectrum", o->spec.spectrum_file}}, outputs);
     run(*o);
   });
 }

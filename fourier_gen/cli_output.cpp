@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <stdexcept>
 #include <utility>
@@ -114,6 +115,17 @@ CLI::Validator count_up_to(int max, const std::string& why) {
         return {};
       },
       fmt::format("INT in [1, {}]", max), "count");
+}
+
+void refuse_output_over_input(const std::vector<OptionFile>& inputs, const std::vector<OptionFile>& outputs) {
+  for (const OptionFile& out : outputs)
+    for (const OptionFile& in : inputs) {
+      std::error_code ec;  // a path that does not exist is no input's file
+      if (out.path.empty() || in.path.empty() || !std::filesystem::equivalent(in.path, out.path, ec)) continue;
+      throw CLI::ValidationError(
+          out.option, fmt::format("{} is the same file as the input {} {}; refusing to overwrite the input (write "
+                                  "the output elsewhere)", out.path, in.option, in.path));
+    }
 }
 
 }  // namespace fdem::cli

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 namespace fdem::cli {
 
@@ -22,5 +23,17 @@ CLI::Validator positive(const std::string& unit);
 CLI::Validator non_negative();
 // An integer count in [1, max].
 CLI::Validator count_up_to(int max, const std::string& why);
+
+// A file a subcommand reads or writes, with the option that names it (for messages).
+struct OptionFile {
+  std::string option, path;
+};
+
+// Throws CLI::ValidationError naming both options and the file if an output is a file
+// that an input is read from: the same path, another spelling of it, a symbolic link to
+// it or a hard link (std::filesystem::equivalent). The output would replace the user's
+// input. An output that does not exist yet cannot be an input; empty paths (options not
+// given) are skipped.
+void refuse_output_over_input(const std::vector<OptionFile>& inputs, const std::vector<OptionFile>& outputs);
 
 }  // namespace fdem::cli

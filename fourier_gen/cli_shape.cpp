@@ -21,6 +21,7 @@ void add_shape_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "seed of the random phases")->capture_default_str();
   cmd->add_option("--out", o->out, "output contour CSV")->required()->check(output_file());
   cmd->callback([o] {
+    refuse_output_over_input({{"--spectrum", o->spec.spectrum_file}}, {{"--out", o->out}});
     std::mt19937_64 rng(o->seed);
     const GrainShape g = random_grain_shape(o->spec.spectrum(), rng);
     write_contour_csv(o->out, grain_contour(g, o->spec.r0, o->spec.n_points));
