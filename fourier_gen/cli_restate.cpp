@@ -3,11 +3,13 @@
 // The folder holds packing.json, grains.csv and circles.csv. No contours: a state of a
 // run has its grains in contact, their circles overlapping by the contact overlaps, and
 // contours (which enclose the circles) would overlap too, which a packing must not; the
-// state is the circles' (fdem/insert inserts circles).
+// state is the circles' (fdem/insert inserts circles). --out is replaced whole
+// (write_folder_atomically), never the source packing.
 #include "core/atomic_file.h"
 #include "core/micro_dump.h"
 #include "core/packing_restate.h"
 #include "fourier_gen/cli_commands.h"
+#include "fourier_gen/cli_output.h"
 #include "fourier_gen/packing_writer.h"
 
 #include <fmt/format.h>
@@ -15,6 +17,8 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace fdem::cli {
 namespace {
@@ -27,11 +31,12 @@ struct Opts {
 std::string number(double v) { return fmt::format("{}", v); }  // shortest exact form
 
 void run(const Opts& o) {
+  // --out is replaced whole: the source packing would lose its contours and template library.
+  refuse_output_over_input({{"packing", o.packing}}, {{"--out", o.out}});
+  check_packing_target(o.out, o.force);  // before the work, not after it
   const Packing original = read_packing(o.packing, {/*contours=*/false});
   const GrainDump state = read_grain_dump(o.dump);
   const Packing p = restate_packing(original, state);
-  check_packing_target(o.out, o.force);
-  std::filesystem::create_directories(o.out);
 
   nlohmann::json meta = p.meta;
   meta["Lx"] = p.Lx;
@@ -52,11 +57,12 @@ void run(const Opts& o) {
     for (const PackingCircle& c : p.circles[i])
       circles += fmt::format("{},{},{},{}\n", c.id, number(c.x), number(c.y), number(c.r));
   }
-  AtomicFileSet files;
-  files.add(o.out + "/packing.json", meta.dump(2) + "\n");
-  files.add(o.out + "/grains.csv", std::move(grains));
-  files.add(o.out + "/circles.csv", std::move(circles));
-  files.commit();
+  const std::vector<std::pair<std::string, std::string>> files{
+      {"packing.json", meta.dump(2) + "\n"}, {"grains.csv", grains}, {"circles.csv", circles}};
+  write_folder_atomically(o.out, o.force, [&](const std::filesystem::path& tmp) {
+    for (const auto& [name, text] : files)
+      write_file_atomically((tmp / name).string(), [&](std::ostream& out) { out << text; });
+  });
   std::cout << fmt::format("restate: {} grains of {} at step {} of {}, cell {} x {} m: {}\n", p.grains.size(),
                            o.packing, state.cell.step, o.dump, p.Lx, p.Ly, o.out);
 }
@@ -72,8 +78,8 @@ void add_restate_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_option("grains_dump", opts->dump, "grains.STEP.csv of fix fdem/dump")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", opts->out, "packing folder to write")->required();
-  cmd->add_flag("--force", opts->force, "replace an existing packing folder");
+  cmd->add_option("--out", opts->out, "packing folder to write (not the source packing)")->required();
+  cmd->add_flag("--force", opts->force, "replace an existing packing folder (whole: none of its files stays)");
   cmd->callback([opts] { run(*opts); });
 }
 

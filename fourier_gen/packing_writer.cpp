@@ -243,8 +243,12 @@ std::vector<std::string> remove_stale_packing_temporaries(const std::string& dir
   return said;
 }
 
-void write_packing_folder(const PackedSample& s, const nlohmann::json& meta, const std::string& dir_str,
-                          bool replace) {
+void write_packing_folder(const PackedSample& s, const nlohmann::json& meta, const std::string& dir, bool replace) {
+  write_folder_atomically(dir, replace, [&](const fs::path& tmp) { write_files(s, meta, tmp); });
+}
+
+void write_folder_atomically(const std::string& dir_str, bool replace,
+                             const std::function<void(const fs::path& tmp)>& write) {
   check_packing_target(dir_str, replace);
   const fs::path target = target_of(dir_str);
   const fs::path tmp = target.parent_path() / fmt::format(".{}.tmp{}", target.filename().string(), getpid());
@@ -253,7 +257,7 @@ void write_packing_folder(const PackedSample& s, const nlohmann::json& meta, con
   if (!fs::create_directory(tmp, ec) || ec)
     throw std::runtime_error(fmt::format("{}: cannot create folder: {}", tmp.string(), ec.message()));
   try {
-    write_files(s, meta, tmp);
+    write(tmp);
     check_packing_target(dir_str, replace);  // again: the target may have changed while writing
     if (fs::exists(target)) {
       const fs::path old = target.parent_path() / fmt::format(".{}.old{}", target.filename().string(), getpid());

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,15 @@ namespace fdem {
 // interruption removes the temporary folder and leaves `dir` as it was.
 void write_packing_folder(const PackedSample& s, const nlohmann::json& meta, const std::string& dir,
                           bool replace);
+
+// The one way a packing folder is written (pack, restate): `write(tmp)` fills a temporary
+// sibling folder .DIR.tmpPID, which is then renamed onto `dir`; a replaced folder is
+// moved aside first and removed once the new one is in place. So `dir` is replaced
+// whole (no file of the old folder stays) or not at all. `dir` is checked with
+// check_packing_target() before and again after writing; whatever throws, the temporary
+// folder is removed and the exception propagates.
+void write_folder_atomically(const std::string& dir, bool replace,
+                             const std::function<void(const std::filesystem::path& tmp)>& write);
 
 // The files a packing folder holds (docs/formats.md), packing.json first.
 const std::vector<std::string>& packing_file_names();

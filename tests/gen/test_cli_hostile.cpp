@@ -5,9 +5,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <fmt/format.h>
 
+#include "core/micro_dump.h"
+#include "core/packing_reader.h"
 #include "packing_fixture.h"
 
 using namespace fdem;
@@ -20,6 +23,30 @@ namespace {
 namespace fs = std::filesystem;
 
 void write_file(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+
+// The entries of a folder, sorted.
+std::vector<std::string> entries(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// A grain dump of fix fdem/dump (step 100) at the packing's own poses, each first passed
+// through `move` (body id = grain id + 1).
+std::string grain_dump_of(const std::string& packing, const std::string& path,
+                          const std::function<void(GrainRecord&)>& move = [](GrainRecord&) {}) {
+  const Packing p = read_packing(packing, {/*contours=*/false});
+  GrainDump d;
+  d.cell = {100, p.Lx, p.Ly, p.thickness};
+  for (const PackingGrain& g : p.grains) {
+    GrainRecord r{g.id + 1, g.x, g.y, g.theta, 0.0};
+    move(r);
+    d.grains.push_back(r);
+  }
+  write_grain_dump(path, d);
+  return path;
+}
 
 }  // namespace
 
@@ -59,4 +86,35 @@ TEST(CliSameFile, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
   // The message names the option and the input it would have replaced.
   EXPECT_NE(run_fourier_gen("cluster --in " + g + " --out " + g, out, t), 0);
   EXPECT_NE(out.find(fmt::format("--out: {} is the same file as the input --in {}", g, g)), std::string::npos) << out;
+}
+
+// Item 6: `restate PK DUMP --out OLD --force` wrote its three files into OLD and kept
+// OLD's contours.csv, template_library.txt, preview.png, which no longer matched; an
+// --out that is the source packing did the same to the source. The folder is now
+// replaced whole, and the source is refused.
+TEST(CliRestate, ReplacesTheOutputFolderWholeAndNeverTheSource) {
+  TempDir t("restate_whole");
+  std::string out;
+  ASSERT_EQ(run_fourier_gen("pack --n 20 --d3 0.12 --seed 2 --out " + (t / "pk"), out, t), 0) << out;
+  ASSERT_EQ(run_fourier_gen("pack --n 20 --d3 0.12 --seed 5 --out " + (t / "old"), out, t), 0) << out;
+  const std::string dump = grain_dump_of(t / "pk", t / "grains.100.csv");
+  const std::vector<std::string> source = entries(t / "pk");
+  const std::string source_json = slurp(t / "pk/packing.json");
+  ASSERT_EQ(run_fourier_gen("restate " + (t / "pk") + " " + dump + " --out " + (t / "old") + " --force", out, t), 0)
+      << out;
+  EXPECT_EQ(entries(t / "old"), (std::vector<std::string>{"circles.csv", "grains.csv", "packing.json"}));
+  EXPECT_EQ(slurp(t / "old/grains.csv"), slurp(t / "pk/grains.csv"));  // the packing's own poses
+  EXPECT_EQ(entries(t.path.string()), (std::vector<std::string>{"cli.log", "grains.100.csv", "old", "pk"}));
+  // The source packing, however spelt, is refused and left as it was.
+  fs::create_directory(t / "sub");
+  for (const std::string& target : {t / "pk", t / "pk/", t / "sub/../pk"}) {
+    EXPECT_NE(run_fourier_gen("restate " + (t / "pk") + " " + dump + " --out " + target + " --force", out, t), 0);
+    EXPECT_NE(out.find("--out: " + target + " is the same file as the input packing " + (t / "pk")),
+              std::string::npos) << out;
+    EXPECT_EQ(entries(t / "pk"), source);
+    EXPECT_EQ(slurp(t / "pk/packing.json"), source_json);
+  }
+  // Without --force an existing folder is refused before any work.
+  EXPECT_NE(run_fourier_gen("restate " + (t / "pk") + " " + dump + " --out " + (t / "old"), out, t), 0);
+  EXPECT_NE(out.find("exists already"), std::string::npos) << out;
 }
