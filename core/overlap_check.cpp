@@ -192,7 +192,11 @@ CircleOverlaps circle_overlaps(const std::vector<std::vector<Vec2>>& centres,
           const double depth = items[i].r + items[j].r - d.norm();
           if (depth > 0) {
             ++out.pairs;
-            out.max_depth = std::max(out.max_depth, depth);
+            if (depth > out.max_depth) {
+              out.max_depth = depth;
+              out.deepest_a = std::min(items[i].grain, items[j].grain);
+              out.deepest_b = std::max(items[i].grain, items[j].grain);
+            }
           }
         }
   }

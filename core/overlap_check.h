@@ -32,6 +32,7 @@ namespace fdem {
 struct CircleOverlaps {
   int pairs = 0;          // overlapping circle pairs of different grains
   double max_depth = 0;   // largest r1 + r2 − distance (m)
+  int deepest_a = -1, deepest_b = -1;  // the grains of that pair, a < b (-1: no overlap)
 };
 CircleOverlaps circle_overlaps(const std::vector<std::vector<Vec2>>& centres,
                                const std::vector<std::vector<double>>& radii, double Lx, double Ly);

@@ -35,8 +35,9 @@ void run(const Opts& o) {
   refuse_output_over_input({{"packing", o.packing}}, {{"--out", o.out}});
   check_packing_target(o.out, o.force);  // before the work, not after it
   const Packing original = read_packing(o.packing, {/*contours=*/false});
-  const GrainDump state = read_grain_dump(o.dump);
-  const Packing p = restate_packing(original, state);
+  std::vector<std::size_t> dump_lines;
+  const GrainDump state = read_grain_dump(o.dump, &dump_lines);
+  const Packing p = restate_packing(original, state, o.dump, dump_lines);
 
   nlohmann::json meta = p.meta;
   meta["Lx"] = p.Lx;

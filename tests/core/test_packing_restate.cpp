@@ -35,12 +35,28 @@ GrainDump dump(std::vector<GrainRecord> grains, double lx = 0.38, double ly = 0.
   return d;
 }
 
+// The dump's records on lines 3, 4, ... of grains.1000.csv, as read_grain_dump numbers them.
+Packing restate(const Packing& p, const GrainDump& d) {
+  std::vector<std::size_t> lines;
+  for (std::size_t k = 0; k < d.grains.size(); ++k) lines.push_back(3 + k);
+  return restate_packing(p, d, "grains.1000.csv", lines);
+}
+
+std::string message_of(const Packing& p, const GrainDump& d) {
+  try {
+    restate(p, d);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
 }  // namespace
 
 TEST(PackingRestate, EachGrainMovesRigidlyIntoTheDumpedCell) {
   const double half_pi = std::acos(0.0);
   // Grain 0 (body 1) turned by 90 degrees and moved; grain 1 only moved.
-  const Packing p = restate_packing(two_grains(), dump({{2, 0.25, 0.2, 0.0, 0.0}, {1, 0.05, 0.3, half_pi, 0.0}}));
+  const Packing p = restate(two_grains(), dump({{2, 0.25, 0.2, 0.0, 0.0}, {1, 0.05, 0.3, half_pi, 0.0}}));
   EXPECT_DOUBLE_EQ(p.Lx, 0.38);
   EXPECT_DOUBLE_EQ(p.Ly, 0.41);
   EXPECT_DOUBLE_EQ(p.grains[0].theta, half_pi);
@@ -56,19 +72,41 @@ TEST(PackingRestate, EachGrainMovesRigidlyIntoTheDumpedCell) {
 }
 
 TEST(PackingRestate, RefusesADumpOfAnotherSample) {
-  const auto message = [](const GrainDump& d) {
-    try {
-      restate_packing(two_grains(), d);
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
-  EXPECT_EQ(message(dump({{1, 0.1, 0.1, 0, 0}})), "the dump has 1 bodies, the packing 2 grains");
-  EXPECT_EQ(message(dump({{1, 0.1, 0.1, 0, 0}, {1, 0.2, 0.1, 0, 0}})),
-            "dump body 1 is no grain of the packing, or appears twice");
+  const auto message = [](const GrainDump& d) { return message_of(two_grains(), d); };
+  EXPECT_EQ(message(dump({{1, 0.1, 0.1, 0, 0}})),
+            "grains.1000.csv: the dump has 1 bodies, the packing 2 grains: body 2 (grain 1) is missing");
   EXPECT_EQ(message(dump({{1, 0.1, 0.1, 0, 0}, {3, 0.2, 0.1, 0, 0}})),
-            "dump body 3 is no grain of the packing, or appears twice");
+            "grains.1000.csv:4: dump body 3 is no grain of the packing (bodies 1..2)");
   EXPECT_EQ(message(dump({{1, 0.1, 0.1, 0, 0}, {2, 0.39, 0.1, 0, 0}})),
-            "dump body 2 at (0.39, 0.1) is outside the cell 0.38 x 0.41");
+            "grains.1000.csv:4: dump body 2 at (0.39, 0.1) is outside the cell 0.38 x 0.41");
+}
+
+// Item 7 of issue 26 part 3: a body given twice said only "61 bodies, 60 grains"; the
+// repeated body is named with both its lines, before the count is compared.
+TEST(PackingRestate, RepeatedBodyIsNamedWithBothLines) {
+  EXPECT_EQ(message_of(two_grains(), dump({{1, 0.1, 0.1, 0, 0}, {2, 0.3, 0.1, 0, 0}, {1, 0.2, 0.3, 0, 0}})),
+            "grains.1000.csv:5: dump body 1 appears twice (first on line 3)");
+  EXPECT_EQ(message_of(two_grains(), dump({{1, 0.1, 0.1, 0, 0}, {1, 0.2, 0.1, 0, 0}})),
+            "grains.1000.csv:4: dump body 1 appears twice (first on line 3)");
+}
+
+// Item 5 of issue 26 part 3: every pose at one point gave a packing of grains stacked on
+// each other, exit 0. Circles of two grains may overlap by contact overlaps only.
+TEST(PackingRestate, GrainsPlacedOntoEachOtherAreRefusedTouchingOnesAccepted) {
+  Packing p = two_grains();
+  for (PackingGrain& g : p.grains) g.r0 = 0.01;  // the circles' radius
+  // Both grains at one point: their circles coincide, overlapping by 2 r0.
+  EXPECT_EQ(message_of(p, dump({{1, 0.2, 0.2, 0, 0}, {2, 0.2, 0.2, 0, 0}})),
+            "grains.1000.csv:4: dump bodies 1 and 2 (lines 3 and 4) overlap by 0.02 m = 2 r0 of the smallest "
+            "grain: deeper than grains in contact (at most 0.1 r0, 0.001 m); not a state of a run of this packing");
+  // Touching with an overlap of 0.0005 m = 0.05 r0 passes, 0.0015 m = 0.15 r0 does not.
+  EXPECT_NO_THROW(restate(p, dump({{1, 0.1, 0.1, 0, 0}, {2, 0.1395, 0.1, 0, 0}})));
+  const std::string deep = message_of(p, dump({{1, 0.1, 0.1, 0, 0}, {2, 0.1385, 0.1, 0, 0}}));
+  EXPECT_NE(deep.find("overlap by 0.0014999"), std::string::npos) << deep;
+  // Across the periodic boundary too.
+  const std::string wrapped = message_of(p, dump({{1, 0.005, 0.1, 0, 0}, {2, 0.375, 0.1, 0, 0}}));
+  EXPECT_NE(wrapped.find("dump bodies 1 and 2"), std::string::npos) << wrapped;
+  // A cell too small for the test is said, not passed.
+  const std::string small = message_of(p, dump({{1, 0.01, 0.01, 0, 0}, {2, 0.02, 0.03, 0, 0}}, 0.039, 0.05));
+  EXPECT_NE(small.find("cannot be tested"), std::string::npos) << small;
 }

@@ -118,3 +118,20 @@ TEST(CliRestate, ReplacesTheOutputFolderWholeAndNeverTheSource) {
   EXPECT_NE(run_fourier_gen("restate " + (t / "pk") + " " + dump + " --out " + (t / "old"), out, t), 0);
   EXPECT_NE(out.find("exists already"), std::string::npos) << out;
 }
+
+// Item 5: a dump with every pose at one point gave a packing of 20 stacked grains, exit
+// 0. A restated packing passes the circle-overlap test of check (core/packing_restate.h).
+TEST(CliRestate, GrainsStackedAtOnePointAreRefused) {
+  TempDir t("restate_stacked");
+  std::string out;
+  ASSERT_EQ(run_fourier_gen("pack --n 20 --d3 0.12 --seed 2 --out " + (t / "pk"), out, t), 0) << out;
+  const Packing p = read_packing(t / "pk", {/*contours=*/false});
+  const std::string dump = grain_dump_of(t / "pk", t / "grains.100.csv", [&](GrainRecord& r) {
+    r.x = p.Lx / 2;
+    r.y = p.Ly / 2;
+  });
+  EXPECT_NE(run_fourier_gen("restate " + (t / "pk") + " " + dump + " --out " + (t / "stacked"), out, t), 0);
+  EXPECT_NE(out.find(dump + ":"), std::string::npos) << out;
+  EXPECT_NE(out.find("deeper than grains in contact"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(t / "stacked"));
+}
