@@ -146,7 +146,8 @@ void add_cluster_command(CLI::App& app) {
   auto* count = cmd->add_option("--count", o->count, "batch mode: generate and cluster this many grains")
                     ->check(count_up_to(limits::kMaxGrains, "the documented limit of grains per run"))->excludes(in);
   in->excludes(o->spec.d3_opt)->excludes(o->spec.file_opt);
-  cmd->add_option("--seed", o->seed, "seed (phases in batch mode; ODEC tie-breaking)")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed (phases in batch mode; ODEC tie-breaking)")
+      ->check(seed())->capture_default_str();
   cmd->add_option("--d-min", o->odec.d_min, "ODEC covered-band width d_min (× r0)")->capture_default_str();
   cmd->add_option("--r-min", o->odec.r_min, "ODEC smallest circle radius R_min (× r0)")->capture_default_str();
   cmd->add_option("--p-max", o->odec.p_max, "ODEC largest uncovered fraction of contour points")->capture_default_str();

@@ -23,7 +23,8 @@ void add_figure_command(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("figure", "Figure 2: grains at D3 = 0, 0.06, 0.12, 0.18 with ODEC circles (PNG + .vtp)");
   cmd->add_option("--out-dir", o->out_dir, "output directory (figure2.png, figure2_contours.vtp, figure2_circles.vtp)")->required();
-  cmd->add_option("--seed", o->seed, "seed of the phases (the same phases for every panel)")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the phases (the same phases for every panel)")
+      ->check(seed())->capture_default_str();
   cmd->add_option("--r0", o->r0, "mean radius (m)")->check(length_m())->capture_default_str();
   cmd->callback([o] {
     // The folder is created if missing, its parent is not (like every output's folder).

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -115,6 +117,20 @@ CLI::Validator count_up_to(int max, const std::string& why) {
         return {};
       },
       fmt::format("INT in [1, {}]", max), "count");
+}
+
+CLI::Validator seed() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        const std::string range = fmt::format("0..{}", std::numeric_limits<std::uint64_t>::max());
+        if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
+          return fmt::format("'{}' is not a seed: need a whole number in {}", s, range);
+        errno = 0;
+        std::strtoull(s.c_str(), nullptr, 10);
+        if (errno == ERANGE) return fmt::format("{} is outside {}, the seeds there are", s, range);
+        return {};
+      },
+      "INT in [0, 2^64-1]", "seed");
 }
 
 void refuse_output_over_input(const std::vector<OptionFile>& inputs, const std::vector<OptionFile>& outputs) {

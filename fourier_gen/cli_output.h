@@ -24,6 +24,10 @@ CLI::Validator non_negative();
 // An integer count in [1, max].
 CLI::Validator count_up_to(int max, const std::string& why);
 
+// A seed: a whole number in 0..2^64-1 (std::uint64_t), digits only. CLI11 itself reads
+// "-1" and "99999999999999999999" as 2^64-1 without a word.
+CLI::Validator seed();
+
 // A file a subcommand reads or writes, with the option that names it (for messages).
 struct OptionFile {
   std::string option, path;

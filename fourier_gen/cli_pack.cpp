@@ -127,7 +127,7 @@ void add_pack_command(CLI::App& app) {
   o->spec.add_to(cmd, true);
   // A packing's r0 comes from the cells (--radius-min/--radius-max), not from --r0.
   cmd->remove_option(o->spec.r0_opt);
-  cmd->add_option("--seed", o->pack.seed, "seed of seeds and phases")->capture_default_str();
+  cmd->add_option("--seed", o->pack.seed, "seed of seeds and phases")->check(seed())->capture_default_str();
   cmd->add_option("--out", o->out, "packing folder to create (its parent folder must exist)")->required();
   cmd->add_flag("--force", o->force, "replace an existing packing folder (only a folder written by pack, holding nothing else)");
   cmd->add_option("--radius-min", o->pack.r_min, "smallest grain r0 (m)")->check(length_m())->capture_default_str();

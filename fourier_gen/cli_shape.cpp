@@ -18,7 +18,7 @@ void add_shape_command(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("shape", "generate one grain contour (CSV x,y in metres, origin at the area centroid)");
   o->spec.add_to(cmd, true);
-  cmd->add_option("--seed", o->seed, "seed of the random phases")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the random phases")->check(seed())->capture_default_str();
   cmd->add_option("--out", o->out, "output contour CSV")->required()->check(output_file());
   cmd->callback([o] {
     refuse_output_over_input({{"--spectrum", o->spec.spectrum_file}}, {{"--out", o->out}});

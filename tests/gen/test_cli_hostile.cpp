@@ -135,3 +135,25 @@ TEST(CliRestate, GrainsStackedAtOnePointAreRefused) {
   EXPECT_NE(out.find("deeper than grains in contact"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(t / "stacked"));
 }
+
+// Item 2: `shape --seed -1` and `--seed 99999999999999999999` both became 2^64 - 1, exit
+// 0. Every subcommand with --seed refuses a seed outside 0..2^64-1, naming it; the
+// largest one is taken.
+TEST(CliSeed, NegativeAndTooLargeSeedsAreRefusedByEverySubcommand) {
+  TempDir t("seed");
+  std::string out;
+  const std::vector<std::string> commands{"shape --d3 0.1 --out " + (t / "g.csv"), "cluster --d3 0.1 --count 1",
+                                          "figure --out-dir " + (t / "fig"), "pack --n 20 --d3 0.1 --out " + (t / "pk")};
+  for (const std::string& cmd : commands) {
+    for (const char* bad : {"-1", "99999999999999999999", "18446744073709551616", "1e3", "+5", ""}) {
+      EXPECT_NE(run_fourier_gen(cmd + " --seed '" + bad + "'", out, t), 0) << cmd << " --seed " << bad;
+      EXPECT_NE(out.find("--seed: "), std::string::npos) << cmd << " --seed " << bad << "\n" << out;
+      EXPECT_NE(out.find(bad), std::string::npos) << out;
+    }
+    EXPECT_NE(out.find("'' is not a seed: need a whole number in 0..18446744073709551615"), std::string::npos) << out;
+  }
+  EXPECT_NE(run_fourier_gen("shape --d3 0.1 --seed 18446744073709551616 --out " + (t / "g.csv"), out, t), 0);
+  EXPECT_NE(out.find("--seed: 18446744073709551616 is outside 0..18446744073709551615"), std::string::npos) << out;
+  EXPECT_EQ(entries(t.path.string()), std::vector<std::string>{"cli.log"});
+  EXPECT_EQ(run_fourier_gen("shape --d3 0.1 --seed 18446744073709551615 --out " + (t / "g.csv"), out, t), 0) << out;
+}
