@@ -122,13 +122,15 @@ CLI::Validator count_up_to(int max, const std::string& why) {
 CLI::Validator seed() {
   return CLI::Validator(
       [](std::string& s) -> std::string {
-        const std::string range = fmt::format("0..{}", std::numeric_limits<std::uint64_t>::max());
-        if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
-          return fmt::format("'{}' is not a seed: need a whole number in {}", s, range);
-        errno = 0;
-        std::strtoull(s.c_str(), nullptr, 10);
-        if (errno == ERANGE) return fmt::format("{} is outside {}, the seeds there are", s, range);
-        return {};
+        bool fits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+        if (fits) {
+          errno = 0;
+          std::strtoull(s.c_str(), nullptr, 10);
+          fits = errno != ERANGE;
+        }
+        if (fits) return {};
+        return fmt::format("'{}' is not a seed: need a whole number in 0..{}", s,
+                           std::numeric_limits<std::uint64_t>::max());
       },
       "INT in [0, 2^64-1]", "seed");
 }

@@ -153,7 +153,8 @@ TEST(CliSeed, NegativeAndTooLargeSeedsAreRefusedByEverySubcommand) {
     EXPECT_NE(out.find("'' is not a seed: need a whole number in 0..18446744073709551615"), std::string::npos) << out;
   }
   EXPECT_NE(run_fourier_gen("shape --d3 0.1 --seed 18446744073709551616 --out " + (t / "g.csv"), out, t), 0);
-  EXPECT_NE(out.find("--seed: 18446744073709551616 is outside 0..18446744073709551615"), std::string::npos) << out;
+  EXPECT_NE(out.find("--seed: '18446744073709551616' is not a seed: need a whole number in 0..18446744073709551615"),
+            std::string::npos) << out;
   EXPECT_EQ(entries(t.path.string()), std::vector<std::string>{"cli.log"});
   EXPECT_EQ(run_fourier_gen("shape --d3 0.1 --seed 18446744073709551615 --out " + (t / "g.csv"), out, t), 0) << out;
 }
