@@ -4,7 +4,7 @@
 //   fdem_metrics [--residual-fraction F] [--lateral-stress PA] [--columns a,b,...]
 //                [--no-header] shear.csv ...
 // --columns prints only the named columns, in that order (scripts address columns by
-// name, never by position).
+// name, never by position). A damaged curve is refused naming file and line (exit 1).
 #include "postproc/study/case_metrics.h"
 
 #include <CLI/CLI.hpp>
@@ -16,6 +16,42 @@
 #include <limits>
 
 using namespace fdem::study;
+
+namespace {
+
+// A finished shear curve of fix fdem/csv, read strictly. The study runner's reader
+// (read_csv_columns) takes NaN and drops a cut last row, for a file a run is still
+// writing; metrics of a result must not come from a damaged one. Refused, naming file
+// and line (fdem::CsvError): a value that is not a finite number, a last row without its
+// line end (cut short: its last number may be the start of another), a header without
+// rows, a step that repeats or goes back (fix fdem/csv writes each step once, in order).
+CsvColumns read_shear_curve(const std::string& path) {
+  const std::string text = fdem::read_text_file(path);
+  int last_line = 0;
+  bool cut = false;
+  for (fdem::CsvLineCursor c(text); c.next();) {
+    last_line = c.line_no;
+    cut = !c.complete;
+  }
+  if (cut) throw fdem::CsvError(path, last_line, "the last row has no line end: cut short (a copy of a run still writing?)");
+  const fdem::CsvTable t = fdem::read_csv_table(path, {}, {"step", "eps_a"});
+  if (t.rows.empty()) throw fdem::CsvError(path, last_line, "a header and no rows: no curve");
+  const std::size_t step = t.column("step");
+  for (std::size_t k = 1; k < t.rows.size(); ++k) {
+    const double s = t.rows[k][step], before = t.rows[k - 1][step];
+    if (s == before)
+      throw fdem::CsvError(path, t.lines[k], fmt::format("step {} repeats line {} (a duplicated row)", s, t.lines[k - 1]));
+    if (s < before)
+      throw fdem::CsvError(path, t.lines[k], fmt::format("step {} comes after step {} (line {}): the rows are out of "
+                                                         "order", s, before, t.lines[k - 1]));
+  }
+  CsvColumns c{path, t.header, std::vector<std::vector<double>>(t.header.size())};
+  for (const auto& row : t.rows)
+    for (std::size_t j = 0; j < row.size(); ++j) c.values[j].push_back(row[j]);
+  return c;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Per-case metrics of FourierDEM shear curves (shear.csv), as CSV"};
@@ -69,7 +105,7 @@ int main(int argc, char** argv) {
   for (const std::string& f : files) {
     try {
       const CaseMetrics m =
-          compute_case_metrics(read_csv_columns(f), std::numeric_limits<double>::quiet_NaN(), opt);
+          compute_case_metrics(read_shear_curve(f), std::numeric_limits<double>::quiet_NaN(), opt);
       std::string line = wanted.empty() ? f : "";
       for (std::size_t k = 0; k < shown.size(); ++k)
         line += fmt::format("{}{:.6g}", k > 0 || wanted.empty() ? "," : "", m.*(shown[k].second));

@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -30,17 +33,20 @@ Output metrics(const std::string& args) {
   return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, s.str()};
 }
 
-// q/p rises to 0.5 at eps_a 0.01 and settles at 0.3; sigma_xx leaves 1 MPa ± 5 % in one
-// row of four; psi6 of the first row 0.8.
-std::string curve() {
+const std::string kHeader = "step,eps_a,eps_v,sxx,q_over_p,psi6_local,psi6_global\n";
+const std::vector<std::string> kRows = {"0,0,0,1e6,0,0.8,0.3\n", "100,0.01,0.001,1.01e6,0.5,0.7,0.2\n",
+                                        "200,0.02,-0.001,1.2e6,0.3,0.7,0.2\n", "300,0.03,-0.003,0.99e6,0.3,0.7,0.2\n"};
+
+// A curve file holding `text`.
+std::string curve_file(const std::string& text) {
   const fs::path p = fs::temp_directory_path() / fmt::format("fdem_metrics_cli_{}.csv", getpid());
-  std::ofstream(p) << "step,eps_a,eps_v,sxx,q_over_p,psi6_local,psi6_global\n"
-                      "0,0,0,1e6,0,0.8,0.3\n"
-                      "100,0.01,0.001,1.01e6,0.5,0.7,0.2\n"
-                      "200,0.02,-0.001,1.2e6,0.3,0.7,0.2\n"
-                      "300,0.03,-0.003,0.99e6,0.3,0.7,0.2\n";
+  std::ofstream(p, std::ios::binary) << text;
   return p.string();
 }
+
+// q/p rises to 0.5 at eps_a 0.01 and settles at 0.3; sigma_xx leaves 1 MPa ± 5 % in one
+// row of four; psi6 of the first row 0.8.
+std::string curve() { return curve_file(kHeader + kRows[0] + kRows[1] + kRows[2] + kRows[3]); }
 
 }  // namespace
 
@@ -62,4 +68,26 @@ TEST(MetricsCli, UnknownColumnIsRefused) {
   EXPECT_EQ(o.status, 2);
   EXPECT_NE(o.text.find("--columns: no metric 'peak_q'"), std::string::npos) << o.text;
   fs::remove(csv);
+}
+
+// Issue 26 part 3, item 8: a NaN row, a header alone, rows in reverse, a row cut short
+// and a duplicated row all gave exit 0 with NaN or wrong metrics.
+TEST(MetricsCli, DamagedCurvesAreRefusedNamingFileAndLine) {
+  const std::vector<std::pair<std::string, std::string>> damaged{  // the file, what the message says
+      {kHeader + kRows[0] + "100,nan,0.001,1.01e6,0.5,0.7,0.2\n" + kRows[2], ":3: column 'eps_a': 'nan' is not a finite"},
+      {kHeader, ":1: a header and no rows"},
+      {kHeader + kRows[3] + kRows[2] + kRows[1] + kRows[0], ":3: step 200 comes after step 300 (line 2)"},
+      {kHeader + kRows[0] + kRows[1] + kRows[2] + kRows[3].substr(0, 20), ":5: the last row has no line end"},
+      {kHeader + kRows[0] + kRows[1] + kRows[2] + kRows[3].substr(0, 33), ":5: the last row has no line end"},
+      {kHeader + kRows[0] + kRows[1] + kRows[1] + kRows[2], ":4: step 100 repeats line 3 (a duplicated row)"},
+      {kHeader + kRows[0] + "100,0.01,0.001\n" + kRows[2], ":3: 3 fields, header has 7"},
+  };
+  for (const auto& [text, says] : damaged) {
+    const std::string csv = curve_file(text);
+    const Output o = metrics("--no-header --columns peak_qp " + csv);
+    EXPECT_EQ(o.status, 1) << text << o.text;
+    EXPECT_NE(o.text.find("fdem_metrics: " + csv + says), std::string::npos) << text << o.text;
+    EXPECT_EQ(o.text.find('\n'), o.text.rfind('\n')) << "one line, the refusal: " << o.text;
+    fs::remove(csv);
+  }
 }
