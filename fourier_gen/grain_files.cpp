@@ -12,6 +12,20 @@
 
 namespace fdem {
 
+namespace {
+
+// The contour's signed area; polygon_properties refuses a zero one without naming the file.
+double signed_area(const Polygon& p, const std::string& path) {
+  try {
+    return polygon_properties(p).area;
+  } catch (const std::invalid_argument&) {
+    throw std::runtime_error(
+        fmt::format("{}: the contour has zero area (its {} points lie on one line)", path, p.size()));
+  }
+}
+
+}  // namespace
+
 Polygon read_contour_csv(const std::string& path) {
   const CsvTable t = read_csv_table(path, {}, {"x", "y"});
   const std::size_t ix = t.column("x"), iy = t.column("y");
@@ -43,9 +57,7 @@ Polygon read_contour_csv(const std::string& path) {
                                          t.lines[p.size() - 1], p.back().x(), p.back().y(), t.lines[0]));
   if (p.size() < 3) throw std::runtime_error(fmt::format("{}: a contour needs >= 3 points, got {}", path, p.size()));
   if (!polygon_is_simple(p)) throw std::runtime_error(fmt::format("{}: the contour self-intersects", path));
-  const double area = polygon_properties(p).area;
-  if (area == 0.0) throw std::runtime_error(fmt::format("{}: the contour has zero area", path));
-  if (area < 0.0) std::reverse(p.begin(), p.end());
+  if (signed_area(p, path) < 0.0) std::reverse(p.begin(), p.end());
   return p;
 }
 

@@ -46,20 +46,26 @@ Trial try_grain(const PackParams& p, const VoronoiCell& cell, int grain, int dra
   return t;
 }
 
+// Throws std::invalid_argument "pack: OPTION = VALUE must be NEED" unless `ok`.
+void require(bool ok, const char* option, double value, const char* need) {
+  if (!ok) throw std::invalid_argument(fmt::format("pack: {} = {} must be {}", option, value, need));
+}
+
 void check_params(const PackParams& p) {
-  if (p.n < 1) throw std::invalid_argument(fmt::format("pack: --n = {} must be >= 1", p.n));
+  require(p.n >= 1, "--n", p.n, ">= 1");
   if (!(p.r_min > 0) || !(p.r_max >= p.r_min) || !std::isfinite(p.r_max))
     throw std::invalid_argument(fmt::format(
         "pack: impossible radius range [r_min, r_max] = [{}, {}] m (need 0 < r_min <= r_max)", p.r_min, p.r_max));
-  if (!(p.box >= 0)) throw std::invalid_argument(fmt::format("pack: --box = {} must be >= 0", p.box));
-  if (!(p.clearance >= 0 && p.clearance < 0.5))
-    throw std::invalid_argument(fmt::format("pack: --clearance = {} must be in [0, 0.5)", p.clearance));
-  if (!(p.thickness > 0) || !(p.density > 0))
-    throw std::invalid_argument(fmt::format("pack: thickness = {} and density = {} must be > 0", p.thickness, p.density));
-  if (!(p.hard_core >= 0) || p.lloyd_iterations < 0 || p.n_angles < 1 || p.n_points < 8 || p.max_redraws < 0 ||
-      !(p.redraw_quantile >= 0 && p.redraw_quantile < 1))
-    throw std::invalid_argument("pack: hard_core >= 0, lloyd >= 0, n_angles >= 1, n_points >= 8, "
-                                "max_redraws >= 0 and redraw_quantile in [0,1) are required");
+  require(p.box >= 0, "--box", p.box, ">= 0");
+  require(p.clearance >= 0 && p.clearance < 0.5, "--clearance", p.clearance, "in [0, 0.5)");
+  require(p.thickness > 0, "--thickness", p.thickness, "> 0");
+  require(p.density > 0, "--density", p.density, "> 0");
+  require(p.hard_core >= 0, "--hard-core", p.hard_core, ">= 0");
+  require(p.lloyd_iterations >= 0, "--lloyd", p.lloyd_iterations, ">= 0");
+  require(p.n_angles >= 1, "--angles", p.n_angles, ">= 1");
+  require(p.n_points >= 8, "--points", p.n_points, ">= 8");
+  require(p.max_redraws >= 0, "--max-redraws", p.max_redraws, ">= 0");
+  require(p.redraw_quantile >= 0 && p.redraw_quantile < 1, "--redraw-quantile", p.redraw_quantile, "in [0, 1)");
 }
 
 // Seeds (hard-core process, then Lloyd relaxation) and their periodic Voronoi cells in

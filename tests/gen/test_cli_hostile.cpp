@@ -158,3 +158,29 @@ TEST(CliSeed, NegativeAndTooLargeSeedsAreRefusedByEverySubcommand) {
   EXPECT_EQ(entries(t.path.string()), std::vector<std::string>{"cli.log"});
   EXPECT_EQ(run_fourier_gen("shape --d3 0.1 --seed 18446744073709551615 --out " + (t / "g.csv"), out, t), 0) << out;
 }
+
+// Item 7: `pack --lloyd -5`, `--angles 0`, `--redraw-quantile 2`, `--max-redraws -1`
+// printed the same list of six conditions; a collinear contour gave "polygon_properties:
+// zero area" without the file. Each refusal now names the option or file and the value.
+TEST(CliRefusals, PackOptionsAndCollinearContoursAreNamed) {
+  TempDir t("refusals");
+  std::string out;
+  for (const auto& [option, says] : std::vector<std::pair<std::string, std::string>>{
+           {"--lloyd -5", "pack: --lloyd = -5 must be >= 0"},
+           {"--angles 0", "pack: --angles = 0 must be >= 1"},
+           {"--redraw-quantile 2", "pack: --redraw-quantile = 2 must be in [0, 1)"},
+           {"--max-redraws -1", "pack: --max-redraws = -1 must be >= 0"},
+           {"--hard-core -0.5", "pack: --hard-core = -0.5 must be >= 0"},
+       }) {
+    EXPECT_NE(run_fourier_gen("pack --n 20 --d3 0.1 " + option + " --out " + (t / "pk"), out, t), 0) << option;
+    EXPECT_NE(out.find(says), std::string::npos) << option << "\n" << out;
+    EXPECT_FALSE(fs::exists(t / "pk")) << option;
+  }
+  write_file(t / "line.csv", "x,y\n0,0\n1,0\n2,0\n3,0\n");
+  for (const std::string cmd : {"cluster", "analyze"}) {
+    EXPECT_NE(run_fourier_gen(cmd + " --in " + (t / "line.csv") + " --out " + (t / "o.csv"), out, t), 0) << cmd;
+    EXPECT_NE(out.find(t / "line.csv" + ": the contour has zero area (its 4 points lie on one line)"),
+              std::string::npos) << cmd << "\n" << out;
+    EXPECT_FALSE(fs::exists(t / "o.csv"));
+  }
+}
