@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 
 namespace fdem {
 
@@ -39,6 +40,37 @@ double positive_number(const nlohmann::json& j, const std::string& key, const st
   return v;
 }
 
+// JSON whose objects have distinct keys. nlohmann::json keeps the last of two equal keys
+// without a word, so a packing.json giving "Lx" twice would be read as whichever came last.
+nlohmann::json parse_with_distinct_keys(std::istream& in, const std::string& path) {
+  using Event = nlohmann::json::parse_event_t;
+  struct Object {
+    std::string where;  // for the message
+    std::set<std::string> keys;
+  };
+  std::vector<Object> open;
+  std::string last_key;  // the key whose value comes next ("" in an array)
+  return nlohmann::json::parse(in, [&](int, Event event, nlohmann::json& parsed) {
+    if (event == Event::object_start) {
+      open.push_back({open.empty()       ? "the top-level object"
+                      : last_key.empty() ? "an object in an array"
+                                         : "the object \"" + last_key + "\"",
+                      {}});
+    } else if (event == Event::object_end) {
+      open.pop_back();
+      last_key.clear();
+    } else if (event == Event::array_start) {
+      last_key.clear();
+    } else if (event == Event::key) {
+      last_key = parsed.get<std::string>();
+      if (!open.back().keys.insert(last_key).second)
+        fail(path, 0, fmt::format("key \"{}\" appears twice in {}; which of its values is meant is unknown",
+                                  last_key, open.back().where));
+    }
+    return true;
+  });
+}
+
 }  // namespace
 
 PackingSample read_packing_sample(const std::string& dir) {
@@ -48,7 +80,7 @@ PackingSample read_packing_sample(const std::string& dir) {
     std::ifstream in(json_path);
     if (!in) fail(json_path, 0, "cannot open file");
     try {
-      in >> p.meta;
+      p.meta = parse_with_distinct_keys(in, json_path);
     } catch (const nlohmann::json::exception& e) {
       fail(json_path, 0, fmt::format("invalid JSON: {}", e.what()));
     }

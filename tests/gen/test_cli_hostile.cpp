@@ -184,3 +184,25 @@ TEST(CliRefusals, PackOptionsAndCollinearContoursAreNamed) {
     EXPECT_FALSE(fs::exists(t / "o.csv"));
   }
 }
+
+// Item 4: a packing.json giving "Lx" twice passed `check` (nlohmann::json keeps the last
+// value). A key given twice in any object is refused naming the key and the file.
+TEST(CliCheck, AKeyGivenTwiceInPackingJsonIsRefused) {
+  TempDir t("json_twice");
+  std::string out;
+  ASSERT_EQ(run_fourier_gen("pack --n 20 --d3 0.12 --seed 2 --out " + (t / "pk"), out, t), 0) << out;
+  const std::string json = slurp(t / "pk/packing.json");
+  const std::string json_path = t / "pk/packing.json";
+  const std::vector<std::pair<std::string, std::string>> twice{  // the file, what the message says
+      {"{\n  \"Lx\": 1.0," + json.substr(json.find('{') + 1), "key \"Lx\" appears twice in the top-level object"},
+      {std::string(json).replace(json.find("\"generator\": {") + 14, 0, "\"seed\": 1, \"seed\": 2,"),
+       "key \"seed\" appears twice in the object \"generator\""},
+  };
+  for (const auto& [text, says] : twice) {
+    write_file(json_path, text);
+    EXPECT_EQ(run_fourier_gen("check " + (t / "pk"), out, t), 1) << text;
+    EXPECT_NE(out.find(json_path + ": " + says), std::string::npos) << out;
+  }
+  write_file(json_path, json);
+  EXPECT_EQ(run_fourier_gen("check " + (t / "pk"), out, t), 0) << out;
+}
