@@ -36,6 +36,10 @@ Spectrum read_spectrum_file(const std::string& path, int n_max) {
   int lineno = 0, count = 0;
   while (std::getline(in, line)) {
     ++lineno;
+    // The number parsers stop at a NUL: "3 0.1<NUL>9" would read as D_3 = 0.1.
+    const auto nul = line.find('\0');
+    if (nul != std::string::npos)
+      throw std::runtime_error(fmt::format("{}:{}: a NUL byte at column {}: not a text line", path, lineno, nul + 1));
     const auto hash = line.find('#');
     if (hash != std::string::npos) line.erase(hash);
     if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF

@@ -22,7 +22,8 @@ struct SpectrumLaw {
 Spectrum spectrum_from_law(const SpectrumLaw& law);
 
 // Reads "n D_n" per line ('#' comments, blank lines allowed). Throws std::runtime_error
-// naming file, line and value for malformed lines, NaN, negative D_n or n out of range.
+// naming file, line and value for malformed lines, NaN, negative D_n or n out of range,
+// and file and line for a NUL byte.
 Spectrum read_spectrum_file(const std::string& path, int n_max = 64);
 
 }  // namespace fdem

@@ -15,7 +15,7 @@ std::string write_temp(const std::string& text) {
   static int k = 0;
   const auto p = std::filesystem::temp_directory_path() /
                  ("fdem_spec_" + std::to_string(getpid()) + "_" + std::to_string(k++) + ".txt");
-  std::ofstream(p) << text;
+  std::ofstream(p, std::ios::binary) << text;
   return p.string();
 }
 std::string error_of(const std::string& text) {
@@ -72,4 +72,17 @@ TEST(Spectrum, ModeGivenTwiceIsRefusedWithBothLines) {
   EXPECT_NE(error_of("3 0.1x\n").find(":1: D_n '0.1x'"), std::string::npos);
   EXPECT_NE(error_of("3 nan\n").find("D_3 = nan"), std::string::npos);
   EXPECT_EQ(error_of("0 1\r\n3 0.1\r\n"), "");
+}
+
+// Issue 26 part 3, item 3: a NUL byte ended the line where it stood, so "3 0.1<NUL>9"
+// gave D_3 = 0.1 without a word. Refused with file and line, in a comment too.
+TEST(Spectrum, NulByteIsRefusedNamingFileAndLine) {
+  const std::string path = write_temp(std::string("0 1\n3 0.1\0" "9\n5 0.02\n", 19));
+  try {
+    read_spectrum_file(path);
+    FAIL() << "a NUL byte was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ":2: a NUL byte at column 6: not a text line");
+  }
+  EXPECT_NE(error_of(std::string("3 0.1 # \0\n", 10)).find(":1: a NUL byte at column 9"), std::string::npos);
 }
