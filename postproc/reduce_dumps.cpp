@@ -10,6 +10,7 @@
 #include <map>
 #include <regex>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 namespace fdem {
@@ -64,13 +65,19 @@ ReducedStep reduce_dump_step(const std::string& dir, std::int64_t step) {
     throw std::runtime_error(fmt::format(
         "{}:1: header (step {} lx {} ly {} t {}) disagrees with {}:1 (step {} lx {} ly {} t {})", contacts_path, a.step,
         a.lx, a.ly, a.thickness, grains_path, b.step, b.lx, b.ly, b.thickness));
-  // What compute_micromechanics() would refuse without a line number.
+  // What compute_micromechanics() would refuse without a line number, and centres that
+  // fix fdem/dump cannot write (it wraps them into the cell): a dump of another cell.
   std::map<std::int64_t, std::size_t> line_of_body;
   for (std::size_t k = 0; k < grains.grains.size(); ++k) {
-    const auto [it, fresh] = line_of_body.emplace(grains.grains[k].id, grain_lines[k]);
+    const GrainRecord& g = grains.grains[k];
+    const auto [it, fresh] = line_of_body.emplace(g.id, grain_lines[k]);
     if (!fresh)
-      throw std::runtime_error(fmt::format("{}:{}: body id {} repeats line {}", grains_path, grain_lines[k],
-                                           grains.grains[k].id, it->second));
+      throw std::runtime_error(fmt::format("{}:{}: body id {} repeats line {}", grains_path, grain_lines[k], g.id,
+                                           it->second));
+    for (const auto& [axis, v, length] : {std::tuple{"x", g.x, b.lx}, std::tuple{"y", g.y, b.ly}})
+      if (!(v >= 0.0 && v < length))
+        throw std::runtime_error(fmt::format("{}:{}: body {} has {} = {}, outside the cell [0, {}) (dumped centres are "
+                                             "wrapped into it)", grains_path, grain_lines[k], g.id, axis, v, length));
   }
   for (std::size_t k = 0; k < contacts.contacts.size(); ++k) {
     const Contact& c = contacts.contacts[k];

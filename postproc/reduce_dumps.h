@@ -24,7 +24,8 @@ struct ReducedStep {
 // Reads one step's pair of dumps; throws std::runtime_error "file:line: problem" if a
 // file is missing, a row is malformed or not finite (core/micro_dump.h), the headers
 // disagree (with each other or with the step of the file name), a body id repeats, a
-// contact names a body absent from grains.S.csv or has a normal that is not unit.
+// body's centre is outside the cell [0, lx) x [0, ly), a contact names a body absent
+// from grains.S.csv or has a normal that is not unit.
 ReducedStep reduce_dump_step(const std::string& dir, std::int64_t step);
 
 // Column names and values of one row of micro.csv: step,lx,ly,sxx,syy,sxy then

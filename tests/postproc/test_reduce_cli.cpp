@@ -12,7 +12,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -215,4 +218,31 @@ TEST(ReduceCli, OverflowingValuesAreRefusedAndNothingIsWritten) {
   EXPECT_NE(out.find("step 200:"), std::string::npos) << out;
   EXPECT_NE(out.find("overflows"), std::string::npos) << out;
   EXPECT_TRUE(files_in(d / "red").empty());
+}
+
+// Issue 26 part 3, item 9: a grain at x = 50 in a 0.3 m cell was reduced. fix fdem/dump
+// wraps every centre into the cell [0, lx) x [0, ly); one outside is a dump of another
+// cell, refused naming file, line and value.
+TEST(ReduceCli, BodyOutsideTheCellIsRefusedNamingFileLineAndValue) {
+  Dir d("outside");
+  write_step(d, 100);
+  const std::string path = d / ("dumps/" + grain_dump_name(100));
+  const GrainDump good = read_grain_dump(path);
+  std::string out;
+  for (const auto& [move, says] : std::vector<std::pair<std::function<void(GrainRecord&)>, std::string>>{
+           {[](GrainRecord& g) { g.x = 50; }, ":6: body 4 has x = 50, outside the cell [0, 0.3)"},
+           {[](GrainRecord& g) { g.y = -1e-9; }, ":6: body 4 has y = -1e-09, outside the cell [0, 0.3)"},
+           {[](GrainRecord& g) { g.x = 0.3; }, ":6: body 4 has x = 0.3, outside the cell [0, 0.3)"},
+       }) {
+    GrainDump g = good;
+    move(g.grains[3]);
+    write_grain_dump(path, g);
+    EXPECT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 1) << says;
+    EXPECT_NE(out.find(path + says), std::string::npos) << out;
+    EXPECT_TRUE(files_in(d / "red").empty());
+  }
+  GrainDump g = good;
+  g.grains[3].x = 0;  // the cell's edge is in it
+  write_grain_dump(path, g);
+  EXPECT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 0) << out;
 }
