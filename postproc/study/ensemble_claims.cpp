@@ -2,6 +2,7 @@
 
 #include "postproc/study/case_groups.h"
 #include "postproc/study/ensemble_stats.h"
+#include "postproc/study/verdict_rule.h"
 
 #include <fmt/format.h>
 
@@ -166,12 +167,7 @@ ClaimPart rise_part(const Sample& s, const ClaimOptions& opt) {
   std::string per;
   for (const auto& g : by_d3(s, log_ratio, true)) {
     const SampleStats st = sample_stats(g.values);
-    Verdict vd = Verdict::not_tested;
-    if (std::isfinite(st.low) && std::isfinite(st.high)) {
-      if (st.low >= -lim && st.high <= lim) vd = Verdict::holds;
-      else if (st.high < -lim || st.low > lim) vd = Verdict::does_not_hold;
-      else vd = Verdict::not_resolved;
-    }
+    const Verdict vd = band_verdict(st.low, st.high, -lim, lim);
     vs.push_back(vd);
     per += fmt::format("{}D3={}: {} {} ({})", per.empty() ? "" : ", ", g.d3,
                        fmt_num(std::exp(st.mean)),
@@ -274,23 +270,24 @@ std::vector<Claim> evaluate_ensemble_claims(const std::vector<StudyCase>& cases,
         if (p.label == label) return p;
       return ClaimPart{label, Verdict::not_tested, "", "no data"};
     };
-    std::vector<Verdict> finals;
+    std::vector<PartVerdicts> verdicts;
     for (const auto& p : parts) {
       const ClaimPart po = find(parts_odd, p.label), pe = find(parts_even, p.label);
-      const Verdict v = robust_verdict(p.verdict, po.verdict, pe.verdict, halves);
-      finals.push_back(v);
-      const bool disagree = v != p.verdict;
-      c.evidence += fmt::format("{}{}: {} [{}{}]", c.evidence.empty() ? "" : "; ", p.label,
-                                p.detail, verdict_name(v),
-                                disagree ? fmt::format(": all seeds {}, but the halves disagree",
-                                                       verdict_name(p.verdict))
-                                         : "");
+      const PartVerdicts pv{p.verdict, po.verdict, pe.verdict};
+      verdicts.push_back(pv);
+      const Verdict v = replicated_verdict(pv);
+      c.evidence += fmt::format(
+          "{}{}: {} [{}{}]", c.evidence.empty() ? "" : "; ", p.label, p.detail,
+          verdict_name(v),
+          v != p.verdict ? fmt::format(": all seeds {}, not replicated in both halves",
+                                       verdict_name(p.verdict))
+                         : "");
       c.halves += fmt::format("{}{}: odd seeds {} ({}), even seeds {} ({})",
                               c.halves.empty() ? "" : "; ", p.label, verdict_name(po.verdict),
                               po.brief, verdict_name(pe.verdict), pe.brief);
     }
-    if (!halves) c.halves = "not available (all seeds odd or all even)";
-    c.verdict = combine(finals);
+    if (!halves) c.halves = "not available (all seeds odd or all even): no part is replicated";
+    c.verdict = combine_verdicts(verdicts);
     out.push_back(c);
   }
   return out;

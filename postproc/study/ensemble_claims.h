@@ -13,9 +13,10 @@
 //    irregular mean; claim 8c: per irregular D3, the interval of mean ln(rise strain /
 //    transition strain) inside ±ln(rise factor).
 // Parts over several D3 are combined (any does not hold → does not hold, else any not
-// resolved → not resolved). Robustness: every part is evaluated again on the odd seeds
-// and on the even seeds; halves that disagree make the part not resolved
-// (robust_verdict). The claim's verdict combines its parts.
+// resolved → not resolved). Every part is evaluated again on the odd seeds and on the
+// even seeds; the claim's verdict is the one rule of verdict_rule.h (combine_verdicts):
+// a part holds or does not hold only if both halves replicate it, parts combine like a
+// minimum.
 #include "postproc/study/paper_claims.h"
 
 #include <string>

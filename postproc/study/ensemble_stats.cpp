@@ -185,10 +185,10 @@ Verdict bound_verdict(double low, double high, double bound) {
   return Verdict::not_resolved;
 }
 
-Verdict robust_verdict(Verdict all, Verdict odd, Verdict even, bool halves_available) {
-  if (!halves_available || odd == even || odd == Verdict::not_tested ||
-      even == Verdict::not_tested)
-    return all;
+Verdict band_verdict(double low, double high, double lo, double hi) {
+  if (!std::isfinite(low) || !std::isfinite(high)) return Verdict::not_tested;
+  if (low >= lo && high <= hi) return Verdict::holds;
+  if (high < lo || low > hi) return Verdict::does_not_hold;
   return Verdict::not_resolved;
 }
 

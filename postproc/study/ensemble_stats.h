@@ -2,8 +2,9 @@
 // Statistics of a study run as an ensemble (several seeds per D3): sample mean,
 // standard deviation and Student t confidence intervals, the least-squares slope of a
 // metric against D3 with its t-interval, Welch's interval of a difference of two means,
-// and the verdict rule of the claims (an interval that excludes 0 with the claimed sign
-// holds, with the opposite sign does not hold, otherwise "not resolved").
+// and the verdict of one interval (on the claimed side of 0, of a bound or of a band:
+// holds; wholly on the other side: does not hold; otherwise "not resolved"). How the
+// verdicts of a claim's intervals make its verdict: verdict_rule.h.
 // NaN values are left out everywhere (a metric that could not be computed for a case).
 #include "postproc/study/trend_check.h"
 
@@ -59,10 +60,8 @@ Verdict sign_verdict(double low, double high, int direction);
 // if low > bound, not resolved otherwise, not tested if NaN.
 Verdict bound_verdict(double low, double high, double bound);
 
-// Robustness over two disjoint halves of the seeds (odd / even seeds): the verdict on
-// all seeds stands if both halves give the same verdict; halves that disagree make it
-// not resolved. A half that cannot test it (not tested: too few seeds for an interval)
-// or `halves_available` false (a half without data) leaves the verdict on all seeds.
-Verdict robust_verdict(Verdict all, Verdict odd, Verdict even, bool halves_available = true);
+// Verdict of an interval against a band [lo, hi]: holds if it lies inside, does not hold
+// if it lies wholly above or wholly below, not resolved otherwise, not tested if NaN.
+Verdict band_verdict(double low, double high, double lo, double hi);
 
 }  // namespace fdem::study

@@ -365,13 +365,23 @@ std::string study_markdown(const StudyReportInput& in) {
   s += "## The paper's claims\n\n";
   if (in.ensemble)
     s += "Each claim is read as stated under it and tested on the per-case values of every "
-         "finished default-rate case (all seeds). A trend over D3 is the least-squares slope "
-         "of the metric against D3 with its 95 % confidence interval (Student t, n − 2 "
-         "degrees of freedom): **holds** if the interval excludes 0 with the claimed sign, "
-         "**does not hold** if it excludes 0 with the opposite sign, **not resolved at this "
-         "ensemble size** otherwise. Every part is evaluated again on the odd seeds and on "
-         "the even seeds (two disjoint halves); a part whose halves disagree is not "
-         "resolved. A claim with several parts holds only if every part holds.\n\n";
+         "finished default-rate case (all seeds). Every test is a 95 % confidence interval: "
+         "of the least-squares slope of a metric against D3 (Student t, n − 2 degrees of "
+         "freedom), of a difference of means (Welch) or of a mean (Student t). An interval "
+         "**holds** if it lies wholly on the claimed side (excludes 0 with the claimed sign, "
+         "lies below the tolerance or inside the band), **does not hold** if it lies wholly "
+         "on the other side, and is **not resolved at this ensemble size** otherwise. One "
+         "rule makes every verdict from these: (1) a part tested per D3 holds if every D3 "
+         "holds, does not hold if one D3 does not hold, else is not resolved; (2) every part "
+         "is tested again on the odd and on the even seeds (two disjoint halves) and holds "
+         "(does not hold) only if it holds (does not hold) on all seeds and on both halves, "
+         "else it is not resolved: the halves can withhold a verdict they do not "
+         "replicate, never make one; (3) a claim holds if every part holds, does not hold "
+         "if a part does not hold, else is not resolved. The rule is monotone: replace any "
+         "of these intervals by one inside it (more seeds, the mean staying inside the old "
+         "interval) and no verdict moves from holds or does not hold to not resolved, nor "
+         "from one to the other ([study_howto.md](study_howto.md), \"The verdict "
+         "rule\").\n\n";
   else
     s += fmt::format(
         "A single sample per D3: trends use the main series (the lowest seed of each D3, "

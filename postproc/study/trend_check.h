@@ -8,8 +8,9 @@
 
 namespace fdem::study {
 
-// not_resolved: an ensemble's confidence interval contains 0 (or the two halves of the
-// seeds disagree): neither holds nor does not hold at this ensemble size.
+// not_resolved: an ensemble's confidence interval reaches both sides (or a half of the
+// seeds does not replicate the verdict, verdict_rule.h): neither holds nor does not hold
+// at this ensemble size.
 enum class Verdict { holds, does_not_hold, not_tested, not_resolved };
 // "holds", "does not hold", "not tested", "not resolved at this ensemble size"
 const char* verdict_name(Verdict v);

@@ -172,7 +172,7 @@ TEST(StudyEnsembleClaims, ReversedTrendDoesNotHoldAndNoTrendIsNotResolved) {
   EXPECT_EQ(claim(claims, 9).verdict, Verdict::holds);
 }
 
-TEST(StudyEnsembleClaims, HalvesThatDisagreeMakeTheVerdictNotResolved) {
+TEST(StudyEnsembleClaims, AVerdictThatAHalfDoesNotReplicateIsNotResolved) {
   // Odd seeds: peak q/p rises by 1 per unit D3; even seeds: flat. All seeds together
   // resolve a positive slope (0.5 ± 0.48), the even half does not.
   std::vector<StudyCase> cases;
@@ -190,15 +190,19 @@ TEST(StudyEnsembleClaims, HalvesThatDisagreeMakeTheVerdictNotResolved) {
             Verdict::not_resolved);
   const Claim c1 = claim(evaluate_paper_claims(cases), 1);
   EXPECT_EQ(c1.verdict, Verdict::not_resolved);
-  EXPECT_NE(c1.evidence.find("the halves disagree"), std::string::npos) << c1.evidence;
+  EXPECT_NE(c1.evidence.find("all seeds holds, not replicated in both halves"), std::string::npos)
+      << c1.evidence;
   EXPECT_NE(c1.halves.find("odd seeds holds"), std::string::npos) << c1.halves;
 }
 
 TEST(StudyEnsembleClaims, StiffnessAgainstDiscsUsesWelchPerIrregularD3) {
   Law law;
   law.seed_noise = 0.02;
-  auto cases = synthetic::ensemble_study(law, 3, false);
-  EXPECT_EQ(claim(evaluate_paper_claims(cases), 2).verdict, Verdict::holds);
+  // 6 seeds: each half has 3 per D3, enough for its own Welch interval to resolve
+  // D3 = 0.02 (5 % stiffer than the discs).
+  auto cases = synthetic::ensemble_study(law, 6, false);
+  const Claim stiffer = claim(evaluate_paper_claims(cases), 2);
+  EXPECT_EQ(stiffer.verdict, Verdict::holds) << stiffer.evidence << "\nhalves: " << stiffer.halves;
   // Make one irregular D3 as soft as the discs: not stiffer → the claim fails there.
   for (auto& c : cases)
     if (std::fabs(c.d3 - 0.06) < 1e-9) c.metrics.stiffness_q = 0.5 * c.metrics.stiffness_q;

@@ -1,7 +1,8 @@
 // The ensemble statistics against answers known in advance: Student t quantiles from the
 // tables and from closed forms (1 and 2 degrees of freedom), mean / sd / t-interval of
 // small data sets worked by hand, the least-squares slope interval on data with a known
-// answer and its coverage on random data, Welch's interval, and the verdict rules.
+// answer and its coverage on random data, Welch's interval, and the verdict of one
+// interval (how those make a claim's verdict: test_study_verdict_rule.cpp).
 #include "postproc/study/ensemble_stats.h"
 
 #include <gtest/gtest.h>
@@ -155,18 +156,4 @@ TEST(StudyEnsembleStats, VerdictRules) {
   EXPECT_EQ(bound_verdict(0.12, 0.2, 0.1), Verdict::does_not_hold);
   EXPECT_EQ(bound_verdict(0.05, 0.12, 0.1), Verdict::not_resolved);
   EXPECT_EQ(bound_verdict(NAN, NAN, 0.1), Verdict::not_tested);
-}
-
-TEST(StudyEnsembleStats, HalvesThatDisagreeAreNotResolved) {
-  const auto H = Verdict::holds, N = Verdict::does_not_hold, R = Verdict::not_resolved,
-             T = Verdict::not_tested;
-  EXPECT_EQ(robust_verdict(H, H, H), H);
-  EXPECT_EQ(robust_verdict(H, H, R), R);
-  EXPECT_EQ(robust_verdict(H, N, H), R);
-  EXPECT_EQ(robust_verdict(N, N, N), N);
-  EXPECT_EQ(robust_verdict(N, R, N), R);
-  EXPECT_EQ(robust_verdict(H, R, R), H);  // both halves too small, but they agree
-  // A half that cannot test it (n = 1 per D3) does not overrule all seeds.
-  EXPECT_EQ(robust_verdict(H, H, T), H);
-  EXPECT_EQ(robust_verdict(H, N, H, false), H);  // no halves (all seeds odd)
 }
