@@ -3,6 +3,7 @@
 // leaves the user's files as they were.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -11,6 +12,8 @@
 
 #include "core/micro_dump.h"
 #include "core/packing_reader.h"
+#include "fourier_gen/csv_io.h"
+#include "fourier_gen/grain_files.h"
 #include "packing_fixture.h"
 
 using namespace fdem;
@@ -205,4 +208,33 @@ TEST(CliCheck, AKeyGivenTwiceInPackingJsonIsRefused) {
   }
   write_file(json_path, json);
   EXPECT_EQ(run_fourier_gen("check " + (t / "pk"), out, t), 0) << out;
+}
+
+// Item 10: a 4000-point star of 200 lobes, r = r0 (1 + 0.3 cos 200θ), inscribed radius
+// 0.7 r0, was refused: "no circle larger than r_min = 0.05 r0 fits". ODEC's circles were
+// tangent at edge midpoints only, and every edge of the valleys is a steep flank whose
+// circle is narrower than a lobe; the largest circle touches the valleys' vertices. A
+// concave vertex whose two edges' circles are below r_min now has one of its own.
+TEST(CliCluster, StarOfTwoHundredLobesIsClustered) {
+  TempDir t("star");
+  std::string out;
+  const double r0 = 0.0065;
+  // phase 0: the valleys fall on vertices; 0.3: between two, nearer one.
+  for (const double phase : {0.0, 0.3}) {
+    std::vector<std::vector<double>> rows;
+    for (int k = 0; k < 4000; ++k) {
+      const double a = 2 * M_PI * (k + phase) / 4000, r = r0 * (1 + 0.3 * std::cos(200 * a));
+      rows.push_back({r * std::cos(a), r * std::sin(a)});
+    }
+    write_csv(t / "star.csv", {"x", "y"}, rows);
+    ASSERT_EQ(run_fourier_gen(fmt::format("cluster --in {} --r0 {} --out {}", t / "star.csv", r0, t / "c.csv"), out, t),
+              0) << "phase " << phase << "\n" << out;
+    const std::vector<Circle> circles = read_circles_csv(t / "c.csv");
+    EXPECT_FALSE(circles.empty());
+    if (phase == 0.0) {  // the inscribed circle itself
+      ASSERT_EQ(circles.size(), 1u);
+      EXPECT_NEAR(circles[0].r, 0.7 * r0, 1e-12);
+      EXPECT_LT(circles[0].c.norm(), 1e-12);
+    }
+  }
 }
