@@ -1,19 +1,27 @@
 #!/usr/bin/python3
 """Compares the two codes' states after the same prescribed steps (bench/peers/yade/README.md).
 
-  compare_steps.py OURS_DIR YADE_DIR PACKING_DIR [--tol 1e-3] [--offset 1]
+  compare_steps.py OURS_DIR YADE_DIR PACKING_DIR [--tol 1e-2]
 
 OURS_DIR holds contacts.STEP.txt and spheres.STEP.txt of in.prescribed_steps, YADE_DIR the
-contacts.STEP.csv and spheres.STEP.csv of prescribed_steps.py, both started from the
-grains of PACKING_DIR. Our dump at the end of step k holds the positions after step k and
-the contacts re-evaluated on them; YADE computes those contacts in its step k + 1, so our
-step k is compared with YADE's k + offset.
+contacts.STEP.csv and spheres.STEP.csv of prescribed_steps.py (written after steps k and
+k + 1), both started from the grains of PACKING_DIR. The two integrators sample the
+same trajectory at different moments, so each quantity of our step k is compared with
+YADE's at the moment it describes:
+* positions after k moves: YADE after step k;
+* the contacts our dump re-evaluates on those positions (overlaps, normal forces, and the
+  tangential springs after k increments): YADE computes them in its step k + 1;
+* our full-step velocities v_k: the mean of YADE's half-step v_(k-1/2) and v_(k+1/2),
+  after its steps k and k + 1.
+What is left by this alignment is measured: about 1e-3 (prescribed_steps.py's start-up
+gives YADE's first spring increment a velocity of -F dt / 2m, and a clump's sphere
+velocities are averaged over half steps), hence the default --tol 1e-2.
 
 Per step: the contacts found by one code only; the largest difference over matched
 contacts of the normal force, the tangential force (both relative to the mean normal
 force) and the overlap (relative to the mean overlap); of the spheres' positions
-(relative to the mean overlap), velocities (relative to the mean speed) and angular
-velocities (relative to the mean |omega|); and each code's Love-Weber stress with
+(relative to the mean overlap), velocities and angular velocities (relative to their
+root mean squares); and each code's Love-Weber stress with
 branch vectors between body centres (sxx, syy, q/p). Then the first step and quantity
 whose difference exceeds --tol.
 """
@@ -29,34 +37,34 @@ import re
 def read_lammps_dump(path, item):
     with open(path) as f:
         lines = f.read().splitlines()
-    box = [float(v) for v in lines[lines.index(next(l for l in lines if l.startswith('ITEM: BOX'))) + 1].split()]
     start = lines.index(next(l for l in lines if l.startswith('ITEM: ' + item))) + 1
-    return box[1] - box[0], float(lines[lines.index(next(l for l in lines if l.startswith('ITEM: BOX'))) + 2].split()[1]), \
-        [l.split() for l in lines[start:]]
+    return [l.split() for l in lines[start:]]
 
 
 def read_ours(d, step):
-    lx, ly, rows = read_lammps_dump(os.path.join(d, 'contacts.%d.txt' % step), 'ENTRIES')
+    rows = read_lammps_dump(os.path.join(d, 'contacts.%d.txt' % step), 'ENTRIES')
     contacts = {}
     for t in rows:
         p, q = int(float(t[0])), int(float(t[1]))
         # compute pair/gran/local gives the force on the first atom: the force on the higher tag
         s = -1.0 if p < q else 1.0
         contacts[(min(p, q), max(p, q))] = (s * float(t[2]), s * float(t[3]), s * float(t[4]), s * float(t[5]), float(t[6]))
-    _lx, _ly, rows = read_lammps_dump(os.path.join(d, 'spheres.%d.txt' % step), 'ATOMS')
+    rows = read_lammps_dump(os.path.join(d, 'spheres.%d.txt' % step), 'ATOMS')
     spheres = {int(t[0]): tuple(float(x) for x in t[1:6]) for t in rows}
-    return contacts, spheres, (lx, ly)
+    return contacts, spheres
 
 
 def read_yade(d, step):
     contacts, spheres = {}, {}
     with open(os.path.join(d, 'contacts.%d.csv' % step)) as f:
-        for t in (l.split(',') for l in f.read().splitlines()[2:]):
+        lines = f.read().splitlines()
+        box = tuple(float(re.search(k + r'=(\S+)', lines[0]).group(1)) for k in ('lx', 'ly'))
+        for t in (l.split(',') for l in lines[2:]):
             contacts[(int(t[0]), int(t[1]))] = tuple(float(x) for x in t[4:9])
     with open(os.path.join(d, 'spheres.%d.csv' % step)) as f:
         for t in (l.split(',') for l in f.read().splitlines()[2:]):
             spheres[int(t[0])] = tuple(float(x) for x in t[1:6])
-    return contacts, spheres
+    return contacts, spheres, box
 
 
 class Bodies:
@@ -124,35 +132,38 @@ def main():
     ap.add_argument('ours')
     ap.add_argument('yade')
     ap.add_argument('packing')
-    ap.add_argument('--tol', type=float, default=1e-3)
-    ap.add_argument('--offset', type=int, default=1)
+    ap.add_argument('--tol', type=float, default=1e-2)
     a = ap.parse_args()
     bodies = Bodies(a.packing)
-    steps = sorted(steps_in(a.ours, r'^contacts\.(\d+)\.txt$') & {s - a.offset for s in steps_in(a.yade, r'^contacts\.(\d+)\.csv$')})
+    written = steps_in(a.yade, r'^contacts\.(\d+)\.csv$')
+    steps = sorted(k for k in steps_in(a.ours, r'^contacts\.(\d+)\.txt$') if {k, k + 1} <= written)
     names = ('normal force', 'tangential force', 'overlap', 'position', 'velocity', 'angular velocity')
     print('%6s %6s %6s %4s %4s | %9s %9s %9s %9s %9s %9s | %s' %
           ('step', 'n_ours', 'n_yade', 'ours', 'yade', 'dFn', 'dFt', 'd(delta)', 'dx', 'dv', 'domega',
            'ours: sxx syy q/p | YADE: sxx syy q/p'))
     first = None
     for s in steps:
-        co, so, box = read_ours(a.ours, s)
-        cy, sy = read_yade(a.yade, s + a.offset)
+        co, so = read_ours(a.ours, s)
+        cy, sy, _b = read_yade(a.yade, s + 1)  # the contacts
+        _c, sp, box = read_yade(a.yade, s)  # positions; the cell (the dumps print ours to 6 digits)
+        sv = {t: tuple(0.5 * (x + y) for x, y in zip(sp[t], sy[t])) for t in sp}  # velocities at full steps
         both = co.keys() & cy.keys()
         fn = mean(math.hypot(co[k][0], co[k][1]) for k in both)
         delta = mean(co[k][4] for k in both)
-        speed = mean(0.5 * (math.hypot(so[t][2], so[t][3]) + math.hypot(sy[t][2], sy[t][3])) for t in so)
-        spin = mean(0.5 * (abs(so[t][4]) + abs(sy[t][4])) for t in so)
+        # root mean squares: a few fast bodies among many at rest set the scale
+        speed = math.sqrt(mean(0.5 * (so[t][2]**2 + so[t][3]**2 + sv[t][2]**2 + sv[t][3]**2) for t in so))
+        spin = math.sqrt(mean(0.5 * (so[t][4]**2 + sv[t][4]**2) for t in so))
         diffs = {
             'normal force': ((math.hypot(co[k][0] - cy[k][0], co[k][1] - cy[k][1]) / fn, k) for k in both),
             'tangential force': ((math.hypot(co[k][2] - cy[k][2], co[k][3] - cy[k][3]) / fn, k) for k in both),
             'overlap': ((abs(co[k][4] - cy[k][4]) / delta, k) for k in both),
-            'position': ((math.hypot(nearest_image(so[t][0] - sy[t][0], box[0]), nearest_image(so[t][1] - sy[t][1], box[1])) / delta, t)
+            'position': ((math.hypot(nearest_image(so[t][0] - sp[t][0], box[0]), nearest_image(so[t][1] - sp[t][1], box[1])) / delta, t)
                          for t in so),
-            'velocity': ((math.hypot(so[t][2] - sy[t][2], so[t][3] - sy[t][3]) / speed, t) for t in so),
-            'angular velocity': ((abs(so[t][4] - sy[t][4]) / spin, t) for t in so),
+            'velocity': ((math.hypot(so[t][2] - sv[t][2], so[t][3] - sv[t][3]) / speed, t) for t in so),
+            'angular velocity': ((abs(so[t][4] - sv[t][4]) / spin, t) for t in so),
         }
         worst = {n: max(diffs[n], default=(0.0, None)) for n in names}
-        lw_o, lw_y = love_weber(bodies, co, so, box), love_weber(bodies, cy, sy, box)
+        lw_o, lw_y = love_weber(bodies, co, so, box), love_weber(bodies, cy, sp, box)
         only_o, only_y = sorted(co.keys() - cy.keys()), sorted(cy.keys() - co.keys())
         print('%6d %6d %6d %4d %4d | %s | %.5e %.5e %.4f | %.5e %.5e %.4f' %
               ((s, len(co), len(cy), len(only_o), len(only_y), ' '.join('%9.2e' % worst[n][0] for n in names)) + lw_o + lw_y))
@@ -162,7 +173,7 @@ def main():
             for n in names:
                 if worst[n][0] > a.tol:
                     k = worst[n][1]
-                    src = (co, cy) if n in names[:3] else (so, sy)
+                    src = (co, cy) if n in names[:3] else (so, sp) if n == 'position' else (so, sv)
                     first = (s, n, '%s %s: ours %s, YADE %s' % ('contact' if n in names[:3] else 'sphere', k, src[0][k], src[1][k]))
                     break
     if first:

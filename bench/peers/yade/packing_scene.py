@@ -24,6 +24,7 @@ import json
 import math
 import os
 
+import numpy
 from yade import utils
 from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import (Bo1_Sphere_Aabb, ForceResetter, FrictViscoMat, Ig2_Sphere_Sphere_ScGeom, InsertionSortCollider,
@@ -48,30 +49,29 @@ class Packing:
 			self.circles.setdefault(int(float(r['id'])), []).append((k + 1, float(r['x']), float(r['y']), float(r['r'])))
 
 
+def circle_union_cells(circles, cells=40000):
+	"""Midpoint integration of the union of circles (x, y, r) on a square grid of about
+	`cells` cells over their bounds: (cell side h, cell count n, sum of x, of y, of x^2 + y^2
+	over the cells inside)."""
+	c = numpy.asarray(circles, dtype=float)
+	lo, hi = (c[:, :2] - c[:, 2:]).min(axis=0), (c[:, :2] + c[:, 2:]).max(axis=0)
+	h = math.sqrt(numpy.prod(hi - lo) / cells)
+	x, y = numpy.meshgrid(lo[0] + h * (numpy.arange(math.ceil((hi[0] - lo[0]) / h)) + 0.5),
+	                      lo[1] + h * (numpy.arange(math.ceil((hi[1] - lo[1]) / h)) + 0.5))
+	inside = numpy.zeros(x.shape, dtype=bool)
+	for cx, cy, r in c:
+		inside |= (x - cx)**2 + (y - cy)**2 < r * r
+	x, y = x[inside], y[inside]
+	return h, int(x.size), float(x.sum()), float(y.sum()), float((x * x + y * y).sum())
+
+
 def circle_union_body(circles, mass_per_area, cells=40000):
-	"""Centre of mass, mass and polar inertia about it of the union of circles (x, y, r),
-	by midpoint integration on a square grid of about `cells` cells inside their bounds.
-	A cell of side h carries area h^2 and, about its own centre, the polar moment h^4/6."""
-	x0 = min(x - r for x, y, r in circles)
-	x1 = max(x + r for x, y, r in circles)
-	y0 = min(y - r for x, y, r in circles)
-	y1 = max(y + r for x, y, r in circles)
-	h = math.sqrt((x1 - x0) * (y1 - y0) / cells)
-	nx, ny = int(math.ceil((x1 - x0) / h)), int(math.ceil((y1 - y0) / h))
-	n = sx = sy = sxx = 0.0
-	for i in range(nx):
-		px = x0 + (i + 0.5) * h
-		for j in range(ny):
-			py = y0 + (j + 0.5) * h
-			if any((px - x)**2 + (py - y)**2 < r * r for x, y, r in circles):
-				n += 1
-				sx += px
-				sy += py
-				sxx += px * px + py * py
+	"""Centre of mass, mass and polar inertia about it of the union of circles (x, y, r).
+	A cell of side h carries the area h^2 and, about its own centre, the polar moment h^4/6."""
+	h, n, sx, sy, sxx = circle_union_cells(circles, cells)
 	cx, cy = sx / n, sy / n
-	area = n * h * h
 	polar = (sxx - n * (cx * cx + cy * cy)) * h * h + n * h**4 / 6.0
-	return cx, cy, mass_per_area * area, mass_per_area * polar
+	return cx, cy, mass_per_area * n * h * h, mass_per_area * polar
 
 
 def damping_ratio(en):

@@ -64,14 +64,31 @@ def write_state(out, step, tag_of):
 	os.replace(path + '.part', path)
 
 
+def first_step_like_velocity_verlet(bodies):
+	"""Step 1. From rest, YADE's leapfrog kicks a body by F dt / m in its first step, LAMMPS's
+	velocity Verlet by F dt / 2m: with every mass and inertia doubled for that one step,
+	both codes take the same first step (and no tangential spring moves in it, since the
+	bodies are at rest while the contacts are evaluated)."""
+	for bid in bodies:
+		st = O.bodies[bid].state
+		st.mass, st.inertia = 2 * st.mass, 2 * st.inertia
+	O.run(1, True)
+	for bid in bodies:
+		st = O.bodies[bid].state
+		st.mass, st.inertia = 0.5 * st.mass, 0.5 * st.inertia
+
+
 def main():
 	a = parse(sys.argv[1:])
 	pk = packing_scene.Packing(a.packing)
 	tag_of, bodies = packing_scene.build(pk, kn=a.kn, kt_kn=a.kt_kn, mu=a.mu, en=1.0, mass=a.mass, mass_scale=a.mass_scale)
 	O.dt = a.dt
 	O.cell.velGrad = Matrix3(a.erate_x, 0, 0, 0, a.erate_y, 0, 0, 0, 0)
-	done = 0
-	for step in sorted(set(a.steps)):
+	first_step_like_velocity_verlet(bodies)
+	done = 1
+	if 1 in a.steps:
+		write_state(a.out, 1, tag_of)
+	for step in sorted(set(a.steps) - {1}):
 		O.run(step - done, True)
 		done = step
 		write_state(a.out, step, tag_of)
