@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -87,6 +88,53 @@ void write_disc_packing(const std::string& dir, double lx, double ly,
   nlohmann::json meta = packing_json(lx, ly, thickness, density, discs.size(), "tests/plugin discs");
   std::ofstream(dir + "/packing.json") << meta.dump(2) << '\n';
   if (!grains || !circles) throw std::runtime_error("write_disc_packing: cannot write " + dir);
+}
+
+void write_clump_packing(const std::string& dir, double lx, double ly,
+                         const std::vector<PlacedClump>& clumps, double thickness, double density) {
+  for (std::size_t id = 0; id < clumps.size(); ++id) {
+    const std::vector<Circle>& cs = clumps[id].circles;
+    double area = 0.0, scale = 0.0;
+    Vec2 moment(0.0, 0.0);
+    for (std::size_t k = 0; k < cs.size(); ++k) {
+      area += M_PI * cs[k].r * cs[k].r;
+      moment += M_PI * cs[k].r * cs[k].r * cs[k].c;
+      scale = std::max(scale, cs[k].c.norm() + cs[k].r);
+      for (std::size_t j = 0; j < k; ++j)
+        if ((cs[k].c - cs[j].c).norm() < cs[k].r + cs[j].r)
+          throw std::invalid_argument("write_clump_packing: circles " + std::to_string(j) +
+                                      " and " + std::to_string(k) + " of clump " +
+                                      std::to_string(id) + " overlap");
+    }
+    if (cs.empty() || (moment / area).norm() > 1e-12 * scale)
+      throw std::invalid_argument("write_clump_packing: clump " + std::to_string(id) +
+                                  " has no circles, or their area centroid is not the origin");
+  }
+  std::filesystem::create_directories(dir);
+  std::ofstream grains(dir + "/grains.csv"), circles(dir + "/circles.csv");
+  grains.precision(17);
+  circles.precision(17);
+  grains << "id,x,y,theta,r0,area,mass,inertia\n";
+  circles << "id,x,y,r\n";
+  for (std::size_t id = 0; id < clumps.size(); ++id) {
+    const PlacedClump& g = clumps[id];
+    double area = 0.0, inertia = 0.0;
+    for (const Circle& k : g.circles) {
+      const double a = M_PI * k.r * k.r;
+      area += a;
+      inertia += a * thickness * density * (0.5 * k.r * k.r + k.c.squaredNorm());
+    }
+    grains << id << ',' << g.x << ',' << g.y << ',' << g.theta << ',' << std::sqrt(area / M_PI)
+           << ',' << area << ',' << area * thickness * density << ',' << inertia << '\n';
+    const double c = std::cos(g.theta), s = std::sin(g.theta);
+    for (const Circle& k : g.circles)
+      circles << id << ',' << g.x + c * k.c.x() - s * k.c.y() << ','
+              << g.y + s * k.c.x() + c * k.c.y() << ',' << k.r << '\n';
+  }
+  nlohmann::json meta =
+      packing_json(lx, ly, thickness, density, clumps.size(), "tests/plugin clumps");
+  std::ofstream(dir + "/packing.json") << meta.dump(2) << '\n';
+  if (!grains || !circles) throw std::runtime_error("write_clump_packing: cannot write " + dir);
 }
 
 Polygon square_outline(double half) {

@@ -45,6 +45,22 @@ void write_disc_packing(const std::string& dir, double lx, double ly,
                         const std::vector<PlacedDisc>& discs, double thickness = 1.0,
                         double density = 2650.0);
 
+// Clumps of separate circles at a chosen centre and orientation, in an Lx × Ly cell: for
+// runs whose geometry needs the circles of one body apart (two bodies crossed about one
+// centre, a hub inside a dumbbell). The circles are given in the grain frame, about their
+// area centroid (the body's centre of mass); no two of one clump may overlap, so the
+// grain's area is Σ π r², its mass area·t·ρ and its polar inertia Σ m_k (r_k²/2 + |d_k|²)
+// exactly. No contours (the grains are not tested for overlaps: they may touch on
+// purpose); r0 is the radius of the disc of the same area. Throws std::invalid_argument
+// if circles of a clump overlap or their area centroid is not the origin.
+struct PlacedClump {
+  std::vector<Circle> circles;
+  double x = 0.0, y = 0.0, theta = 0.0;
+};
+void write_clump_packing(const std::string& dir, double lx, double ly,
+                         const std::vector<PlacedClump>& clumps, double thickness = 1.0,
+                         double density = 2650.0);
+
 // Polygonal grains with their circles, every data file of a packing folder (packing.json
 // listing them, grains.csv, contours.csv, circles.csv, template_library.txt): for runs
 // that need the contours, e.g. to be refused for overlapping grains. The outline and

@@ -8,6 +8,7 @@ if(TARGET liggghts_fdem)
       test_coulomb_friction.cpp
       test_energy_conservation.cpp
       test_clump_rigid_body.cpp
+      test_clump_kinematics.cpp
       test_love_weber_static.cpp)
   add_executable(test_verification ${verification_sources}
                  ${PROJECT_SOURCE_DIR}/tests/plugin/run_helpers.cpp)
