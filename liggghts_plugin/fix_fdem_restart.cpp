@@ -4,7 +4,9 @@
 #include "liggghts_plugin/body_access.h"
 #include "liggghts_plugin/liggghts_internals.h"
 
+#include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "modify.h"
@@ -13,9 +15,12 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <map>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -72,11 +77,39 @@ void FixFdemRestart::end_of_step() {
   // per-atom copy that a restart file stores is refreshed only when atoms are exchanged.
   // Refresh it now (the write_restart command does the same through setup_pre_exchange).
   fdem::internals::refresh_contact_history(lmp);
-  WriteRestart writer(lmp);
-  writer.write(const_cast<char*>(tmp.c_str()));
+  write_with_atoms_in_the_box(tmp);
   MPI_Barrier(world);
   if (comm->me == 0 && std::rename(tmp.c_str(), name.c_str()) != 0)
     error->one(FLERR, fmt::format("{}: cannot rename {} to {}", kStyle, tmp, name).c_str());
+}
+
+// read_restart keeps only the atoms inside the box and stops with "Did not assign all
+// atoms correctly" otherwise. LAMMPS wraps atoms into the box only when it rebuilds the
+// neighbour lists; in between, the box shrinks under the spheres and a rigid body places
+// its spheres in the image nearest their last position, so at the step of a file a
+// sphere may lie outside. The file gets every atom wrapped into the box (position and
+// image flag: the same point of the periodic system); the run keeps its own, which its
+// ghosts and neighbour lists were built from.
+void FixFdemRestart::write_with_atoms_in_the_box(const std::string& file) {
+  struct Saved {
+    int i;
+    std::array<double, 3> x;
+    tagint image;
+  };
+  double** x = atom->x;
+  tagint* image = atom->image;
+  std::vector<Saved> saved;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const Saved before{i, {x[i][0], x[i][1], x[i][2]}, image[i]};
+    domain->remap(x[i], image[i]);
+    if (image[i] != before.image) saved.push_back(before);
+  }
+  WriteRestart writer(lmp);
+  writer.write(const_cast<char*>(file.c_str()));
+  for (const Saved& s : saved) {
+    std::copy(s.x.begin(), s.x.end(), x[s.i]);
+    image[s.i] = s.image;
+  }
 }
 
 // Velocity Verlet opens every step with a half kick from the body forces of the step

@@ -27,6 +27,7 @@ class FixFdemRestart : public Fix {
   void restart(char* buf) override;
 
  private:
+  void write_with_atoms_in_the_box(const std::string& file);
   std::string pattern_;  // file name, '*' replaced by the step
   // Body forces and torques of the step a restart file was written at, as read back:
   // id, fx, fy, torque z per body.
