@@ -8,7 +8,7 @@ contacts.STEP.csv and spheres.STEP.csv of prescribed_steps.py (written after ste
 k + 1), both started from the grains of PACKING_DIR. The two integrators sample the
 same trajectory at different moments, so each quantity of our step k is compared with
 YADE's at the moment it describes:
-* positions after k moves: YADE after step k;
+* positions after k moves (unwrapped in both): YADE after step k;
 * the contacts our dump re-evaluates on those positions (overlaps, normal forces, and the
   tangential springs after k increments): YADE computes them in its step k + 1;
 * our full-step velocities v_k: the mean of YADE's half-step v_(k-1/2) and v_(k+1/2),
@@ -157,8 +157,8 @@ def main():
             'normal force': ((math.hypot(co[k][0] - cy[k][0], co[k][1] - cy[k][1]) / fn, k) for k in both),
             'tangential force': ((math.hypot(co[k][2] - cy[k][2], co[k][3] - cy[k][3]) / fn, k) for k in both),
             'overlap': ((abs(co[k][4] - cy[k][4]) / delta, k) for k in both),
-            'position': ((math.hypot(nearest_image(so[t][0] - sp[t][0], box[0]), nearest_image(so[t][1] - sp[t][1], box[1])) / delta, t)
-                         for t in so),
+            # both unwrapped: our dump's xu, yu; YADE never wraps
+            'position': ((math.hypot(so[t][0] - sp[t][0], so[t][1] - sp[t][1]) / delta, t) for t in so),
             'velocity': ((math.hypot(so[t][2] - sv[t][2], so[t][3] - sv[t][3]) / speed, t) for t in so),
             'angular velocity': ((abs(so[t][4] - sv[t][4]) / spin, t) for t in so),
         }
