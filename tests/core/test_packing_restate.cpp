@@ -81,7 +81,7 @@ TEST(PackingRestate, RefusesADumpOfAnotherSample) {
             "grains.1000.csv:4: dump body 2 at (0.39, 0.1) is outside the cell 0.38 x 0.41");
 }
 
-// Item 7 of issue 26 part 3: a body given twice said only "61 bodies, 60 grains"; the
+// A body given twice said only "61 bodies, 60 grains"; the
 // repeated body is named with both its lines, before the count is compared.
 TEST(PackingRestate, RepeatedBodyIsNamedWithBothLines) {
   EXPECT_EQ(message_of(two_grains(), dump({{1, 0.1, 0.1, 0, 0}, {2, 0.3, 0.1, 0, 0}, {1, 0.2, 0.3, 0, 0}})),
@@ -90,7 +90,7 @@ TEST(PackingRestate, RepeatedBodyIsNamedWithBothLines) {
             "grains.1000.csv:4: dump body 1 appears twice (first on line 3)");
 }
 
-// Item 5 of issue 26 part 3: every pose at one point gave a packing of grains stacked on
+// Every pose at one point gave a packing of grains stacked on
 // each other, exit 0. Circles of two grains may overlap by contact overlaps only.
 TEST(PackingRestate, GrainsPlacedOntoEachOtherAreRefusedTouchingOnesAccepted) {
   Packing p = two_grains();

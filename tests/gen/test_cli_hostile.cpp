@@ -1,5 +1,5 @@
-// Hostile inputs that fourier_gen used to accept, or that cost the user data (issue 26,
-// part 3; docs/reliability.md section 6): each is now refused naming what is wrong, and
+// Hostile inputs that fourier_gen used to accept, or that cost the user data (a red-team
+// campaign; docs/reliability.md section 6): each is now refused naming what is wrong, and
 // leaves the user's files as they were.
 #include <gtest/gtest.h>
 

@@ -152,7 +152,7 @@ TEST(StudyVerdictRule, NoIntervalIsNoReplication) {
   EXPECT_EQ(combine_verdicts({}), T);
 }
 
-// The two cases of issue 25: all seeds hold, the halves both unresolved (claim 6) or one
+// The two cases that showed the old rule non-monotone: all seeds hold, the halves both unresolved (claim 6) or one
 // holding (claim 2). The second has more evidence and must not get the weaker verdict.
 TEST(StudyVerdictRule, MoreResolvedHalvesNeverGiveAWeakerVerdict) {
   const Verdict both_unresolved = combine_verdicts({{H, R, R}});

@@ -1,6 +1,7 @@
-// Contact kinematics of clumps (docs/verification.md, "Clump kinematics"; issue 25): the
-// relative motion a contact between two rigid clumps sees is that of the two BODIES, each
-// moving rigidly about its centre of mass, not that of the two spheres in contact.
+// Contact kinematics of clumps (docs/verification.md, "Clump kinematics in the deforming
+// cell"): the relative motion a contact between two rigid clumps sees is that of the two
+// BODIES, each moving rigidly about its centre of mass, not that of the two spheres in
+// contact.
 //
 //  1. Affine: two heavy dimers carried by a prescribed deformation of the periodic box
 //     (fix fdem/biaxial, both axes at a given strain rate). Each body centre moves with
