@@ -1,4 +1,6 @@
 // fourier_gen: Fourier-descriptor grains, ODEC clusters and Fourier–Voronoi packings.
+#include "fdem_version.h"
+
 #include <CLI/CLI.hpp>
 
 #include <csignal>
@@ -13,6 +15,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"fourier_gen " FDEM_VERSION
                ": Fourier-descriptor grain shapes, ODEC clusters, Fourier-Voronoi packings"};
+  app.set_version_flag("--version", fdem::version_line("fourier_gen"), "print the version and exit");
   app.require_subcommand(1);
   fdem::cli::add_shape_command(app);
   fdem::cli::add_analyze_command(app);

@@ -51,5 +51,5 @@ target_link_libraries(fdem_styles PUBLIC fdem_plugin_math fdem_core ${LIGGGHTS_L
 # LIGGGHTS headers are noisy; keep warnings for our code only where they help.
 target_compile_options(fdem_styles PRIVATE -Wall -Wno-unused-parameter -Wno-deprecated-declarations)
 
-add_executable(liggghts_fdem main.cpp)
+add_executable(liggghts_fdem main.cpp driver_options.cpp)
 target_link_libraries(liggghts_fdem PRIVATE fdem_styles)

@@ -13,6 +13,8 @@
 // below to expand those blocks into map insertions, exactly as LAMMPS's style_*.h do.
 #include "liggghts_plugin/style_registration.h"
 
+#include "liggghts_plugin/driver_options.h"
+
 #include "liggghts_plugin/compute_fdem_dtcrit.h"
 #include "liggghts_plugin/compute_fdem_micro.h"
 #include "liggghts_plugin/compute_fdem_stress.h"
@@ -22,6 +24,7 @@
 #include "liggghts_plugin/fdem_integrator.h"
 #include "liggghts_plugin/fix_fdem_biaxial.h"
 #include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
+#include "liggghts_plugin/fix_fdem_neighbor_trigger.h"
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/fix_fdem_damping.h"
 #include "liggghts_plugin/fix_fdem_dump.h"
@@ -40,6 +43,8 @@
 
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -75,6 +80,10 @@ template struct Capture<FixMapTag, &Modify::fix_map>;
 template struct Capture<ComputeMapTag, &Modify::compute_map>;
 template struct Capture<CommandMapTag, &Input::command_map>;
 
+// liggghts_fdem -h: LAMMPS's own help (private LAMMPS::help), before the project's styles.
+struct HelpTag { using type = void (LAMMPS::*)(); };
+template struct Capture<HelpTag, &LAMMPS::help>;
+
 template <class T>
 Fix* make_fix(LAMMPS* lmp, int narg, char** arg) { return new T(lmp, narg, arg); }
 
@@ -106,6 +115,7 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #define FixStyle(key, Class) fixes[#key] = &make_fix<Class>;
 #include "liggghts_plugin/fix_fdem_biaxial.h"
 #include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
+#include "liggghts_plugin/fix_fdem_neighbor_trigger.h"
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/fix_fdem_damping.h"
 #include "liggghts_plugin/fix_fdem_dump.h"
@@ -141,5 +151,56 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #undef CommandStyle
 #undef COMMAND_CLASS
 }
+
+void print_liggghts_help(LAMMPS_NS::LAMMPS* lmp) { (lmp->*MemberPointer<HelpTag>::value)(); }
+
+namespace driver {
+
+// The same style blocks as register_fdem_styles, expanded into names for -h.
+std::vector<std::pair<std::string, std::string>> fdem_styles() {
+  std::vector<std::pair<std::string, std::string>> styles;
+#define FIX_CLASS
+#define FixStyle(key, Class) styles.emplace_back("fix", #key);
+#include "liggghts_plugin/fix_fdem_biaxial.h"
+#include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
+#include "liggghts_plugin/fix_fdem_neighbor_trigger.h"
+#include "liggghts_plugin/fix_fdem_csv.h"
+#include "liggghts_plugin/fix_fdem_damping.h"
+#include "liggghts_plugin/fix_fdem_dump.h"
+#include "liggghts_plugin/fix_fdem_nve_disc.h"
+#include "liggghts_plugin/fix_fdem_packing.h"
+#include "liggghts_plugin/fix_fdem_quasistatic.h"
+#include "liggghts_plugin/fix_fdem_restart.h"
+#include "liggghts_plugin/fix_fdem_rigid2d.h"
+#include "liggghts_plugin/fix_fdem_rotation.h"
+#undef FixStyle
+#undef FIX_CLASS
+
+#define COMPUTE_CLASS
+#define ComputeStyle(key, Class) styles.emplace_back("compute", #key);
+#include "liggghts_plugin/compute_fdem_dtcrit.h"
+#include "liggghts_plugin/compute_fdem_micro.h"
+#include "liggghts_plugin/compute_fdem_stress.h"
+#include "liggghts_plugin/compute_fdem_stress_virial.h"
+#undef ComputeStyle
+#undef COMPUTE_CLASS
+
+#define PAIR_CLASS
+#define PairStyle(key, Class) styles.emplace_back("pair", #key);
+#include "liggghts_plugin/pair_gran_fdem.h"
+#undef PairStyle
+#undef PAIR_CLASS
+
+#define COMMAND_CLASS
+#define CommandStyle(key, Class) styles.emplace_back("command", #key);
+#include "liggghts_plugin/fdem_check_settings.h"
+#include "liggghts_plugin/fdem_insert.h"
+#include "liggghts_plugin/fdem_integrator.h"
+#undef CommandStyle
+#undef COMMAND_CLASS
+  return styles;
+}
+
+}  // namespace driver
 
 }  // namespace fdem

@@ -4,4 +4,6 @@ namespace LAMMPS_NS { class LAMMPS; }
 
 namespace fdem {
 void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp);
+// LAMMPS's own -h text (the private LAMMPS::help), on lmp->screen.
+void print_liggghts_help(LAMMPS_NS::LAMMPS* lmp);
 }

@@ -7,6 +7,8 @@
 // name, never by position). A damaged curve is refused naming file and line (exit 1).
 #include "postproc/study/case_metrics.h"
 
+#include "fdem_version.h"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -55,6 +57,7 @@ CsvColumns read_shear_curve(const std::string& path) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Per-case metrics of FourierDEM shear curves (shear.csv), as CSV"};
+  app.set_version_flag("--version", fdem::version_line("fdem_metrics"), "print the version and exit");
   std::vector<std::string> files;
   MetricOptions opt;
   bool header = true;

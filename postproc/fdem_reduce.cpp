@@ -8,6 +8,8 @@
 
 #include "core/atomic_file.h"
 
+#include "fdem_version.h"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -19,6 +21,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"Recompute stress, fabric, force anisotropy, blocking moment and rotation "
                "mobility from FourierDEM micromechanics dumps"};
+  app.set_version_flag("--version", fdem::version_line("fdem_reduce"), "print the version and exit");
   std::string dump_dir, out_dir;
   int rose_bins = 36;
   bool per_grain = false;

@@ -26,6 +26,8 @@
 #include "postproc/study/packing_identity.h"
 #include "postproc/study/solver_log.h"
 
+#include "fdem_version.h"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -167,6 +169,7 @@ int stage_times(const std::string& action, const std::string& case_dir, std::opt
 
 int main(int argc, char** argv) {
   CLI::App app{"fdem_case: the batch runner's data handling (input_scripts/run_study.sh)"};
+  app.set_version_flag("--version", fdem::version_line("fdem_case"), "print the version and exit");
   app.require_subcommand(1);
 
   std::string out, case_dir, run_dir, log, name, action;

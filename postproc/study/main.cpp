@@ -10,6 +10,8 @@
 #include "postproc/study/study_markdown.h"
 #include "postproc/study/summary_table.h"
 
+#include "fdem_version.h"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -171,6 +173,7 @@ void print_outcome(const ReportArgs& a, const StudyReportInput& in) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Reduce a FourierDEM study folder to docs/study.md, a summary CSV and figures"};
+  app.set_version_flag("--version", fdem::version_line("fdem_study_report"), "print the version and exit");
   ReportArgs args;
   add_options(app, args);
   CLI11_PARSE(app, argc, argv);

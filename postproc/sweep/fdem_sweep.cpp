@@ -12,6 +12,8 @@
 // scatter pooled over the knob's values, scaled by sqrt(n / study-grains).
 #include "postproc/sweep/sweep_report.h"
 
+#include "fdem_version.h"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -25,6 +27,7 @@ using namespace fdem::sweep;
 
 int main(int argc, char** argv) {
   CLI::App app{"One knob's speed-accuracy sweep as a table, its knee and its chart data"};
+  app.set_version_flag("--version", fdem::version_line("fdem_sweep"), "print the version and exit");
   std::string csv, chart_dir;
   std::vector<std::string> size_csvs;
   SweepLabels labels;
