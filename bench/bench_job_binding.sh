@@ -7,6 +7,7 @@
 # the second core fully used), medians over REPEAT rounds (default 3), the settings
 # interleaved within a round.
 # Usage: bench/bench_job_binding.sh [BUILD_DIR] [N_GRAINS] [STEPS]
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build} NGRAINS=${2:-2000} STEPS=${3:-2000} REPEAT=${REPEAT:-3}

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Cost of the micromechanics computes (compute fdem/micro with fix fdem/rotation) against
 # the cost of a time step, on a ~2000-grain dimer sample compressed to contact.
-#   bench/bench_micro.sh [BUILD_DIR] [NP]
+# Usage: bench/bench_micro.sh [BUILD_DIR] [NP]
 # Prints the time per step without and with the computes evaluated every step, the cost
 # of one evaluation in time steps, and the overhead at the default interval of in.biaxial
 # (output_every). Needs the plugin and tests/plugin's fdem_make_test_packing.
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 build=${1:-build}
 np=${2:-2}

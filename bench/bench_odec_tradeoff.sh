@@ -4,6 +4,7 @@
 # several D3. Fewer circles = fewer sphere-steps in LIGGGHTS (cost is ~ linear in the
 # sphere count), so this table is what to read before choosing a coarser or finer model.
 # Usage: bench/bench_odec_tradeoff.sh [BUILD_DIR] [COUNT]   (defaults ./build, 400 grains)
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -eu
 BUILD=${1:-build}
 COUNT=${2:-400}

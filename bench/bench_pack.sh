@@ -4,6 +4,7 @@
 # core. Prints wall and CPU time, peak memory, solid fraction, per-cell fill and the r0
 # histogram, then verifies the sample with `fourier_gen check` (exact overlap test).
 # Usage: bench/bench_pack.sh [BUILD_DIR] [N] [D3]
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 BUILD=${1:-build}
 N=${2:-2500}

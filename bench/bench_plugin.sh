@@ -27,6 +27,7 @@
 # consolidated sample instead: consolidation and shear with the project's styles, lean and
 # packaged interleaved, on 1 and 2 ranks; ratio = packaged loop time / lean loop time of
 # the same repeat (median, range). With DISC=1 on the disc packing.
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}

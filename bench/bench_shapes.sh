@@ -3,6 +3,7 @@
 # the wall time (target < 2 s on one core), circles per grain, area coverage and
 # Hausdorff distance / r0. Usage: bench/bench_shapes.sh [BUILD_DIR]   (default ./build)
 # It only runs `cmake --build BUILD_DIR --target fourier_gen` on an existing build dir.
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -eu
 BUILD=${1:-build}
 cmake --build "$BUILD" --target fourier_gen -j2 >/dev/null

@@ -4,6 +4,7 @@
 # steps/s, and the study's elapsed time from the first case's start to the last case's
 # finish (attempts.log, DONE): the report's "Wall time" table (fdem_study_report --timing).
 # Usage: bench/bench_study.sh [STUDY_DIR] [BUILD_DIR]   (default out/study, build)
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 STUDY=${1:-out/study}

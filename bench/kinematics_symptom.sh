@@ -6,7 +6,7 @@
 # peak q/p, mean q/p over eps_a 0.075-0.15, max contraction and final eps_v
 # (fdem_metrics), and writes them to OUT/metrics.csv. Resumable: finished runs are kept.
 #
-#   bench/kinematics_symptom.sh [--out DIR] [--jobs N] [--cases "0.12:1 0.12:2 0:1"] \
+# Usage: bench/kinematics_symptom.sh [--out DIR] [--jobs N] [--cases "0.12:1 0.12:2 0:1"] \
 #       [--target EPS] label=/path/to/liggghts_fdem ...
 # Default solver: current=build/liggghts_plugin/liggghts_fdem.
 set -euo pipefail
@@ -24,7 +24,7 @@ while [[ $# -gt 0 ]]; do
     --cases) CASES=$2; shift 2 ;;
     --target) TARGET=$2; shift 2 ;;
     --n) N=$2; shift 2 ;;
-    -h|--help) sed -n 2,12p "$0"; exit 0 ;;
+    -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;;
     *=*) SOLVERS+=("$1"); shift ;;
     *) echo "kinematics_symptom.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac

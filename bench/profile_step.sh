@@ -12,6 +12,7 @@
 # auto, i.e. rigid2d for clumps).
 # Usage: bench/profile_step.sh [BUILD_DIR] [GRAIN_COUNTS] [RANK_COUNTS] [STEPS] [D3]
 #   e.g. bench/profile_step.sh build "200 2000" "1 2" 1500 0.12   (needs perf)
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}

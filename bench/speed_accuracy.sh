@@ -14,7 +14,7 @@
 # the dimension of its bodies: 2 = fix fdem/rigid2d (planar, the default), 3 = fix
 # multisphere (3D bodies, the reference), at 2000 grains, run with --d3 0.12.
 #
-#   bench/speed_accuracy.sh [--quick] [--knobs "dt_safety rate ..."] [--seeds "1 2 3"]
+# Usage: bench/speed_accuracy.sh [--quick] [--knobs "dt_safety rate ..."] [--seeds "1 2 3"]
 #                           [--d3 "0.12 0"] [--n 400] [--jobs 2] [--build DIR]
 # --quick: 2 values per knob, 1 seed, 100 grains, eps_a = 0.02 (a smoke run of the
 # machinery, into out/speed_accuracy_quick, CSVs not under docs/; its tables and charts
@@ -38,7 +38,7 @@ while [[ $# -gt 0 ]]; do
     --n) N=$2; shift 2 ;;
     --jobs) JOBS=$2; shift 2 ;;
     --build) BUILD=$2; shift 2 ;;
-    -h|--help) sed -n 2,16p "$0"; exit 0 ;;
+    -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;;
     *) echo "speed_accuracy.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done

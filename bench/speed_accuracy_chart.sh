@@ -4,8 +4,9 @@
 # with the seed scatter (standard deviation) as error bars, against the cost (wall
 # seconds of the shear per unit axial strain, seed mean). Values whose cases failed are
 # marked along the top with their status.
-#   bench/speed_accuracy_chart.sh KNOB.csv REFERENCE_VALUE DEFAULT_VALUE OUT.png [STRAIN] [BUILD]
+# Usage: bench/speed_accuracy_chart.sh KNOB.csv REFERENCE_VALUE DEFAULT_VALUE OUT.png [STRAIN] [BUILD]
 # (STRAIN: the axial strain of the cases, default 0.15; BUILD: the build folder)
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 CSV=$1 REF=$2 DEFAULT=$3 PNG=$4 STRAIN=${5:-0.15} BUILD=${6:-$ROOT/build}

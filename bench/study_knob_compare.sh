@@ -12,6 +12,7 @@
 # the same D3 and seed (e.g. KNOB rate_factor, values 1 and 0.25). Wall times are each
 # case's own; when the folders ran on different machines compare the steps instead (the
 # cost column then mixes machines).
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 [[ $# -ge 6 ]] || { sed -n 2,16p "$0" >&2; exit 2; }

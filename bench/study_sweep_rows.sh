@@ -8,6 +8,7 @@
 #   (header first; STUDY_DIR may be a study folder or docs/study_data: shear.csv is read
 #   from CASE/run/ or CASE/). Metrics: fdem_metrics --residual-fraction 0.5, i.e. the
 #   post-peak mean over the second half of the shear; cost: the shear stage of case.json.
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 [[ $# -ge 3 ]] || { sed -n 2,9p "$0" >&2; exit 2; }

@@ -6,7 +6,8 @@
 # start of shear, is kept as NAME/consolidated_micro.csv (header + one row). The study
 # report reads psi6 from there when the case's shear.csv has no psi6 column.
 #
-#   input_scripts/consolidated_micro.sh [--build DIR] CASE_DIR...
+# Usage: input_scripts/consolidated_micro.sh [--build DIR] CASE_DIR...
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=$ROOT/build

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # The main job on a small default case: a 200-grain D3 = 0.12 Fourier–Voronoi packing,
 # consolidated to 1 MPa (mu = 0) and sheared to eps_a = 0.05 (mu = 0.5) on 2 MPI ranks.
-# Usage: scripts/demo.sh [OUT_DIR]   (default: out/demo)
+# Usage: scripts/demo.sh [OUT_DIR]   (default: out/demo; relative to the checkout)
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
+[[ ${1:-} != -* ]] || { echo "demo.sh: unknown option '$1' (usage: scripts/demo.sh [OUT_DIR]; --help)" >&2; exit 2; }
+[[ $# -le 1 ]] || { echo "demo.sh: one OUT_DIR at most (--help)" >&2; exit 2; }
 cd "$(dirname "$0")/.."
 OUT=${1:-out/demo}
 BIN=build

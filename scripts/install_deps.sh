@@ -2,6 +2,8 @@
 # Installs FourierDEM's build and run dependencies from Debian's packages.
 # --no-install-recommends matters: libliggghts3 recommends paraview, whose
 # python3-paraview conflicts with libvtk9-dev.
+# Usage: scripts/install_deps.sh   (as root, or with sudo)
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 PKGS=(liggghts libliggghts-dev openmpi-bin libopenmpi-dev libeigen3-dev libcgal-dev
       libvtk9-dev libgtest-dev cmake g++ make libcli11-dev nlohmann-json3-dev libfmt-dev

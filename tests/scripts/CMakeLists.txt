@@ -4,6 +4,10 @@ add_test(NAME scripts.progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_pro
 set_tests_properties(scripts.progress PROPERTIES TIMEOUT 120
   ENVIRONMENT "FDEM_CASE=$<TARGET_FILE:fdem_case>")
 
+# --help of every shell script: usage, exit 0, no side effect (tests/scripts/test_scripts_help.sh).
+add_test(NAME scripts.help_is_safe COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_scripts_help.sh)
+set_tests_properties(scripts.help_is_safe PROPERTIES TIMEOUT 300 ENVIRONMENT "FDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
 # --version of every executable (tests/scripts/test_version.sh).
 set(_fdem_version_exes $<TARGET_FILE:fourier_gen> $<TARGET_FILE:fdem_reduce> $<TARGET_FILE:fdem_metrics>
     $<TARGET_FILE:fdem_case> $<TARGET_FILE:fdem_sweep> $<TARGET_FILE:fdem_study_report>)

@@ -10,7 +10,7 @@
 #          same_state_table.py puts the curves side by side.
 # Resumable: a stage whose output exists is skipped. Needs `yade` (Debian package).
 #
-#   bench/peers/yade/cross_check.sh [--out DIR] [--cases "0.12:1 0.12:2"] [--n 400]
+# Usage: bench/peers/yade/cross_check.sh [--out DIR] [--cases "0.12:1 0.12:2"] [--n 400]
 #       [--target 0.15] [--steps 1000] [--subsets "5 50"] [--mass packing|circles] [--no-steps]
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -33,7 +33,7 @@ while [[ $# -gt 0 ]]; do
     --subsets) SUBSETS=$2; shift 2 ;;
     --mass) MASS=$2; shift 2 ;;
     --no-steps) DO_STEPS=0; shift ;;
-    -h|--help) sed -n 2,16p "$0"; exit 0 ;;
+    -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;;
     *) echo "cross_check.sh: unknown argument '$1' (--help lists them)" >&2; exit 2 ;;
   esac
 done
