@@ -36,8 +36,8 @@ std::string add_script_defaults(CommandLine& cl, const std::string& installed);
 // mkdir -p DIR: "" on success (or if it exists as a folder), else why not.
 std::string make_directories(const std::string& dir);
 
-// The project's styles, as lines "KIND NAME" (fix, compute, pair, command), for -h.
-// (Defined in style_registration.cpp, which registers them.)
+// The project's styles as (kind, name), kind fix, compute, pair or command: those the
+// last fdem::register_fdem_styles registered (style_registration.cpp), for -h.
 std::vector<std::pair<std::string, std::string>> fdem_styles();
 
 // The -h section of the project's styles, in LAMMPS's layout.

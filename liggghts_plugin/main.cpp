@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
 
   if (cl.version || cl.help) {
     LAMMPS_NS::LAMMPS* lmp = quiet_lammps(argv[0]);
+    fdem::register_fdem_styles(lmp);
     if (me == 0) {
       const std::string installed = fdem::driver::installed_scripts_dir("/proc/self/exe");
       if (cl.version) {

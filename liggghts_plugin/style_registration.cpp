@@ -24,7 +24,6 @@
 #include "liggghts_plugin/fdem_integrator.h"
 #include "liggghts_plugin/fix_fdem_biaxial.h"
 #include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
-#include "liggghts_plugin/fix_fdem_neighbor_trigger.h"
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/fix_fdem_damping.h"
 #include "liggghts_plugin/fix_fdem_dump.h"
@@ -101,6 +100,12 @@ void run_command(LAMMPS* lmp, int narg, char** arg) {
   cmd.command(narg, arg);
 }
 
+// The styles the last register_fdem_styles added, in its order.
+std::vector<std::pair<std::string, std::string>>& registered_styles() {
+  static std::vector<std::pair<std::string, std::string>> styles;
+  return styles;
+}
+
 }  // namespace
 
 namespace fdem {
@@ -110,12 +115,14 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
   auto& computes = *(lmp->modify->*MemberPointer<ComputeMapTag>::value);
   auto& commands = *(lmp->input->*MemberPointer<CommandMapTag>::value);
   auto& pairs = *lmp->force->pair_map;  // public in Force
+  // What is registered, by kind and name, for liggghts_fdem -h (driver::fdem_styles).
+  auto& registered = registered_styles();
+  registered.clear();
 
 #define FIX_CLASS
-#define FixStyle(key, Class) fixes[#key] = &make_fix<Class>;
+#define FixStyle(key, Class) fixes[#key] = &make_fix<Class>; registered.emplace_back("fix", #key);
 #include "liggghts_plugin/fix_fdem_biaxial.h"
 #include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
-#include "liggghts_plugin/fix_fdem_neighbor_trigger.h"
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/fix_fdem_damping.h"
 #include "liggghts_plugin/fix_fdem_dump.h"
@@ -129,7 +136,7 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #undef FIX_CLASS
 
 #define COMPUTE_CLASS
-#define ComputeStyle(key, Class) computes[#key] = &make_compute<Class>;
+#define ComputeStyle(key, Class) computes[#key] = &make_compute<Class>; registered.emplace_back("compute", #key);
 #include "liggghts_plugin/compute_fdem_dtcrit.h"
 #include "liggghts_plugin/compute_fdem_micro.h"
 #include "liggghts_plugin/compute_fdem_stress.h"
@@ -138,13 +145,13 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #undef COMPUTE_CLASS
 
 #define PAIR_CLASS
-#define PairStyle(key, Class) pairs[#key] = &make_pair<Class>;
+#define PairStyle(key, Class) pairs[#key] = &make_pair<Class>; registered.emplace_back("pair", #key);
 #include "liggghts_plugin/pair_gran_fdem.h"
 #undef PairStyle
 #undef PAIR_CLASS
 
 #define COMMAND_CLASS
-#define CommandStyle(key, Class) commands[#key] = &run_command<Class>;
+#define CommandStyle(key, Class) commands[#key] = &run_command<Class>; registered.emplace_back("command", #key);
 #include "liggghts_plugin/fdem_check_settings.h"
 #include "liggghts_plugin/fdem_insert.h"
 #include "liggghts_plugin/fdem_integrator.h"
@@ -156,50 +163,7 @@ void print_liggghts_help(LAMMPS_NS::LAMMPS* lmp) { (lmp->*MemberPointer<HelpTag>
 
 namespace driver {
 
-// The same style blocks as register_fdem_styles, expanded into names for -h.
-std::vector<std::pair<std::string, std::string>> fdem_styles() {
-  std::vector<std::pair<std::string, std::string>> styles;
-#define FIX_CLASS
-#define FixStyle(key, Class) styles.emplace_back("fix", #key);
-#include "liggghts_plugin/fix_fdem_biaxial.h"
-#include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
-#include "liggghts_plugin/fix_fdem_neighbor_trigger.h"
-#include "liggghts_plugin/fix_fdem_csv.h"
-#include "liggghts_plugin/fix_fdem_damping.h"
-#include "liggghts_plugin/fix_fdem_dump.h"
-#include "liggghts_plugin/fix_fdem_nve_disc.h"
-#include "liggghts_plugin/fix_fdem_packing.h"
-#include "liggghts_plugin/fix_fdem_quasistatic.h"
-#include "liggghts_plugin/fix_fdem_restart.h"
-#include "liggghts_plugin/fix_fdem_rigid2d.h"
-#include "liggghts_plugin/fix_fdem_rotation.h"
-#undef FixStyle
-#undef FIX_CLASS
-
-#define COMPUTE_CLASS
-#define ComputeStyle(key, Class) styles.emplace_back("compute", #key);
-#include "liggghts_plugin/compute_fdem_dtcrit.h"
-#include "liggghts_plugin/compute_fdem_micro.h"
-#include "liggghts_plugin/compute_fdem_stress.h"
-#include "liggghts_plugin/compute_fdem_stress_virial.h"
-#undef ComputeStyle
-#undef COMPUTE_CLASS
-
-#define PAIR_CLASS
-#define PairStyle(key, Class) styles.emplace_back("pair", #key);
-#include "liggghts_plugin/pair_gran_fdem.h"
-#undef PairStyle
-#undef PAIR_CLASS
-
-#define COMMAND_CLASS
-#define CommandStyle(key, Class) styles.emplace_back("command", #key);
-#include "liggghts_plugin/fdem_check_settings.h"
-#include "liggghts_plugin/fdem_insert.h"
-#include "liggghts_plugin/fdem_integrator.h"
-#undef CommandStyle
-#undef COMMAND_CLASS
-  return styles;
-}
+std::vector<std::pair<std::string, std::string>> fdem_styles() { return registered_styles(); }
 
 }  // namespace driver
 
