@@ -53,3 +53,8 @@ target_compile_options(fdem_styles PRIVATE -Wall -Wno-unused-parameter -Wno-depr
 
 add_executable(liggghts_fdem main.cpp driver_options.cpp)
 target_link_libraries(liggghts_fdem PRIVATE fdem_styles)
+# liggghts_interposed.cpp replaces a few functions of libliggghts (see there): linked into
+# the executable itself, so that none of them can be left out.
+target_sources(liggghts_fdem PRIVATE liggghts_interposed.cpp)
+target_include_directories(liggghts_fdem PRIVATE ${LIGGGHTS_INCLUDE_DIR})
+target_link_libraries(liggghts_fdem PRIVATE ${CMAKE_DL_LIBS})

@@ -1,5 +1,7 @@
 // fdem/check_settings: refuses, before the first step, any setting of the biaxial job
-// outside its range (liggghts_plugin/run_settings.h, docs/fdem_check_settings.md).
+// outside its range, and any -var of the command line that the input script does not
+// define, or that is given twice (liggghts_plugin/run_settings.h,
+// docs/fdem_check_settings.md).
 #ifdef COMMAND_CLASS
 
 CommandStyle(fdem/check_settings, FdemCheckSettings)

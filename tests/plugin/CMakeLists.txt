@@ -21,6 +21,8 @@ target_link_libraries(fdem_make_test_packing PRIVATE fdem_test_packing)
 add_executable(test_plugin_math test_box_servo.cpp test_servo_oscillation.cpp test_critical_timestep.cpp test_run_settings.cpp
   test_sample_values.cpp test_packing_writers.cpp)
 target_link_libraries(test_plugin_math PRIVATE fdem_plugin_math fdem_test_packing GTest::gtest_main)
+# test_run_settings.cpp reads input_scripts/ (the settings the scripts define).
+target_compile_definitions(test_plugin_math PRIVATE FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_plugin_math)
 
 if(TARGET liggghts_fdem)
@@ -84,4 +86,19 @@ if(TARGET liggghts_fdem)
       PluginBench.BenchInputRunsEveryStageWithTheStudysServoGain
       PluginContactLoop.OtherModelsRunThePackagedLoop
       PROPERTIES FIXTURES_REQUIRED plugin_main)
+endif()
+
+# The command line's -var options and the error path of liggghts_fdem (fdem/check_settings,
+# liggghts_plugin/liggghts_interposed.cpp): runs that stop within a second.
+if(TARGET liggghts_fdem)
+  add_library(fdem_fixed_time SHARED fixed_time.cpp)
+  add_executable(test_settings_runs test_settings_runs.cpp run_helpers.cpp)
+  target_link_libraries(test_settings_runs PRIVATE fdem_core GTest::gtest_main)
+  target_compile_definitions(test_settings_runs PRIVATE
+    FDEM_DRIVER="$<TARGET_FILE:liggghts_fdem>"
+    FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FDEM_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/plugin_runs"
+    FDEM_FIXED_TIME_LIB="$<TARGET_FILE:fdem_fixed_time>")
+  add_dependencies(test_settings_runs liggghts_fdem fdem_fixed_time)
+  gtest_discover_tests(test_settings_runs PROPERTIES LABELS plugin RUN_SERIAL TRUE TIMEOUT 120)
 endif()

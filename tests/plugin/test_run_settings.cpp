@@ -4,7 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <set>
+#include <sstream>
 
 namespace {
 
@@ -60,5 +65,142 @@ TEST(RunSettings, ConsolidationBlockMustBeAMultipleOfTheIntervals) {
 }
 
 TEST(RunSettings, UndefinedSettingsAreNotChecked) { EXPECT_TRUE(check({}).empty()); }
+
+TEST(RunSettings, CountsAreIntegersInDigitsAndNumbersAreDecimal) {
+  // LIGGGHTS's integer parser refuses "2e4" and "20000.0" (run, every, thermo): they
+  // failed after the consolidation. Its number parser refuses hexadecimal and spaces.
+  for (const auto& [name, value] : std::vector<std::pair<std::string, std::string>>{
+           {"restart_every", "2e4"}, {"restart_every", "20000.0"}, {"output_every", "+1000"},
+           {"consolidation_block", "3000000000"}, {"kn", "0x10"}, {"pressure", " 1e6"},
+           {"pressure", "infinity"}}) {
+    Settings s = defaults();
+    s[name] = value;
+    const auto errors = check(s);
+    ASSERT_EQ(errors.size(), 1u) << name << " = " << value;
+    EXPECT_NE(errors[0].find("setting " + name + " = '" + value + "'"), std::string::npos) << errors[0];
+  }
+}
+
+TEST(RunSettings, ChoicesAreNamedWithTheAllowedWords) {
+  Settings s = defaults();
+  s["contact_loop"] = "foo";
+  s["integrator"] = "rigid";
+  const auto errors = check(s);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_NE(errors[0].find("setting integrator = 'rigid'"), std::string::npos) << errors[0];
+  EXPECT_NE(errors[0].find("one of auto, rigid2d, multisphere, spheres"), std::string::npos) << errors[0];
+  EXPECT_NE(errors[1].find("setting contact_loop = 'foo'"), std::string::npos) << errors[1];
+  EXPECT_NE(errors[1].find("one of lean, packaged"), std::string::npos) << errors[1];
+  s["contact_loop"] = "packaged";
+  s["integrator"] = "spheres";
+  EXPECT_TRUE(check(s).empty());
+}
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const fs::path kScripts = fs::path(FDEM_SOURCE_DIR) / "input_scripts";
+
+// `variable NAME index ...` lines of a script, in order.
+std::vector<std::string> index_variables(const fs::path& script) {
+  std::istringstream in(slurp(script));
+  std::vector<std::string> names;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string cmd, name, style;
+    if (words >> cmd >> name >> style && cmd == "variable" && style == "index") names.push_back(name);
+  }
+  return names;
+}
+
+const fdem::SettingRule& rule(const std::string& name) {
+  for (const fdem::SettingRule& r : fdem::biaxial_setting_rules())
+    if (r.name == name) return r;
+  throw std::runtime_error("no rule " + name);
+}
+
+TEST(RunSettings, RulesAreTheSettingsOfTheDefaultsAndChoicesAreTheIncludeFiles) {
+  const std::vector<std::string> defined = index_variables(kScripts / "in.fdem_defaults");
+  for (const fdem::SettingRule& r : fdem::biaxial_setting_rules())
+    EXPECT_NE(std::find(defined.begin(), defined.end(), r.name), defined.end())
+        << r.name << " is checked but in.fdem_defaults does not define it";
+  // And every setting is checked, but the two folders.
+  for (const std::string& name : defined)
+    if (name != "packing" && name != "out")
+      EXPECT_NO_THROW(rule(name)) << name << " of in.fdem_defaults has no rule in run_settings.cpp";
+  // A choice names an include file of input_scripts/ (integrator: auto, or the one
+  // fdem/integrator chooses).
+  const auto files = [](const std::string& prefix) {
+    std::set<std::string> v;
+    for (const auto& e : fs::directory_iterator(kScripts)) {
+      const std::string f = e.path().filename().string();
+      if (f.rfind(prefix, 0) == 0) v.insert(f.substr(prefix.size()));
+    }
+    return v;
+  };
+  const auto& loop = rule("contact_loop").choices;
+  EXPECT_EQ(std::set<std::string>(loop.begin(), loop.end()), files("in.fdem_contact_loop_"));
+  std::set<std::string> integrators = files("in.fdem_integrator_");
+  integrators.insert("auto");
+  const auto& integ = rule("integrator").choices;
+  EXPECT_EQ(std::set<std::string>(integ.begin(), integ.end()), integrators);
+}
+
+// -var options against the index variables of a script.
+using fdem::VariableGiven;
+std::vector<std::string> check_vars(const std::vector<VariableGiven>& given) {
+  std::vector<VariableGiven> defined;
+  for (const std::string& n : index_variables(kScripts / "in.fdem_defaults")) defined.push_back({n, {"x"}});
+  defined.push_back({"scripts", {"input_scripts"}});
+  return fdem::check_command_line_variables(given, defined);
+}
+
+TEST(RunSettings, AnUnknownVarIsRefusedNamingItAndTheClosestSetting) {
+  const auto errors = check_vars({{"packing", {"p"}}, {"target_strian", {"0.1"}}, {"out", {"o"}}});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("-var target_strian '0.1': the input script has no setting target_strian "
+                           "(the closest is target_strain)"),
+            std::string::npos) << errors[0];
+  // Variables the scripts define otherwise (equal style) are not settings either.
+  EXPECT_EQ(check_vars({{"servo_gain_run", {"30"}}}).size(), 1u);
+  EXPECT_EQ(fdem::closest_name("dt_safty", {"dt", "dt_safety", "skin"}), "dt_safety");
+  EXPECT_EQ(fdem::closest_name("x", {}), "");
+}
+
+TEST(RunSettings, AVarGivenTwiceIsRefusedNamingEveryValue) {
+  const auto errors = check_vars({{"dt_safety", {"0.2"}}, {"kn", {"1e8"}}, {"dt_safety", {"0.3"}}});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("-var dt_safety given 2 times ('0.2', '0.3'): LIGGGHTS takes the first"),
+            std::string::npos) << errors[0];
+}
+
+TEST(RunSettings, ThicknessAndDensityAreRefusedAsThePackingsValues) {
+  const auto errors = check_vars({{"thickness", {"0.01"}}, {"density", {"2600"}}});
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_NE(errors[0].find("-var thickness '0.01': the sample's thickness is the packing's"), std::string::npos)
+      << errors[0];
+  EXPECT_NE(errors[1].find("-var density '2600': the sample's grain density is the packing's"),
+            std::string::npos) << errors[1];
+  for (const std::string& e : errors) EXPECT_NE(e.find("the packing's value is used"), std::string::npos) << e;
+}
+
+TEST(RunSettings, AVarWithSeveralValuesIsRefused) {
+  const auto errors = check_vars({{"target_strain", {"0.05", "0.1"}}});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("-var target_strain '0.05' '0.1': 2 values"), std::string::npos) << errors[0];
+}
+
+TEST(RunSettings, EveryVarOfTheScriptsDefaultsIsAccepted) {
+  std::vector<VariableGiven> given;
+  for (const std::string& n : index_variables(kScripts / "in.fdem_defaults")) given.push_back({n, {"1"}});
+  given.push_back({"scripts", {"input_scripts"}});
+  EXPECT_TRUE(check_vars(given).empty());
+}
 
 }  // namespace
