@@ -109,6 +109,13 @@ EOF
 die() { echo "run_study.sh: $*" >&2; exit 2; }
 
 while [[ $# -gt 0 ]]; do
+  # Every option but the switches takes a value (--var two): a missing one is refused,
+  # not read from past the end of the line.
+  case $1 in
+    --no-scatter|--no-rate|--list|--no-report|--report-only|--restore-only|-h|--help) ;;
+    --var) [[ $# -ge 3 && $2 != --* && $3 != --* ]] || die "--var needs a NAME and a VALUE (--var NAME VALUE)" ;;
+    --*) [[ $# -ge 2 && $2 != --* ]] || die "option $1 needs a value" ;;
+  esac
   case $1 in
     --study) STUDY=$2; shift 2 ;;
     --build) BUILD=$2; shift 2 ;;
@@ -145,6 +152,43 @@ while [[ $# -gt 0 ]]; do
 done
 
 [[ $SEED =~ ^[0-9]+$ ]] || die "--seed must be a non-negative integer, not '$SEED'"
+# Each numeric option refused naming option and value (--jobs 0 ran nothing; --poll 0
+# killed the progress monitor while the study went on).
+whole() { [[ $2 =~ ^[0-9]+$ ]] && (( 10#$2 >= $3 )) || die "$1 must be an integer >= $3, not '$2'"; }
+whole --n "$N_GRAINS" 1
+whole --ranks "$RANKS" 1
+whole --retry-ranks "$RETRY_RANKS" 0
+whole --jobs "$JOBS" 1
+whole --dump-every "$DUMP_EVERY" 0
+[[ $ONLY_CASE != "#"* ]] || whole --case-index "${ONLY_CASE#\#}" 0
+positive() {
+  awk -v x="$2" 'BEGIN { exit !(x ~ /^[+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$/ && x + 0 > 0) }' ||
+    die "$1 must be a positive number, not '$2'"
+}
+positive --poll "$POLL"
+positive --target-strain "$TARGET"
+positive --inertial "$INERTIAL"
+positive --diameter "$DIAMETER"
+positive --density "$DENSITY"
+positive --pressure "$PRESSURE"
+[[ -z $RATE ]] || positive --strain-rate "$RATE"
+# --var: a setting of in.fdem_defaults, given once, and not one this script sets itself
+# (the solver would see it twice and refuse it; fdem/check_settings).
+declare -A VAR_GIVEN=()
+for ((k = 0; k < ${#EXTRA_VARS[@]}; k += 3)); do
+  name=${EXTRA_VARS[k+1]} value=${EXTRA_VARS[k+2]}
+  case $name in
+    target_strain) die "--var target_strain $value: give --target-strain" ;;
+    strain_rate) die "--var strain_rate $value: give --strain-rate (or --inertial)" ;;
+    dump_every) die "--var dump_every $value: give --dump-every" ;;
+    scripts|packing|out|resume) die "--var $name $value: set by run_study.sh for each case" ;;
+  esac
+  awk -v n="$name" '$1 == "variable" && $2 == n && $3 == "index" { found = 1 } END { exit !found }' \
+    "$ROOT/input_scripts/in.fdem_defaults" ||
+    die "--var $name $value: not a setting of input_scripts/in.fdem_defaults"
+  [[ -z ${VAR_GIVEN[$name]+x} ]] || die "--var $name given twice ('${VAR_GIVEN[$name]}', '$value')"
+  VAR_GIVEN[$name]=$value
+done
 if [[ -n $SEEDS ]] && ! [[ $SEEDS =~ ^[0-9]+$ && $SEEDS -ge 1 ]]; then
   die "--seeds must be a positive integer, not '$SEEDS'"
 fi
@@ -204,9 +248,8 @@ fdem_case() { "$CASE_TOOL" "$@"; }
 # The strain rate of a case: the study's rate times the case's factor.
 case_rate() { awk -v r="$RATE" -v f="$1" 'BEGIN { printf "%.6g", r * f }'; }
 
-# The time step factor the solver runs with: the first --var dt_safety (LIGGGHTS keeps
-# the first definition of a variable), else in.fdem_defaults'. A case of another factor
-# is another run (same-case).
+# The time step factor the solver runs with: --var dt_safety (given once), else
+# in.fdem_defaults'. A case of another factor is another run (same-case).
 dt_safety_of_run() {
   local k
   for ((k = 0; k + 2 < ${#EXTRA_VARS[@]}; k += 3)); do
@@ -239,7 +282,13 @@ mpirun_cmd() {
 run_case() {  # name d3 seed role reference rate_factor [folder of the reference]
   local name=$1 d3=$2 seed=$3 role=$4 ref=$5 factor=$6 ref_dir=${7:+$STUDY/$7}
   local dir=$STUDY/$name attempts
-  if [[ -f $dir/DONE ]]; then echo "[$name] finished earlier: skipped"; return 0; fi
+  # DONE is written after the curve; a DONE without it (the curve lost or never copied)
+  # is not a finished case.
+  if [[ -f $dir/DONE && -s $dir/run/shear.csv ]]; then echo "[$name] finished earlier: skipped"; return 0; fi
+  if [[ -f $dir/DONE ]]; then
+    echo "[$name] DONE but no curve ($dir/run/shear.csv): not finished, running it" >&2
+    rm -f "$dir/DONE"
+  fi
   mkdir -p "$dir"
   attempts=$(fdem_case stage-times new-attempt "$dir") || return 1
   write_case_json "$dir" "$name" "$d3" "$seed" "$role" "$ref" "$factor" running || return 1
@@ -307,15 +356,29 @@ run_case() {  # name d3 seed role reference rate_factor [folder of the reference
   trap 'kill -TERM $pid $mon 2>/dev/null; wait $pid 2>/dev/null; exit 130' INT TERM
   local rc=0
   wait "$pid" || rc=$?
-  kill "$mon" 2>/dev/null || true; wait "$mon" 2>/dev/null || true
+  # The monitor ends with the solver (exit 0) or is stopped here (143); anything else is
+  # a monitor that failed: the case's stage times and progress lines are not right.
+  local mrc=0
+  kill "$mon" 2>/dev/null || true; wait "$mon" 2>/dev/null || mrc=$?
   trap - INT TERM
   # The monitor split the attempt between the stages at poll resolution; make the two
   # add up to the attempt's wall time.
   fdem_case stage-times solver-end "$dir" --run "$out" || return 1
   if [[ $rc -ne 0 ]]; then
-    # An error found on one rank (error->one) is on the screen only, not in the log.
-    local err; err=$(grep -h -m1 '^ERROR' "$dir/liggghts.log.attempt$attempts" "$dir/screen.attempt$attempts" 2>/dev/null | head -1 || true)
-    echo "[$name] solver failed (exit $rc)${err:+: $err}, see $dir/screen.attempt$attempts, $dir/mpirun.log.attempt$attempts and $dir/liggghts.log.attempt$attempts" >&2
+    # The first error, with the lines of a message of several (fdem/check_settings: one
+    # indented line per setting), from the log, else the screen, else mpirun's output (an
+    # error found on one rank, error->one, is in the log of rank 0 only).
+    local err="" f
+    for f in "$dir/liggghts.log.attempt$attempts" "$dir/screen.attempt$attempts" "$dir/mpirun.log.attempt$attempts"; do
+      [[ -z $err && -f $f ]] || continue
+      err=$(awk 'found && /^[ \t]/ { print; next } found { exit } /^ERROR/ { print; found = 1 }' "$f")
+    done
+    echo "[$name] solver failed (exit $rc), see $dir/screen.attempt$attempts, $dir/mpirun.log.attempt$attempts and $dir/liggghts.log.attempt$attempts${err:+:}" >&2
+    [[ -z $err ]] || printf '%s\n' "$err" | sed "s/^/[$name]   /" >&2
+    return 1
+  fi
+  if [[ $mrc -ne 0 && $mrc -ne 143 ]]; then
+    echo "[$name] the progress monitor (fdem_case monitor --poll $POLL) failed (exit $mrc): not counted as finished" >&2
     return 1
   fi
   # After a resumed run NAME/run/shear.csv becomes the whole curve (the first attempt's

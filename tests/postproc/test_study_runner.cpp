@@ -64,6 +64,11 @@ mkdir -p "$v_out"
   echo 'print "fdem: critical time step ${dtcrit} s, time step ${dt_run} s (dt_safety ${dt_safety})"'
   echo "fdem: critical time step 1.5e-05 s, time step 3e-06 s (dt_safety 0.2)"
 } > "$log"
+if [[ -n ${FAKE_CHECK_ERROR:-} ]]; then  # a message of three lines, as fdem/check_settings writes
+  printf '%s\n' 'ERROR: fdem/check_settings:' "  setting kn = '-1' (normal contact stiffness (N/m)): out of range" \
+    "  -var target_strian '0.1': the input script has no setting target_strian (x.cpp:40)" 'Total wall time: 0:00:00' >> "$log"
+  exit 1
+fi
 if [[ -n ${v_dt:-} ]]; then echo "$v_dt" > "$v_out/dt_given"; fi
 echo "$v_strain_rate" > "$v_out/strain_rate_given"
 start=0
@@ -606,4 +611,92 @@ TEST_F(RunnerFixture, ACommittedCaseOfAnotherTimeStepFactorIsNotRestored) {
   EXPECT_TRUE(fs::exists(root / "study" / "d3_0.12_s1" / "liggghts.log.attempt1")) << log;
   const std::string rerun = slurp(root / "study" / "d3_0.12_s1" / "case.json");
   EXPECT_NE(rerun.find("\"dt_safety\": 0.35, "), std::string::npos) << rerun;
+}
+
+// Options: each refused naming the option and its value, before anything runs.
+TEST_F(RunnerFixture, BadOptionValuesAreRefusedNamingOptionAndValue) {
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--jobs 0", "--jobs must be an integer >= 1, not '0'"},
+           {"--jobs two", "--jobs must be an integer >= 1, not 'two'"},
+           {"--poll 0", "--poll must be a positive number, not '0'"},
+           {"--poll -1", "--poll must be a positive number, not '-1'"},
+           {"--ranks 0", "--ranks must be an integer >= 1, not '0'"},
+           {"--retry-ranks -1", "--retry-ranks must be an integer >= 0, not '-1'"},
+           {"--n 1.5", "--n must be an integer >= 1, not '1.5'"},
+           {"--dump-every x", "--dump-every must be an integer >= 0, not 'x'"},
+           {"--target-strain 0", "--target-strain must be a positive number, not '0'"},
+           {"--case-index x", "--case-index must be an integer >= 0, not 'x'"},
+           {"--strain-rate 1e", "--strain-rate must be a positive number, not '1e'"}}) {
+    fs::remove(root / "runner.log");
+    EXPECT_EQ(run("--d3 0.06 --no-scatter --no-rate " + args), 2) << args;
+    const std::string log = slurp(root / "runner.log");
+    EXPECT_NE(log.find("run_study.sh: " + message), std::string::npos) << args << "\n" << log;
+    EXPECT_FALSE(fs::exists(root / "study")) << args;
+  }
+}
+
+TEST_F(RunnerFixture, AnOptionWithoutItsValueIsRefused) {
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--var dt_safety", "--var needs a NAME and a VALUE"},
+           {"--var", "--var needs a NAME and a VALUE"},
+           {"--var dt_safety --no-report", "--var needs a NAME and a VALUE"},
+           {"--jobs", "option --jobs needs a value"},
+           {"--study --no-report", "option --study needs a value"}}) {
+    fs::remove(root / "runner.log");
+    EXPECT_EQ(run("--d3 0.06 --no-scatter --no-rate " + args), 2) << args;
+    const std::string log = slurp(root / "runner.log");
+    EXPECT_NE(log.find("run_study.sh: " + message), std::string::npos) << args << "\n" << log;
+    EXPECT_EQ(log.find("unbound variable"), std::string::npos) << log;
+  }
+}
+
+TEST_F(RunnerFixture, AVarIsASettingGivenOnceThatTheRunnerDoesNotSet) {
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--var dt_safety 0.2 --var dt_safety 0.3", "--var dt_safety given twice ('0.2', '0.3')"},
+           {"--var target_strian 0.1", "--var target_strian 0.1: not a setting of input_scripts/in.fdem_defaults"},
+           {"--var thickness 0.01", "--var thickness 0.01: not a setting of input_scripts/in.fdem_defaults"},
+           {"--var target_strain 0.1", "--var target_strain 0.1: give --target-strain"},
+           {"--var out x", "--var out x: set by run_study.sh for each case"}}) {
+    fs::remove(root / "runner.log");
+    EXPECT_EQ(run("--d3 0.06 --no-scatter --no-rate " + args), 2) << args;
+    const std::string log = slurp(root / "runner.log");
+    EXPECT_NE(log.find("run_study.sh: " + message), std::string::npos) << args << "\n" << log;
+  }
+}
+
+TEST_F(RunnerFixture, ACaseWithDoneButNoCurveIsRunAgain) {
+  const fs::path c = root / "study" / "d3_0.06";
+  fs::create_directories(c);
+  std::ofstream(c / "DONE") << "2024-01-01T00:00:00Z\n";
+  ASSERT_EQ(run("--case d3_0.06 --d3 0.06 --target-strain 0.01"), 0) << slurp(root / "runner.log");
+  const std::string log = slurp(root / "runner.log");
+  EXPECT_EQ(log.find("finished earlier: skipped"), std::string::npos) << log;
+  EXPECT_NE(log.find("[d3_0.06] DONE but no curve"), std::string::npos) << log;
+  EXPECT_EQ(fdem::study::read_csv_columns((c / "run" / "shear.csv").string()).rows(), 11u);
+  EXPECT_NE(slurp(c / "case.json").find("\"status\": \"done\""), std::string::npos);
+  // Now finished: skipped.
+  ASSERT_EQ(run("--case d3_0.06 --d3 0.06 --target-strain 0.01"), 0);
+  EXPECT_NE(slurp(root / "runner.log").find("[d3_0.06] finished earlier: skipped"), std::string::npos);
+}
+
+TEST_F(RunnerFixture, ASolverErrorOfSeveralLinesIsPrintedWhole) {
+  EXPECT_NE(run("--case d3_0.06 --d3 0.06 --target-strain 0.01 --retry-ranks 0", "FAKE_CHECK_ERROR=1"), 0);
+  const std::string log = slurp(root / "runner.log");
+  for (const char* line : {"[d3_0.06]   ERROR: fdem/check_settings:",
+                           "[d3_0.06]     setting kn = '-1' (normal contact stiffness (N/m)): out of range",
+                           "[d3_0.06]     -var target_strian '0.1': the input script has no setting"})
+    EXPECT_NE(log.find(line), std::string::npos) << line << "\n" << log;
+  EXPECT_EQ(log.find("Total wall time"), std::string::npos) << log;  // the message ends there
+}
+
+TEST_F(RunnerFixture, AProgressMonitorThatFailsFailsTheCase) {
+  // fdem_case whose monitor fails at once, as with --poll 0 (CLI refusal, exit 105).
+  write_exe(root / "case_tool", (std::string("#!/usr/bin/env bash\n[[ $1 == monitor ]] && exit 105\nexec '") +
+                                 FDEM_CASE_EXE + "' \"$@\"\n").c_str());
+  EXPECT_NE(run("--case d3_0.06 --d3 0.06 --target-strain 0.01 --retry-ranks 0",
+                "FDEM_CASE='" + (root / "case_tool").string() + "'"), 0);
+  const std::string log = slurp(root / "runner.log");
+  EXPECT_NE(log.find("[d3_0.06] the progress monitor (fdem_case monitor --poll 0.2) failed (exit 105)"),
+            std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(root / "study" / "d3_0.06" / "DONE"));
 }
