@@ -83,6 +83,12 @@ ReducedStep reduce_dump_step(const std::string& dir, std::int64_t step) {
     const Contact& c = contacts.contacts[k];
     if (c.body_p == c.body_q)
       throw std::runtime_error(fmt::format("{}:{}: contact of body {} with itself", contacts_path, contact_lines[k], c.body_p));
+    // Each contact once, seen from its lower body (docs/formats.md); the other order is a
+    // dump fix fdem/dump did not write (the pair of two lines would count twice).
+    if (c.body_p > c.body_q)
+      throw std::runtime_error(fmt::format("{}:{}: contact with body_p {} > body_q {} (body_p < body_q: each contact "
+                                           "once, from its lower body)", contacts_path, contact_lines[k], c.body_p,
+                                           c.body_q));
     for (std::int64_t id : {c.body_p, c.body_q})
       if (!line_of_body.count(id))
         throw std::runtime_error(fmt::format("{}:{}: body {} is not in {}", contacts_path, contact_lines[k], id, grains_path));

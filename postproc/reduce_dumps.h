@@ -25,7 +25,8 @@ struct ReducedStep {
 // file is missing, a row is malformed or not finite (core/micro_dump.h), the headers
 // disagree (with each other or with the step of the file name), a body id repeats, a
 // body's centre is outside the cell [0, lx) x [0, ly), a contact names a body absent
-// from grains.S.csv or has a normal that is not unit.
+// from grains.S.csv, has body_p >= body_q (each contact once, from its lower body) or a
+// normal that is not unit.
 ReducedStep reduce_dump_step(const std::string& dir, std::int64_t step);
 
 // Column names and values of one row of micro.csv: step,lx,ly,sxx,syy,sxy then

@@ -4,6 +4,15 @@
 //       writes the seed inputs that no fourier_gen subcommand makes: DIR/grains.pgm and
 //       DIR/grains.png (binary images of three D3 = 0.12 grains) and DIR/dumps/ (a pair of
 //       micromechanics dumps, contacts.100.csv / grains.100.csv, of a ring of bodies).
+//       Also DIR/shear.csv, a shear curve of fix fdem/csv's columns (fdem_metrics).
+//   fdem_fuzz grain-dump PACKING_DIR OUT
+//       writes OUT, a grain dump of fix fdem/dump with the packing's grains at their own
+//       poses (fourier_gen restate's seed).
+//   fdem_fuzz settings FILE DEFAULTS
+//       the solver's -var options: FILE holds one "NAME VALUE..." per line, DEFAULTS is
+//       input_scripts/in.fdem_defaults (the index variables the script defines, and their
+//       defaults); checks them as fdem/check_settings does (liggghts_plugin/
+//       run_settings.h). Exit 1 with one line per problem, 0 if none.
 //   fdem_fuzz mutate IN OUT SEED [--mode text|pgm|png] [--oracle]
 //       writes a mutation of IN to OUT, chosen by SEED (any string) alone: the same SEED
 //       gives the same bytes on every machine (SplitMix64, no std:: distributions).
@@ -19,6 +28,8 @@
 // inserted.
 #include "core/fourier_contour.h"
 #include "core/micro_dump.h"
+#include "core/packing_reader.h"
+#include "liggghts_plugin/run_settings.h"
 
 #include <png.h>
 
@@ -29,8 +40,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -458,14 +471,80 @@ void write_seeds(const std::string& dir) {
     c.force = (100.0 + 3 * i) * c.normal + fdem::Vec2(-std::sin(b), std::cos(b)) * (5.0 * i - 20);
     c.branch = 0.026 * c.normal;
     c.contact_point = 0.013 * c.normal;
+    // The last closes the ring: 12 -> 1 is written 1 -> 12 (body_p < body_q,
+    // docs/formats.md), seen from body 1: normal, force and branch reversed, the contact
+    // point (from centroid(p)) becomes cpoint - branch.
+    if (c.body_p > c.body_q) {
+      std::swap(c.body_p, c.body_q);
+      std::swap(c.sphere_p, c.sphere_q);
+      c.normal = -c.normal;
+      c.force = -c.force;
+      c.contact_point -= c.branch;
+      c.branch = -c.branch;
+    }
     contacts.contacts.push_back(c);
   }
   fdem::write_contact_dump(dir + "/dumps/" + fdem::contact_dump_name(step), contacts);
   fdem::write_grain_dump(dir + "/dumps/" + fdem::grain_dump_name(step), grains);
+
+  // A shear curve with fix fdem/csv's columns: q/p rising to a peak, then softening.
+  std::string csv =
+      "step,time,eps_a,eps_v,sxx,syy,sxy,p,q,q_over_p,inertial_number,n_contacts,unbalanced_ratio,coordination,"
+      "a_c,theta_c,a_n,theta_n,a_t,theta_t,psi6_local,psi6_global\n";
+  for (int k = 0; k <= 40; ++k) {
+    const double e = 0.0025 * k, qp = 0.5 * e / (0.01 + e) * (1.0 - 2.0 * e), syy = 1e6 * (1 + qp) / (1 - qp);
+    csv += std::to_string(52000 + 1000 * k) + "," + std::to_string(0.16 + 0.005 * k) + "," + std::to_string(e) + "," +
+           std::to_string(0.002 * std::sin(20 * e)) + ",1e6," + std::to_string(syy) + ",1500," +
+           std::to_string(0.5 * (1e6 + syy)) + "," + std::to_string(0.5 * (syy - 1e6)) + "," + std::to_string(qp) +
+           ",6e-4," + std::to_string(4100 - 3 * k) + ",0.004,4.1,0.05,1.5,0.3,1.5,0.1,1.5,0.86,0.32\n";
+  }
+  spit(dir + "/shear.csv", csv);
+}
+
+// The packing's grains at their own poses, as fix fdem/dump writes them (body = id + 1).
+void write_grain_dump_of(const std::string& packing_dir, const std::string& out) {
+  const fdem::Packing p = fdem::read_packing(packing_dir, {/*contours=*/false});
+  fdem::GrainDump d{fdem::CellHeader{0, p.Lx, p.Ly, p.thickness}, {}};
+  for (const fdem::PackingGrain& g : p.grains) d.grains.push_back({g.id + 1, g.x, g.y, g.theta, 0.0});
+  fdem::write_grain_dump(out, d);
+}
+
+// Whitespace-separated words of each line of `text`.
+std::vector<std::vector<std::string>> words_of_lines(const std::string& text) {
+  std::vector<std::vector<std::string>> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream ws(line);
+    std::vector<std::string> w;
+    for (std::string x; ws >> x;) w.push_back(x);
+    if (!w.empty()) lines.push_back(w);
+  }
+  return lines;
+}
+
+// fdem/check_settings on the -var options of `file` (fdem_fuzz settings).
+int check_settings(const std::string& file, const std::string& defaults) {
+  std::vector<fdem::VariableGiven> given, defined;
+  for (auto& w : words_of_lines(slurp(file))) given.push_back({w[0], {w.begin() + 1, w.end()}});
+  for (auto& w : words_of_lines(slurp(defaults)))
+    if (w.size() >= 4 && w[0] == "variable" && w[2] == "index") defined.push_back({w[1], {w[3]}});
+  std::vector<std::string> errors = fdem::check_command_line_variables(given, defined);
+  // What LIGGGHTS's variable->retrieve gives: the first -var of a name, else the default.
+  const auto lookup = [&](const std::string& name) -> std::optional<std::string> {
+    for (const auto* list : {&given, &defined})
+      for (const fdem::VariableGiven& v : *list)
+        if (v.name == name) return v.values.empty() ? std::string() : v.values[0];
+    return std::nullopt;
+  };
+  for (std::string& e : fdem::check_biaxial_settings(lookup)) errors.push_back(std::move(e));
+  for (const std::string& e : errors) std::cerr << file << ": " << e << "\n";
+  return errors.empty() ? 0 : 1;
 }
 
 int usage() {
   std::cerr << "usage: fdem_fuzz seeds DIR\n"
+               "       fdem_fuzz grain-dump PACKING_DIR OUT\n"
+               "       fdem_fuzz settings FILE DEFAULTS\n"
                "       fdem_fuzz mutate IN OUT SEED [--mode text|pgm|png] [--oracle]\n";
   return 2;
 }
@@ -478,6 +557,11 @@ int main(int argc, char** argv) {
       write_seeds(argv[2]);
       return 0;
     }
+    if (argc == 4 && std::string(argv[1]) == "grain-dump") {
+      write_grain_dump_of(argv[2], argv[3]);
+      return 0;
+    }
+    if (argc == 4 && std::string(argv[1]) == "settings") return check_settings(argv[2], argv[3]);
     if (argc < 5 || std::string(argv[1]) != "mutate") return usage();
     std::string mode = "text";
     bool oracle = false;

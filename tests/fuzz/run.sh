@@ -5,7 +5,9 @@
 #
 # Seeds made by the tools themselves (a contour of `fourier_gen shape`, its spectrum from
 # `analyze --spectrum-out`, a `pack --n 20` folder; images and micromechanics dumps from
-# tests/fuzz/fdem_fuzz seeds) are mutated by `fdem_fuzz mutate` and fed to
+# tests/fuzz/fdem_fuzz seeds; a grain dump of the pack folder, `fdem_fuzz grain-dump`; the
+# defaults of input_scripts/in.fdem_defaults as -var lines; a case.json of `fdem_case
+# write-case-json`) are mutated by `fdem_fuzz mutate` and fed to
 #
 #   spectrum         fourier_gen shape --spectrum F
 #   contour_cluster  fourier_gen cluster --in F
@@ -13,12 +15,23 @@
 #   packing          fourier_gen check DIR        (one of its files mutated)
 #   dumps            fdem_reduce DIR -o OUT --per-grain   (one of the pair mutated)
 #   pgm, png         fourier_gen analyze --image F
+#   restate          fourier_gen restate PACK F --out OUT  (the grain dump mutated)
+#   metrics          fdem_metrics F                (a shear.csv)
+#   settings         fdem_fuzz settings F in.fdem_defaults  (the solver's -var options
+#                    through fdem/check_settings' checks, liggghts_plugin/run_settings.h)
+#   case_json        fdem_case same-case DIR ...   (the runner's case.json)
+#
+# Restart files are not fuzzed: LIGGGHTS's read_restart reads them (a binary format of
+# its own, no reader of the project's), and the project's records in them are read inside
+# a LIGGGHTS run only. The runner's case list and options are parsed by run_study.sh itself
+# (bash, tested in postproc/test_study_runner.cpp): no C++ reader of them to fuzz.
 #
 # each under `timeout`. A failure is a crash (exit >= 128, e.g. SIGSEGV or an uncaught
 # exception's abort), a sanitizer report (ASan/UBSan/LSan, with a sanitized build), a
 # hang (the timeout), memory exhaustion (an allocation beyond FUZZ_MEM_MB), or exit 0 on an input the reader must refuse — decided only where
 # that is certain: an empty file, or a value of a data line replaced by nan/inf in a file
-# whose every value is read (spectrum, contour, packing CSVs and template library, dumps).
+# whose every value is read (spectrum, contour, packing CSVs and template library, dumps,
+# grain dump of restate, shear curve, -var lines).
 # Inputs under tests/fuzz/regressions/READER/ (ones that once failed) run first, unmutated.
 #
 # SECONDS is shared evenly by the readers. Case K of READER mutates with the seed
@@ -39,14 +52,17 @@ HERE=$(cd "$(dirname "$0")" && pwd)
 BUILD=$(cd "${2:-build}" 2>/dev/null && pwd) || { echo "run.sh: no build folder '${2:-build}'" >&2; exit 2; }
 GEN=$BUILD/fourier_gen/fourier_gen
 REDUCE=$BUILD/postproc/fdem_reduce
+METRICS=$BUILD/postproc/fdem_metrics
+CASE=$BUILD/postproc/study/fdem_case
 MUT=$BUILD/tests/fuzz/fdem_fuzz
-for exe in "$GEN" "$REDUCE" "$MUT"; do
+DEFAULTS=$HERE/../../input_scripts/in.fdem_defaults
+for exe in "$GEN" "$REDUCE" "$METRICS" "$CASE" "$MUT"; do
   [[ -x $exe ]] || { echo "run.sh: $exe is not built (cmake --build $BUILD)" >&2; exit 2; }
 done
 SEED=${FUZZ_SEED:-1}
 CASES=${FUZZ_CASES:-}
 TMO=${FUZZ_TIMEOUT:-10}
-READERS=(${FUZZ_READERS:-spectrum contour_cluster contour_analyze packing dumps pgm png})
+READERS=(${FUZZ_READERS:-spectrum contour_cluster contour_analyze packing dumps pgm png restate metrics settings case_json})
 OUT=${FUZZ_OUT:-$BUILD/fuzz_failures}
 MEM_MB=${FUZZ_MEM_MB:-4096}
 # Sanitized builds: report, then exit non-zero; the report is what is looked for. The
@@ -79,6 +95,15 @@ seed_step "$MUT" seeds "$S"
 seed_step "$GEN" shape --d3 0.12 --seed 7 --r0 0.0065 --out "$S/grain.csv"
 seed_step "$GEN" analyze --in "$S/grain.csv" --spectrum-out "$S/spectrum.txt"
 seed_step "$GEN" pack --n 20 --d3 0.12 --seed 1 --out "$S/pack"
+seed_step "$MUT" grain-dump "$S/pack" "$S/grains.0.csv"
+# Every numeric setting and the choices, as the -var lines the solver could get (not
+# packing and out, folder names, which are not checked: every value of the seed is).
+awk '$1 == "variable" && $3 == "index" && $2 != "packing" && $2 != "out" { print $2, $4 }' "$DEFAULTS" > "$S/settings.txt"
+mkdir -p "$S/case"
+seed_step "$CASE" write-case-json "$S/case" --name d3_0.12 --d3 0.12 --seed 1 --role main --reference - \
+  --n-grains 20 --ranks 2 --strain-rate 1 --rate-factor 1 --target-strain 0.3 --inertial-target 6.7e-4 \
+  --status done --dt-safety 0.2
+date -u +%FT%TZ > "$S/case/DONE"
 
 PACK_FILES=(packing.json grains.csv circles.csv contours.csv template_library.txt)
 DUMP_FILES=(contacts.100.csv grains.100.csv)
@@ -100,6 +125,10 @@ prepare() {
     png) src=$S/grains.png; mode=png; oracle= ;;
     packing) src=$S/pack; f=${PACK_FILES[$(pick "$seed" ${#PACK_FILES[@]})]} ;;
     dumps) src=$S/dumps; f=${DUMP_FILES[$(pick "$seed" ${#DUMP_FILES[@]})]} ;;
+    restate) src=$S/grains.0.csv ;;
+    metrics) src=$S/shear.csv ;;
+    settings) src=$S/settings.txt ;;
+    case_json) src=$S/case; f=case.json ;;  # JSON: no oracle
   esac
   INPUT=$dir/$(basename "$src")
   if [[ -n $given ]]; then
@@ -109,7 +138,7 @@ prepare() {
     cp -r "$src" "$INPUT"
   elif [[ -n $f ]]; then  # a folder: one of its files mutated
     cp -r "$src" "$INPUT"
-    [[ $f == packing.json ]] && oracle=  # JSON: numbers inside strings are not values
+    [[ $f == packing.json || $f == case.json ]] && oracle=  # JSON: numbers inside strings are not values
     OPS=$("$MUT" mutate "$INPUT/$f" "$INPUT/$f.new" "$seed" $oracle) || return 1
     mv "$INPUT/$f.new" "$INPUT/$f"
     OPS="$f: $OPS"
@@ -118,6 +147,8 @@ prepare() {
   fi
   [[ $OPS == *expect=refuse ]] && EXPECT=refuse
   OPS=${OPS% expect=*}
+  # An empty -var list is a command line without -var: nothing to refuse.
+  [[ $reader == settings && ${OPS##*,} == empty ]] && EXPECT=any
   case $reader in
     spectrum) CMD=("$GEN" shape --spectrum "$INPUT" --out "$dir/out.csv") ;;
     contour_cluster) CMD=("$GEN" cluster --in "$INPUT" --out "$dir/circles.csv") ;;
@@ -125,6 +156,11 @@ prepare() {
     packing) CMD=("$GEN" check "$INPUT") ;;
     dumps) CMD=("$REDUCE" "$INPUT" -o "$dir/reduced" --per-grain) ;;
     pgm|png) CMD=("$GEN" analyze --image "$INPUT" --out "$dir/spectrum.csv") ;;
+    restate) CMD=("$GEN" restate "$S/pack" "$INPUT" --out "$dir/restated") ;;
+    metrics) CMD=("$METRICS" "$INPUT") ;;
+    settings) CMD=("$MUT" settings "$INPUT" "$DEFAULTS") ;;
+    case_json) CMD=("$CASE" same-case "$INPUT" --d3 0.12 --seed 1 --n-grains 20 --target-strain 0.3
+                    --rate-factor 1 --strain-rate 1 --dt-safety 0.2) ;;
   esac
 }
 

@@ -49,7 +49,7 @@ int reduce(const std::string& args, std::string& out, const Dir& d) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-// Ten bodies on a ring, each touching the next, at `step`.
+// Ten bodies on a ring, each touching the next, at `step` (body_p < body_q, docs/formats.md).
 void write_step(const Dir& d, std::int64_t step) {
   const CellHeader cell{step, 0.3, 0.3, 1.0};
   ContactDump contacts{cell, {}};
@@ -67,6 +67,14 @@ void write_step(const Dir& d, std::int64_t step) {
     c.force = (100.0 + i + step) * c.normal;
     c.branch = 0.031 * c.normal;
     c.contact_point = 0.0155 * c.normal;
+    if (c.body_p > c.body_q) {  // 10 -> 1 closes the ring: written 1 -> 10, from body 1
+      std::swap(c.body_p, c.body_q);
+      std::swap(c.sphere_p, c.sphere_q);
+      c.normal = -c.normal;
+      c.force = -c.force;
+      c.contact_point -= c.branch;
+      c.branch = -c.branch;
+    }
     contacts.contacts.push_back(c);
   }
   write_contact_dump(d / ("dumps/" + contact_dump_name(step)), contacts);
@@ -245,4 +253,27 @@ TEST(ReduceCli, BodyOutsideTheCellIsRefusedNamingFileLineAndValue) {
   g.grains[3].x = 0;  // the cell's edge is in it
   write_grain_dump(path, g);
   EXPECT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 0) << out;
+}
+
+// Each contact is dumped once, from its lower body (docs/formats.md): 5 -> 4 was reduced
+// (and the same pair in both orders would count twice).
+TEST(ReduceCli, ContactWithBodyPNotBelowBodyQIsRefusedNamingFileLineAndValues) {
+  Dir d("order");
+  write_step(d, 100);
+  const std::string path = d / ("dumps/" + contact_dump_name(100));
+  const ContactDump good = read_contact_dump(path);
+  std::string out;
+  ASSERT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 0) << out;  // the ring as written
+  fs::remove_all(d / "red");
+  ContactDump c = good;
+  std::swap(c.contacts[3].body_p, c.contacts[3].body_q);  // line 6: 4 -> 5 becomes 5 -> 4
+  write_contact_dump(path, c);
+  EXPECT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 1) << out;
+  EXPECT_NE(out.find(path + ":6: contact with body_p 5 > body_q 4"), std::string::npos) << out;
+  EXPECT_TRUE(files_in(d / "red").empty());
+  c = good;
+  c.contacts[3].body_q = c.contacts[3].body_p;
+  write_contact_dump(path, c);
+  EXPECT_EQ(reduce(d / "dumps" + " -o " + d / "red", out, d), 1) << out;
+  EXPECT_NE(out.find(path + ":6: contact of body 4 with itself"), std::string::npos) << out;
 }
