@@ -7,6 +7,7 @@
 // input, so rank migration and periodic wrapping of the centroid do not matter.
 #include <cstdint>
 #include <map>
+#include <utility>
 #include <vector>
 
 namespace fdem {
@@ -29,6 +30,14 @@ class RotationTracker {
   double accumulated(std::int64_t id) const;
   // Δθ of every known body, in ascending id order.
   const std::map<std::int64_t, double>& accumulated_by_id() const { return accumulated_; }
+  // The wrapped orientation of every known body at the last update(), in ascending id
+  // order; with accumulated_by_id() the whole state (restart files).
+  const std::map<std::int64_t, double>& last_angle_by_id() const { return last_angle_; }
+  void restore(std::map<std::int64_t, double> last_angle,
+               std::map<std::int64_t, double> accumulated) {
+    last_angle_ = std::move(last_angle);
+    accumulated_ = std::move(accumulated);
+  }
 
  private:
   std::map<std::int64_t, double> last_angle_;

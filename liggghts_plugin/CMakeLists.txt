@@ -11,7 +11,7 @@ find_library(LIGGGHTS_LIBRARY NAMES liggghts REQUIRED)
 
 # LIGGGHTS-free helpers of the plugin (unit-tested without LIGGGHTS).
 add_library(fdem_plugin_math STATIC critical_timestep.cpp box_servo.cpp servo_oscillation.cpp
-            run_settings.cpp sample_values.cpp)
+            run_settings.cpp sample_values.cpp restart_seal.cpp)
 target_link_libraries(fdem_plugin_math PUBLIC fdem_core)
 target_include_directories(fdem_plugin_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
@@ -25,6 +25,7 @@ add_library(fdem_styles STATIC
   micro_style_args.cpp
   fdem_insert.cpp
   fdem_integrator.cpp
+  fdem_restart_file.cpp
   fdem_check_settings.cpp
   fix_fdem_packing.cpp
   fix_fdem_biaxial.cpp

@@ -8,6 +8,7 @@
 #include "liggghts_plugin/liggghts_internals.h"
 #include "liggghts_plugin/compute_fdem_stress.h"
 #include "liggghts_plugin/compute_fdem_stress_virial.h"
+#include "liggghts_plugin/fix_fdem_restart.h"
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -26,6 +27,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -39,7 +42,8 @@ static_assert(int{ComputeFdemStress::SXX} == int{ComputeFdemStressVirial::SXX} &
 }
 
 // fix ID group fdem/biaxial stress CID x (stress S | erate R) y (stress S | erate R)
-//     [every N] [gain G] [max_rate R] [integral_time T]
+//     [every N] [gain G] [max_rate R] [integral_time T] [target_strain E]
+//     [allow_changed_settings 0|1] [settings NAME VALUE [NAME VALUE ...]]  (last)
 FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
     : Fix(lmp, narg, arg), centres_(lmp, kStyle) {
   double gain = 10.0, max_rate = 0.1, integral_time = 0.0;
@@ -84,6 +88,24 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
     } else if (key == "max_rate") {
       max_rate = force->numeric(FLERR, const_cast<char*>(value(1)));
       ++iarg;
+    } else if (key == "target_strain") {
+      target_strain_ = force->numeric(FLERR, const_cast<char*>(value(1)));
+      ++iarg;
+    } else if (key == "allow_changed_settings") {
+      const std::string v = value(1);
+      if (v != "0" && v != "1") fail("allow_changed_settings must be 0 or 1, got '" + v + "'");
+      allow_changed_settings_ = v == "1";
+      ++iarg;
+    } else if (key == "settings") {
+      if ((narg - iarg - 1) % 2 != 0 || narg - iarg - 1 < 2)
+        fail("'settings' needs NAME VALUE pairs up to the end of the command");
+      for (int k = iarg + 1; k + 1 < narg; k += 2) {
+        const std::string name = arg[k], val = arg[k + 1];
+        if (name.find_first_of(" \t\n=") != std::string::npos || val.find('\n') != std::string::npos)
+          fail("setting '" + name + "': names and values must be one word");
+        settings_.emplace_back(name, val);
+      }
+      iarg = narg;
     } else {
       fail("unknown keyword '" + key + "'");
     }
@@ -102,8 +124,10 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
   len0_[1] = domain->yprd;
   grow_arrays(atom->nmax);
   atom->add_callback(0);
+  atom->add_callback(1);
   box_change_size = 1;
   restart_global = 1;
+  restart_peratom = 1;
   vector_flag = 1;
   size_vector = 7;
   global_freq = 1;
@@ -112,6 +136,7 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
 
 FixFdemBiaxial::~FixFdemBiaxial() {
   atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
   memory->destroy(stream_);
 }
 
@@ -134,6 +159,27 @@ int FixFdemBiaxial::unpack_exchange(int nlocal, double* buf) {
   for (int k = 0; k < kStreamValues; ++k) stream_[nlocal][k] = buf[k];
   return kStreamValues;
 }
+
+// LAMMPS's per-atom restart layout: the count of values (itself included) first, then
+// the streaming velocity (x, y).
+int FixFdemBiaxial::pack_restart(int i, double* buf) {
+  buf[0] = 3;
+  buf[1] = stream_[i][0];
+  buf[2] = stream_[i][1];
+  return 3;
+}
+
+void FixFdemBiaxial::unpack_restart(int nlocal, int nth) {
+  double** extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);
+  stream_[nlocal][0] = extra[nlocal][m + 1];
+  stream_[nlocal][1] = extra[nlocal][m + 2];
+  stream_restored_ = true;
+}
+
+int FixFdemBiaxial::size_restart(int) { return 3; }
+int FixFdemBiaxial::maxsize_restart() { return 3; }
 
 void FixFdemBiaxial::init() {
   stress_ = modify->find_compute_id(stress_id_.c_str());
@@ -185,6 +231,22 @@ void FixFdemBiaxial::setup(int) {
   if (!rates_restored_ && readable) measure_and_servo();
   else schedule_next_measurement();
   rates_restored_ = false;
+  // The body forces of a restart file, before any other style's setup reads them (the
+  // first row of fix fdem/csv: the unbalanced-force ratio).
+  FixFdemRestart::restore_forces_now(lmp);
+  // A restart file of this fix's run holds the streaming velocities the interrupted run
+  // would have added in the next step, and the box rates: used as they are.
+  // (The record is on every rank; the per-atom data come with every atom of the file.)
+  if (box_rate_restored_) {
+    if (atom->nlocal > 0 && !stream_restored_)
+      error->one(FLERR, fmt::format("{} {}: the restart file holds the box rates but not the "
+                                    "streaming velocities of the atoms", kStyle, id).c_str());
+    stream_restored_ = box_rate_restored_ = false;
+    stream_step_ = update->ntimestep;
+    stream_nlocal_ = atom->nlocal;
+    return;
+  }
+  stream_restored_ = box_rate_restored_ = false;
   // Setup has re-sorted and exchanged the atoms: the streaming velocities of the first
   // step follow from the current centres and rates (those of the last box move, of the
   // previous run or of the run a restart file ends). Before the fix has ever moved the
@@ -272,6 +334,25 @@ void FixFdemBiaxial::end_of_step() {
   const double dt = update->dt;
   const double scale[2] = {1.0 + axis_[0].rate * dt, 1.0 + axis_[1].rate * dt};
   change_box(scale);
+  if (FixFdemRestart::writes_now(lmp)) reneighbour_for_restart_file();
+}
+
+// The end of this step goes into a restart file: the atoms are re-neighboured now as the
+// resumed run's setup will re-neighbour them (FixFdemRestart), before this step's outputs.
+// The wrap into the box moves a sphere by k box lengths: its streaming velocity for the
+// next step is then that of its new image, u − k·h_rate, as the periodic wrap of a
+// re-neighbouring inside a step gives it (remove_streaming_velocities).
+void FixFdemBiaxial::reneighbour_for_restart_file() {
+  double** x = atom->x;
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int d = 0; d < 2; ++d) stream_[i][2 + d] = x[i][d];
+  FixFdemRestart::reneighbour_as_a_resumed_run_will(lmp);
+  x = atom->x;
+  const double len[2] = {domain->xprd, domain->yprd};
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int d = 0; d < 2; ++d)
+      stream_[i][d] -= fdem::periods_in(stream_[i][2 + d] - x[i][d], len[d]) * box_rate_[d];
+  stream_nlocal_ = atom->nlocal;
 }
 
 // The homogeneous velocity field of the box motion, u(c) = rate ⊙ (c − lo), at each local
@@ -413,12 +494,15 @@ double FixFdemBiaxial::compute_vector(int i) {
 }
 
 // Restart data: a layout tag, the number of values, then the values in kRestartFields
-// order. A file of another layout is refused rather than misread.
+// order. A file of another layout is refused rather than misread; layout 2 (before the
+// box rates were recorded) is still read.
 namespace {
-constexpr double kRestartLayout = 2.0e9 + 2;  // "fdem/biaxial restart, layout 2"
+constexpr double kRestartLayout2 = 2.0e9 + 2;  // "fdem/biaxial restart, layout 2"
+constexpr double kRestartLayout = 2.0e9 + 3;   // "fdem/biaxial restart, layout 3"
 enum RestartField {
   RATE_X, RATE_Y, SIGMA_X, SIGMA_Y, LEN0_X, LEN0_Y, INTEGRAL_X, INTEGRAL_Y, LAST_SERVO_STEP,
-  TIME_STEP, TIME, TIME_AT_STEP, kRestartFields
+  TIME_STEP, TIME, TIME_AT_STEP, kRestartFields2,
+  BOX_RATE_X = kRestartFields2, BOX_RATE_Y, STREAM_STEP, kRestartFields
 };
 }  // namespace
 
@@ -439,16 +523,93 @@ void FixFdemBiaxial::write_restart(FILE* fp) {
   v[TIME_STEP] = update->dt;
   v[TIME] = update->get_cur_time();
   v[TIME_AT_STEP] = static_cast<double>(update->ntimestep);
+  v[BOX_RATE_X] = box_rate_[0];
+  v[BOX_RATE_Y] = box_rate_[1];
+  v[STREAM_STEP] = static_cast<double>(stream_step_);
+  // Then the settings, "NAME VALUE" lines: their length in bytes as a double, the bytes.
+  std::string text;
+  for (const auto& [name, value] : settings_) text += name + " " + value + "\n";
   if (comm->me == 0) {
-    int size = sizeof(data);
+    const double length = static_cast<double>(text.size());
+    int size = static_cast<int>(sizeof(data) + sizeof(double) + text.size());
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(data, sizeof(data), 1, fp);
+    fwrite(&length, sizeof(double), 1, fp);
+    fwrite(text.data(), 1, text.size(), fp);
+  }
+}
+
+namespace {
+
+// "NAME VALUE" lines as pairs, in order.
+std::vector<std::pair<std::string, std::string>> settings_of(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = text.find('\n', at);
+    const std::string line = text.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    at = end == std::string::npos ? text.size() : end + 1;
+    const std::size_t space = line.find(' ');
+    if (space != std::string::npos) out.emplace_back(line.substr(0, space), line.substr(space + 1));
+  }
+  return out;
+}
+
+// Two values of a setting agree if both are the same number (1.0 and 1, 5e-1 and 0.5) or
+// the same text.
+bool same_setting(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  char *ea = nullptr, *eb = nullptr;
+  const double x = std::strtod(a.c_str(), &ea), y = std::strtod(b.c_str(), &eb);
+  return !a.empty() && !b.empty() && *ea == '\0' && *eb == '\0' && x == y;
+}
+
+}  // namespace
+
+// The run a restart file continues must be the run it recorded: a setting given with
+// another value would mix two runs in one curve. Refused, naming each setting with both
+// values, unless `allow_changed_settings 1` says the change is meant; then it is printed
+// and noted in the outputs (changed_settings_note).
+void FixFdemBiaxial::check_recorded_settings(const std::string& recorded_text) {
+  const auto recorded = settings_of(recorded_text);
+  std::vector<std::string> changes;
+  for (const auto& [name, given] : settings_) {
+    const auto it = std::find_if(recorded.begin(), recorded.end(),
+                                 [&](const auto& r) { return r.first == name; });
+    if (it == recorded.end())
+      changes.push_back(fmt::format("setting {}: the restart file records none, given {}", name, given));
+    else if (!same_setting(it->second, given))
+      changes.push_back(fmt::format("setting {}: the restart file records {}, given {}", name,
+                                    it->second, given));
+  }
+  for (const auto& [name, was] : recorded)
+    if (std::none_of(settings_.begin(), settings_.end(), [&](const auto& s) { return s.first == name; }))
+      changes.push_back(fmt::format("setting {}: the restart file records {}, this run gives none",
+                                    name, was));
+  if (changes.empty()) return;
+  std::string list;
+  for (const std::string& c : changes) list += "\n  " + c;
+  if (!allow_changed_settings_)
+    error->all(FLERR, fmt::format("{} {}: the run resumed differs from the run the restart file "
+                                  "records (its outputs would mix two runs):{}\nresume with the "
+                                  "recorded values, or give -var allow_changed_settings 1 to "
+                                  "change them on purpose (noted in the outputs)", kStyle, id,
+                                  list).c_str());
+  for (const std::string& c : changes)
+    changed_settings_note_ += fmt::format("changed on resuming at step {}: {}\n",
+                                          update->ntimestep, c);
+  if (comm->me == 0) {
+    const std::string text = fmt::format("{} {}: resuming with changed settings "
+                                         "(allow_changed_settings 1):{}\n", kStyle, id, list);
+    if (screen) std::fputs(text.c_str(), screen);
+    if (logfile) std::fputs(text.c_str(), logfile);
   }
 }
 
 void FixFdemBiaxial::restart(char* buf) {
   const double* data = reinterpret_cast<const double*>(buf);
-  if (data[0] != kRestartLayout || data[1] != kRestartFields)
+  const bool layout2 = data[0] == kRestartLayout2 && data[1] == kRestartFields2;
+  if (!layout2 && (data[0] != kRestartLayout || data[1] != kRestartFields))
     error->all(FLERR, fmt::format("{} {}: the restart file holds fix data of another layout "
                                   "(written by another version of the plugin); resume it with "
                                   "that version", kStyle, id).c_str());
@@ -463,13 +624,40 @@ void FixFdemBiaxial::restart(char* buf) {
   }
   last_servo_step_ = static_cast<bigint>(v[LAST_SERVO_STEP]);
   // LAMMPS restart files do not hold the time step; the strain history depends on it, so
-  // the interrupted run's step is restored exactly (a later `timestep` command still wins).
-  update->dt = v[TIME_STEP];
+  // the interrupted run's step is restored exactly (a later `timestep` command still wins),
+  // unless the run gives its own (a setting dt > 0: its `timestep` command came first).
+  const auto dt_given = std::find_if(settings_.begin(), settings_.end(),
+                                     [](const auto& s) { return s.first == "dt"; });
+  if (dt_given == settings_.end() || !(std::atof(dt_given->second.c_str()) > 0.0))
+    update->dt = v[TIME_STEP];
   // ... nor the simulation time: keep the time column continuous.
   fdem::internals::set_simulation_time(lmp, v[TIME], static_cast<bigint>(v[TIME_AT_STEP]));
+  // The box rates of the last move, which the streaming velocities (per-atom data) go with;
+  // only if that move was the one of the file's step.
+  if (!layout2 && v[STREAM_STEP] == v[TIME_AT_STEP]) {
+    box_rate_[0] = v[BOX_RATE_X];
+    box_rate_[1] = v[BOX_RATE_Y];
+    box_rate_restored_ = true;
+  }
   if (comm->me == 0 && screen)
     fprintf(screen, "%s %s: restored servo state, time and time step %.17g s\n", kStyle, id,
             v[TIME_STEP]);
   rates_restored_ = true;
   box_moved_ = true;
+  // Layout 3: the settings of the run, compared with this one's; a file of layout 2
+  // recorded none (nothing to compare).
+  if (!layout2 && !settings_.empty()) {
+    const double* after = v + kRestartFields;
+    const auto length = static_cast<std::size_t>(after[0]);
+    check_recorded_settings(std::string(reinterpret_cast<const char*>(after + 1), length));
+  }
+  // The shear goes on to target_strain: one below the strain reached is no continuation.
+  if (target_strain_ >= 0.0) {
+    const double eps_a = fdem::cell_strain(domain->xprd, domain->yprd, len0_[0], len0_[1]).axial;
+    if (target_strain_ < eps_a)
+      error->all(FLERR, fmt::format("{} {}: target_strain {} is below the restart's eps_a {:.10g}: "
+                                    "the shear it records is already past it (give a target_strain "
+                                    "of at least {:.10g})", kStyle, id, target_strain_, eps_a,
+                                    eps_a).c_str());
+  }
 }

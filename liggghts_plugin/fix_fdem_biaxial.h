@@ -17,6 +17,8 @@ FixStyle(fdem/biaxial, FixFdemBiaxial)
 #include "liggghts_plugin/sphere_body_centres.h"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -39,6 +41,17 @@ class FixFdemBiaxial : public Fix {
   void copy_arrays(int i, int j, int delflag) override;
   int pack_exchange(int i, double* buf) override;
   int unpack_exchange(int nlocal, double* buf) override;
+  // ... and are per-atom restart data: a resumed run adds to each sphere the streaming
+  // velocity the interrupted run would have added (the same bits).
+  int pack_restart(int i, double* buf) override;
+  void unpack_restart(int nlocal, int nth) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+  // The settings of the run (keyword `settings`) that differ from those the restart file
+  // records, accepted with `allow_changed_settings 1`, one line each ("" if none): fix
+  // fdem/csv writes them as comment lines above its header.
+  const std::string& changed_settings_note() const { return changed_settings_note_; }
 
  private:
   struct Axis {
@@ -57,6 +70,7 @@ class FixFdemBiaxial : public Fix {
   void remove_streaming_velocities();
   bigint atoms_outside_bodies() const;
   void check_bodies_kept();
+  void reneighbour_for_restart_file();
 
   Axis axis_[2];
   std::string stress_id_;
@@ -79,6 +93,17 @@ class FixFdemBiaxial : public Fix {
   // (fix fdem/rigid2d): taking the streaming velocity off again in post_force is then moot.
   bool velocities_from_bodies_ = false;
   double box_rate_[2] = {0.0, 0.0};
+  // The streaming velocities of the atoms came from a restart file (per-atom data), the
+  // box rates with them (the record): the first step of the run uses them as they are.
+  // `settings NAME VALUE ...`: what the run's outputs depend on, as the input script
+  // gives them (-var names); recorded in restart files, compared on resuming.
+  std::vector<std::pair<std::string, std::string>> settings_;
+  bool allow_changed_settings_ = false;
+  std::string changed_settings_note_;
+  double target_strain_ = -1.0;  // `target_strain X`: the axial strain the run shears to
+  void check_recorded_settings(const std::string& recorded);
+  bool stream_restored_ = false;
+  bool box_rate_restored_ = false;
 };
 
 }  // namespace LAMMPS_NS

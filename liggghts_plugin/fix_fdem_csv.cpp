@@ -1,5 +1,6 @@
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/style_timer.h"
+#include "liggghts_plugin/fix_fdem_biaxial.h"
 
 #include "comm.h"
 #include "compute.h"
@@ -68,6 +69,18 @@ FixFdemCsv::FixFdemCsv(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) 
     if (!fp_)
       error->one(FLERR, fmt::format("{}: cannot open '{}.part' for writing", kStyle,
                                     path_).c_str());
+    // A run resumed with settings other than those its restart file records
+    // (allow_changed_settings 1 of fix fdem/biaxial) says so above the header, in comment
+    // lines that CSV readers skip.
+    for (int i = 0; i < modify->nfix; ++i)
+      if (auto* box = dynamic_cast<FixFdemBiaxial*>(modify->fix[i])) {
+        const std::string& note = box->changed_settings_note();
+        for (std::size_t at = 0; at < note.size();) {
+          const std::size_t end = note.find('\n', at);
+          std::fprintf(fp_, "# %s\n", note.substr(at, end - at).c_str());
+          at = end == std::string::npos ? note.size() : end + 1;
+        }
+      }
     for (std::size_t k = 0; k < columns_.size(); ++k)
       std::fprintf(fp_, "%s%s", k ? "," : "", columns_[k].name.c_str());
     std::fprintf(fp_, "\n");

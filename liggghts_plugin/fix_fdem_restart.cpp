@@ -2,6 +2,7 @@
 
 #include "liggghts_plugin/allgather_doubles.h"
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/fdem_restart_file.h"
 #include "liggghts_plugin/liggghts_internals.h"
 
 #include "atom.h"
@@ -10,6 +11,7 @@
 #include "error.h"
 #include "force.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 #include "write_restart.h"
 
@@ -67,12 +69,52 @@ void FixFdemRestart::init() {
   fdem::BodyView(lmp, kStyle);
 }
 
+bool FixFdemRestart::writes_now(LAMMPS* lmp) {
+  for (int i = 0; i < lmp->modify->nfix; ++i)
+    if (auto* f = dynamic_cast<FixFdemRestart*>(lmp->modify->fix[i]))
+      if (lmp->update->ntimestep % f->nevery == 0) return true;
+  return false;
+}
+
+// The run resumed from a restart file starts with the setup of LAMMPS's `run`
+// (Verlet::setup): atoms wrapped into the box, exchanged, sorted, new ghosts and new
+// neighbour lists, built on the positions of the file. The interrupted run had built its
+// lists at an earlier step, on earlier positions: other bins, another order of the atoms
+// and of their neighbours, so another order of summation of the contact forces
+// (round-off, which the packing's chaos amplifies), and LIGGGHTS keeps a pair's contact
+// history across a rebuild only if the pair touches at that moment (a pair touching at
+// the step's force computation but separated by the box move loses it at the resumed
+// setup). Doing the same re-neighbouring here, on the same positions, gives both runs the
+// same atoms, ghosts, lists and histories: the steps after the file are the same
+// arithmetic. The same calls as Verlet::setup of LIGGGHTS 3.8.0, in its order.
+void FixFdemRestart::reneighbour_as_a_resumed_run_will(LAMMPS* lmp) {
+  std::vector<FixFdemRestart*> writers;
+  for (int i = 0; i < lmp->modify->nfix; ++i)
+    if (auto* f = dynamic_cast<FixFdemRestart*>(lmp->modify->fix[i]))
+      if (lmp->update->ntimestep % f->nevery == 0) writers.push_back(f);
+  if (writers.empty() || writers.front()->reneighboured_step_ == lmp->update->ntimestep) return;
+  for (FixFdemRestart* f : writers) f->reneighboured_step_ = lmp->update->ntimestep;
+  lmp->atom->setup();
+  lmp->modify->setup_pre_exchange();
+  lmp->domain->pbc();
+  lmp->domain->reset_box();
+  lmp->comm->setup();
+  if (lmp->neighbor->style) lmp->neighbor->setup_bins();
+  lmp->comm->exchange();
+  if (lmp->atom->sortfreq > 0) lmp->atom->sort();
+  lmp->comm->borders();
+  lmp->modify->setup_pre_neighbor();
+  lmp->neighbor->build();
+}
+
 // Written under a temporary name and renamed when every rank has finished, so that a
 // file under its final name is complete (a run killed while writing leaves FILE.tmp).
 void FixFdemRestart::end_of_step() {
   std::string name = pattern_;
   name.replace(name.find('*'), 1, std::to_string(update->ntimestep));
   const std::string tmp = name + ".tmp";
+  // Normally done by fix fdem/biaxial right after its box move; else here.
+  reneighbour_as_a_resumed_run_will(lmp);
   // The pair style keeps the contact history of the step in its neighbour lists; the
   // per-atom copy that a restart file stores is refreshed only when atoms are exchanged.
   // Refresh it now (the write_restart command does the same through setup_pre_exchange).
@@ -81,6 +123,8 @@ void FixFdemRestart::end_of_step() {
   MPI_Barrier(world);
   if (comm->me == 0 && std::rename(tmp.c_str(), name.c_str()) != 0)
     error->one(FLERR, fmt::format("{}: cannot rename {} to {}", kStyle, tmp, name).c_str());
+  // Then its seal (size, SHA-256, ranks): FILE.sum under its name vouches for FILE whole.
+  fdem::seal_restart_file(lmp, name, kStyle);
 }
 
 // read_restart keeps only the atoms inside the box and stops with "Did not assign all
@@ -146,12 +190,19 @@ void FixFdemRestart::restart(char* buf) {
   restored_.assign(d + 3, d + 3 + kPerBody * static_cast<std::size_t>(d[2]));
 }
 
-void FixFdemRestart::setup(int) {
+void FixFdemRestart::restore_forces_now(LAMMPS* lmp) {
+  for (int i = 0; i < lmp->modify->nfix; ++i)
+    if (auto* f = dynamic_cast<FixFdemRestart*>(lmp->modify->fix[i])) f->restore_forces();
+}
+
+void FixFdemRestart::setup(int) { restore_forces(); }
+
+void FixFdemRestart::restore_forces() {
   if (restored_step_ < 0) return;
   if (restored_step_ != update->ntimestep)
     error->all(FLERR, fmt::format("{}: body forces of step {} restored at step {}", kStyle,
                                   restored_step_, update->ntimestep).c_str());
-  // The setup has just recomputed the forces (and fix multisphere summed them into its
+  // The setup has just recomputed the forces (and the integrator summed them into its
   // bodies); replace them with the stored ones of the interrupted run.
   const fdem::BodyView bodies(lmp, kStyle);
   std::map<std::int64_t, int> local;

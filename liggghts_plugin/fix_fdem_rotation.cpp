@@ -3,6 +3,7 @@
 
 #include "liggghts_plugin/body_access.h"
 
+#include "comm.h"
 #include "error.h"
 #include "force.h"
 #include "modify.h"
@@ -10,11 +11,18 @@
 
 #include <fmt/format.h>
 
+#include <map>
+#include <vector>
+
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
 constexpr const char* kStyle = "fix fdem/rotation";
+// Restart data: layout tag, step of the last update, number of bodies, then id, last
+// wrapped angle, accumulated rotation per body.
+constexpr double kRestartLayout = 2.0e9 + 301;  // "fdem/rotation restart, layout 1"
+constexpr int kPerBody = 3;
 }
 
 // fix ID group fdem/rotation N
@@ -26,6 +34,42 @@ FixFdemRotation::FixFdemRotation(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
   if (nevery < 1)
     error->all(FLERR, fmt::format("Illegal {} command: N = {} must be >= 1", kStyle, arg[3])
                           .c_str());
+  restart_global = 1;
+}
+
+// Every rank holds the whole tracker (update_now gathers all bodies): rank 0 writes it.
+void FixFdemRotation::write_restart(FILE* fp) {
+  if (comm->me != 0) return;
+  const auto& last = tracker_.last_angle_by_id();
+  const auto& acc = tracker_.accumulated_by_id();
+  std::vector<double> data = {kRestartLayout, static_cast<double>(last_update_),
+                              static_cast<double>(last.size())};
+  for (const auto& [body, angle] : last) {
+    const auto it = acc.find(body);
+    data.insert(data.end(), {static_cast<double>(body), angle, it == acc.end() ? 0.0 : it->second});
+  }
+  const int size = static_cast<int>(data.size() * sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(data.data(), sizeof(double), data.size(), fp);
+}
+
+void FixFdemRotation::restart(char* buf) {
+  const double* d = reinterpret_cast<const double*>(buf);
+  if (d[0] != kRestartLayout || !(d[2] >= 0))
+    error->all(FLERR, fmt::format("{} {}: the restart file holds fix data of another layout "
+                                  "(written by another version of the plugin)", kStyle,
+                                  id).c_str());
+  std::map<std::int64_t, double> last, acc;
+  const auto n = static_cast<std::size_t>(d[2]);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* b = d + 3 + kPerBody * k;
+    const auto body = static_cast<std::int64_t>(b[0]);
+    last[body] = b[1];
+    acc[body] = b[2];
+  }
+  tracker_.restore(std::move(last), std::move(acc));
+  // The tracker holds the rotations up to this step: the setup's update is then a no-op.
+  last_update_ = static_cast<bigint>(d[1]);
 }
 
 int FixFdemRotation::setmask() { return END_OF_STEP; }

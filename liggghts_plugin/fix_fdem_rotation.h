@@ -22,6 +22,10 @@ class FixFdemRotation : public Fix {
   int setmask() override;
   void setup(int) override;
   void end_of_step() override;
+  // The reference orientations and accumulated rotations are restart data: a resumed
+  // shear continues the rotations since the start of the shear.
+  void write_restart(FILE* fp) override;
+  void restart(char* buf) override;
   // Brings the accumulated rotations up to the current step (at most once per step, so
   // the order in which fixes and computes call it does not matter). Collective.
   void update_now();

@@ -22,6 +22,7 @@
 #include "liggghts_plugin/fdem_check_settings.h"
 #include "liggghts_plugin/fdem_insert.h"
 #include "liggghts_plugin/fdem_integrator.h"
+#include "liggghts_plugin/fdem_restart_file.h"
 #include "liggghts_plugin/fix_fdem_biaxial.h"
 #include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
 #include "liggghts_plugin/fix_fdem_csv.h"
@@ -155,6 +156,7 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #include "liggghts_plugin/fdem_check_settings.h"
 #include "liggghts_plugin/fdem_insert.h"
 #include "liggghts_plugin/fdem_integrator.h"
+#include "liggghts_plugin/fdem_restart_file.h"
 #undef CommandStyle
 #undef COMMAND_CLASS
 }

@@ -7,7 +7,8 @@
 if(NOT TARGET fdem_plugin_math)
   set(plugin_dir ${PROJECT_SOURCE_DIR}/liggghts_plugin)
   add_library(fdem_plugin_math STATIC ${plugin_dir}/critical_timestep.cpp ${plugin_dir}/box_servo.cpp
-              ${plugin_dir}/servo_oscillation.cpp ${plugin_dir}/run_settings.cpp ${plugin_dir}/sample_values.cpp)
+              ${plugin_dir}/servo_oscillation.cpp ${plugin_dir}/run_settings.cpp ${plugin_dir}/sample_values.cpp
+              ${plugin_dir}/restart_seal.cpp)
   target_link_libraries(fdem_plugin_math PUBLIC fdem_core)
   target_include_directories(fdem_plugin_math PUBLIC ${PROJECT_SOURCE_DIR})
 endif()
