@@ -8,8 +8,10 @@
 // why it is needed and what it relies on. The file was audited against LIGGGHTS-PUBLIC
 // 3.8.0 (LAMMPS of 23 Nov 2013): liggghts_internals.cpp refuses to compile against
 // another version until it is audited again. The registration of the styles into the
-// packaged library (private maps of Modify and Input) is the other such place,
-// style_registration.cpp, for the same reason kept on its own.
+// packaged library (private maps of Modify and Input) is another such place,
+// style_registration.cpp, for the same reason kept on its own; the library functions
+// liggghts_fdem replaces with its own (Error's messages, Variable::set) are the third,
+// liggghts_interposed.cpp, linked into the executable itself.
 #include "lmptype.h"
 
 #include <cstdint>
