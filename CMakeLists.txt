@@ -63,6 +63,7 @@ if(FDEM_BUILD_PLUGIN)
   install(TARGETS liggghts_fdem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 install(DIRECTORY input_scripts/ DESTINATION ${FDEM_INSTALL_SCRIPTS_DIR} FILES_MATCHING PATTERN "in.*")
+install(DIRECTORY postproc/figures/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fourierdem/figures FILES_MATCHING PATTERN "*.gp")
 
 if(FDEM_BUILD_TESTS)
   enable_testing()

@@ -40,7 +40,7 @@ void run_gnuplot(const std::string& tmp_png, const std::string& png_path, const 
      << fmt::format("set xrange [{}:{}]\nset yrange [{}:{}]\n", -half, half, -half, half)
      << "set style fill transparent solid 0.35 noborder\n";
   for (std::size_t k = 0; k < grains.size(); ++k)
-    gp << fmt::format("set title '{}  ({} circles)'\n", grains[k].label, grains[k].circles.size())
+    gp << fmt::format("set title '{}'\n", panel_title(grains[k]))
        << fmt::format("plot '{}' using 1:2:3 with circles lc rgb '#3b75af', \\\n"
                       "     '{}' using 1:2:3 with circles lc rgb '#1f3f66' lw 0.6 fs empty, \\\n"
                       "     '{}' using 1:2 with lines lc rgb 'black' lw 2\n",
@@ -59,6 +59,11 @@ void run_gnuplot(const std::string& tmp_png, const std::string& png_path, const 
 }
 
 }  // namespace
+
+std::string panel_title(const FigureGrain& g) {
+  const std::size_t n = g.circles.size();
+  return fmt::format("{}  ({} circle{})", g.label, n, n == 1 ? "" : "s");
+}
 
 void plot_grains_png(const std::string& png_path, const std::vector<FigureGrain>& grains) {
   if (grains.empty()) throw std::invalid_argument("figure: no grains to plot");

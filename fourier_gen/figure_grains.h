@@ -21,6 +21,9 @@ struct FigureGrain {
 void write_grains_vtp(const std::string& contours_path, const std::string& circles_path,
                       const std::vector<FigureGrain>& grains, double spacing);
 
+// A panel's title: "LABEL  (1 circle)", "LABEL  (12 circles)".
+std::string panel_title(const FigureGrain& g);
+
 // One panel per grain (contour line + filled circles), equal axis scales. Runs gnuplot;
 // throws std::runtime_error with gnuplot's exit status if it fails. Written atomically.
 void plot_grains_png(const std::string& png_path, const std::vector<FigureGrain>& grains);

@@ -5,4 +5,4 @@ set title 'mean rotation mobility'
 set ylabel '{/Symbol q} (rad)'
 set key top left
 B = band_of('rotation_mobility')
-plot @B for [i=1:n] word(cases,i) using 'eps_a':'rotation_mobility' lt LT(i) lw curve_lw title TITLE(i)
+plot @B for [i=1:n] word(cases,i) using 'eps_a':'rotation_mobility' lt LT(i) lw curve_lw title TITLE(i) @K

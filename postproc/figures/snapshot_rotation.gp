@@ -1,8 +1,13 @@
 # Snapshot of a sheared sample: every grain's contour filled with a colour for its
 # accumulated rotation since the start of shear (rad). Called by fdem_study_report as
 #   gnuplot -e "data='polygons.txt'; lx=..; ly=..; label='..'; out='x.png'" snapshot_rotation.gp
+# label: the title, e.g. 'D_3 = 0.18, {/Symbol e}_a = 0.300 (step 160000)'.
 # data: "x y rotation" per vertex, one closed polygon per block (blank-line separated).
-set terminal pngcairo size 900,900 enhanced font 'DejaVu Sans,11'
+# The image is cropped to the cell: its height follows the cell's aspect (margins and
+# colour box around a plot area about 760 pixels wide).
+plot_w = 760.0
+img_h = int(plot_w * ly / lx * 1.1) + 150
+set terminal pngcairo size 1000, img_h enhanced font 'DejaVu Sans,11'
 set output out
 set size ratio -1
 set title label

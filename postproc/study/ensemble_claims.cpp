@@ -105,7 +105,7 @@ ClaimPart stiffness_part(const Sample& s) {
   }
   const SampleStats ds = sample_stats(disc);
   p.verdict = combine(vs);
-  p.detail = fmt::format("discs {} Pa (n = {}); irregular − discs, Welch 95 % interval (Pa): {}",
+  p.detail = fmt::format("discs {} Pa (n = {}); irregular − discs, Welch 95 % t-interval (Pa): {}",
                          fmt_num(ds.mean), ds.n, per);
   p.brief = fmt::format("smallest lower end {} Pa", fmt_num(smallest_low));
   return p;
@@ -147,7 +147,7 @@ ClaimPart disc_mb_part(const Sample& s, const ClaimOptions& opt) {
   const SampleStats st = sample_stats(disc);
   const double bound = opt.disc_mb_tolerance * smallest;
   p.verdict = bound_verdict(st.low, st.high, bound);
-  p.detail = fmt::format("discs |M_b| {} {} vs {} × smallest irregular mean {} = {}",
+  p.detail = fmt::format("discs |M_b|: mean {} {} (95 % t-interval) vs {} × smallest irregular mean {} = {}",
                          fmt_num(st.mean),
                          st.n > 1 ? interval(st.low, st.high) : "(n = 1, no interval)",
                          opt.disc_mb_tolerance, fmt_num(smallest), fmt_num(bound));

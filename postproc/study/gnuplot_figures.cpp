@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -27,6 +28,24 @@ std::string word_list(const std::vector<std::string>& words, const char* what) {
 }
 
 std::string shear_csv(const StudyCase& c) { return (fs::path(c.dir) / "run" / "shear.csv").string(); }
+
+// Fig. 7's caption: what the two panels are and where its spikes come from.
+constexpr const char* kFig7 =
+    "Fig. 7: mean blocking moment M_b vs axial strain; (a) the paper's normalisation, "
+    "(b) the bounded form, per grain |Σ r×f_n| / Σ |r||f_n| (docs/method.md §12). A spike "
+    "in (a) is one output row: M_b averages over the grains the ratio |Σ r×f_n| / "
+    "|Σ r·f_n|, and a concave grain whose contacts in its concavities have r·f_n of the "
+    "other sign can nearly cancel the denominator, so that one grain lifts the mean of "
+    "~2000; the bounded form, whose denominator cannot cancel, has no spike";
+constexpr const char* kFig7Unbounded = "Fig. 7: mean blocking moment M_b vs axial strain";
+
+// "4 seeds", or "3–4 seeds" when the groups drawn differ.
+std::string seeds_text(const std::vector<std::size_t>& counts) {
+  if (counts.empty()) return "seeds";
+  const auto [lo, hi] = std::minmax_element(counts.begin(), counts.end());
+  return *lo == *hi ? fmt::format("{} seed{}", *lo, *lo == 1 ? "" : "s")
+                    : fmt::format("{}–{} seeds", *lo, *hi);
+}
 
 }  // namespace
 
@@ -72,8 +91,13 @@ std::vector<FigureSpec> study_figures(const std::vector<StudyCase>& cases,
   if (sff)
     add("fig5_stress_force_fabric.gp",
         fmt::format("Fig. 5: stress–force–fabric check, D3 = {}", sff->d3), {sff});
-  add("fig7_blocking_moment.gp", "Fig. 7: mean blocking moment M_b vs axial strain",
-      with_columns({"eps_a", "m_b"}, true));
+  {
+    const auto drawn = with_columns({"eps_a", "m_b"}, true);
+    bool bounded = !drawn.empty();
+    for (const StudyCase* c : drawn) bounded = bounded && c->shear.has("m_b_bounded");
+    add("fig7_blocking_moment.gp", bounded ? kFig7 : kFig7Unbounded, drawn);
+    if (bounded) figs.back().extra = "bounded=1";
+  }
   add("fig8_rotation_mobility.gp", "Fig. 8: mean rotation mobility vs axial strain",
       with_columns({"eps_a", "rotation_mobility"}, true));
   return figs;
@@ -95,7 +119,7 @@ std::vector<FigureSpec> ensemble_figures(const std::vector<CaseGroup>& groups,
     Mean m{&g, static_cast<int>(i) + 1,
            (data_dir / fmt::format("mean_{}.csv", g.id)).string(),
            mean_curves(g.cases, {"q_over_p", "eps_v", "a_c", "a_n", "a_t", "m_b",
-                                 "rotation_mobility"})};
+                                 "m_b_bounded", "rotation_mobility"})};
     if (m.curves.rows() == 0) continue;
     fdem::write_file_atomically(m.csv, [&](std::ostream& o) { o << curves_csv(m.curves); });
     means.push_back(std::move(m));
@@ -106,29 +130,43 @@ std::vector<FigureSpec> ensemble_figures(const std::vector<CaseGroup>& groups,
     for (int x : v) s += (s.empty() ? "" : " ") + std::to_string(x);
     return s;
   };
+  // optional: a column the script draws as well when every curve has it (flag=1).
   const auto add = [&](const char* script, const std::string& caption,
-                       std::initializer_list<const char*> columns, bool with_slow) {
+                       std::initializer_list<const char*> columns, bool with_slow,
+                       const char* optional = nullptr, const char* flag = nullptr,
+                       const std::string& caption_without = "") {
     const std::string stem = fs::path(script).stem().string();
     // Mean ± standard error.
-    FigureSpec mean{script, (fs::path(figures_dir) / (stem + ".png")).string(),
-                    caption + ": mean over the seeds per D3, band ± one standard error",
-                    {}, {}, {}};
     std::vector<int> mean_lt;
+    std::vector<std::size_t> seeds_per_group;
+    std::vector<std::string> csvs, titles;
+    bool all_optional = optional != nullptr;
     for (const auto& m : means) {
       if (m.group->slow && !with_slow) continue;
       bool ok = true;
       for (const char* c : columns) ok = ok && m.curves.has(c);
       if (!ok) continue;
-      mean.csvs.push_back(m.csv);
-      mean.titles.push_back(m.group->title);
+      csvs.push_back(m.csv);
+      titles.push_back(m.group->title);
       mean_lt.push_back(m.lt);
+      seeds_per_group.push_back(m.group->cases.size());
+      all_optional = all_optional && m.curves.has(optional);
     }
-    if (mean.csvs.empty()) return;
-    mean.extra = fmt::format("band=1; lts='{}'", lts(mean_lt));
+    if (csvs.empty()) return;
+    const std::string base = all_optional || caption_without.empty() ? caption : caption_without;
+    const std::string seeds_n = seeds_text(seeds_per_group);
+    FigureSpec mean{script, (fs::path(figures_dir) / (stem + ".png")).string(),
+                    fmt::format("{}. Mean over the seeds per D3 ({}); shaded band: ± one standard "
+                                "error of that mean (sd/√n)",
+                                base, seeds_n),
+                    csvs, titles, {}};
+    mean.extra = fmt::format("band=1; lts='{}'; band_note='± 1 SE ({})'", lts(mean_lt), seeds_n);
+    if (all_optional) mean.extra += fmt::format("; {}=1", flag);
     figs.push_back(mean);
     // Every seed, thin, one key entry per group.
     FigureSpec seeds{script, (fs::path(figures_dir) / (stem + "_seeds.png")).string(),
-                     caption + ": every seed (thin lines), coloured by D3", {}, {}, {}};
+                     base + ". Every seed (thin lines), coloured by D3", {}, {}, {}};
+    bool seeds_optional = optional != nullptr;
     std::vector<int> seed_lt;
     for (std::size_t i = 0; i < groups.size(); ++i) {
       const auto& g = groups[i];
@@ -141,10 +179,14 @@ std::vector<FigureSpec> ensemble_figures(const std::vector<CaseGroup>& groups,
         seeds.csvs.push_back(shear_csv(*c));
         seeds.titles.push_back(first ? g.title : "-");
         seed_lt.push_back(static_cast<int>(i) + 1);
+        seeds_optional = seeds_optional && c->shear.has(optional);
         first = false;
       }
     }
     seeds.extra = fmt::format("curve_lw=0.5; lts='{}'", lts(seed_lt));
+    if (seeds_optional) seeds.extra += fmt::format("; {}=1", flag);
+    if (seeds_optional != all_optional && !caption_without.empty())
+      seeds.caption = (seeds_optional ? caption : caption_without) + ". Every seed (thin lines), coloured by D3";
     figs.push_back(seeds);
   };
   add("fig3_stress_volume.gp", "Fig. 3: stress ratio q/p and volumetric strain ε_v vs axial strain",
@@ -168,8 +210,7 @@ std::vector<FigureSpec> ensemble_figures(const std::vector<CaseGroup>& groups,
                     {sff->csv},
                     {sff->group->title},
                     {}});
-  add("fig7_blocking_moment.gp", "Fig. 7: mean blocking moment M_b vs axial strain", {"m_b"},
-      false);
+  add("fig7_blocking_moment.gp", kFig7, {"m_b"}, false, "m_b_bounded", "bounded", kFig7Unbounded);
   add("fig8_rotation_mobility.gp", "Fig. 8: mean rotation mobility vs axial strain",
       {"rotation_mobility"}, false);
   return figs;

@@ -126,6 +126,17 @@ std::size_t write_paraview_series(const std::string& case_dir) {
   return dumps.size();
 }
 
+std::string snapshot_title(const std::string& label, long long step, const CsvColumns* shear) {
+  if (shear && shear->has("step") && shear->has("eps_a")) {
+    const auto& steps = shear->col("step");
+    const auto& eps = shear->col("eps_a");
+    for (std::size_t k = 0; k < steps.size() && k < eps.size(); ++k)
+      if (steps[k] == static_cast<double>(step) && std::isfinite(eps[k]))
+        return fmt::format("{}, {{/Symbol e}}_a = {:.3f} (step {})", label, eps[k], step);
+  }
+  return fmt::format("{}, step {}", label, step);
+}
+
 bool render_rotation_snapshot(const std::string& case_dir, const std::string& label,
                               const std::string& scripts_dir, const std::string& png) {
   const auto dumps = find_grain_dumps(case_dir);
@@ -135,9 +146,13 @@ bool render_rotation_snapshot(const std::string& case_dir, const std::string& la
   const std::string data = (fs::path(case_dir) / "paraview" / "snapshot_polygons.txt").string();
   fs::create_directories(fs::path(data).parent_path());
   write_file_atomically(data, [&](std::ostream& o) { o << gnuplot_polygons(place_grains(packing, dump)); });
+  CsvColumns shear;
+  const fs::path shear_path = fs::path(case_dir) / "run" / "shear.csv";
+  const bool have_shear = fs::exists(shear_path);
+  if (have_shear) shear = read_csv_columns(shear_path.string());
   run_gnuplot((fs::path(scripts_dir) / "snapshot_rotation.gp").string(),
-              fmt::format("data='{}'; lx={:.9g}; ly={:.9g}; label='{}, step {}'", data,
-                          dump.cell.lx, dump.cell.ly, label, dump.cell.step),
+              fmt::format("data='{}'; lx={:.9g}; ly={:.9g}; label='{}'", data, dump.cell.lx,
+                          dump.cell.ly, snapshot_title(label, dump.cell.step, have_shear ? &shear : nullptr)),
               png);
   return true;
 }

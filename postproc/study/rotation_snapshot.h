@@ -9,6 +9,7 @@
 // and the dump gives the body's current angle and centroid.
 #include "core/micro_dump.h"
 #include "core/packing_reader.h"
+#include "postproc/study/csv_columns.h"
 
 #include <string>
 #include <utility>
@@ -42,8 +43,14 @@ std::vector<std::pair<long long, std::string>> find_grain_dumps(const std::strin
 // (time value = step). Returns the number of dumps (0: nothing written).
 std::size_t write_paraview_series(const std::string& case_dir);
 
-// PNG of the case's last grain dump via postproc/figures/snapshot_rotation.gp; false if
-// the case has no grain dump. Throws if gnuplot fails.
+// The snapshot's title: "LABEL, ε_a = 0.300 (step S)" with the axial strain of the row of
+// step S in `shear` (a shear.csv with columns step and eps_a), else "LABEL, step S".
+// gnuplot enhanced text.
+std::string snapshot_title(const std::string& label, long long step, const CsvColumns* shear);
+
+// PNG of the case's last grain dump via postproc/figures/snapshot_rotation.gp, titled by
+// snapshot_title with CASE/run/shear.csv; false if the case has no grain dump. Throws if
+// gnuplot fails.
 bool render_rotation_snapshot(const std::string& case_dir, const std::string& label,
                               const std::string& scripts_dir, const std::string& png);
 

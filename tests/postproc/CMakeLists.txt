@@ -25,8 +25,8 @@ foreach(src ${FDEM_POSTPROC_TESTS})
     target_compile_definitions(${name} PRIVATE FDEM_METRICS_EXE="$<TARGET_FILE:fdem_metrics>")
     add_dependencies(${name} fdem_metrics)
   endif()
-  # test_reduce_cli runs the fdem_reduce executable.
-  if(name STREQUAL "test_reduce_cli")
+  # test_reduce_cli and test_reduce_rose_png run the fdem_reduce executable.
+  if(name STREQUAL "test_reduce_cli" OR name STREQUAL "test_reduce_rose_png")
     target_compile_definitions(${name} PRIVATE FDEM_REDUCE_EXE="$<TARGET_FILE:fdem_reduce>")
     add_dependencies(${name} fdem_reduce)
   endif()

@@ -18,6 +18,16 @@ add_test(NAME scripts.version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vers
          "${PROJECT_VERSION}" "${FDEM_GIT_DESCRIBE}" ${_fdem_version_exes})
 set_tests_properties(scripts.version PROPERTIES TIMEOUT 60)
 
+# The figures: the study's gnuplot scripts on synthetic curves, the rotation snapshot's
+# crop, the speed-accuracy chart's layout on a committed sweep (needs gnuplot).
+add_test(NAME scripts.figure_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_figure_scripts.sh)
+add_test(NAME scripts.snapshot_figure COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_snapshot_figure.sh)
+set_tests_properties(scripts.figure_scripts scripts.snapshot_figure PROPERTIES TIMEOUT 120
+  ENVIRONMENT "FDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+add_test(NAME scripts.speed_accuracy_chart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_speed_accuracy_chart.sh)
+set_tests_properties(scripts.speed_accuracy_chart PROPERTIES TIMEOUT 120
+  ENVIRONMENT "FDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};FDEM_BUILD_DIR=${PROJECT_BINARY_DIR}")
+
 # LIGGGHTS runs of seconds (label plugin: one at a time, tests/suite).
 if(TARGET liggghts_fdem)
   add_test(NAME scripts.liggghts_fdem_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_liggghts_fdem_help.sh)

@@ -22,6 +22,7 @@ for f in in.biaxial in.biaxial_resume in.fdem_defaults in.fdem_setup in.fdem_con
          in.fdem_contact_model; do
   [[ -f $S/$f ]] || fail "$S/$f not installed"
 done
+[[ -f $P/share/fourierdem/figures/rose_diagram.gp ]] || fail "the figure scripts are not installed"
 "$P/bin/liggghts_fdem" --version | grep -qx "input scripts: $S" || fail "--version does not name $S"
 "$P/bin/fourier_gen" pack --n 60 --d3 0.12 --seed 1 --out "$W/packing" > /dev/null
 mkdir "$W/elsewhere"
