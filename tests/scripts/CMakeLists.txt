@@ -28,6 +28,10 @@ add_test(NAME scripts.speed_accuracy_chart COMMAND bash ${CMAKE_CURRENT_SOURCE_D
 set_tests_properties(scripts.speed_accuracy_chart PROPERTIES TIMEOUT 120
   ENVIRONMENT "FDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};FDEM_BUILD_DIR=${PROJECT_BINARY_DIR}")
 
+# The documentation: docs/README.md indexes every page, every link resolves.
+add_test(NAME scripts.docs_index COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_docs_index.sh)
+set_tests_properties(scripts.docs_index PROPERTIES TIMEOUT 60 ENVIRONMENT "FDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
 # LIGGGHTS runs of seconds (label plugin: one at a time, tests/suite).
 if(TARGET liggghts_fdem)
   add_test(NAME scripts.liggghts_fdem_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_liggghts_fdem_help.sh)

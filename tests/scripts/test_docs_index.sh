@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# The documentation holds together: README.md links docs/README.md (the index), the index
+# links every page of docs/ (a new page must be added to it), every relative link and
+# image of README.md and docs/**/*.md points to a file that exists, and every chart of
+# the speed-accuracy sweep (docs/figures/speed_accuracy_*.png) is shown in
+# docs/speed_accuracy.md (the text named them as paths and showed none).
+# Environment: FDEM_SOURCE_DIR.
+set -euo pipefail
+cd "$FDEM_SOURCE_DIR"
+python3 - <<'PY'
+import glob, os, re, sys
+bad = []
+def links(path):
+    text = open(path, encoding='utf-8').read()
+    text = re.sub(r'```.*?```', '', text, flags=re.S)   # code blocks
+    text = re.sub(r'`[^`\n]*`', '', text)               # inline code
+    return [m.group(1) for m in re.finditer(r'!?\[[^\]]*\]\(([^)\s]+)\)', text)]
+def local(target):
+    return not (re.match(r'[a-z]+:', target) or target.startswith('#'))
+pages = ['README.md'] + sorted(glob.glob('docs/*.md')) + sorted(glob.glob('docs/*/*.md'))
+for page in pages:
+    for t in links(page):
+        if local(t) and not os.path.exists(os.path.normpath(os.path.join(os.path.dirname(page), t.split('#')[0]))):
+            bad.append(f'{page}: broken link {t}')
+if 'docs/README.md' not in [os.path.normpath(t) for t in links('README.md')]:
+    bad.append('README.md does not link docs/README.md')
+if not os.path.exists('docs/README.md'):
+    print('no docs/README.md (the index)')
+    sys.exit(1)
+indexed = {os.path.normpath(os.path.join('docs', t.split('#')[0])) for t in links('docs/README.md') if local(t)}
+for page in sorted(glob.glob('docs/*.md')):
+    if page != 'docs/README.md' and page not in indexed:
+        bad.append(f'docs/README.md does not link {page}')
+shown = {os.path.normpath(os.path.join('docs', m.group(1)))
+         for m in re.finditer(r'!\[[^\]]*\]\(([^)\s]+)\)', open('docs/speed_accuracy.md', encoding='utf-8').read())}
+for png in sorted(glob.glob('docs/figures/speed_accuracy_*.png')):
+    if png not in shown:
+        bad.append(f'docs/speed_accuracy.md does not show {png}')
+print('\n'.join(bad) if bad else 'test_docs_index: ok')
+sys.exit(1 if bad else 0)
+PY
