@@ -25,6 +25,7 @@
 #include "liggghts_plugin/fdem_restart_file.h"
 #include "liggghts_plugin/fix_fdem_biaxial.h"
 #include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
+#include "liggghts_plugin/fix_fdem_neighbor_trigger.h"
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/fix_fdem_damping.h"
 #include "liggghts_plugin/fix_fdem_dump.h"
@@ -124,6 +125,7 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #define FixStyle(key, Class) fixes[#key] = &make_fix<Class>; registered.emplace_back("fix", #key);
 #include "liggghts_plugin/fix_fdem_biaxial.h"
 #include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
+#include "liggghts_plugin/fix_fdem_neighbor_trigger.h"
 #include "liggghts_plugin/fix_fdem_csv.h"
 #include "liggghts_plugin/fix_fdem_damping.h"
 #include "liggghts_plugin/fix_fdem_dump.h"

@@ -28,7 +28,7 @@ gtest_discover_tests(test_plugin_math)
 
 if(TARGET liggghts_fdem)
   add_executable(test_plugin_runs test_plugin_runs.cpp test_disc_path.cpp test_rigid2d.cpp
-                 test_restart_files.cpp integrator_runs.cpp run_helpers.cpp)
+                 test_restart_files.cpp test_neighbor_trigger.cpp integrator_runs.cpp run_helpers.cpp)
   target_link_libraries(test_plugin_runs PRIVATE fdem_test_packing fdem_core fdem_study GTest::gtest_main)
   target_compile_definitions(test_plugin_runs PRIVATE
     FDEM_DRIVER="$<TARGET_FILE:liggghts_fdem>"
@@ -45,7 +45,7 @@ if(TARGET liggghts_fdem)
       PluginInsert.MalformedFileNamesFileAndLine PluginInsert.RefusesAPackingThatCheckRejects
       PluginBiaxial.AffineRemapIsExact
       PluginMultisphere.BodyMigratingAtPeriodicCornerKeepsItsSpheres
-      PluginRestart.EveryShearRestartReadsBack
+      PluginRestart.EveryShearRestartReadsBack PluginNeighborTrigger.NoContactIsEverMissed
       PluginSettings.BadSettingRefusedBeforeTheFirstStep
       PluginSettings.ShearServoGainFollowsTheTimeStepFactor
       PluginBench.BenchInputRunsEveryStageWithTheStudysServoGain
@@ -62,7 +62,7 @@ if(TARGET liggghts_fdem)
       Rigid2d.ResumedShearContinuesTheCurve)
   # A TEST of the files missing from the list would never run: refuse to configure.
   set(declared "")
-  foreach(src test_plugin_runs.cpp test_disc_path.cpp test_rigid2d.cpp test_restart_files.cpp)
+  foreach(src test_plugin_runs.cpp test_disc_path.cpp test_rigid2d.cpp test_restart_files.cpp test_neighbor_trigger.cpp)
     file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${src} found REGEX "^TEST\\([A-Za-z0-9_]+, *[A-Za-z0-9_]+\\)")
     # Only the TEST(...) part: the rest of a line may hold a ';', a CMake list separator.
     string(REGEX MATCHALL "TEST\\([A-Za-z0-9_]+, *[A-Za-z0-9_]+\\)" names "${found}")

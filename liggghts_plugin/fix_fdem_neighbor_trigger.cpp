@@ -1,0 +1,93 @@
+#include "liggghts_plugin/fix_fdem_neighbor_trigger.h"
+
+#include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/style_timer.h"
+
+#include "core/affine_neighbour_trigger.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <mpi.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+constexpr const char* kStyle = "fix fdem/neighbor_trigger";
+}  // namespace
+
+// fix ID group fdem/neighbor_trigger
+//
+// The fix decides when the lists are rebuilt: it turns LAMMPS's own distance check off
+// (which measures the affine motion too, so that a cell of twice the size rebuilds twice
+// as often for the same strain) and asks for a rebuild, through next_reneighbor, at the
+// step an atom's non-affine displacement since the last build reaches the trigger
+// distance of core/affine_neighbour_trigger.h, which keeps every contact in the lists.
+FixFdemNeighborTrigger::FixFdemNeighborTrigger(LAMMPS* lmp, int narg, char** arg)
+    : Fix(lmp, narg, arg) {
+  if (narg != 3)
+    error->all(FLERR, fmt::format("Illegal {} command: expected 'fix ID all "
+                                  "fdem/neighbor_trigger' (no arguments)", kStyle).c_str());
+  force_reneighbor = 1;
+  next_reneighbor = -1;
+}
+
+int FixFdemNeighborTrigger::setmask() { return PRE_NEIGHBOR | POST_INTEGRATE; }
+
+void FixFdemNeighborTrigger::init() {
+  if (domain->triclinic)
+    error->all(FLERR, fmt::format("{} needs an orthogonal box", kStyle).c_str());
+  // The integrator places the spheres before the lists are built: the positions of the
+  // build are read after it.
+  fdem::require_after_integrator(lmp, this, kStyle);
+  neighbor->dist_check = 0;
+  neighbor->delay = 0;
+  neighbor->every = std::numeric_limits<int>::max();
+}
+
+void FixFdemNeighborTrigger::setup_pre_neighbor() { pre_neighbor(); }
+
+void FixFdemNeighborTrigger::pre_neighbor() {
+  const fdem::ScopedStyleTime timer(kStyle);
+  double** x = atom->x;
+  const int n = atom->nlocal;
+  x_build_.resize(3 * static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) x_build_[3 * static_cast<std::size_t>(i) + d] = x[i][d];
+  for (int d = 0; d < 3; ++d) {
+    lo_build_[d] = domain->boxlo[d];
+    len_build_[d] = domain->prd[d];
+  }
+}
+
+// After the drift of the step and before LAMMPS decides whether to rebuild.
+void FixFdemNeighborTrigger::post_integrate() {
+  const fdem::ScopedStyleTime timer(kStyle);
+  const Eigen::Vector3d stretch(domain->prd[0] / len_build_[0], domain->prd[1] / len_build_[1],
+                                domain->prd[2] / len_build_[2]);
+  const Eigen::Vector3d lo_now(domain->boxlo[0], domain->boxlo[1], domain->boxlo[2]);
+  const Eigen::Vector3d lo_build(lo_build_[0], lo_build_[1], lo_build_[2]);
+  const double trigger = fdem::affine_trigger_distance(neighbor->skin, neighbor->cutneighmax, stretch);
+  double** x = atom->x;
+  const int n = std::min<int>(atom->nlocal, static_cast<int>(x_build_.size() / 3));
+  int flag = trigger <= 0.0 || n != atom->nlocal;
+  const double trigger_sq = trigger * trigger;
+  for (int i = 0; i < n && !flag; ++i) {
+    const double* b = &x_build_[3 * static_cast<std::size_t>(i)];
+    const Eigen::Vector3d w = fdem::non_affine_displacement({x[i][0], x[i][1], x[i][2]}, {b[0], b[1], b[2]},
+                                                            lo_now, lo_build, stretch);
+    flag = w.squaredNorm() > trigger_sq;
+  }
+  int any = 0;
+  MPI_Allreduce(&flag, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any) next_reneighbor = update->ntimestep;
+}

@@ -1,0 +1,38 @@
+// fix fdem/neighbor_trigger: rebuilds the neighbour lists of a homogeneously deforming
+// periodic cell when an atom's own (non-affine) motion requires it, not its share of the
+// cell's deformation (docs/fix_fdem_neighbor_trigger.md).
+#ifdef FIX_CLASS
+
+FixStyle(fdem/neighbor_trigger, FixFdemNeighborTrigger)
+
+#else
+
+#ifndef FDEM_FIX_FDEM_NEIGHBOR_TRIGGER_H
+#define FDEM_FIX_FDEM_NEIGHBOR_TRIGGER_H
+
+#include "fix.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixFdemNeighborTrigger : public Fix {
+ public:
+  FixFdemNeighborTrigger(LAMMPS* lmp, int narg, char** arg);
+  int setmask() override;
+  void init() override;
+  void setup_pre_neighbor() override;
+  void pre_neighbor() override;
+  void post_integrate() override;
+
+ private:
+  // Positions and box of the last build, in the local atom order of that build (atoms
+  // change rank or order only when the lists are rebuilt).
+  std::vector<double> x_build_;
+  double lo_build_[3] = {0, 0, 0}, len_build_[3] = {1, 1, 1};
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,128 @@
+// fix fdem/neighbor_trigger (docs/fix_fdem_neighbor_trigger.md) rebuilds the neighbour
+// lists on an atom's non-affine motion only. Its promise: no contact is ever missed. The
+// test squeezes a loose clump packing by a prescribed homogeneous deformation, fast and
+// with a small skin, so that contacts form all the time, mostly by the affine approach
+// the trigger no longer measures, and the lists are rebuilt often; on 2 ranks. At every
+// step every pair of spheres of two grains that overlaps, found by brute force from the
+// dumped positions, must be a contact of the pair style (compute pair/gran/local reports
+// the touching pairs of the neighbour lists). With the lists rebuilt every 200 steps
+// instead, the same check finds 1 666 874 of 1 676 131 overlaps missed (measured).
+#include "integrator_runs.h"
+#include "run_helpers.h"
+
+#include "core/packing_reader.h"
+#include "core/periodic.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+namespace {
+
+using namespace fdem::test;
+
+// in.biaxial with every sphere, every contact and the box written at every shear step.
+// The packing squeezed at given rates, with every sphere, every contact and the box
+// written at every step.
+const char* kScript = R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+include ${scripts}/in.fdem_setup
+compute touching all pair/gran/local id
+dump s all custom 1 ${out}/spheres.dump id x y radius
+dump_modify s sort id format "%d %.17g %.17g %.17g"
+dump c all local 1 ${out}/contacts.dump c_touching[1] c_touching[2]
+dump_modify c format "%.0f %.0f"
+variable now equal step
+variable box_x equal lx
+variable box_y equal ly
+fix box all print 1 "${now} ${box_x} ${box_y}" file ${out}/box.txt screen no
+compute sv all fdem/stress/virial
+fix squeeze all fdem/biaxial stress sv x erate -10 y erate -15 every 100000
+thermo_style custom step
+run ${steps}
+)";
+
+std::map<long, std::pair<double, double>> read_boxes(const std::string& path) {
+  std::map<long, std::pair<double, double>> boxes;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    long step = 0;
+    double lx = 0, ly = 0;
+    if (row >> step >> lx >> ly) boxes[step] = {lx, ly};
+  }
+  return boxes;
+}
+
+TEST(PluginNeighborTrigger, NoContactIsEverMissed) {
+  const std::string packing = generated_packing("neighbor_trigger", 60, "0.12");
+  // Atom tag k + 1 is circle k of the packing, in grain order (fdem/insert).
+  std::vector<int> grain_of_tag = {-1};
+  const auto circles = fdem::read_packing(packing, {false}).circles;
+  for (std::size_t g = 0; g < circles.size(); ++g) grain_of_tag.insert(grain_of_tag.end(), circles[g].size(), int(g));
+  const std::string out = work_dir("neighbor_trigger");
+  std::filesystem::remove_all(out);
+  write_file(out + ".in", kScript);
+  // A skin of 20 µm (the study's is 1 mm): the lists are rebuilt every ten steps or so.
+  const auto r = run_driver(out + ".in",
+                            {{"packing", packing}, {"out", out}, {"neighbor_trigger", "affine"},
+                             {"skin", "2e-5"}, {"steps", "3000"}},
+                            2, out + ".log");
+  ASSERT_EQ(r.exit_code, 0) << r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0);
+  // The shear run's own count, the last "Neighbor list builds" of the log.
+  const std::regex count(R"(Neighbor list builds = (\d+))");
+  long builds = -1;
+  for (std::sregex_iterator it(r.output.begin(), r.output.end(), count), end; it != end; ++it)
+    builds = std::stol((*it)[1]);
+  const auto spheres = read_dump(out + "/spheres.dump");
+  const auto contacts = read_dump(out + "/contacts.dump");
+  const auto boxes = read_boxes(out + "/box.txt");
+  ASSERT_GT(spheres.size(), 2900u);
+  ASSERT_EQ(spheres.size(), contacts.size());
+  std::printf("%zu steps, %ld neighbour-list builds\n", spheres.size(), builds);
+  EXPECT_GT(builds, 50) << "too few rebuilds for the test to reach the trigger";
+
+  long checked = 0;
+  for (std::size_t k = 0; k < spheres.size(); ++k) {
+    const DumpSnapshot& s = spheres[k];
+    ASSERT_EQ(contacts[k].step, s.step);
+    if (!boxes.count(s.step) || !boxes.count(s.step - 1)) continue;  // the setup's dump
+    const auto [lx, ly] = boxes.at(s.step);
+    // compute pair/gran/local re-evaluates the pairs across a periodic boundary on the
+    // ghosts of the step's start, before the box move at its end: an overlap below that
+    // move is no missed contact.
+    const double stale = std::fabs(lx - boxes.at(s.step - 1).first) +
+                         std::fabs(ly - boxes.at(s.step - 1).second) + 1e-12;
+    std::set<std::pair<int, int>> listed;
+    for (const auto& c : contacts[k].rows) {
+      const int a = static_cast<int>(c[0]), b = static_cast<int>(c[1]);
+      listed.insert({std::min(a, b), std::max(a, b)});
+    }
+    const auto& rows = s.rows;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      for (std::size_t j = i + 1; j < rows.size(); ++j) {
+        const int ti = static_cast<int>(rows[i][0]), tj = static_cast<int>(rows[j][0]);
+        if (grain_of_tag.at(ti) == grain_of_tag.at(tj)) continue;
+        const double dx = fdem::minimum_image(rows[j][1] - rows[i][1], lx);
+        const double dy = fdem::minimum_image(rows[j][2] - rows[i][2], ly);
+        const double reach = rows[i][3] + rows[j][3];
+        if (std::hypot(dx, dy) >= reach - stale) continue;
+        ++checked;
+        EXPECT_TRUE(listed.count({std::min(ti, tj), std::max(ti, tj)}))
+            << "step " << s.step << ": spheres " << ti << " and " << tj << " overlap by "
+            << reach - std::hypot(dx, dy) << " m but are no contact";
+      }
+  }
+  std::printf("%ld overlapping sphere pairs checked against the contacts\n", checked);
+  EXPECT_GT(checked, 1000);
+}
+
+}  // namespace
