@@ -135,9 +135,11 @@ double resumed_difference(const IntegratorRun& full, long exact_steps,
     const long st = static_cast<long>(part.at(k, "step"));
     EXPECT_TRUE(row_of_step.count(st)) << "step " << st << " not in the full run";
     if (!row_of_step.count(st) || st > restart_step + exact_steps) break;
-    for (const char* col : {"eps_a", "sxx", "syy", "q_over_p", "n_contacts", "a_c"}) {
-      const double ref = f.at(row_of_step[st], col), v = part.at(k, col);
-      worst = std::max(worst, std::fabs(v - ref) / std::max(std::fabs(ref), 1e-3));
+    for (std::size_t c = 0; c < f.header.size(); ++c) {
+      const double ref = f.rows[row_of_step[st]][c], v = part.rows[k][part.column(f.header[c])];
+      if (ref == v || (std::isnan(ref) && std::isnan(v))) continue;
+      worst = std::max(worst, std::isfinite(ref - v) ? std::fabs(v - ref) / std::max(std::fabs(ref), 1e-3)
+                                                     : INFINITY);
     }
   }
   EXPECT_EQ(part.rows.back()[part.column("step")], f.rows.back()[f.column("step")]);

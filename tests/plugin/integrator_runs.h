@@ -50,9 +50,9 @@ CurveDifference compare_shear(const fdem::CsvTable& a, const fdem::CsvTable& b);
 void expect_planar(const IntegratorRun& r, std::size_t n_spheres);
 
 // Resumes the run from its first shear restart file after step 0 (in.biaxial_resume) and
-// returns the worst relative difference of eps_a, sxx, syy, q_over_p, n_contacts, a_c
-// from the uninterrupted run over `exact_steps` steps after the restart; the resumed run
-// must end at the same step and print `fdem/integrator: EXPECTED`.
+// returns the worst relative difference of any column from the uninterrupted run over
+// `exact_steps` steps after the restart (0: every row equal); the resumed run must end at
+// the same step and print `fdem/integrator: EXPECTED`.
 double resumed_difference(const IntegratorRun& full, long exact_steps,
                           const std::string& expected_integrator);
 

@@ -23,8 +23,9 @@ std::string work_dir(const std::string& sub) {
 
 RunResult run_driver(const std::string& script,
                      const std::vector<std::pair<std::string, std::string>>& vars, int nprocs,
-                     const std::string& log_path) {
+                     const std::string& log_path, int timeout_s) {
   std::string cmd = "cd '" FDEM_SOURCE_DIR "' && ";
+  if (timeout_s > 0) cmd += "timeout -k 5 " + std::to_string(timeout_s) + " ";
   if (nprocs > 1) {
     cmd += "mpirun -np " + std::to_string(nprocs) + " --oversubscribe ";
     if (geteuid() == 0) cmd += "--allow-run-as-root ";

@@ -23,8 +23,10 @@ struct RunResult {
 // that the project's input_scripts/ includes resolve. nprocs > 1 uses mpirun. The
 // environment variable FDEM_INTEGRATOR, when set, is passed as -var integrator unless
 // `vars` gives one: how CTest runs the same tests with each integrator of the grains.
+// timeout_s > 0: the run is killed after that many seconds (`timeout`; exit code 124), so
+// that a test of a run that must stop never waits for a hung one.
 RunResult run_driver(const std::string& script, const std::vector<std::pair<std::string, std::string>>& vars,
-                     int nprocs, const std::string& log_path);
+                     int nprocs, const std::string& log_path, int timeout_s = 0);
 
 // Writes `text` to `path` (a small test script).
 void write_file(const std::string& path, const std::string& text);

@@ -74,21 +74,19 @@ TEST(DiscPath, SpheresOnOneAndTwoRanksAgree) {
   EXPECT_LT(d.mean, 0.01);
 }
 
-// Resuming the sphere path from a shear restart file continues the curve: fix
-// fdem/restart stores the spheres' forces and torques, the restart file their inertia and
-// orientation (fix property/atom), fix fdem/biaxial the box rates. As for clumps
-// (PluginRestart.ResumedShearContinuesTheCurve), only the summation order of the forces
-// may differ (neighbour lists rebuilt at the restart), a 1e-16 difference that chaos
-// amplifies: measured identical to the CSV's 10 digits for 4000 steps, 1e-10 after 4400,
-// 6e-6 after 8400. Required 1e-8 over the 2500 steps after the restart, as for clumps.
+// Resuming the sphere path from a shear restart file is the same run (as for clumps,
+// PluginRestart.ResumedShearContinuesTheCurve): fix fdem/restart stores the spheres' forces
+// and torques, the restart file their inertia and orientation (fix property/atom), fix
+// fdem/biaxial the servo, the box rates and the streaming velocities, and the interrupted
+// run re-neighbours at the file's step as the resumed one does. Every column of every row
+// equal to the CSV's digits over the whole resumed shear (was 1e-10 after 4400 steps).
 TEST(DiscPath, ResumedSphereShearContinuesTheCurve) {
-  constexpr long kExactSteps = 2500;
+  constexpr long kExactSteps = 1000000;
   const IntegratorRun& full = disc_run("spheres", 1);
   ASSERT_FALSE(HasFailure());
   const double worst = resumed_difference(full, kExactSteps, "spheres");
-  std::printf("[disc] resumed vs uninterrupted sphere shear: worst relative difference %.3g over "
-              "%ld steps\n", worst, kExactSteps);
-  EXPECT_LT(worst, 1e-8);
+  std::printf("[disc] resumed vs uninterrupted sphere shear: worst relative difference %.3g\n", worst);
+  EXPECT_EQ(worst, 0.0);
 }
 
 // An explicit `spheres` on a packing of clumps names the grain, before anything runs.

@@ -302,15 +302,22 @@ TEST(PluginRestart, ResumedShearContinuesTheCurve) {
     }
   }
   EXPECT_EQ(part.rows.back()[part.column("step")], full.rows.back()[full.column("step")]);
-  // fix fdem/restart stores the body forces of the step (the next half kick) and the
-  // current contact history, and fix fdem/biaxial the streaming velocities' rates: the
-  // resumed run repeats the uninterrupted one. Only the summation order of the forces
-  // may differ (neighbour lists rebuilt at the restart step), which chaos amplifies from
-  // 1e-16; measured: identical to the CSV's 10 digits over 2500 steps on 2 ranks (with a
-  // LAMMPS `restart` file, which recomputes the forces of the first step, 1e-4).
+  // The resumed run is the same run (docs/reliability.md, "DEM runs"): at the step of a
+  // restart file the interrupted run re-neighbours as the resumed run's setup does, the
+  // file holds the body forces, the streaming velocities, the servo, the rotation
+  // reference, and the resume gets the writer's processor grid. Every row equal to the
+  // CSV's 10 digits (bit for bit: PluginRestart.Resumed*IsTheSameRun); was 1e-8 relative
+  // at best, rotation_mobility restarting from 0.
   RecordProperty("worst_relative_difference", std::to_string(worst));
   std::printf("resumed vs uninterrupted: worst relative difference %.3g\n", worst);
-  EXPECT_LT(worst, 1e-8);
+  EXPECT_EQ(worst, 0.0);
+  for (std::size_t k = 0; k < part.rows.size(); ++k) {
+    const auto& ref = full.rows[row_of_step[static_cast<long>(part.at(k, "step"))]];
+    ASSERT_EQ(part.rows[k].size(), ref.size());
+    for (std::size_t c = 0; c < ref.size(); ++c)
+      if (!(std::isnan(ref[c]) && std::isnan(part.rows[k][c])))
+        EXPECT_EQ(part.rows[k][c], ref[c]) << full.header[c] << " at step " << part.at(k, "step");
+  }
 }
 
 // compute fdem/stress against an offline reduction of a stock `compute pair/gran/local`

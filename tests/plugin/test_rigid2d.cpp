@@ -75,15 +75,15 @@ TEST(Rigid2d, SpheresStayInThePlane) {
 }
 
 // The bodies are global restart data, each sphere's body and offset per-atom restart
-// data: a resumed shear continues the curve to round-off (as for the other integrators).
+// data: a resumed shear is the same run, every column of every row equal to the CSV's
+// digits over the whole resumed shear (as for the other integrators).
 TEST(Rigid2d, ResumedShearContinuesTheCurve) {
-  constexpr long kExactSteps = 2500;
+  constexpr long kExactSteps = 1000000;
   const IntegratorRun& full = clump_run("rigid2d", 1);
   ASSERT_FALSE(HasFailure());
   const double worst = resumed_difference(full, kExactSteps, "rigid2d");
-  std::printf("[rigid2d] resumed vs uninterrupted: worst relative difference %.3g over %ld "
-              "steps\n", worst, kExactSteps);
-  EXPECT_LT(worst, 1e-8);
+  std::printf("[rigid2d] resumed vs uninterrupted: worst relative difference %.3g\n", worst);
+  EXPECT_EQ(worst, 0.0);
 }
 
 }  // namespace
