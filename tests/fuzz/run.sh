@@ -70,7 +70,9 @@ MEM_MB=${FUZZ_MEM_MB:-4096}
 # from a number in the file: ASan reports it (max_allocation_size_mb); other builds run
 # under `ulimit -v`, and "std::bad_alloc" / a length error in the message is a failure.
 SANITIZED=0
-ldd "$GEN" 2>/dev/null | grep -q libasan && SANITIZED=1
+# (Not `ldd | grep -q`: with pipefail, ldd killed by SIGPIPE when grep stops early made
+# the pipeline fail, and every case of a sanitized build ran under ulimit -v: no shadow memory.)
+[[ $(ldd "$GEN" 2>/dev/null) == *libasan* ]] && SANITIZED=1
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0:max_allocation_size_mb=$MEM_MB}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 SAN_PATTERN='ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:|SUMMARY: (Address|UndefinedBehavior|Leak)Sanitizer'
