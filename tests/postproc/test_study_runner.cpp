@@ -44,7 +44,8 @@ printf 'id,x,y,theta,r0,area,mass,inertia\n0,0,0,0,1,0.4,1,1\n1,0,0,0,1,0.4,1,1\
 
 // Stand-in for liggghts_fdem with in.biaxial / in.biaxial_resume: the time step line of
 // in.fdem_setup in the -log file, consolidation rows and
-// consolidated.restart, then one shear row (and shear.<step>.restart every 5 rows) per
+// consolidated.restart, then one shear row (and shear.<step>.restart every 5 rows, each
+// with its seal FILE.sum as fix fdem/restart writes it) per
 // 0.02 s; with FAKE_DIE_AT=K it is killed (SIGKILL) at row K, like a lost node (with
 // FAKE_DIE_WRITING=1 while writing a restart file: a partial FILE.tmp is left; with
 // FAKE_DIE_MID_ROW=1 while writing a row: half a row without newline is left). With
@@ -60,6 +61,9 @@ while [[ $# -gt 0 ]]; do
   case $1 in -var) eval "v_$2=\$3"; shift 3;; -log) log=$2; shift 2;; *) shift 2;; esac
 done
 mkdir -p "$v_out"
+# The seal fix fdem/restart writes beside a complete restart file (FILE.sum).
+seal() { printf '# fdem restart seal\nsize %s\nsha256 %s\nnprocs 1\nprocgrid 1 1 1\n' "$(stat -c %s "$1")" \
+  "$(sha256sum < "$1" | cut -d' ' -f1)" > "$1.sum.tmp" && mv "$1.sum.tmp" "$1.sum"; }
 {
   echo 'print "fdem: critical time step ${dtcrit} s, time step ${dt_run} s (dt_safety ${dt_safety})"'
   echo "fdem: critical time step 1.5e-05 s, time step 3e-06 s (dt_safety 0.2)"
@@ -76,12 +80,16 @@ if [[ -n ${v_resume:-} ]]; then start=$(cat "$v_resume"); else
   printf 'step,time,lx,eps_v,p\n' > "$v_out/consolidation.csv"
   for s in 0 100 200; do printf '%d,0,0,%g,%d\n' $s 0.0$((s / 100)) $((s * 5000)) >> "$v_out/consolidation.csv"; done
   echo 0 > "$v_out/consolidated.restart"
+  seal "$v_out/consolidated.restart"
 fi
 printf 'step,time,eps_a,eps_v,p,q,q_over_p,inertial_number\n' > "$v_out/shear.csv"
 n=$(awk -v t="$v_target_strain" 'BEGIN { print int(t / 0.001 + 0.5) }')
 for ((i = start; i <= n; i++)); do
   awk -v i=$i 'BEGIN { e = 0.001 * i; printf "%d,0,%g,%g,1e6,%g,%g,1e-4\n", 1000 + 10 * i, e, 0.1 * e, 4e5 * (1 - exp(-e / 0.002)), 0.4 * (1 - exp(-e / 0.002)) }' >> "$v_out/shear.csv"
-  if (( i % 5 == 0 && i > start )); then echo $i > "$v_out/tmp"; mv "$v_out/tmp" "$v_out/shear.$((1000 + 10 * i)).restart"; fi
+  if (( i % 5 == 0 && i > start )); then
+    echo $i > "$v_out/tmp"; mv "$v_out/tmp" "$v_out/shear.$((1000 + 10 * i)).restart"
+    seal "$v_out/shear.$((1000 + 10 * i)).restart"
+  fi
   if [[ -n ${FAKE_DIE_AT:-} && $i -eq $FAKE_DIE_AT ]]; then
     # Killed while writing the next restart file: a partial FILE.tmp stays behind.
     [[ -n ${FAKE_DIE_WRITING:-} ]] && printf 'partial' > "$v_out/shear.$((1000 + 10 * i)).restart.tmp"
@@ -219,6 +227,53 @@ TEST_F(RunnerFixture, RestartFileKilledWhileWritingIsRemovedAndNotResumedFrom) {
   EXPECT_FALSE(fs::exists(c / "run" / "shear.1230.restart.tmp"));
   const auto shear = fdem::study::read_csv_columns((c / "run" / "shear.csv").string());
   ASSERT_EQ(shear.col("step").size(), 51u);
+}
+
+// A restart file that is not the one its run completed (its seal FILE.sum records another
+// size or SHA-256) is never resumed from: the runner sets it aside as FILE.rejected, says
+// so on the terminal and in attempts.log, and resumes from the previous file; the curve
+// is whole. (Resuming from it hung or mixed in damaged data.)
+TEST_F(RunnerFixture, ADamagedNewestRestartIsSetAsideAndThePreviousOneResumed) {
+  const std::string args = "--case d3_0.06 --d3 0.06 --target-strain 0.05 --retry-ranks 0";
+  EXPECT_NE(run(args, "FAKE_DIE_AT=23"), 0);
+  const fs::path c = root / "study" / "d3_0.06";
+  const fs::path newest = c / "run" / "shear.1200.restart", previous = c / "run" / "shear.1150.restart";
+  ASSERT_TRUE(fs::exists(newest.string() + ".sum")) << slurp(root / "runner.log");
+  // Same size, other bytes.
+  std::string bytes = slurp(newest);
+  ASSERT_FALSE(bytes.empty());
+  bytes[0] = bytes[0] == '9' ? '8' : '9';
+  std::ofstream(newest, std::ios::binary | std::ios::trunc) << bytes;
+  ASSERT_EQ(run(args), 0) << slurp(root / "runner.log");
+  const std::string log = slurp(root / "runner.log");
+  EXPECT_NE(log.find(newest.string() + " fails its integrity check (its SHA-256 is not the one its seal records"),
+            std::string::npos) << log;
+  EXPECT_NE(log.find("falling back to the previous restart file"), std::string::npos) << log;
+  EXPECT_NE(log.find("resuming from " + previous.string()), std::string::npos) << log;
+  EXPECT_TRUE(fs::exists(newest.string() + ".rejected"));
+  EXPECT_FALSE(fs::exists(newest));
+  const std::string attempts = slurp(c / "attempts.log");
+  EXPECT_NE(attempts.find("rejected " + newest.string() + ": its SHA-256"), std::string::npos) << attempts;
+  const auto shear = fdem::study::read_csv_columns((c / "run" / "shear.csv").string());
+  ASSERT_EQ(shear.col("step").size(), 51u);
+}
+
+// A restart without its seal (killed between the file and its seal, or written before
+// seals) is not resumed from either; with none left the case starts again.
+TEST_F(RunnerFixture, AnUnsealedRestartIsNotResumedFrom) {
+  const std::string args = "--case d3_0.06 --d3 0.06 --target-strain 0.05 --retry-ranks 0";
+  EXPECT_NE(run(args, "FAKE_DIE_AT=7"), 0);
+  const fs::path c = root / "study" / "d3_0.06";
+  ASSERT_TRUE(fs::exists(c / "run" / "shear.1050.restart")) << slurp(root / "runner.log");
+  fs::remove(c / "run" / "shear.1050.restart.sum");
+  fs::remove(c / "run" / "consolidated.restart.sum");
+  ASSERT_EQ(run(args), 0) << slurp(root / "runner.log");
+  const std::string log = slurp(root / "runner.log");
+  EXPECT_NE(log.find("shear.1050.restart fails its integrity check (it has no seal"), std::string::npos) << log;
+  EXPECT_NE(log.find("consolidated.restart fails its integrity check (it has no seal"), std::string::npos) << log;
+  EXPECT_NE(log.find("no restart file yet: starting again"), std::string::npos) << log;
+  const auto shear = fdem::study::read_csv_columns((c / "run" / "shear.csv").string());
+  EXPECT_EQ(shear.col("step").size(), 51u);
 }
 
 namespace {
