@@ -11,16 +11,7 @@ case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build} NGRAINS=${2:-2000} STEPS=${3:-2000} REPEAT=${REPEAT:-3}
-DRIVER=$BUILD/liggghts_plugin/liggghts_fdem
-WORK=$(mktemp -d /tmp/fdem_binding.XXXXXX)
-trap 'rm -rf "$WORK"' EXIT
-MPI=(mpirun -np 1)
-[[ $(id -u) -eq 0 ]] && MPI+=(--allow-run-as-root)
-
-"$BUILD/fourier_gen/fourier_gen" pack --n "$NGRAINS" --d3 0.12 --seed 1 --out "$WORK/packing" > /dev/null
-"${MPI[@]}" "$DRIVER" -in bench/in.bench_prepare -var packing "$WORK/packing" -var out "$WORK" \
-  -log "$WORK/prepare.log" -screen none > /dev/null
-DT=$(grep -m1 '^BENCH dt' "$WORK/prepare.log" | awk '{print $3}')
+source bench/consolidated_bench_state.bash
 echo "$NGRAINS grains (D3 = 0.12), $STEPS shear steps per case, median of $REPEAT rounds, $(nproc) cores"
 
 # shear TAG [mpirun options]: one 1-rank shear run in the background; its log is TAG.log.

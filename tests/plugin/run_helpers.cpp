@@ -97,4 +97,19 @@ std::vector<DumpSnapshot> read_dump(const std::string& path) {
   return out;
 }
 
+std::map<long, std::vector<double>> read_printed_rows(const std::string& path) {
+  std::map<long, std::vector<double>> rows;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    long step = 0;
+    if (!(fields >> step)) continue;
+    std::vector<double>& values = rows[step];
+    for (double v; fields >> v;) values.push_back(v);
+  }
+  return rows;
+}
+
 }  // namespace fdem::test

@@ -44,4 +44,8 @@ struct DumpSnapshot {
 };
 std::vector<DumpSnapshot> read_dump(const std::string& path);
 
+// The rows of a `fix print` file whose lines are "STEP VALUE...", by step (comment lines
+// skipped).
+std::map<long, std::vector<double>> read_printed_rows(const std::string& path);
+
 }  // namespace fdem::test

@@ -21,7 +21,6 @@
 #include <map>
 #include <regex>
 #include <set>
-#include <sstream>
 
 namespace {
 
@@ -50,15 +49,8 @@ run ${steps}
 
 std::map<long, std::pair<double, double>> read_boxes(const std::string& path) {
   std::map<long, std::pair<double, double>> boxes;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream row(line);
-    long step = 0;
-    double lx = 0, ly = 0;
-    if (row >> step >> lx >> ly) boxes[step] = {lx, ly};
-  }
+  for (const auto& [step, values] : read_printed_rows(path))
+    if (values.size() == 2) boxes[step] = {values[0], values[1]};
   return boxes;
 }
 

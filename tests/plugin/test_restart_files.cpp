@@ -19,7 +19,6 @@
 #include <random>
 #include <regex>
 #include <set>
-#include <sstream>
 #include <tuple>
 
 namespace {
@@ -52,15 +51,8 @@ jump SELF next_file
 
 std::set<long> steps_with_a_sphere_outside(const std::string& path) {
   std::set<long> steps;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream row(line);
-    long step = 0;
-    double outside = 0;
-    if (row >> step >> outside && outside > 0) steps.insert(step);
-  }
+  for (const auto& [step, values] : read_printed_rows(path))
+    if (!values.empty() && values[0] > 0) steps.insert(step);
   return steps;
 }
 
