@@ -94,6 +94,7 @@ const std::vector<SettingRule>& biaxial_setting_rules() {
       // error of LIGGGHTS's include, on the screen only, after the packing was read.
       choice("integrator", {"auto", "rigid2d", "multisphere", "spheres"}, "integrator of the grains"),
       choice("contact_loop", {"lean", "packaged"}, "force loop of the contacts"),
+      choice("neighbor_trigger", {"lammps", "affine"}, "when the neighbour lists are rebuilt"),
   };
   return rules;
 }
