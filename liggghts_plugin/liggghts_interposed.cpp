@@ -156,3 +156,12 @@ void Variable::set(int narg, char** arg) {
 }
 
 }  // namespace LAMMPS_NS
+
+#if defined(__SANITIZE_ADDRESS__)
+// A sanitized liggghts_fdem (tests/sanitize.sh) looks for no leaks: LIGGGHTS and Open MPI
+// keep memory to the end of the process, and their frames (no frame pointers, Open MPI's
+// components loaded at run time) cannot be named for a suppression. A leak report would
+// also end the process at once, without flushing the screen's buffer. ASAN_OPTIONS given
+// in the environment still overrides this.
+extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
+#endif

@@ -65,7 +65,10 @@ TEST(SuiteProperties, NoTestHasAPropertyCTestDoesNotKnow) {
                                        "DEPENDS", "WILL_FAIL", "PASS_REGULAR_EXPRESSION",
                                        "FAIL_REGULAR_EXPRESSION", "DISABLED", "COST",
                                        "PROCESSORS", "RESOURCE_LOCK", "SKIP_RETURN_CODE"};
-  for (const auto& test : ctest_listing().at("tests"))
+  // The listing is kept: `for (... : ctest_listing().at("tests"))` iterated a reference
+  // into a temporary destroyed before the loop (heap-use-after-free under ASan).
+  const nlohmann::json listing = ctest_listing();
+  for (const auto& test : listing.at("tests"))
     for (const auto& name : props_of(test).names)
       EXPECT_TRUE(known.count(name)) << test.at("name").get<std::string>() << ": property " << name;
 }
