@@ -144,12 +144,16 @@ TEST(RunSettings, RulesAreTheSettingsOfTheDefaultsAndChoicesAreTheIncludeFiles) 
     }
     return v;
   };
-  const auto& loop = rule("contact_loop").choices;
-  EXPECT_EQ(std::set<std::string>(loop.begin(), loop.end()), files("in.fdem_contact_loop_"));
-  std::set<std::string> integrators = files("in.fdem_integrator_");
-  integrators.insert("auto");
-  const auto& integ = rule("integrator").choices;
-  EXPECT_EQ(std::set<std::string>(integ.begin(), integ.end()), integrators);
+  int choices = 0;
+  for (const fdem::SettingRule& r : fdem::biaxial_setting_rules()) {
+    if (r.choices.empty()) continue;
+    ++choices;
+    std::set<std::string> included = files("in.fdem_" + r.name + "_");
+    if (r.name == "integrator") included.insert("auto");
+    EXPECT_EQ(std::set<std::string>(r.choices.begin(), r.choices.end()), included) << r.name;
+  }
+  EXPECT_GE(choices, 2);  // integrator, contact_loop, ...
+  EXPECT_FALSE(rule("contact_loop").choices.empty());
 }
 
 // -var options against the index variables of a script.
