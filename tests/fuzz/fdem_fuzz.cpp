@@ -4,10 +4,15 @@
 //       writes the seed inputs that no fourier_gen subcommand makes: DIR/grains.pgm and
 //       DIR/grains.png (binary images of three D3 = 0.12 grains) and DIR/dumps/ (a pair of
 //       micromechanics dumps, contacts.100.csv / grains.100.csv, of a ring of bodies).
-//       Also DIR/shear.csv, a shear curve of fix fdem/csv's columns (fdem_metrics).
+//       Also DIR/shear.csv, a shear curve of fix fdem/csv's columns (fdem_metrics), and
+//       DIR/restart/shear.1000.restart (4 kB of bytes standing for a restart file) with
+//       its seal shear.1000.restart.sum (liggghts_plugin/restart_seal.h).
 //   fdem_fuzz grain-dump PACKING_DIR OUT
 //       writes OUT, a grain dump of fix fdem/dump with the packing's grains at their own
 //       poses (fourier_gen restate's seed).
+//   fdem_fuzz restart-seal RESTART
+//       the check fdem/check_restart and the runner make before a restart file is read:
+//       prints what is wrong with RESTART against RESTART.sum, exit 1; exit 0 if nothing.
 //   fdem_fuzz settings FILE DEFAULTS
 //       the solver's -var options: FILE holds one "NAME VALUE..." per line, DEFAULTS is
 //       input_scripts/in.fdem_defaults (the index variables the script defines, and their
@@ -29,6 +34,7 @@
 #include "core/fourier_contour.h"
 #include "core/micro_dump.h"
 #include "core/packing_reader.h"
+#include "liggghts_plugin/restart_seal.h"
 #include "liggghts_plugin/run_settings.h"
 
 #include <png.h>
@@ -499,6 +505,13 @@ void write_seeds(const std::string& dir) {
            ",6e-4," + std::to_string(4100 - 3 * k) + ",0.004,4.1,0.05,1.5,0.3,1.5,0.1,1.5,0.86,0.32\n";
   }
   spit(dir + "/shear.csv", csv);
+
+  fs::create_directories(fs::path(dir) / "restart");
+  Rng rng{hash_seed("restart")};
+  std::string restart(4096, '\0');
+  for (char& b : restart) b = static_cast<char>(rng.below(256));
+  spit(dir + "/restart/shear.1000.restart", restart);
+  fdem::write_restart_seal(dir + "/restart/shear.1000.restart", 2, {2, 1, 1});
 }
 
 // The packing's grains at their own poses, as fix fdem/dump writes them (body = id + 1).
@@ -544,6 +557,7 @@ int check_settings(const std::string& file, const std::string& defaults) {
 int usage() {
   std::cerr << "usage: fdem_fuzz seeds DIR\n"
                "       fdem_fuzz grain-dump PACKING_DIR OUT\n"
+               "       fdem_fuzz restart-seal RESTART\n"
                "       fdem_fuzz settings FILE DEFAULTS\n"
                "       fdem_fuzz mutate IN OUT SEED [--mode text|pgm|png] [--oracle]\n";
   return 2;
@@ -562,6 +576,12 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (argc == 4 && std::string(argv[1]) == "settings") return check_settings(argv[2], argv[3]);
+    if (argc == 3 && std::string(argv[1]) == "restart-seal") {
+      const std::string problem = fdem::restart_seal_problem(argv[2]);
+      if (problem.empty()) return 0;
+      std::cerr << problem << "\n";
+      return 1;
+    }
     if (argc < 5 || std::string(argv[1]) != "mutate") return usage();
     std::string mode = "text";
     bool oracle = false;

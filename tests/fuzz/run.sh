@@ -20,11 +20,13 @@
 #   settings         fdem_fuzz settings F in.fdem_defaults  (the solver's -var options
 #                    through fdem/check_settings' checks, liggghts_plugin/run_settings.h)
 #   case_json        fdem_case same-case DIR ...   (the runner's case.json)
+#   restart_seal     fdem_fuzz restart-seal DIR/shear.1000.restart  (the file or its seal
+#                    .sum mutated: the check of fdem/check_restart, restart_seal.h)
 #
-# Restart files are not fuzzed: LIGGGHTS's read_restart reads them (a binary format of
-# its own, no reader of the project's), and the project's records in them are read inside
-# a LIGGGHTS run only. The runner's case list and options are parsed by run_study.sh itself
-# (bash, tested in postproc/test_study_runner.cpp): no C++ reader of them to fuzz.
+# Restart files themselves are read by LIGGGHTS's read_restart (a binary format of its own,
+# no reader of the project's), which the seal check guards, and the project's records in
+# them are read inside a LIGGGHTS run only. The runner's case list and options are parsed
+# by run_study.sh itself (bash, tested in postproc/test_study_runner.cpp): no C++ reader.
 #
 # each under `timeout`. A failure is a crash (exit >= 128, e.g. SIGSEGV or an uncaught
 # exception's abort), a sanitizer report (ASan/UBSan/LSan, with a sanitized build), a
@@ -62,7 +64,7 @@ done
 SEED=${FUZZ_SEED:-1}
 CASES=${FUZZ_CASES:-}
 TMO=${FUZZ_TIMEOUT:-10}
-READERS=(${FUZZ_READERS:-spectrum contour_cluster contour_analyze packing dumps pgm png restate metrics settings case_json})
+READERS=(${FUZZ_READERS:-spectrum contour_cluster contour_analyze packing dumps pgm png restate metrics settings case_json restart_seal})
 OUT=${FUZZ_OUT:-$BUILD/fuzz_failures}
 MEM_MB=${FUZZ_MEM_MB:-4096}
 # Sanitized builds: report, then exit non-zero; the report is what is looked for. The
@@ -109,6 +111,7 @@ date -u +%FT%TZ > "$S/case/DONE"
 
 PACK_FILES=(packing.json grains.csv circles.csv contours.csv template_library.txt)
 DUMP_FILES=(contacts.100.csv grains.100.csv)
+SEAL_FILES=(shear.1000.restart shear.1000.restart.sum)
 pick() {  # pick SEED N: a number 0..N-1 from the seed string (POSIX cksum)
   local sum
   sum=$(printf '%s' "$1" | cksum)
@@ -131,6 +134,7 @@ prepare() {
     metrics) src=$S/shear.csv ;;
     settings) src=$S/settings.txt ;;
     case_json) src=$S/case; f=case.json ;;  # JSON: no oracle
+    restart_seal) src=$S/restart; f=${SEAL_FILES[$(pick "$seed" ${#SEAL_FILES[@]})]} ;;
   esac
   INPUT=$dir/$(basename "$src")
   if [[ -n $given ]]; then
@@ -163,6 +167,7 @@ prepare() {
     settings) CMD=("$MUT" settings "$INPUT" "$DEFAULTS") ;;
     case_json) CMD=("$CASE" same-case "$INPUT" --d3 0.12 --seed 1 --n-grains 20 --target-strain 0.3
                     --rate-factor 1 --strain-rate 1 --dt-safety 0.2) ;;
+    restart_seal) CMD=("$MUT" restart-seal "$INPUT/shear.1000.restart") ;;
   esac
 }
 
