@@ -39,6 +39,15 @@ FixFdemNeighborTrigger::FixFdemNeighborTrigger(LAMMPS* lmp, int narg, char** arg
                                   "fdem/neighbor_trigger' (no arguments)", kStyle).c_str());
   force_reneighbor = 1;
   next_reneighbor = -1;
+  every_ = neighbor->every;
+  delay_ = neighbor->delay;
+  dist_check_ = neighbor->dist_check;
+}
+
+FixFdemNeighborTrigger::~FixFdemNeighborTrigger() {
+  neighbor->every = every_;
+  neighbor->delay = delay_;
+  neighbor->dist_check = dist_check_;
 }
 
 int FixFdemNeighborTrigger::setmask() { return PRE_NEIGHBOR | POST_INTEGRATE; }

@@ -19,6 +19,7 @@ namespace LAMMPS_NS {
 class FixFdemNeighborTrigger : public Fix {
  public:
   FixFdemNeighborTrigger(LAMMPS* lmp, int narg, char** arg);
+  ~FixFdemNeighborTrigger() override;
   int setmask() override;
   void init() override;
   void setup_pre_neighbor() override;
@@ -30,6 +31,8 @@ class FixFdemNeighborTrigger : public Fix {
   // change rank or order only when the lists are rebuilt).
   std::vector<double> x_build_;
   double lo_build_[3] = {0, 0, 0}, len_build_[3] = {1, 1, 1};
+  // LAMMPS's own rebuild settings (neigh_modify), given back when the fix is removed.
+  int every_ = 1, delay_ = 0, dist_check_ = 1;
 };
 
 }  // namespace LAMMPS_NS

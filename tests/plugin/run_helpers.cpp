@@ -97,6 +97,16 @@ std::vector<DumpSnapshot> read_dump(const std::string& path) {
   return out;
 }
 
+const char* const kScriptFailingOnOneRank = R"(units si
+atom_style granular
+atom_modify map array
+boundary p p f
+newton off
+region cell block 0 1 0 1 -0.02 0.02 units box
+create_box 1 cell
+fix c all fdem/csv 10 /nonexistent_fdem_dir/x.csv step step
+)";
+
 std::map<long, std::vector<double>> read_printed_rows(const std::string& path) {
   std::map<long, std::vector<double>> rows;
   std::ifstream in(path);

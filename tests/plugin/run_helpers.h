@@ -28,6 +28,10 @@ struct RunResult {
 RunResult run_driver(const std::string& script, const std::vector<std::pair<std::string, std::string>>& vars,
                      int nprocs, const std::string& log_path, int timeout_s = 0);
 
+// A script that stops on one rank (error->one): fix fdem/csv cannot open
+// '/nonexistent_fdem_dir/x.csv.part' for writing.
+extern const char* const kScriptFailingOnOneRank;
+
 // Writes `text` to `path` (a small test script).
 void write_file(const std::string& path, const std::string& text);
 

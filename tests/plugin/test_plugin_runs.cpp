@@ -923,15 +923,7 @@ TEST(PluginFailures, TimeStepAboveTheCriticalStepStops) {
 TEST(PluginFailures, ErrorOnOneRankIsPrintedBeforeTheAbort) {
   const std::string dir = work_dir("error_one");
   const std::string script = dir + "/in.error_one";
-  fdem::test::write_file(script, R"(units si
-atom_style granular
-atom_modify map array
-boundary p p f
-newton off
-region cell block 0 1 0 1 -0.02 0.02 units box
-create_box 1 cell
-fix c all fdem/csv 10 /nonexistent_fdem_dir/x.csv step step
-)");
+  fdem::test::write_file(script, fdem::test::kScriptFailingOnOneRank);
   for (int np : {1, 2}) {
     const auto r = run_driver(script, {}, np, dir + "/log");
     EXPECT_NE(r.exit_code, 0);

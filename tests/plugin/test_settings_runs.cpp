@@ -101,15 +101,7 @@ TEST(PluginSettings, ErrorsReachTheLogWithoutAScreen) {
   EXPECT_NE(inc.exit_code, 0);
   EXPECT_NE(inc.log.find("ERROR on proc 0: Cannot open input script " + dir + "/in.missing"), std::string::npos)
       << inc.log;
-  write_file(dir + "/in.csv", R"(units si
-atom_style granular
-atom_modify map array
-boundary p p f
-newton off
-region cell block 0 1 0 1 -0.02 0.02 units box
-create_box 1 cell
-fix c all fdem/csv 10 /nonexistent_fdem_dir/x.csv step step
-)");
+  write_file(dir + "/in.csv", fdem::test::kScriptFailingOnOneRank);
   for (int np : {1, 2}) {
     const DriverRun csv = run("-in '" + dir + "/in.csv' -screen none", dir + "/log_csv", np);
     EXPECT_NE(csv.exit_code, 0);

@@ -2,12 +2,12 @@
 // naming file:line, never skips a missing dump, errors on a requested step that is not
 // there, and writes its outputs all or nothing (no partial rose.*.csv after an error).
 #include "core/micro_dump.h"
+#include "temp_dir.h"  // tests/core
 
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -24,15 +24,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Dir {
-  fs::path path;
-  explicit Dir(const std::string& tag) {
-    path = fs::temp_directory_path() / ("fdem_reduce_cli_" + tag + "_" + std::to_string(getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path / "dumps");
-  }
-  ~Dir() { fs::remove_all(path); }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
+// A test folder with the dumps/ subfolder fdem_reduce reads.
+struct Dir : fdem::test::TempDir {
+  explicit Dir(const std::string& tag) : TempDir("reduce_cli_" + tag) { fs::create_directories(path / "dumps"); }
 };
 
 std::string slurp(const std::string& p) {

@@ -3,11 +3,11 @@
 // tangential forces in polar form with their fits), within the same all-or-nothing
 // commit as the CSVs: a plot that cannot be drawn leaves the output folder as it was.
 #include "core/micro_dump.h"
+#include "temp_dir.h"  // tests/core
 
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -21,15 +21,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Dir {
-  fs::path path;
-  explicit Dir(const std::string& tag) {
-    path = fs::temp_directory_path() / ("fdem_reduce_rose_" + tag + "_" + std::to_string(getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path / "dumps");
-  }
-  ~Dir() { fs::remove_all(path); }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
+// A test folder with the dumps/ subfolder fdem_reduce reads.
+struct Dir : fdem::test::TempDir {
+  explicit Dir(const std::string& tag) : TempDir("reduce_rose_" + tag) { fs::create_directories(path / "dumps"); }
 };
 
 int reduce(const std::string& args, std::string& out, const Dir& d) {
