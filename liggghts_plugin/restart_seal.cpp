@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -138,12 +140,24 @@ RestartSeal write_restart_seal(const std::string& restart, int nprocs,
 
 namespace {
 
-// The seal at `path`, or what is wrong with it.
+// A count written by write_restart_seal: decimal digits only. istream's >> would take
+// "-1" into an unsigned as 2^64 - 1, and "2x" as 2.
+template <class Int>
+bool read_count(std::istringstream& row, Int& value) {
+  std::string token;
+  if (!(row >> token)) return false;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  return ec == std::errc() && end == token.data() + token.size() && token[0] != '-' &&
+         token[0] != '+';
+}
+
+// The seal at `path`, or what is wrong with it. Every key is there once: a seal is
+// written whole by write_restart_seal, so anything else was made or changed by hand.
 std::string read_seal(const std::string& path, RestartSeal& seal) {
   std::ifstream in(path);
   if (!in) return "cannot be read";
   std::string line;
-  bool have_size = false;
+  std::set<std::string> seen;
   int lineno = 0;
   while (std::getline(in, line)) {
     ++lineno;
@@ -153,22 +167,26 @@ std::string read_seal(const std::string& path, RestartSeal& seal) {
     row >> key;
     bool ok = true;
     if (key == "size") {
-      ok = static_cast<bool>(row >> seal.size);
-      have_size = ok;
+      ok = read_count(row, seal.size);
     } else if (key == "sha256") {
       ok = static_cast<bool>(row >> seal.sha256) && seal.sha256.size() == 64 &&
            seal.sha256.find_first_not_of("0123456789abcdef") == std::string::npos;
     } else if (key == "nprocs") {
-      ok = static_cast<bool>(row >> seal.nprocs) && seal.nprocs > 0;
+      ok = read_count(row, seal.nprocs) && seal.nprocs > 0;
     } else if (key == "procgrid") {
-      ok = static_cast<bool>(row >> seal.procgrid[0] >> seal.procgrid[1] >> seal.procgrid[2]);
+      for (int& n : seal.procgrid) ok = ok && read_count(row, n) && n > 0;
     } else {
       ok = false;
     }
     std::string extra;
     if (!ok || (row >> extra)) return fmt::format("line {} is not a seal line: '{}'", lineno, line);
+    if (!seen.insert(key).second) return fmt::format("line {} gives '{}' a second time", lineno, key);
   }
-  if (!have_size || seal.sha256.empty()) return "records no size or no sha256";
+  for (const char* key : {"size", "sha256", "nprocs", "procgrid"})
+    if (!seen.count(key)) return fmt::format("records no '{}'", key);
+  if (seal.procgrid[0] * seal.procgrid[1] * seal.procgrid[2] != seal.nprocs)
+    return fmt::format("records a processor grid {} by {} by {} that is not its {} ranks",
+                       seal.procgrid[0], seal.procgrid[1], seal.procgrid[2], seal.nprocs);
   return "";
 }
 

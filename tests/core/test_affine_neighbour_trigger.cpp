@@ -56,7 +56,9 @@ TEST(AffineNeighbourTrigger, NoPairOutsideTheListComesIntoContactBelowTheTrigger
     const double R = r_i + r_j, phi = 2 * M_PI * u(rng);
     const Vector3d dir(std::cos(phi), std::sin(phi), 0);
     const Vector3d r_build = (R + skin) * (1.0 + 0.5 * u(rng)) * dir;
-    const auto wobble = [&] {
+    // The return type is spelled out: `auto` would return an Eigen expression that refers
+    // to the lambda's own temporary vector.
+    const auto wobble = [&]() -> Vector3d {
       const double a = 2 * M_PI * u(rng);
       return Vector3d(std::cos(a), std::sin(a), 0) * d * u(rng);
     };

@@ -86,7 +86,41 @@ TEST(RestartSeal, EveryDisagreementIsNamed) {
   write(f + ".sum", "size 5007\nsha256 xyz\n");
   EXPECT_NE(fdem::restart_seal_problem(f).find("line 2 is not a seal line: 'sha256 xyz'"), std::string::npos);
   write(f + ".sum", "size 5007\n");
-  EXPECT_NE(fdem::restart_seal_problem(f).find("records no size or no sha256"), std::string::npos);
+  EXPECT_NE(fdem::restart_seal_problem(f).find("records no 'sha256'"), std::string::npos);
+  fs::remove_all(d);
+}
+
+// A seal is written whole by write_restart_seal: a changed one is refused, line by line,
+// before its processor grid reaches a `processors` command.
+TEST(RestartSeal, AnEditedSealIsRefused) {
+  const fs::path d = fresh("edited");
+  const std::string f = (d / "shear.100.restart").string();
+  write(f, std::string(300, 'x'));
+  fdem::write_restart_seal(f, 2, {1, 2, 1});
+  std::ifstream in(f + ".sum");
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(fdem::restart_seal_problem(f), "");
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    write(f + ".sum", s.replace(at, from.size(), to));
+    return fdem::restart_seal_problem(f);
+  };
+  const auto refused = [](const std::string& problem, const std::string& why) {
+    return problem.find(why) != std::string::npos ? ::testing::AssertionSuccess()
+                                                  : ::testing::AssertionFailure() << problem;
+  };
+  EXPECT_TRUE(refused(with("procgrid 1 2 1", "procgrid -1 -2 1"), "line 5 is not a seal line: 'procgrid -1 -2 1'"));
+  EXPECT_TRUE(refused(with("procgrid 1 2 1", "procgrid 1 2"), "not a seal line"));
+  EXPECT_TRUE(refused(with("procgrid 1 2 1", "procgrid 1 1 1"), "processor grid 1 by 1 by 1 that is not its 2 ranks"));
+  EXPECT_TRUE(refused(with("nprocs 2", "nprocs +2"), "line 4 is not a seal line"));
+  EXPECT_TRUE(refused(with("size 300", "size -300"), "line 2 is not a seal line: 'size -300'"));
+  EXPECT_TRUE(refused(with("size 300", "size 300x"), "not a seal line"));
+  EXPECT_TRUE(refused(with("size 300", "size 300\nsize 300"), "line 3 gives 'size' a second time"));
+  EXPECT_TRUE(refused(with("nprocs 2\n", ""), "records no 'nprocs'"));
+  EXPECT_TRUE(refused(with("procgrid 1 2 1\n", ""), "records no 'procgrid'"));
+  EXPECT_EQ(with("nprocs 2", "nprocs 2"), "");
   EXPECT_NE(fdem::restart_seal_problem((d / "none.restart").string()).find("does not exist"), std::string::npos);
   fs::remove_all(d);
 }
