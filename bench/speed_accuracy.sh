@@ -206,14 +206,11 @@ for knob in $KNOBS; do
   [[ $QUICK == 1 ]] && ref=$def
   bash "$ROOT/bench/speed_accuracy_chart.sh" "$csv" "$ref" "$def" "$FIG_DIR/speed_accuracy_$knob.png" "$TARGET" \
     "$BUILD" || true
-  # n_grains is not a default (the study's size is the paper's) and its values share no
-  # packings: seed means are compared, no knee is sought.
-  # The study-size scatter pools every distinct 2000-grain run that changes no physics:
-  # both integrators' runs of the integrator knob and the first n_grains sweep's 2000-grain
-  # seeds, which ran fix multisphere (n_grains_multisphere.csv). The n_grains sweep now runs
-  # rigid2d: its 2000-grain rows repeat the integrator knob's rigid2d runs bit for bit and
-  # would count them twice.
-  size_opts=(--size-sweep "$CSV_DIR/n_grains_multisphere.csv" --size-sweep "$CSV_DIR/integrator.csv")
+  # A value is the knee when its paired errors are shown equivalent within the margin:
+  # half the smallest D3 step the committed study resolves (docs/speed_accuracy.md, "The
+  # decision rule"). n_grains is not a default (the study's size is the paper's) and its
+  # values share no packings: seed means are compared, no knee is sought.
+  size_opts=(--margin-from "$ROOT/docs/study_summary.csv")
   [[ $knob == n_grains ]] && size_opts=(--unpaired --no-knee)
   if "$SWEEP" "$csv" --reference "$ref" --default "$def" --strain "$TARGET" "${size_opts[@]}" \
       > "$CSV_DIR/$knob.md.tmp"; then

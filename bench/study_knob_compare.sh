@@ -2,7 +2,7 @@
 # One knob's setting against another at the study's size: two study folders of the same
 # cases (input_scripts/run_study.sh, e.g. the committed ensemble docs/study_data and a
 # rerun with --var KNOB VALUE), paired by D3 and seed, through postproc/sweep/fdem_sweep.
-# The tolerance is half the seed sd of the reference folder's cases (2000 grains); only
+# The margin is half the smallest D3 step the committed study resolves; only
 # the D3 values both folders hold are compared. Writes OUT.csv (sweep rows,
 # bench/study_sweep_rows.sh) and OUT.md (the table and the verdict), and prints OUT.md.
 # Usage: bench/study_knob_compare.sh KNOB REF_VALUE REF_DIR VALUE DIR OUT [BUILD]
@@ -29,6 +29,6 @@ bash "$ROWS" "$REF_DIR" "$KNOB" "$REF_VALUE" "$BUILD" |
 first=$(ls "$DIR"/*/case.json | head -1)
 strain=$(grep -o '"target_strain": [^,]*' "$first" | sed 's/.*: //')
 "$BUILD/postproc/sweep/fdem_sweep" "$OUT.csv" --reference "$REF_VALUE" --default "$REF_VALUE" \
-  --strain "$strain" --size-sweep "$tmp/ref.csv" > "$OUT.md.tmp"
+  --strain "$strain" --margin-from "$ROOT/docs/study_summary.csv" > "$OUT.md.tmp"
 mv "$OUT.md.tmp" "$OUT.md"
 cat "$OUT.md"

@@ -17,10 +17,11 @@ std::string mean_sd(const study::SampleStats& s, int digits) {
   return fmt::format("{:.{}f} ± {:.{}f}", s.mean, digits, s.sd, digits);
 }
 
+// The error with its 95 % t-interval, which the verdicts judge (sweep_summary.h).
 std::string error_text(const study::SampleStats& e) {
   if (e.n == 0) return "—";
-  if (std::isnan(e.se)) return fmt::format("{:+.4f}", e.mean);
-  return fmt::format("{:+.4f} ± {:.4f}", e.mean, e.se);
+  if (std::isnan(e.half_width)) return fmt::format("{:+.4f}", e.mean);
+  return fmt::format("{:+.4f} [{:+.4f}, {:+.4f}]", e.mean, e.low, e.high);
 }
 
 std::string mean_only(const study::SampleStats& s, const char* format) {
@@ -45,7 +46,7 @@ double summed_cost(const std::vector<SweepPoint>& points, double value) {
 }  // namespace
 
 std::string sweep_markdown(const SweepLabels& labels, const std::vector<SweepPoint>& points,
-                           const std::map<double, Tolerance>& tolerance, const Knee* knee) {
+                           const Margin& margin, const Knee* knee) {
   const double reference = std::stod(labels.reference_text), def = std::stod(labels.default_text);
   std::string out = fmt::format(
       "| D3 | {} | seeds ok | peak q/p | post-peak q/p | error peak | error post-peak | max contraction | "
@@ -64,12 +65,13 @@ std::string sweep_markdown(const SweepLabels& labels, const std::vector<SweepPoi
                        std::isnan(p.cost_per_strain) ? "—" : fmt::format("{:.0f}", p.cost_per_strain),
                        failures_text(p));
   }
-  out += "\nErrors: mean ± standard error of the difference to the reference";
+  out += "\nErrors: mean [95 % t-interval] of the difference to the reference";
   out += labels.paired ? " case of the same seed (same packing).\n"
              : " (difference of seed means: the values do not share packings).\n";
-  for (const auto& [d3, t] : tolerance)
-    out += fmt::format("Tolerance at D3 = {}: ±{:.4f} peak, ±{:.4f} post-peak q/p ({}).\n", d3, t.peak, t.post_peak,
-                       t.source);
+  if (margin.peak > 0)
+    out += fmt::format("Margin: ±{:.4f} peak, ±{:.4f} post-peak q/p ({}). A value qualifies when, at every D3, "
+                       "both intervals lie inside it.\n",
+                       margin.peak, margin.post_peak, margin.source);
   if (!knee) return out;
   if (!knee->value_text) {
     out += "\n**Knee: none qualifies**, not even the reference (why: below).\n";
@@ -77,7 +79,7 @@ std::string sweep_markdown(const SweepLabels& labels, const std::vector<SweepPoi
     const double def_cost = summed_cost(points, def), ref_cost = summed_cost(points, reference);
     out += fmt::format("\n**Knee: {}** ({:.0f} s per unit strain over the D3 values; the reference costs {:.1f}× that).\n",
                        *knee->value_text, knee->cost, ref_cost / knee->cost);
-    const DefaultDecision d = decide_default(points, tolerance, *knee, def);
+    const DefaultDecision d = decide_default(points, margin, *knee, def);
     if (!d.moves)
       out += fmt::format("**Default: {} stays** ({}).\n", labels.default_text, d.reason);
     else

@@ -16,12 +16,13 @@ struct SweepLabels {
 };
 
 // The table: per D3 and value, seeds ok, seed mean ± sd of peak and post-peak q/p, their
-// error against the reference (mean ± se), max contraction, final eps_v, M_b plateau,
-// peak a_c (seed means), the cost and what failed; then the knee against the default
-// (with the speed-up it buys), the tolerance used and why cheaper values do not qualify.
+// error against the reference (mean and 95 % t-interval), max contraction, final eps_v,
+// M_b plateau, peak a_c (seed means), the cost and what failed; then the margin, the knee
+// against the default (with the speed-up it buys) and why the other values do not qualify.
+// A margin of 0 (no knee sought) is not printed.
 // `knee` nullptr: no knee is sought (a knob that is not a default, e.g. n_grains).
 std::string sweep_markdown(const SweepLabels& labels, const std::vector<SweepPoint>& points,
-                           const std::map<double, Tolerance>& tolerance, const Knee* knee);
+                           const Margin& margin, const Knee* knee);
 
 // DIR/d3_X.dat, one line per value whose seeds finished ok: cost, peak error, peak sd,
 // post-peak error, post-peak sd, value label, sorted by cost; DIR/failed.txt: one line

@@ -82,62 +82,46 @@ std::vector<SweepPoint> summarize_sweep(const std::vector<SweepCase>& cases, dou
   return points;
 }
 
-std::map<double, Tolerance> tolerance_from_size_sweep(const std::vector<SweepCase>& cases, int n_grains,
-                                                      const std::string& from) {
-  std::map<double, std::vector<double>> peak, post;
-  for (const auto& c : cases)
-    if (c.ok() && c.n_grains == n_grains) {
-      peak[c.d3].push_back(c.metric.at("peak_qp"));
-      post[c.d3].push_back(c.metric.at("post_peak_qp"));
-    }
-  std::map<double, Tolerance> out;
-  for (const auto& [d3, v] : peak) {
-    const auto sp = study::sample_stats(v), sr = study::sample_stats(post[d3]);
-    if (sp.n < 3) continue;  // the sd of two seeds can be anything from 0 up
-    out[d3] = {0.5 * sp.sd, 0.5 * sr.sd,
-               fmt::format("half the sd of {} runs of {} grains ({})", sp.n, n_grains, from)};
-  }
-  return out;
-}
-
-std::optional<Tolerance> tolerance_from_pooled_scatter(const std::vector<SweepPoint>& points, double d3, int n,
-                                                       int n_study) {
-  double ss_peak = 0, ss_post = 0;
-  int dof = 0, values = 0;
-  for (const auto& p : points) {
-    if (!same_value(p.d3, d3) || !p.all_ok() || p.stats.at("peak_qp").n < 2) continue;
-    const auto& a = p.stats.at("peak_qp");
-    const auto& b = p.stats.at("post_peak_qp");
-    ss_peak += a.sd * a.sd * (a.n - 1);
-    ss_post += b.sd * b.sd * (b.n - 1);
-    dof += a.n - 1;
-    ++values;
-  }
-  if (values < 2) return std::nullopt;
-  const double scale = std::sqrt(static_cast<double>(n) / n_study);
-  return Tolerance{0.5 * scale * std::sqrt(ss_peak / dof), 0.5 * scale * std::sqrt(ss_post / dof),
-                   fmt::format("half the seed sd of {} grains pooled over {} values ({} degrees of freedom), "
-                               "scaled by sqrt({}/{})",
-                               n, values, dof, n, n_study)};
-}
-
-ErrorVerdict error_verdict(const study::SampleStats& e, double tolerance) {
-  if (std::abs(e.mean) < tolerance) return ErrorVerdict::within;
-  if (!std::isnan(e.half_width) && e.n >= 2 && std::abs(e.mean) - e.half_width > tolerance)
-    return ErrorVerdict::beyond;
+ErrorVerdict error_verdict(const study::SampleStats& e, double margin) {
+  if (e.n < 2 || std::isnan(e.half_width)) return ErrorVerdict::not_resolved;
+  if (std::abs(e.mean) + e.half_width < margin) return ErrorVerdict::equivalent;
+  if (std::abs(e.mean) - e.half_width > margin) return ErrorVerdict::beyond;
   return ErrorVerdict::not_resolved;
 }
 
 const char* verdict_name(ErrorVerdict v) {
   switch (v) {
-    case ErrorVerdict::within: return "within";
+    case ErrorVerdict::equivalent: return "equivalent";
     case ErrorVerdict::beyond: return "beyond";
     case ErrorVerdict::not_resolved: return "not resolved";
   }
   return "?";
 }
 
-Knee find_knee(const std::vector<SweepPoint>& points, const std::map<double, Tolerance>& tolerance) {
+std::optional<int> seeds_needed(const study::SampleStats& e, double margin) {
+  if (e.n < 2 || std::isnan(e.sd) || std::abs(e.mean) >= margin) return std::nullopt;
+  const double room = margin - std::abs(e.mean);
+  for (int n = 2;; ++n)
+    if (study::student_t_quantile(0.975, n - 1) * e.sd / std::sqrt(static_cast<double>(n)) < room) return n;
+}
+
+namespace {
+
+// "peak +0.0060 ± 0.0025 (not resolved: 9 seeds would show it equivalent)"
+std::string error_with_verdict(const char* name, const study::SampleStats& e, double margin) {
+  const ErrorVerdict v = error_verdict(e, margin);
+  std::string why = verdict_name(v);
+  if (v == ErrorVerdict::not_resolved) {
+    const auto n = seeds_needed(e, margin);
+    why += n ? fmt::format(": {} seeds would show it equivalent", *n)
+             : std::string(": its mean is outside the margin, no number of seeds shows it equivalent");
+  }
+  return fmt::format("{} {:+.4f} ± {:.4f} ({})", name, e.mean, e.half_width, why);
+}
+
+}  // namespace
+
+Knee find_knee(const std::vector<SweepPoint>& points, const Margin& margin) {
   std::vector<double> values;
   for (const auto& p : points)
     if (std::none_of(values.begin(), values.end(), [&](double v) { return same_value(v, p.value); }))
@@ -153,22 +137,18 @@ Knee find_knee(const std::vector<SweepPoint>& points, const std::map<double, Tol
     for (const auto& p : points) {
       if (!same_value(p.value, v)) continue;
       c.text = p.value_text;
-      const auto tol = tolerance.find(p.d3);
-      if (!p.all_ok()) {
+      const auto& ep = p.error.at("peak_qp");
+      const auto& er = p.error.at("post_peak_qp");
+      if (!p.all_ok())
         c.why_not = fmt::format("{} of {} seeds failed at D3 = {}", p.n_cases - p.n_ok, p.n_cases, p.d3);
-      } else if (tol == tolerance.end()) {
-        c.why_not = fmt::format("no tolerance for D3 = {}", p.d3);
-      } else {
-        const auto& ep = p.error.at("peak_qp");
-        const auto& er = p.error.at("post_peak_qp");
-        const ErrorVerdict vp = error_verdict(ep, tol->second.peak), vr = error_verdict(er, tol->second.post_peak);
-        if (ep.n == 0)
-          c.why_not = fmt::format("D3 = {}: no seed to compare with the reference", p.d3);
-        else if (vp != ErrorVerdict::within || vr != ErrorVerdict::within)
-          c.why_not = fmt::format("D3 = {}: error {:+.4f} peak ({}), {:+.4f} post-peak ({}) against ±{:.4f}, ±{:.4f}",
-                                  p.d3, ep.mean, verdict_name(vp), er.mean, verdict_name(vr), tol->second.peak,
-                                  tol->second.post_peak);
-      }
+      else if (ep.n == 0)
+        c.why_not = fmt::format("D3 = {}: no seed to compare with the reference", p.d3);
+      else if (error_verdict(ep, margin.peak) != ErrorVerdict::equivalent ||
+               error_verdict(er, margin.post_peak) != ErrorVerdict::equivalent)
+        c.why_not = fmt::format("D3 = {}: error {}, {} against ±{:.4f}, ±{:.4f}", p.d3,
+                                error_with_verdict("peak", ep, margin.peak),
+                                error_with_verdict("post-peak", er, margin.post_peak), margin.peak,
+                                margin.post_peak);
       if (!c.why_not.empty()) break;
       c.cost += p.cost_per_strain;
     }
@@ -187,18 +167,17 @@ Knee find_knee(const std::vector<SweepPoint>& points, const std::map<double, Tol
   return knee;
 }
 
-DefaultDecision decide_default(const std::vector<SweepPoint>& points, const std::map<double, Tolerance>& tolerance,
-                               const Knee& knee, double default_value) {
+DefaultDecision decide_default(const std::vector<SweepPoint>& points, const Margin& margin, const Knee& knee,
+                               double default_value) {
   double default_cost = 0;
   bool failed = false, beyond = false, unresolved = false;
   for (const auto& p : points) {
     if (!same_value(p.value, default_value)) continue;
     default_cost += p.cost_per_strain;
     if (!p.all_ok()) failed = true;
-    const auto tol = tolerance.find(p.d3);
-    if (tol == tolerance.end() || p.error.at("peak_qp").n == 0) continue;
-    for (const auto v : {error_verdict(p.error.at("peak_qp"), tol->second.peak),
-                         error_verdict(p.error.at("post_peak_qp"), tol->second.post_peak)}) {
+    if (p.error.at("peak_qp").n == 0) continue;
+    for (const auto v : {error_verdict(p.error.at("peak_qp"), margin.peak),
+                         error_verdict(p.error.at("post_peak_qp"), margin.post_peak)}) {
       beyond = beyond || v == ErrorVerdict::beyond;
       unresolved = unresolved || v == ErrorVerdict::not_resolved;
     }
@@ -207,14 +186,14 @@ DefaultDecision decide_default(const std::vector<SweepPoint>& points, const std:
   const bool is_knee = same_value(std::stod(*knee.value_text), default_value);
   if (is_knee) return {false, "it is the knee"};
   if (failed) return {true, "seeds failed at the default"};
-  if (beyond) return {true, "an error of the default lies beyond the tolerance"};
-  if (knee.cost * kMinSpeedup <= default_cost) return {true, "the knee is cheaper and within the tolerance"};
+  if (beyond) return {true, "an error of the default lies beyond the margin"};
+  if (knee.cost * kMinSpeedup <= default_cost) return {true, "the knee is cheaper and shown equivalent"};
   if (knee.cost < default_cost)
     return {false, fmt::format("the knee is cheaper by less than {:.1f}×, which the machine's speed drift "
                                "can give: no gain to claim", kMinSpeedup)};
-  return {false, unresolved ? "its errors are not resolved from the realisation floor at this number of seeds "
-                              "(neither within nor beyond the tolerance), and the knee costs more"
-                            : "its errors are within the tolerance"};
+  return {false, unresolved ? "its errors are not resolved against the margin at this number of seeds, and the "
+                              "knee costs more"
+                            : "it is shown equivalent and the knee costs more"};
 }
 
 }  // namespace fdem::sweep

@@ -1,9 +1,10 @@
 #pragma once
 // One knob's sweep reduced to what docs/speed_accuracy.md states about it: per knob value
 // and D3, the seed mean and scatter of every result, its error against the reference
-// value, the cost, the failures; and the knee, the cheapest value whose error stays below
-// half the seed scatter of a study sample.
+// value, the cost, the failures; and the knee, the cheapest value whose errors are shown
+// equivalent to the reference within the margin (equivalence_margin.h).
 #include "postproc/study/ensemble_stats.h"
+#include "postproc/sweep/equivalence_margin.h"
 #include "postproc/sweep/sweep_cases.h"
 
 #include <map>
@@ -38,28 +39,20 @@ struct SweepPoint {
 std::vector<SweepPoint> summarize_sweep(const std::vector<SweepCase>& cases, double reference, double strain,
                                         bool paired = true);
 
-// What "small" means for an error: half the seed scatter (sd) of peak and post-peak q/p
-// of a sample of the study's size, per D3.
-struct Tolerance {
-  double peak = 0, post_peak = 0;
-  std::string source;  // how it was obtained, for the report
-};
+// How an error compares with the margin (equivalence_margin.h), by its 95 % t-interval
+// over the paired seeds: equivalent (the interval lies inside ±margin: the setting is
+// shown not to matter), beyond (the interval lies wholly outside ±margin: a real effect
+// that matters), not resolved (neither: more seeds are needed, seeds_needed says how
+// many). The point estimate alone never decides: a mean inside the margin with a wide
+// interval is not resolved.
+enum class ErrorVerdict { equivalent, beyond, not_resolved };
+ErrorVerdict error_verdict(const study::SampleStats& error, double margin);
+const char* verdict_name(ErrorVerdict v);
 
-// From sweeps at the study's size: half the sd over every ok case with `n_grains` grains,
-// per D3 (none for a D3 with fewer than 3 such cases). The cases may come from several
-// sweeps (the n_grains sweep's seeds, and other knobs run at that size with settings that
-// change no physics, e.g. the integrator knob): a single run's result carries the
-// realisation scatter as well as the packing's, and 3 seeds alone can understate both.
-// `from` names the sweeps in the tolerance's source text.
-std::map<double, Tolerance> tolerance_from_size_sweep(const std::vector<SweepCase>& cases, int n_grains,
-                                                      const std::string& from = "n_grains sweep");
-
-// Without that sweep: the seed sd at the sweep's own size, pooled over every value whose
-// seeds all finished (more degrees of freedom than the reference's few seeds), scaled by
-// sqrt(n / n_study) (a sample mean's scatter falls as 1/sqrt(N) for N grains), halved.
-// nullopt if fewer than two values have two seeds.
-std::optional<Tolerance> tolerance_from_pooled_scatter(const std::vector<SweepPoint>& points, double d3, int n,
-                                                       int n_study);
+// The seeds (paired) at which an error of this mean and sd would be shown equivalent,
+// i.e. the smallest n with |mean| + t_{0.975, n−1} · sd/√n < margin; nullopt if |mean| ≥
+// margin (no number of seeds shows it) or the error has fewer than 2 seeds (no sd).
+std::optional<int> seeds_needed(const study::SampleStats& error, double margin);
 
 struct Knee {
   std::optional<std::string> value_text;  // nullopt: no value qualifies
@@ -67,30 +60,23 @@ struct Knee {
   std::vector<std::string> rejected;      // "VALUE: why" for every value that does not qualify
 };
 
-// How an error compares with its tolerance: within (|mean| < tol), beyond (the 95 %
-// t-interval of the mean lies wholly outside ±tol: a real effect), not resolved (neither:
-// the seeds cannot tell the knob's effect from the realisation scatter).
-enum class ErrorVerdict { within, beyond, not_resolved };
-ErrorVerdict error_verdict(const study::SampleStats& error, double tolerance);
-const char* verdict_name(ErrorVerdict v);
-
 // The cheapest value (cost summed over D3) at which, for every D3, every seed finished ok
-// and the peak and post-peak q/p errors are within the D3's tolerance. The reference
-// value always qualifies. Each rejected value says whether it is beyond or not resolved.
-Knee find_knee(const std::vector<SweepPoint>& points, const std::map<double, Tolerance>& tolerance);
+// and the peak and post-peak q/p errors are equivalent within the margin. The reference
+// value (errors exactly 0 on ≥ 2 seeds) always qualifies. Each rejected value says which
+// error is beyond or not resolved, and how many seeds would resolve it.
+Knee find_knee(const std::vector<SweepPoint>& points, const Margin& margin);
 
 // What becomes of the default: it moves to the knee when the knee is cheaper by at least
 // kMinSpeedup, or when the default itself is shown wrong (a failed seed, or an error
-// beyond the tolerance); else it stays, its errors within the tolerance or not resolved
-// (the seeds cannot tell it from the reference: staying is then the choice that needs no
-// claim). Below kMinSpeedup a knee is not "cheaper": the machine's speed drifts by ±15 %
-// between cases, so a smaller gain cannot be told from the drift.
+// beyond the margin); else it stays. Below kMinSpeedup a knee is not "cheaper": the
+// machine's speed drifts by ±15 % between cases, so a smaller gain cannot be told from
+// the drift.
 constexpr double kMinSpeedup = 1.2;
 struct DefaultDecision {
   bool moves = false;
   std::string reason;
 };
-DefaultDecision decide_default(const std::vector<SweepPoint>& points, const std::map<double, Tolerance>& tolerance,
-                               const Knee& knee, double default_value);
+DefaultDecision decide_default(const std::vector<SweepPoint>& points, const Margin& margin, const Knee& knee,
+                               double default_value);
 
 }  // namespace fdem::sweep

@@ -1,9 +1,10 @@
 // The speed-accuracy sweep's reduction (postproc/sweep) on synthetic KNOB.csv files whose
-// answers are known: paired errors, failures, the tolerance from a size sweep, the knee,
-// the table and the chart data.
+// answers are known: paired errors, failures, the margin from a study summary, the
+// equivalence verdicts, the knee, the table and the chart data.
 #include "postproc/sweep/sweep_report.h"
 #include "temp_dir.h"  // tests/core
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -58,7 +59,7 @@ std::string dt_sweep(double err02) {
   return s;
 }
 
-// 2000-grain samples: peak sd 0.01, post-peak sd 0.02 for both D3 → tolerance 0.005, 0.01.
+// Seeds of 400 and 2000 grains (no shared packings).
 std::string size_sweep() {
   std::string s = kHeader;
   for (double d3 : {0.12, 0.0})
@@ -101,116 +102,157 @@ TEST(SweepSummary, PairedErrorsCostsAndFailures) {
   EXPECT_THROW(summarize_sweep(read_sweep_csv(d / "dt.csv"), 0.07, 0.15), std::invalid_argument);
 }
 
-TEST(SweepSummary, ToleranceIsHalfTheScatterOfTheStudySize) {
-  const fdem::test::TempDir d("sweep_tolerance");
-  const auto tol = tolerance_from_size_sweep(read_sweep_csv(write(d / "n.csv", size_sweep())), 2000);
-  ASSERT_EQ(tol.size(), 2u);
-  EXPECT_NEAR(tol.at(0.12).peak, 0.005, 1e-12);
-  EXPECT_NEAR(tol.at(0.12).post_peak, 0.01, 1e-12);
-  EXPECT_TRUE(tolerance_from_size_sweep(read_sweep_csv(d / "n.csv"), 8000).empty());
-  // Two seeds are not enough to take an sd from (it can be anything from 0 up).
-  const std::string two = std::string(kHeader) + row("n_grains", "2000", 0.12, 1, 2000, 400, 0.60, 0.40) +
-                          row("n_grains", "2000", 0.12, 2, 2000, 400, 0.61, 0.40);
-  EXPECT_TRUE(tolerance_from_size_sweep(read_sweep_csv(write(d / "two.csv", two)), 2000).empty());
-  // Cases of several sweeps at the study's size pool: two seeds here and a third run
-  // elsewhere make an sd, named by where they came from.
-  auto pooled = read_sweep_csv(d / "two.csv");
-  const std::string other = std::string(kHeader) + row("integrator", "3", 0.12, 1, 2000, 400, 0.64, 0.46);
-  const auto more = read_sweep_csv(write(d / "other.csv", other));
-  pooled.insert(pooled.end(), more.begin(), more.end());
-  const auto from_both = tolerance_from_size_sweep(pooled, 2000, "two.csv, other.csv");
-  ASSERT_EQ(from_both.count(0.12), 1u);
-  EXPECT_NEAR(from_both.at(0.12).post_peak, 0.5 * std::sqrt(0.0012), 1e-12);  // sd of 0.40, 0.40, 0.46
-  EXPECT_NE(from_both.at(0.12).source.find("3 runs of 2000 grains (two.csv, other.csv)"), std::string::npos)
-      << from_both.at(0.12).source;
-  // Pooled over the values whose seeds all finished (0.05, 0.1: sd 0.02; 0.2: sd 0.021),
-  // 400-grain samples → scaled by sqrt(400/2000), halved; 0.35 (failures) left out.
-  const auto points = summarize_sweep(read_sweep_csv(write(d / "dt.csv", dt_sweep(0.004))), 0.05, 0.15);
-  const auto t = tolerance_from_pooled_scatter(points, 0.12, 400, 2000);
-  ASSERT_TRUE(t);
-  EXPECT_NEAR(t->peak, 0.5 * std::sqrt((0.02 * 0.02 * 2 * 2 + 0.021 * 0.021 * 2) / 6) * std::sqrt(0.2), 1e-12);
-  EXPECT_NE(t->source.find("pooled over 3 values (6 degrees of freedom)"), std::string::npos) << t->source;
-  EXPECT_FALSE(tolerance_from_pooled_scatter(points, 0.5, 400, 2000));  // no such D3
+// A study summary with four seeds per D3 whose steps are known: peak q/p 0.50, 0.52, 0.60,
+// 0.61 (seed sd 0.0129 each), residual 0.30, 0.30, 0.36, 0.40 (sd 0.0026).
+std::string study_summary(double peak_sd_scale = 1.0) {
+  std::string s = "name,role,d3,seed,peak_qp,residual_qp\n";
+  const double d3[4] = {0, 0.02, 0.06, 0.12}, peak[4] = {0.50, 0.52, 0.60, 0.61}, post[4] = {0.30, 0.30, 0.36, 0.40};
+  const double dp[4] = {-0.015, -0.005, 0.005, 0.015}, dr[4] = {-0.003, -0.001, 0.001, 0.003};
+  for (int k = 0; k < 4; ++k)
+    for (int seed = 0; seed < 4; ++seed)
+      s += fmt::format("c{}_{},main,{},{},{},{}\n", k, seed, d3[k], seed + 1, peak[k] + peak_sd_scale * dp[seed],
+                       post[k] + dr[seed]);
+  s += "r,rate,0.12,1,0.9,0.9\n";  // another role: left out
+  return s;
 }
 
-TEST(SweepSummary, KneeIsTheCheapestValueWithinTolerance) {
+TEST(SweepSummary, MarginIsAFractionOfTheSmallestResolvedD3Step) {
+  const fdem::test::TempDir d("sweep_margin");
+  const std::string path = write(d / "summary.csv", study_summary());
+  // Peak steps 0.02, 0.08, 0.01, each with Welch's interval ± t(6 dof) · 0.0129 · sqrt(2/4)
+  // = ± 0.0223: 0.02 and 0.01 are not resolved, 0.08 is. Residual steps 0, 0.06, 0.04
+  // (± 0.0045): 0.04 is the smallest resolved.
+  const Margin m = margin_from_study(path);
+  EXPECT_NEAR(m.peak, 0.5 * 0.08, 1e-12);
+  EXPECT_NEAR(m.post_peak, 0.5 * 0.04, 1e-12);
+  EXPECT_NE(m.source.find("peak q/p 0.0800 (D3 0.02 → 0.06), post-peak q/p 0.0400 (D3 0.06 → 0.12); 16 cases"),
+            std::string::npos) << m.source;
+  EXPECT_NEAR(margin_from_study(path, 0.25).peak, 0.02, 1e-12);
+  // Seeds ten times tighter resolve every peak step: the smallest, 0.01, sets it.
+  EXPECT_NEAR(margin_from_study(write(d / "tight.csv", study_summary(0.1))).peak, 0.005, 1e-12);
+  // Scatter that resolves nothing gives no margin, and says so.
+  try {
+    margin_from_study(write(d / "wide.csv", study_summary(20)));
+    FAIL() << "a margin from steps that are not resolved";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("wide.csv: no step of peak_qp between adjacent D3 values is resolved"),
+              std::string::npos) << e.what();
+  }
+  EXPECT_THROW(margin_from_study(write(d / "nocol.csv", "role,d3,peak_qp\nmain,0,0.5\n")), std::runtime_error);
+}
+
+// dt_sweep's errors at 0.2: peak err02 − 0.001, err02, err02 + 0.001 (mean err02, 95 %
+// half-width t(2 dof) · 0.001/√3 = 0.0025), post-peak +0.002 on every seed; at 0.1:
+// +0.001 and −0.001 on every seed (half-width 0).
+const Margin kMargin{0.008, 0.01, "test"};
+
+TEST(SweepSummary, KneeIsTheCheapestValueShownEquivalent) {
   const fdem::test::TempDir d("sweep_knee");
-  const auto tol = tolerance_from_size_sweep(read_sweep_csv(write(d / "n.csv", size_sweep())), 2000);
-  // 0.2 errs by 0.004 < 0.005: the knee, and 0.35 (cheaper) has failures.
-  auto knee = find_knee(summarize_sweep(read_sweep_csv(write(d / "a.csv", dt_sweep(0.004))), 0.05, 0.15), tol);
+  // 0.004 + 0.0025 < 0.008: 0.2 is shown equivalent, the knee; 0.35 (cheaper) has failures.
+  auto knee = find_knee(summarize_sweep(read_sweep_csv(write(d / "a.csv", dt_sweep(0.004))), 0.05, 0.15), kMargin);
   ASSERT_TRUE(knee.value_text);
   EXPECT_EQ(*knee.value_text, "0.2");
   EXPECT_NEAR(knee.cost, 300, 1e-9);  // 150 per D3
   ASSERT_EQ(knee.rejected.size(), 1u);
   EXPECT_NE(knee.rejected[0].find("0.35: 2 of 3 seeds failed"), std::string::npos) << knee.rejected[0];
-  // 0.2 errs by 0.006 > 0.005: the knee moves to 0.1.
-  knee = find_knee(summarize_sweep(read_sweep_csv(write(d / "b.csv", dt_sweep(0.006))), 0.05, 0.15), tol);
+  // 0.006 + 0.0025 > 0.008 > 0.006 − 0.0025: not resolved, and 4 seeds of this sd would
+  // resolve it (t(3 dof) · 0.001/2 = 0.0016 < 0.002): the knee moves to 0.1.
+  knee = find_knee(summarize_sweep(read_sweep_csv(write(d / "b.csv", dt_sweep(0.006))), 0.05, 0.15), kMargin);
   ASSERT_TRUE(knee.value_text);
   EXPECT_EQ(*knee.value_text, "0.1");
   ASSERT_EQ(knee.rejected.size(), 2u);
-  // +0.006 ± 0.0025 (95 % half-width, 3 seeds) against ±0.005: outside, but not surely.
-  EXPECT_NE(knee.rejected[0].find("0.2: D3 = 0.12: error +0.0060 peak (not resolved)"), std::string::npos)
+  EXPECT_NE(knee.rejected[0].find("0.2: D3 = 0.12: error peak +0.0060 ± 0.0025 (not resolved: 4 seeds would show "
+                                  "it equivalent), post-peak +0.0020 ± 0.0000 (equivalent)"),
+            std::string::npos)
       << knee.rejected[0];
-  // Without a tolerance for D3 = 0 no value qualifies, the reference included.
-  knee = find_knee(summarize_sweep(read_sweep_csv(d / "a.csv"), 0.05, 0.15), {{0.12, tol.at(0.12)}});
-  EXPECT_FALSE(knee.value_text);
+  // A mean beyond the margin: no number of seeds shows it equivalent.
+  knee = find_knee(summarize_sweep(read_sweep_csv(write(d / "c.csv", dt_sweep(0.03))), 0.05, 0.15), kMargin);
+  EXPECT_NE(knee.rejected[0].find("peak +0.0300 ± 0.0025 (beyond)"), std::string::npos) << knee.rejected[0];
 }
 
-TEST(SweepSummary, TableNamesTheKneeAndTheSpeedUp) {
+TEST(SweepSummary, TableNamesTheMarginTheKneeAndTheSpeedUp) {
   const fdem::test::TempDir d("sweep_table");
-  const auto tol = tolerance_from_size_sweep(read_sweep_csv(write(d / "n.csv", size_sweep())), 2000);
   const auto points = summarize_sweep(read_sweep_csv(write(d / "a.csv", dt_sweep(0.004))), 0.05, 0.15);
-  const Knee knee = find_knee(points, tol);
-  const std::string stays = sweep_markdown({"dt_safety", "0.05", "0.2"}, points, tol, &knee);
+  const Knee knee = find_knee(points, kMargin);
+  const std::string stays = sweep_markdown({"dt_safety", "0.05", "0.2"}, points, kMargin, &knee);
   EXPECT_NE(stays.find("| 0.12 | 0.2 (default) | 3 of 3 | 0.504 ± 0.021 |"), std::string::npos) << stays;
-  EXPECT_NE(stays.find("| +0.0040 ± 0.0006 |"), std::string::npos) << stays;
+  EXPECT_NE(stays.find("| +0.0040 [+0.0015, +0.0065] |"), std::string::npos) << stays;
   EXPECT_NE(stays.find("servo oscillation (2 of 3)"), std::string::npos) << stays;
+  EXPECT_NE(stays.find("Margin: ±0.0080 peak, ±0.0100 post-peak q/p (test)."), std::string::npos) << stays;
   EXPECT_NE(stays.find("**Knee: 0.2** (300 s per unit strain over the D3 values; the reference costs 4.0× that)"),
             std::string::npos)
       << stays;
   EXPECT_NE(stays.find("**Default: 0.2 stays** (it is the knee)."), std::string::npos) << stays;
-  const std::string moves = sweep_markdown({"dt_safety", "0.05", "0.1"}, points, tol, &knee);
-  EXPECT_NE(moves.find("**Default: 0.1 → 0.2** (the knee is cheaper and within the tolerance; the shear becomes "
+  const std::string moves = sweep_markdown({"dt_safety", "0.05", "0.1"}, points, kMargin, &knee);
+  EXPECT_NE(moves.find("**Default: 0.1 → 0.2** (the knee is cheaper and shown equivalent; the shear becomes "
                        "2.00× faster)."),
             std::string::npos)
       << moves;
-  EXPECT_EQ(sweep_markdown({"dt_safety", "0.05", "0.1"}, points, tol, nullptr).find("Knee"), std::string::npos);
+  const std::string no_knee = sweep_markdown({"dt_safety", "0.05", "0.1"}, points, Margin{}, nullptr);
+  EXPECT_EQ(no_knee.find("Knee"), std::string::npos);
+  EXPECT_EQ(no_knee.find("Margin"), std::string::npos);
   // A knee only 1.1× cheaper than the default buys nothing the machine's drift could not.
   double cost_01 = 0;
   for (const auto& p : points)
     if (same_value(p.value, 0.1)) cost_01 += p.cost_per_strain;
   Knee slight = knee;
   slight.cost = cost_01 / 1.1;
-  const DefaultDecision slight_decision = decide_default(points, tol, slight, 0.1);
+  const DefaultDecision slight_decision = decide_default(points, kMargin, slight, 0.1);
   EXPECT_FALSE(slight_decision.moves);
   EXPECT_NE(slight_decision.reason.find("cheaper by less than 1.2×"), std::string::npos) << slight_decision.reason;
 }
 
-TEST(SweepSummary, ErrorVerdictTellsEffectFromScatter) {
-  fdem::study::SampleStats e = fdem::study::sample_stats({0.010, 0.012, 0.011});  // mean 0.011, tight
-  EXPECT_EQ(error_verdict(e, 0.02), ErrorVerdict::within);
-  EXPECT_EQ(error_verdict(e, 0.005), ErrorVerdict::beyond);  // 0.011 ± 0.0025 is outside ±0.005
-  e = fdem::study::sample_stats({-0.02, 0.05, 0.003});       // mean 0.011, scattered
-  EXPECT_EQ(error_verdict(e, 0.005), ErrorVerdict::not_resolved);
+// The verdict is the interval's, never the point estimate's: the rule that let a mean
+// inside a tolerance pass whatever its scatter is gone.
+TEST(SweepSummary, ErrorVerdictIsByTheIntervalAgainstTheMargin) {
+  fdem::study::SampleStats e = fdem::study::sample_stats({0.010, 0.012, 0.011});  // 0.011 ± 0.0025
+  EXPECT_EQ(error_verdict(e, 0.02), ErrorVerdict::equivalent);
+  EXPECT_EQ(error_verdict(e, 0.012), ErrorVerdict::not_resolved);
+  EXPECT_EQ(error_verdict(e, 0.005), ErrorVerdict::beyond);
+  e = fdem::study::sample_stats({-0.02, 0.05, 0.003});  // mean 0.011 inside ±0.05, half-width 0.089
+  EXPECT_EQ(error_verdict(e, 0.05), ErrorVerdict::not_resolved);
+  EXPECT_EQ(error_verdict(fdem::study::sample_stats({0.001}), 0.05), ErrorVerdict::not_resolved);  // one seed
+  // More seeds of the same scatter never weaken the verdict: equivalent stays equivalent.
+  std::vector<double> v{0.010, 0.012, 0.011};
+  for (int k = 0; k < 20; ++k) {
+    v.push_back(v[k % 3]);
+    EXPECT_EQ(error_verdict(fdem::study::sample_stats(v), 0.02), ErrorVerdict::equivalent) << v.size();
+  }
+}
+
+TEST(SweepSummary, SeedsNeededIsTheFirstCountWhoseIntervalFits) {
+  // sd 0.01, mean 0.002, margin 0.0075: room 0.0055; t(n−1) · 0.01/√n < 0.0055 first at
+  // n = 16 (t(15) = 2.131: 0.00533) and not at n = 15 (t(14) = 2.145: 0.00554).
+  fdem::study::SampleStats e;
+  e.n = 4;
+  e.mean = 0.002;
+  e.sd = 0.01;
+  EXPECT_EQ(seeds_needed(e, 0.0075), std::optional<int>(16));
+  e.mean = -0.002;
+  EXPECT_EQ(seeds_needed(e, 0.0075), std::optional<int>(16));
+  e.mean = 0.008;
+  EXPECT_FALSE(seeds_needed(e, 0.0075));
+  e.n = 1;
+  e.mean = 0;
+  EXPECT_FALSE(seeds_needed(e, 0.0075));
 }
 
 TEST(SweepSummary, DefaultStaysUnlessShownWrongOrBeaten) {
   const fdem::test::TempDir d("sweep_decision");
-  const auto tol = tolerance_from_size_sweep(read_sweep_csv(write(d / "n.csv", size_sweep())), 2000);
   // 0.2 errs by 0.006 ± 0.0025: not resolved; the knee 0.1 costs more: 0.2 stays.
   const auto unresolved = summarize_sweep(read_sweep_csv(write(d / "a.csv", dt_sweep(0.006))), 0.05, 0.15);
-  auto knee = find_knee(unresolved, tol);
-  auto decision = decide_default(unresolved, tol, knee, 0.2);
+  auto knee = find_knee(unresolved, kMargin);
+  auto decision = decide_default(unresolved, kMargin, knee, 0.2);
   EXPECT_FALSE(decision.moves);
   EXPECT_NE(decision.reason.find("not resolved"), std::string::npos) << decision.reason;
   // 0.2 errs by 0.03 ± 0.0025: beyond: it moves to the knee 0.1 although 0.1 costs more.
   const auto beyond = summarize_sweep(read_sweep_csv(write(d / "b.csv", dt_sweep(0.03))), 0.05, 0.15);
-  knee = find_knee(beyond, tol);
-  decision = decide_default(beyond, tol, knee, 0.2);
+  knee = find_knee(beyond, kMargin);
+  decision = decide_default(beyond, kMargin, knee, 0.2);
   EXPECT_TRUE(decision.moves);
-  EXPECT_EQ(decision.reason, "an error of the default lies beyond the tolerance");
+  EXPECT_EQ(decision.reason, "an error of the default lies beyond the margin");
   // A default whose seeds failed moves too.
-  decision = decide_default(beyond, tol, knee, 0.35);
+  decision = decide_default(beyond, kMargin, knee, 0.35);
   EXPECT_TRUE(decision.moves);
   EXPECT_EQ(decision.reason, "seeds failed at the default");
 }
