@@ -29,10 +29,14 @@ read -r -a opts <<< "${RUN_OPTS:-}"
 run_one() {
   local src=$1 build=$2 ranks=$3 dir=$WORK/$4
   mkdir -p "$dir/empty_results" "$dir/empty_docs"
-  local t0 t1
+  local t0 t1 restore=(--docs "$dir/empty_docs")
+  # Nothing committed is restored: an empty folder where the checkout's runner looks for
+  # finished cases (--results since results/ was split from docs/).
+  grep -q -- '--results DIR' <(bash "$src/input_scripts/run_study.sh" --help 2>&1) &&
+    restore+=(--results "$dir/empty_results")
   t0=$(date +%s.%N)
   bash "$src/input_scripts/run_study.sh" --study "$dir/study" --build "$build" --seeds 1 --case "$CASE" \
-    --ranks "$ranks" --retry-ranks 0 --results "$dir/empty_results" --docs "$dir/empty_docs" \
+    --ranks "$ranks" --retry-ranks 0 "${restore[@]}" \
     --dump-every 0 --poll 2 "${opts[@]}" > "$dir/run.log" 2>&1 ||
     { echo "bench_case.sh: the case failed ($4); the end of its log:" >&2; tail -5 "$dir/run.log" >&2; exit 1; }
   t1=$(date +%s.%N)
