@@ -5,9 +5,10 @@
 # at a time). Per case: peak q/p, mean q/p after the peak (second half of the strain),
 # max contraction, final eps_v, M_b plateau, peak a_c (fdem_metrics), the shear stage's
 # wall time and steps, and a status (ok, or what failed). One CSV per knob,
-# docs/speed_accuracy/KNOB.csv, a row appended as each case finishes (resumable: rerun
+# results/speed_accuracy/KNOB.csv, a row appended as each case finishes (resumable: rerun
 # the same command and every case that has its row in the CSV is skipped, on this
-# machine or on any other with the committed CSVs), and one chart per knob,
+# machine or on any other with the committed CSVs), and per knob its table with the knee,
+# docs/speed_accuracy/KNOB.md (fdem_sweep), and its chart,
 # docs/figures/speed_accuracy_KNOB.png (bench/speed_accuracy_chart.sh).
 #
 # The knob integrator (not in the default list) is the integrator of the clumps, named by
@@ -17,7 +18,7 @@
 # Usage: bench/speed_accuracy.sh [--quick] [--knobs "dt_safety rate ..."] [--seeds "1 2 3"]
 #                           [--d3 "0.12 0"] [--n 400] [--jobs 2] [--build DIR]
 # --quick: 2 values per knob, 1 seed, 100 grains, eps_a = 0.02 (a smoke run of the
-# machinery, into out/speed_accuracy_quick, CSVs not under docs/; its tables and charts
+# machinery, into out/speed_accuracy_quick, nothing under results/ or docs/; its tables and charts
 # take the default as the reference, the finest value not being run).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -43,9 +44,10 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 OUT=$ROOT/out/speed_accuracy
-CSV_DIR=$ROOT/docs/speed_accuracy
+CSV_DIR=$ROOT/results/speed_accuracy
+TABLE_DIR=$ROOT/docs/speed_accuracy
 if [[ $QUICK == 1 ]]; then
-  SEEDS=1; N=100; TARGET=0.02; OUT=$ROOT/out/speed_accuracy_quick; CSV_DIR=$OUT/csv
+  SEEDS=1; N=100; TARGET=0.02; OUT=$ROOT/out/speed_accuracy_quick; CSV_DIR=$OUT/csv; TABLE_DIR=$OUT/csv
 fi
 GEN=$BUILD/fourier_gen/fourier_gen
 SOLVER=$BUILD/liggghts_plugin/liggghts_fdem
@@ -53,7 +55,7 @@ METRICS=$BUILD/postproc/fdem_metrics
 for exe in "$GEN" "$SOLVER" "$METRICS" "$BUILD/postproc/sweep/fdem_sweep"; do
   [[ -x $exe ]] || { echo "speed_accuracy.sh: $exe not found (build first)" >&2; exit 1; }
 done
-mkdir -p "$OUT" "$CSV_DIR"
+mkdir -p "$OUT" "$CSV_DIR" "$TABLE_DIR"
 
 # Inertial number I = rate · d · sqrt(rho / p) with d = 13 mm, rho = 2650, p = 1 MPa.
 rate_of_inertial() { awk -v i="$1" 'BEGIN { printf "%.6g", i / (0.013 * sqrt(2650 / 1e6)) }'; }
@@ -89,12 +91,12 @@ run_case() {
   case $knob in
     # More circles per grain make the sample stiffer faster than they shorten the time
     # step, and the shear servo's loop gain grows with both: at d_min 0.005 the default
-    # gain 240 oscillates (docs/speed_accuracy/circles_servo240.csv). The servo_gain sweep
+    # gain 240 oscillates (results/speed_accuracy/circles_servo240.csv). The servo_gain sweep
     # found the results unchanged from 60 to 960, so this knob runs every value at 120.
     circles) d_min=$value; vars+=(-var servo_gain_shear 120) ;;
     # The shear servo's gain follows the step (servo_gain_shear 0 = 48/dt_safety, a constant
     # loop gain per update); with G fixed at 240 the servo alone oscillated from 0.35 on
-    # (docs/speed_accuracy/dt_safety_servo240.csv), which hid the integration's limit.
+    # (results/speed_accuracy/dt_safety_servo240.csv), which hid the integration's limit.
     dt_safety) vars+=(-var dt_safety "$value") ;;
     # The rate knob charts what the results lose up to I = 1e-2, so its runs are not
     # stopped by the quasi-static guard (fix fdem/quasistatic, default limit 1e-2).
@@ -210,12 +212,12 @@ for knob in $KNOBS; do
   # half the smallest D3 step the committed study resolves (docs/speed_accuracy.md, "The
   # decision rule"). n_grains is not a default (the study's size is the paper's) and its
   # values share no packings: seed means are compared, no knee is sought.
-  size_opts=(--margin-from "$ROOT/docs/study_summary.csv")
+  size_opts=(--margin-from "$ROOT/results/study_2000/study_summary.csv")
   [[ $knob == n_grains ]] && size_opts=(--unpaired --no-knee)
   if "$SWEEP" "$csv" --reference "$ref" --default "$def" --strain "$TARGET" "${size_opts[@]}" \
-      > "$CSV_DIR/$knob.md.tmp"; then
-    mv "$CSV_DIR/$knob.md.tmp" "$CSV_DIR/$knob.md" && echo "table: $CSV_DIR/$knob.md"
+      > "$TABLE_DIR/$knob.md.tmp"; then
+    mv "$TABLE_DIR/$knob.md.tmp" "$TABLE_DIR/$knob.md" && echo "table: $TABLE_DIR/$knob.md"
   else
-    rm -f "$CSV_DIR/$knob.md.tmp"
+    rm -f "$TABLE_DIR/$knob.md.tmp"
   fi
 done

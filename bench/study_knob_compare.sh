@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # One knob's setting against another at the study's size: two study folders of the same
-# cases (input_scripts/run_study.sh, e.g. the committed ensemble docs/study_data and a
+# cases (input_scripts/run_study.sh, e.g. the committed ensemble results/study_2000 and a
 # rerun with --var KNOB VALUE), paired by D3 and seed, through postproc/sweep/fdem_sweep.
 # The margin is half the smallest D3 step the committed study resolves; only
 # the D3 values both folders hold are compared. Writes OUT.csv (sweep rows,
-# bench/study_sweep_rows.sh) and OUT.md (the table and the verdict), and prints OUT.md.
-# Usage: bench/study_knob_compare.sh KNOB REF_VALUE REF_DIR VALUE DIR OUT [BUILD]
-#   e.g. bench/study_knob_compare.sh dt_safety 0.2 docs/study_data \
-#          0.3 docs/speed_accuracy/dt_safety_2000/study_data_dt030 docs/speed_accuracy/dt_safety_2000
+# bench/study_sweep_rows.sh) and the table with the verdict, OUT.md or TABLE if set (the
+# committed ones are docs/speed_accuracy/*.md), and prints the table.
+# Usage: [TABLE=FILE.md] bench/study_knob_compare.sh KNOB REF_VALUE REF_DIR VALUE DIR OUT [BUILD]
+#   e.g. TABLE=docs/speed_accuracy/dt_safety_2000.md bench/study_knob_compare.sh dt_safety \
+#          0.2 results/study_2000 0.3 results/speed_accuracy/dt_safety_2000 results/speed_accuracy/dt_safety_2000
 # VALUE_ROLE=rate compares DIR's rate cases (d3_*_slow4_s*) with REF_DIR's main cases of
 # the same D3 and seed (e.g. KNOB rate_factor, values 1 and 0.25). Wall times are each
 # case's own; when the folders ran on different machines compare the steps instead (the
@@ -15,8 +16,9 @@
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-[[ $# -ge 6 ]] || { sed -n 2,16p "$0" >&2; exit 2; }
+[[ $# -ge 6 ]] || { sed -n 2,17p "$0" >&2; exit 2; }
 KNOB=$1 REF_VALUE=$2 REF_DIR=$3 VALUE=$4 DIR=$5 OUT=$6 BUILD=${7:-$ROOT/build}
+TABLE=${TABLE:-$OUT.md}
 ROWS=$ROOT/bench/study_sweep_rows.sh
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -29,6 +31,6 @@ bash "$ROWS" "$REF_DIR" "$KNOB" "$REF_VALUE" "$BUILD" |
 first=$(ls "$DIR"/*/case.json | head -1)
 strain=$(grep -o '"target_strain": [^,]*' "$first" | sed 's/.*: //')
 "$BUILD/postproc/sweep/fdem_sweep" "$OUT.csv" --reference "$REF_VALUE" --default "$REF_VALUE" \
-  --strain "$strain" --margin-from "$ROOT/docs/study_summary.csv" > "$OUT.md.tmp"
-mv "$OUT.md.tmp" "$OUT.md"
-cat "$OUT.md"
+  --strain "$strain" --margin-from "$ROOT/results/study_2000/study_summary.csv" > "$TABLE.tmp"
+mv "$TABLE.tmp" "$TABLE"
+cat "$TABLE"

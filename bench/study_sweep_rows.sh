@@ -5,7 +5,7 @@
 # paired by D3 and seed, against the seed scatter of 2000-grain samples.
 # Usage: bench/study_sweep_rows.sh STUDY_DIR KNOB VALUE [BUILD_DIR [ROLE]] > rows.csv
 #   ROLE: the cases read, main (default) or rate (the slower cases, d3_*_slow4_s*).
-#   (header first; STUDY_DIR may be a study folder or docs/study_data: shear.csv is read
+#   (header first; STUDY_DIR may be a study folder or results/study_2000: shear.csv is read
 #   from CASE/run/ or CASE/). Metrics: fdem_metrics --residual-fraction 0.5, i.e. the
 #   post-peak mean over the second half of the shear; cost: the shear stage of case.json.
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac

@@ -10,7 +10,7 @@
 # (the rate cases last) on JOBS cases at a time, each case to the first free job.
 # Prints, per case and in total, the recorded and the projected seconds.
 # Usage: bench/study_time_projection.sh STUDY_DATA CLUMP_CONS CLUMP_SHEAR DISC_CONS DISC_SHEAR [JOBS]
-#   e.g. bench/study_time_projection.sh docs/study_data 1.387 1.421 1.094 1.239 2
+#   e.g. bench/study_time_projection.sh results/study_2000 1.387 1.421 1.094 1.239 2
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 [[ $# -ge 5 ]] || { sed -n 2,13p "$0"; exit 2; }

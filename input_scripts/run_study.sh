@@ -29,7 +29,7 @@
 # (the first attempt's file is kept as NAME/run/shear.attempt1.csv). A run interrupted
 # before any restart file is moved to NAME/run.interrupted<k>/ and started again; an
 # unfinished packing is regenerated from scratch. A finished case is published to
-# DOCS/study_data/NAME/ (to be committed); on a machine whose study folder lacks it, it
+# RESULTS/NAME/ (to be committed); on a machine whose study folder lacks it, it
 # is restored from there rather than run again (restore_case), so a study continues from
 # a checkout and `--report-only` rebuilds the report from the committed cases alone.
 set -euo pipefail
@@ -38,6 +38,7 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 STUDY=out/study
 BUILD=$ROOT/build
 DOCS=$ROOT/docs
+RESULTS=$ROOT/results/study_2000
 D3_LIST="0 0.02 0.06 0.12 0.18"
 N_GRAINS=2000
 SEED=1
@@ -80,7 +81,8 @@ usage() {
 Usage: input_scripts/run_study.sh [options]
   --study DIR          study folder (default $STUDY)
   --build DIR          build tree with the executables (default $BUILD)
-  --docs DIR           where study.md, study_summary.csv, figures/ go (default $DOCS)
+  --docs DIR           where study.md and figures/ go (default $DOCS)
+  --results DIR        where the finished cases (DIR/NAME/) and study_summary.csv go (default $RESULTS)
   --d3 "LIST"          D3 values of the main series (default "$D3_LIST")
   --n N                grains per packing (default $N_GRAINS)
   --seed S             seed of the main series (default $SEED)
@@ -102,7 +104,7 @@ Usage: input_scripts/run_study.sh [options]
   --dump-every N       micromechanics dumps every N steps, 0 = none (default $DUMP_EVERY)
   --poll S             progress interval in seconds (default $POLL)
   --no-report | --report-only
-  --restore-only       restore the committed cases (DOCS/study_data) into the study folder, run nothing
+  --restore-only       restore the committed cases (RESULTS) into the study folder, run nothing
 EOF
 }
 
@@ -120,6 +122,7 @@ while [[ $# -gt 0 ]]; do
     --study) STUDY=$2; shift 2 ;;
     --build) BUILD=$2; shift 2 ;;
     --docs) DOCS=$2; shift 2 ;;
+    --results) RESULTS=$2; shift 2 ;;
     --d3) D3_LIST=$2; shift 2 ;;
     --n) N_GRAINS=$2; shift 2 ;;
     --seed) SEED=$2; shift 2 ;;
@@ -428,25 +431,25 @@ run_case() {  # name d3 seed role reference rate_factor [folder of the reference
 }
 
 # The small results of a finished case (curves, parameters, timings) go to
-# DOCS/study_data/NAME/ so they can be committed as soon as the case ends; the packing
+# RESULTS/NAME/ so they can be committed as soon as the case ends; the packing
 # itself is reproducible from packing.json (same seed => same packing).
 publish_case() {  # dir name
-  local dst=$DOCS/study_data/$2 tmp=$DOCS/study_data/.$2.partial
+  local dst=$RESULTS/$2 tmp=$RESULTS/.$2.partial
   rm -rf "$tmp"; mkdir -p "$tmp"
   cp "$1/run/shear.csv" "$1/run/consolidation.csv" "$1/case.json" "$tmp/"
   cp "$1/packing/packing.json" "$1/DONE" "$1/attempts.log" "$tmp/"
-  # Cases run before shear.csv had psi6 (input_scripts/consolidated_micro.sh).
-  [[ -f $1/consolidated_micro.csv ]] && cp "$1/consolidated_micro.csv" "$tmp/"
   rm -rf "$dst"; mv "$tmp" "$dst"
 }
 
-# A finished case that the study folder lacks but DOCS/study_data holds (a fresh checkout,
+# A finished case that the study folder lacks but RESULTS holds (a fresh checkout,
 # another machine, the next cluster allocation) is restored from there instead of run
-# again: its curves, case.json, DONE and attempts.log (when they were published), and the
+# again: its curves, case.json, DONE and attempts.log (when they were published; and
+# consolidated_micro.csv, the consolidated state's row of a case run before shear.csv had
+# psi6, results/study_2000_run1), and the
 # packing regenerated from its seed, which must reproduce the committed packing.json. A
 # committed case of other parameters (grains, strain, rate) is not this study's: left alone.
 restore_case() {  # folder d3 seed rate_factor
-  local name=$1 src=$DOCS/study_data/$1 dir=$STUDY/$1 tmp=$STUDY/.$1.restoring f
+  local name=$1 src=$RESULTS/$1 dir=$STUDY/$1 tmp=$STUDY/.$1.restoring f
   [[ ! -e $dir && -f $src/case.json && -f $src/shear.csv ]] || return 0
   rm -rf "$tmp"; mkdir -p "$tmp/run"
   cp "$src/case.json" "$tmp/"
@@ -528,7 +531,7 @@ make_report() {
   fi
   echo "[report] $REPORT_EXE $STUDY"
   "$REPORT_EXE" "$STUDY" --markdown "$DOCS/study.md" --figures "$DOCS/figures" \
-    --summary "$DOCS/study_summary.csv"
+    --summary "$RESULTS/study_summary.csv"
 }
 
 mkdir -p "$STUDY"

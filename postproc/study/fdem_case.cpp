@@ -202,13 +202,6 @@ int main(int argc, char** argv) {
   wcj->add_option("--status", status, "running | done")->required();
   wcj->add_option("--dt-safety", dt_safety, "time step over the critical step the solver was given");
 
-  std::string unreported = "multisphere";
-  auto* ri = app.add_subcommand("record-integrator", "CASE/case.json := itself with the integrator its attempt logs report");
-  ri->add_option("case_dir", case_dir, "case folder")->required()->check(CLI::ExistingDirectory);
-  ri->add_option("--unreported", unreported,
-                 "what logs that report none ran with (a plugin older than fdem/integrator)")
-      ->capture_default_str();
-
   CaseIdentity want;
   auto* same = app.add_subcommand("same-case", "exit 0 if CASE_DIR is this run, finished (else 1)");
   same->add_option("case_dir", case_dir, "case folder")->required();
@@ -296,10 +289,6 @@ int main(int argc, char** argv) {
       r.timing = read_timing(case_dir);
       r.integrator = case_integrator(case_dir);
       if (!dt_safety.empty()) r.dt_safety = JsonNumber::parse(dt_safety, "--dt-safety");
-      write_case_json(case_dir, r);
-    } else if (*ri) {
-      CaseRecord r = read_case_json((fs::path(case_dir) / "case.json").string());
-      r.integrator = case_integrator(case_dir, unreported);
       write_case_json(case_dir, r);
     } else if (*same) {
       try {

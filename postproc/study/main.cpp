@@ -1,5 +1,6 @@
 // fdem_study_report: reduces a study folder (input_scripts/run_study.sh) to
-// docs/study.md, a per-case summary CSV and the figures of the paper.
+// docs/study.md, a per-case summary CSV (results/study_2000/study_summary.csv) and the
+// figures of the paper.
 #include "core/atomic_file.h"
 #include "postproc/study/case_groups.h"
 #include "postproc/study/gnuplot_figures.h"
@@ -30,7 +31,7 @@ namespace {
 // metrics and of the claims.
 struct ReportArgs {
   std::string study_dir, markdown = "docs/study.md", figures_dir = "docs/figures",
-                         summary = "docs/study_summary.csv", scripts = FDEM_FIGURE_SCRIPTS_DIR;
+                         summary = "results/study_2000/study_summary.csv", scripts = FDEM_FIGURE_SCRIPTS_DIR;
   std::string rerun_dir;
   bool no_figures = false;
   bool timing_only = false;

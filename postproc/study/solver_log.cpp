@@ -103,7 +103,7 @@ std::string integrator_in_log(const std::string& log_text) {
   return found;
 }
 
-std::string case_integrator(const std::string& case_dir, const std::string& unreported) {
+std::string case_integrator(const std::string& case_dir) {
   const auto attempt_log = [&](int k) {
     return (fs::path(case_dir) / fmt::format("liggghts.log.attempt{}", k)).string();
   };
@@ -114,7 +114,7 @@ std::string case_integrator(const std::string& case_dir, const std::string& unre
   for (int k = n; k >= 1; --k)
     if (std::string chosen = integrator_in_log(read_text_file(attempt_log(k))); !chosen.empty())
       return chosen;
-  return unreported;
+  return "";
 }
 
 std::vector<std::string> new_fdem_messages(const std::string& path, std::uintmax_t& offset) {

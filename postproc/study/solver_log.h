@@ -44,9 +44,8 @@ std::vector<std::string> new_fdem_messages(const std::string& path, std::uintmax
 std::string integrator_in_log(const std::string& log_text);
 
 // The integrator of a case's solver: that of the newest attempt log
-// CASE/liggghts.log.attempt<k> that reports one. `unreported` if attempt logs exist but
-// none reports one (a plugin older than the fdem/integrator command), "" if the case has
-// no attempt log yet.
-std::string case_integrator(const std::string& case_dir, const std::string& unreported = "");
+// CASE/liggghts.log.attempt<k> that reports one; "" if none does or the case has no
+// attempt log yet.
+std::string case_integrator(const std::string& case_dir);
 
 }  // namespace fdem::study

@@ -113,8 +113,8 @@ StudyCase load_study_case(const std::string& dir, const MetricOptions& opt) {
   if (c.shear.rows() == 0)
     throw std::runtime_error(fmt::format("{}: no data rows", c.shear.path));
   c.metrics = compute_case_metrics(c.shear, initial_solid_fraction(dir), opt);
-  // A case run before shear.csv had the bond order: the consolidated state's row,
-  // recomputed from its restart file (input_scripts/consolidated_micro.sh).
+  // A case run before shear.csv had the bond order (results/study_2000_run1): the
+  // consolidated state's row, recomputed from its restart file when it was run.
   const fs::path micro = fs::path(dir) / "consolidated_micro.csv";
   if (std::isnan(c.metrics.psi6_local_initial) && fs::exists(micro)) {
     const CsvColumns m = read_csv_columns(micro.string());

@@ -14,7 +14,7 @@ struct Margin {
   std::string source;              // how it was obtained, for the report
 };
 
-// From a study summary (docs/study_summary.csv, fdem_study_report): the cases of role
+// From a study summary (results/study_2000/study_summary.csv, fdem_study_report): the cases of role
 // `role`, grouped by D3; for each adjacent pair of D3 values, Welch's 95 % interval of the
 // difference of the seed means of peak_qp (and of residual_qp); the smallest |difference|
 // whose interval excludes 0, times `fraction`. Throws std::runtime_error naming the file

@@ -1,9 +1,9 @@
-// fdem_sweep: one knob's sweep (docs/speed_accuracy/KNOB.csv, bench/speed_accuracy.sh)
+// fdem_sweep: one knob's sweep (results/speed_accuracy/KNOB.csv, bench/speed_accuracy.sh)
 // as the Markdown table of docs/speed_accuracy.md, with the knee, and as the data of its
 // chart (bench/speed_accuracy_chart.sh).
 //
 //   fdem_sweep KNOB.csv --reference V --default V [--strain 0.15]
-//              (--margin-from docs/study_summary.csv [--margin-fraction 0.5] | --no-knee)
+//              (--margin-from results/study_2000/study_summary.csv [--margin-fraction 0.5] | --no-knee)
 //              [--unpaired] [--chart-data DIR]
 //
 // A value is the knee when its paired errors are shown equivalent to the reference's
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   app.add_option("--default", labels.default_text, "the current default value")->required();
   app.add_option("--strain", strain, "axial strain the cases were sheared to")->check(CLI::PositiveNumber);
   auto* from = app.add_option("--margin-from", margin_from,
-                               "the study summary (docs/study_summary.csv) whose smallest resolved D3 step "
+                               "the study summary (results/study_2000/study_summary.csv) whose smallest resolved D3 step "
                                "sets the margin")
                    ->check(CLI::ExistingFile);
   app.add_option("--margin-fraction", margin_fraction, "the margin as this fraction of that step")

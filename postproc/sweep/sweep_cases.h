@@ -1,5 +1,5 @@
 #pragma once
-// The rows of one knob's sweep, docs/speed_accuracy/KNOB.csv (bench/speed_accuracy.sh):
+// The rows of one knob's sweep, results/speed_accuracy/KNOB.csv (bench/speed_accuracy.sh):
 // one finished case each (knob value, D3, seed), with its results and status.
 #include <map>
 #include <string>

@@ -539,8 +539,7 @@ TEST(SolverLog, NewestRestartOfAnyAttemptElseTheConsolidatedOne) {
   EXPECT_EQ(newest_restart(c.string()), (c / "resume10" / "shear.1350.restart").string());
 }
 
-// The integrator line fdem/integrator prints, the newest attempt that has one, and what
-// logs of a plugin older than the command ran with.
+// The integrator line fdem/integrator prints, and the newest attempt that has one.
 TEST(SolverLog, IntegratorOfTheNewestAttemptThatReportsOne) {
   EXPECT_EQ(integrator_in_log("LIGGGHTS\nfdem/integrator: rigid2d (auto requested)\nrun 0\n"), "rigid2d");
   EXPECT_EQ(integrator_in_log("fdem/integrator: spheres (spheres requested)\n"), "spheres");
@@ -548,10 +547,9 @@ TEST(SolverLog, IntegratorOfTheNewestAttemptThatReportsOne) {
   EXPECT_EQ(integrator_in_log("fdem/integrator ${integrator} packing out/p\n"), "");
   EXPECT_EQ(integrator_in_log(""), "");
   const fs::path c = fresh_dir("integrator");
-  EXPECT_EQ(case_integrator(c.string(), "multisphere"), "");  // not run yet
+  EXPECT_EQ(case_integrator(c.string()), "");  // not run yet
   put(c / "liggghts.log.attempt1", "LIGGGHTS (Version 3.8.0)\nrun 1000\n");
-  EXPECT_EQ(case_integrator(c.string(), "multisphere"), "multisphere");  // an older plugin
-  EXPECT_EQ(case_integrator(c.string()), "");
+  EXPECT_EQ(case_integrator(c.string()), "");  // no attempt reports one
   put(c / "liggghts.log.attempt1", "fdem/integrator: multisphere (auto requested)\n");
   put(c / "liggghts.log.attempt2", "fdem/integrator: multisphere (auto requested)\nrun\n");
   put(c / "liggghts.log.attempt3", "killed before the command\n");
@@ -640,8 +638,7 @@ TEST(CaseTool, SubcommandsWriteFilesAndAnswerWithTheirStatus) {
   EXPECT_NE(r.err.find("--strain-rate: 'inf' is not a number"), std::string::npos) << r.err;
   EXPECT_EQ(read_case_json((c / "case.json").string()).name, "d3_0.12");  // untouched
   EXPECT_EQ(rec.integrator, "");  // no solver log yet
-  // Once the solver has run, write-case-json takes the integrator from its log, and
-  // record-integrator fills it into a case.json written before the field existed.
+  // Once the solver has run, write-case-json takes the integrator from its log.
   put(c / "liggghts.log.attempt1", "fdem/integrator: rigid2d (auto requested)\n");
   r = fdem_case(d, fmt::format("write-case-json '{}' --name d3_0.12 --d3 0.12 --seed 1 --reference - "
                                "--n-grains 2000 --ranks 2 --strain-rate 1.00117 --rate-factor 1 "
@@ -649,11 +646,6 @@ TEST(CaseTool, SubcommandsWriteFilesAndAnswerWithTheirStatus) {
                                c.string()));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(read_case_json((c / "case.json").string()).integrator, "rigid2d");
-  put(c / "liggghts.log.attempt1", "LIGGGHTS (Version 3.8.0)\n");
-  ASSERT_EQ(fdem_case(d, fmt::format("record-integrator '{}'", c.string())).status, 0);
-  EXPECT_EQ(read_case_json((c / "case.json").string()).integrator, "multisphere");
-  ASSERT_EQ(fdem_case(d, fmt::format("record-integrator '{}' --unreported spheres", c.string())).status, 0);
-  EXPECT_EQ(read_case_json((c / "case.json").string()).integrator, "spheres");
   fs::remove(c / "liggghts.log.attempt1");
 
   // merge-csv: the merged curve, or the refusal with file:line and nothing written.

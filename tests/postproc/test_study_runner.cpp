@@ -151,7 +151,7 @@ struct RunnerFixture : ::testing::Test {
     const std::string cmd = fmt::format(
         "FDEM_NO_MPI=1 FDEM_FOURIER_GEN='{0}/fake_gen' FDEM_LIGGGHTS='{0}/fake_solver' "
         "FDEM_STUDY_REPORT='{1}' FDEM_CASE='{5}' {2} bash '{3}' --study '{0}/study' "
-        "--docs '{0}/docs' --n 2 --poll 0.2 {4} >> '{0}/runner.log' 2>&1",
+        "--docs '{0}/docs' --results '{0}/results' --n 2 --poll 0.2 {4} >> '{0}/runner.log' 2>&1",
         root.string(), FDEM_STUDY_REPORT_EXE, prefix, kRunner, args, FDEM_CASE_EXE);
     const int rc = std::system(cmd.c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
@@ -362,7 +362,7 @@ TEST_F(RunnerFixture, CasesRunTogetherAreNotBoundToOneCore) {
       << slurp(root / "runner.log");
   EXPECT_EQ(slurp(root / "np.log"), "1 bind none\n1 bind none\n");
   // One case at a time keeps mpirun's own binding (another D3: the finished cases are
-  // restored from the docs folder, not run again).
+  // restored from the results folder, not run again).
   fs::remove(root / "np.log");
   ASSERT_EQ(run("--d3 0.12 --no-scatter --no-rate --target-strain 0.01 --ranks 1 --jobs 1 --no-report", mpi), 0)
       << slurp(root / "runner.log");
@@ -591,11 +591,11 @@ TEST_F(RunnerFixture, EnsembleReusesTheSameCaseFinishedUnderItsOldName) {
 TEST_F(RunnerFixture, CommittedCasesAreRestoredOnAFreshMachineNotRunAgain) {
   const std::string args = "--seeds 2 --d3 '0 0.12' --target-strain 0.01 --no-report";
   ASSERT_EQ(run(args), 0) << slurp(root / "runner.log");
-  const fs::path published = root / "docs" / "study_data" / "d3_0.12_s2";
+  const fs::path published = root / "results" / "d3_0.12_s2";
   for (const char* f : {"case.json", "shear.csv", "consolidation.csv", "packing.json", "DONE",
                         "attempts.log"})
     EXPECT_TRUE(fs::exists(published / f)) << f;
-  // Another machine: the checkout's docs/study_data, no study folder.
+  // Another machine: the checkout's results, no study folder.
   fs::rename(root / "study", root / "study.first");
   fs::remove(root / "runner.log");
   ASSERT_EQ(run("--report-only " + args), 0) << slurp(root / "runner.log");
@@ -615,6 +615,10 @@ TEST_F(RunnerFixture, CommittedCasesAreRestoredOnAFreshMachineNotRunAgain) {
   // The report of the restored folder is the report of the original one.
   const std::string md = slurp(root / "docs" / "study.md");
   EXPECT_NE(md.find("| D3=0 | D3=0.12 | D3=0.12 rate/4 |"), std::string::npos) << md;
+  // The per-case numbers go with the cases (--results), the report to --docs.
+  EXPECT_TRUE(fs::exists(root / "results" / "study_summary.csv"));
+  EXPECT_FALSE(fs::exists(root / "docs" / "study_summary.csv"));
+  EXPECT_FALSE(fs::exists(root / "docs" / "study_data"));
   // Nothing is left to run: the next run skips every case.
   ASSERT_EQ(run(args), 0);
   EXPECT_EQ(slurp(root / "runner.log").find("biaxial: strain rate"), std::string::npos);
@@ -630,7 +634,7 @@ TEST_F(RunnerFixture, ACommittedCaseWhosePackingIsNotReproducedIsNotRestored) {
   ASSERT_EQ(run(args), 0) << slurp(root / "runner.log");
   fs::remove_all(root / "study");
   // The committed packing.json says token 5; the generator now makes token 0.
-  const fs::path committed = root / "docs" / "study_data" / "d3_0.12_s1" / "packing.json";
+  const fs::path committed = root / "results" / "d3_0.12_s1" / "packing.json";
   std::string text = slurp(committed);
   text.replace(text.find("\"token\": 0"), 10, "\"token\": 5");
   std::ofstream(committed) << text;
@@ -656,7 +660,7 @@ TEST_F(RunnerFixture, ACommittedCaseOfOtherParametersIsLeftAloneAndTheCaseRuns) 
 
 TEST_F(RunnerFixture, ACommittedCaseOfAnotherTimeStepFactorIsNotRestored) {
   ASSERT_EQ(run("--seeds 1 --d3 0.12 --target-strain 0.01 --no-rate --no-report"), 0);
-  const std::string committed = slurp(root / "docs" / "study_data" / "d3_0.12_s1" / "case.json");
+  const std::string committed = slurp(root / "results" / "d3_0.12_s1" / "case.json");
   EXPECT_NE(committed.find("\"dt_safety\": 0.2, "), std::string::npos) << committed;  // in.fdem_defaults'
   fs::remove_all(root / "study");
   fs::remove(root / "runner.log");

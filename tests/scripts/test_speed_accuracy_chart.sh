@@ -9,7 +9,7 @@ W=$(mktemp -d "${TMPDIR:-/tmp}/fdem_chart.XXXXXX")
 trap 'rm -rf "$W"' EXIT
 fail() { echo "test_speed_accuracy_chart: $*" >&2; exit 1; }
 CHART_GP=$W/chart.gp bash "$FDEM_SOURCE_DIR/bench/speed_accuracy_chart.sh" \
-  "$FDEM_SOURCE_DIR/docs/speed_accuracy/dt_safety.csv" 0.05 0.2 "$W/chart.png" 0.15 "$FDEM_BUILD_DIR" > /dev/null
+  "$FDEM_SOURCE_DIR/results/speed_accuracy/dt_safety.csv" 0.05 0.2 "$W/chart.png" 0.15 "$FDEM_BUILD_DIR" > /dev/null
 [[ -s $W/chart.png && -s $W/chart.gp ]] || fail "no chart"
 grep -q '^set key outside below' "$W/chart.gp" || fail "the key is not under the plot"
 top=$(sed -n 's/^set tmargin at screen \([0-9.]*\)$/\1/p' "$W/chart.gp")
