@@ -75,6 +75,14 @@ void run_as_at_step_zero(LAMMPS_NS::LAMMPS* lmp, const std::function<void()>& co
 // and restores them, and the CSV time column stays continuous across restarts.
 void set_simulation_time(LAMMPS_NS::LAMMPS* lmp, double time, LAMMPS_NS::bigint at_step);
 
+// The flags LIGGGHTS's normal and tangential models set on a touching pair
+// (CONTACT_NORMAL_MODEL | CONTACT_TANGENTIAL_MODEL of its contact_model_constants.h, which
+// the packaged headers cannot include): fix contacthistory keeps the history of a flagged
+// pair across neighbour-list builds. A constant, not a function, because the lean loop of
+// pair_gran_fdem.cpp sets it on every touching pair and step; the version check of
+// liggghts_internals.cpp stops the build against another LIGGGHTS as for the rest.
+constexpr int kTouchingPairFlags = (1 << 0) | (1 << 2);
+
 // The per-atom fix "cornerghost" fix multisphere creates (flags ghosts that relayed body
 // data across a periodic corner); nullptr if this LIGGGHTS has none.
 LAMMPS_NS::FixPropertyAtom* corner_ghost_flags(LAMMPS_NS::LAMMPS* lmp);

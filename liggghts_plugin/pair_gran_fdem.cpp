@@ -1,5 +1,9 @@
 #include "liggghts_plugin/pair_gran_fdem.h"
 
+#include "liggghts_plugin/liggghts_internals.h"
+
+#include "core/hooke_history_contact.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -12,7 +16,6 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -21,11 +24,6 @@ using namespace LAMMPS_NS;
 namespace {
 constexpr const char* kStyle = "pair_style gran (liggghts_fdem)";
 constexpr const char* kModel[] = {"model", "hooke/stiffness", "tangential", "history"};
-// The flags the normal and the tangential model set on a touching pair
-// (CONTACT_NORMAL_MODEL | CONTACT_TANGENTIAL_MODEL of LIGGGHTS's contact_model_constants.h,
-// which the packaged headers cannot include): fix contacthistory keeps the history of a
-// flagged pair across neighbour-list builds.
-constexpr int kTouchFlags = (1 << 0) | (1 << 2);
 }  // namespace
 
 PairGranFdem::PairGranFdem(LAMMPS* lmp) : PairGranProxy(lmp) {}
@@ -103,11 +101,11 @@ void PairGranFdem::compute_force(int eflag, int vflag, int addflag) {
     lean_force_loop(eflag, vflag);
 }
 
-// The packaged loop's arithmetic for two touching spheres (default surface model,
-// hooke/stiffness normal model with damping proportional to the effective mass,
-// tangential history model with tangential damping), in its order of operations, so that
-// every force, torque and history value has the same bits. Pairs that do not touch are
-// skipped, as there: their history is left as it is until the next neighbour-list build.
+// Per touching pair: gather it from LIGGGHTS's arrays, apply the contact law
+// (core/hooke_history_contact.h, the packaged loop's arithmetic in its order of
+// operations), scatter the forces and torques, so that every force, torque and history
+// value has the packaged loop's bits. Pairs that do not touch are skipped, as there: their
+// history is left as it is until the next neighbour-list build.
 void PairGranFdem::lean_force_loop(int eflag, int vflag) {
   if (eflag || vflag) ev_setup(eflag, vflag);
   else evflag = vflag_fdotr = 0;
@@ -144,112 +142,41 @@ void PairGranFdem::lean_force_loop(int eflag, int vflag) {
     for (int jj = 0; jj < jnum; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
       const double* const xj = x + 3 * j;
-      const double delx = xi - xj[0], dely = yi - xj[1], delz = zi - xj[2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radj = radius[j], radsum = radi + radj;
-      if (!(rsq < radsum * radsum)) continue;
+      const double del[3] = {xi - xj[0], yi - xj[1], zi - xj[2]};
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      const double radj = radius[j];
+      if (!fdem::spheres_touch(rsq, radi + radj)) continue;
 
-      const double r = std::sqrt(rsq), rinv = 1.0 / r;
-      const double enx = delx * rinv, eny = dely * rinv, enz = delz * rinv;
       const double mi = rmass[i], mj = rmass[j];
       double meff = mi * mj / (mi + mj);
       if (mask[i] & freeze) meff = mj;
       if (mask[j] & freeze) meff = mi;
       const int itype = type[i], jtype = type[j];
-
-      // Relative velocity at the contact: normal part, tangential part with the spheres'
-      // rotation at the contact radii (default surface model).
-      const double *vi = v + 3 * i, *vj = v + 3 * j, *wi = omega + 3 * i, *wj = omega + 3 * j;
-      const double vr1 = vi[0] - vj[0], vr2 = vi[1] - vj[1], vr3 = vi[2] - vj[2];
-      const double vn = vr1 * enx + vr2 * eny + vr3 * enz;
-      const double vt1 = vr1 - vn * enx, vt2 = vr2 - vn * eny, vt3 = vr3 - vn * enz;
-      const double deltan = radsum - r;
-      const double cri = radi - 0.5 * deltan, crj = radj - 0.5 * deltan;
-      const double wr1 = (cri * wi[0] + crj * wj[0]) * rinv;
-      const double wr2 = (cri * wi[1] + crj * wj[1]) * rinv;
-      const double wr3 = (cri * wi[2] + crj * wj[2]) * rinv;
-      const double vtr1 = vt1 - (delz * wr2 - dely * wr3);
-      const double vtr2 = vt2 - (delx * wr3 - delz * wr1);
-      const double vtr3 = vt3 - (dely * wr1 - delx * wr2);
-
-      // Normal force: spring on the overlap, dashpot on the normal velocity.
-      flags[jj] |= kTouchFlags;
-      const double kn = at(kn_, itype, jtype), kt = at(kt_, itype, jtype);
-      const double gamman = meff * at(gamman_, itype, jtype);
-      const double gammat = meff * at(gammat_, itype, jtype);
-      const double fn = -gamman * vn + kn * deltan;
-      double fi[3] = {0.0, 0.0, 0.0}, fj[3] = {0.0, 0.0, 0.0};
-      fi[0] += fn * enx;
-      fi[1] += fn * eny;
-      fi[2] += fn * enz;
-      fj[0] += -fi[0];
-      fj[1] += -fi[1];
-      fj[2] += -fi[2];
-
-      // Tangential force: the history spring, projected on the contact plane, limited by
-      // Coulomb friction (the spring then shortened to the limit), else with its dashpot.
-      double* const shear = &hist_i[dnum * jj];
-      if (update_history) {
-        shear[0] += vtr1 * dt;
-        shear[1] += vtr2 * dt;
-        shear[2] += vtr3 * dt;
-        const double rsht = shear[0] * enx + shear[1] * eny + shear[2] * enz;
-        shear[0] -= rsht * enx;
-        shear[1] -= rsht * eny;
-        shear[2] -= rsht * enz;
-      }
-      const double shrmag =
-          std::sqrt(shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]);
-      double ft1 = -(kt * shear[0]), ft2 = -(kt * shear[1]), ft3 = -(kt * shear[2]);
-      const double ft_shear = kt * shrmag;
-      const double ft_friction = at(mu_, itype, jtype) * std::fabs(fn);
-      if (ft_shear > ft_friction) {
-        if (shrmag != 0.0) {
-          const double ratio = ft_friction / ft_shear;
-          ft1 *= ratio;
-          ft2 *= ratio;
-          ft3 *= ratio;
-          if (update_history) {
-            shear[0] = -ft1 / kt;
-            shear[1] = -ft2 / kt;
-            shear[2] = -ft3 / kt;
-          }
-        } else {
-          ft1 = ft2 = ft3 = 0.0;
-        }
-      } else {
-        ft1 -= gammat * vtr1;
-        ft2 -= gammat * vtr2;
-        ft3 -= gammat * vtr3;
-      }
-      const double tor1 = eny * ft3 - enz * ft2;
-      const double tor2 = enz * ft1 - enx * ft3;
-      const double tor3 = enx * ft2 - eny * ft1;
-      const double ti[3] = {0.0 + -cri * tor1, 0.0 + -cri * tor2, 0.0 + -cri * tor3};
-      const double tj[3] = {0.0 + -crj * tor1, 0.0 + -crj * tor2, 0.0 + -crj * tor3};
-      fi[0] += ft1;
-      fi[1] += ft2;
-      fi[2] += ft3;
-      fj[0] += -ft1;
-      fj[1] += -ft2;
-      fj[2] += -ft3;
+      const fdem::HookeHistoryCoefficients coeff{at(kn_, itype, jtype), at(kt_, itype, jtype),
+                                                 at(gamman_, itype, jtype),
+                                                 at(gammat_, itype, jtype), at(mu_, itype, jtype)};
+      flags[jj] |= fdem::internals::kTouchingPairFlags;
+      const fdem::HookeHistoryForces c = fdem::hooke_history_contact(
+          {del, rsq, radi, radj, v + 3 * i, v + 3 * j, omega + 3 * i, omega + 3 * j, meff},
+          coeff, dt, update_history, &hist_i[dnum * jj]);
 
       if (apply) {
         const double relax_i = relax(i);
-        for (int c = 0; c < 3; ++c) {
-          f[3 * i + c] += relax_i * fi[c];
-          torque[3 * i + c] += relax_i * ti[c];
+        for (int k = 0; k < 3; ++k) {
+          f[3 * i + k] += relax_i * c.fi[k];
+          torque[3 * i + k] += relax_i * c.ti[k];
         }
         if (newton || j < nlocal) {
           const double relax_j = relax(j);
-          for (int c = 0; c < 3; ++c) {
-            f[3 * j + c] += relax_j * fj[c];
-            torque[3 * j + c] += relax_j * tj[c];
+          for (int k = 0; k < 3; ++k) {
+            f[3 * j + k] += relax_j * c.fj[k];
+            torque[3 * j + k] += relax_j * c.tj[k];
           }
         }
       }
       if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton, 0.0, 0.0, fi[0], fi[1], fi[2], delx, dely, delz);
+        ev_tally_xyz(i, j, nlocal, newton, 0.0, 0.0, c.fi[0], c.fi[1], c.fi[2], del[0], del[1],
+                     del[2]);
     }
   }
 }
