@@ -43,6 +43,12 @@ double RotationTracker::accumulated(std::int64_t id) const {
   return it == accumulated_.end() ? 0.0 : it->second;
 }
 
+double RotationTracker::accumulated_at(std::int64_t id, double angle) const {
+  const auto last = last_angle_.find(id);
+  if (last == last_angle_.end()) return 0.0;
+  return accumulated(id) + wrap_angle(angle - last->second);
+}
+
 double rotation_mobility(const std::vector<double>& accumulated_rotations) {
   if (accumulated_rotations.empty()) return 0.0;
   double sum = 0.0;

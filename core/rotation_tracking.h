@@ -28,6 +28,11 @@ class RotationTracker {
   void update(const std::vector<std::int64_t>& ids, const std::vector<double>& angles);
   // Δθ of a body (0 for an unknown id).
   double accumulated(std::int64_t id) const;
+  // Δθ the body would have if update() saw it at the wrapped orientation `angle` now,
+  // without updating: for a reader that must not add a sample (each sample adds its own
+  // round-off to the sum). The same value as accumulated() right after update() at that
+  // angle; 0 for an unknown id.
+  double accumulated_at(std::int64_t id, double angle) const;
   // Δθ of every known body, in ascending id order.
   const std::map<std::int64_t, double>& accumulated_by_id() const { return accumulated_; }
   // The wrapped orientation of every known body at the last update(), in ascending id

@@ -10,7 +10,8 @@ add_library(fdem_gen STATIC ${FDEM_GEN_LIB_SOURCES})
 target_include_directories(fdem_gen PUBLIC ${PROJECT_SOURCE_DIR})
 # libpng (a dependency of libvtk9-dev) validates PNGs before VTK reads them (image_contours.cpp).
 find_package(PNG REQUIRED)
-target_link_libraries(fdem_gen PUBLIC fdem_core CGAL::CGAL ${VTK_LIBRARIES} PRIVATE PNG::PNG)
+# .vtp files are written by fdem_paraview's writer (postproc/paraview/vtp_file.h).
+target_link_libraries(fdem_gen PUBLIC fdem_core fdem_paraview CGAL::CGAL ${VTK_LIBRARIES} PRIVATE PNG::PNG)
 target_compile_definitions(fdem_gen PUBLIC FDEM_VERSION="${FDEM_VERSION_STRING}")
 target_compile_options(fdem_gen PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS fdem_gen MODULES ${VTK_LIBRARIES})

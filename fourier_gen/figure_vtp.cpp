@@ -14,7 +14,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include "fourier_gen/figure_grains.h"
-#include "fourier_gen/vtp_file.h"
+#include "postproc/paraview/vtp_file.h"
 
 namespace fdem {
 

@@ -13,7 +13,7 @@
 
 #include <stdexcept>
 
-#include "fourier_gen/vtp_file.h"
+#include "postproc/paraview/vtp_file.h"
 
 namespace fdem {
 

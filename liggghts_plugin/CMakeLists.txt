@@ -41,6 +41,7 @@ add_library(fdem_styles STATIC
   compute_fdem_micro.cpp
   fix_fdem_rotation.cpp
   fix_fdem_dump.cpp
+  fix_fdem_vtk.cpp
   fix_fdem_restart.cpp
   fix_fdem_quasistatic.cpp
   pair_gran_fdem.cpp
@@ -49,7 +50,9 @@ target_include_directories(fdem_styles PUBLIC ${LIGGGHTS_INCLUDE_DIR} ${CMAKE_CU
 target_compile_definitions(fdem_styles PUBLIC LAMMPS_VTK LAMMPS_JPEG)
 # The packaged headers of the granular pair styles include generated lists they do not ship.
 target_include_directories(fdem_styles PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_generated)
-target_link_libraries(fdem_styles PUBLIC fdem_plugin_math fdem_core ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
+# fix fdem/vtk assembles and writes its PolyData with fdem_paraview (postproc/paraview/,
+# VTK 9.1: the VTK libliggghts itself links).
+target_link_libraries(fdem_styles PUBLIC fdem_plugin_math fdem_core fdem_paraview ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
 # LIGGGHTS headers are noisy; keep warnings for our code only where they help.
 target_compile_options(fdem_styles PRIVATE -Wall -Wno-unused-parameter -Wno-deprecated-declarations)
 

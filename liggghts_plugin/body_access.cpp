@@ -202,6 +202,8 @@ std::vector<BodyState> local_bodies(LAMMPS* lmp, const char* caller) {
     s.angle = view.angle(b);
     s.mass = view.mass(b);
     s.inertia_z = view.inertia_z(b);
+    s.vcm = {view.velocity(b)[0], view.velocity(b)[1]};
+    s.omega_z = view.omega_z(b);
   }
   return out;
 }
@@ -221,13 +223,13 @@ const BodyState* BodyTable::find(std::int64_t id) const {
 }
 
 BodyTable all_bodies(LAMMPS* lmp, const char* caller) {
-  constexpr int kFields = 6;
+  constexpr int kFields = 9;
   const std::vector<BodyState> mine = local_bodies(lmp, caller);
   std::vector<double> send;
   send.reserve(mine.size() * kFields);
   for (const BodyState& b : mine)
     send.insert(send.end(), {static_cast<double>(b.id), b.xcm.x(), b.xcm.y(), b.angle,
-                             b.mass, b.inertia_z});
+                             b.mass, b.inertia_z, b.vcm.x(), b.vcm.y(), b.omega_z});
   const std::vector<double> recv = allgather_doubles(send, lmp->world);
   std::vector<BodyState> all(recv.size() / kFields);
   for (std::size_t i = 0; i < all.size(); ++i) {
@@ -237,6 +239,8 @@ BodyTable all_bodies(LAMMPS* lmp, const char* caller) {
     all[i].angle = r[3];
     all[i].mass = r[4];
     all[i].inertia_z = r[5];
+    all[i].vcm = {r[6], r[7]};
+    all[i].omega_z = r[8];
   }
   std::sort(all.begin(), all.end(),
             [](const BodyState& a, const BodyState& b) { return a.id < b.id; });

@@ -35,6 +35,8 @@ struct BodyState {
   double angle = 0.0;             // orientation about z, (−π, π]
   double mass = 0.0;              // kg
   double inertia_z = 0.0;         // moment of inertia about z through xcm (kg·m²)
+  Eigen::Vector2d vcm{0, 0};      // velocity of the centre of mass (x, y)
+  double omega_z = 0.0;           // angular velocity about z
 };
 
 // This rank's bodies and the spheres that make them up. A view: construct it where it

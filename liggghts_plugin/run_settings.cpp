@@ -89,6 +89,7 @@ const std::vector<SettingRule>& biaxial_setting_rules() {
       count("thermo_every", 1, "thermo interval (steps)"),
       count("restart_every", 1, "restart file interval (steps)"),
       count("dump_every", 0, "micromechanics dump interval (steps), 0 = none"),
+      count("vtk_every", 0, "ParaView series interval (steps), 0 = none"),
       // Each names an include file of input_scripts/ (in.fdem_integrator_<X> is included
       // for what fdem/integrator chooses, auto among them); a name without its file was an
       // error of LIGGGHTS's include, on the screen only, after the packing was read.

@@ -35,6 +35,7 @@
 #include "liggghts_plugin/fix_fdem_restart.h"
 #include "liggghts_plugin/fix_fdem_rigid2d.h"
 #include "liggghts_plugin/fix_fdem_rotation.h"
+#include "liggghts_plugin/fix_fdem_vtk.h"
 #include "liggghts_plugin/pair_gran_fdem.h"
 
 #include "force.h"
@@ -135,6 +136,7 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #include "liggghts_plugin/fix_fdem_restart.h"
 #include "liggghts_plugin/fix_fdem_rigid2d.h"
 #include "liggghts_plugin/fix_fdem_rotation.h"
+#include "liggghts_plugin/fix_fdem_vtk.h"
 #undef FixStyle
 #undef FIX_CLASS
 

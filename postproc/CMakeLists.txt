@@ -9,6 +9,7 @@ add_executable(fdem_reduce fdem_reduce.cpp)
 target_link_libraries(fdem_reduce PRIVATE fdem_postproc CLI11::CLI11)
 # --rose-png draws with postproc/figures/rose_diagram.gp (installed: share/fourierdem/figures).
 target_compile_definitions(fdem_reduce PRIVATE FDEM_FIGURE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/postproc/figures")
+add_subdirectory(paraview)
 add_subdirectory(study)
 add_subdirectory(sweep)
 

@@ -8,7 +8,7 @@ list(FILTER FDEM_STUDY_LIB_SOURCES EXCLUDE REGEX "/(main|fdem_case)\\.cpp$")
 
 add_library(fdem_study STATIC ${FDEM_STUDY_LIB_SOURCES})
 target_include_directories(fdem_study PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fdem_study PUBLIC fdem_core nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(fdem_study PUBLIC fdem_core fdem_paraview nlohmann_json::nlohmann_json fmt::fmt)
 # The gnuplot scripts are read from the source tree (they are data, not build products).
 target_compile_definitions(fdem_study PUBLIC
   FDEM_FIGURE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/postproc/figures")

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -18,18 +19,12 @@ std::vector<PlacedGrain> place_grains(const Packing& packing, const GrainDump& d
   std::vector<PlacedGrain> out;
   out.reserve(dump.grains.size());
   for (const GrainRecord& r : dump.grains) {
-    const std::int64_t gid = r.id - 1;
-    if (gid < 0 || gid >= static_cast<std::int64_t>(packing.contours.size()))
-      throw std::runtime_error(fmt::format(
-          "grain dump step {}: body {} has no grain {} in the packing ({} contours)",
-          dump.cell.step, r.id, gid, packing.contours.size()));
-    const PackingGrain& g = packing.grains[static_cast<std::size_t>(gid)];
-    const double turn = r.angle - g.theta, c = std::cos(turn), s = std::sin(turn);
     PlacedGrain p;
     p.rotation = r.rotation;
-    for (const Vec2& v : packing.contours[static_cast<std::size_t>(gid)]) {
-      const Vec2 d = v - Vec2(g.x, g.y);
-      p.contour.emplace_back(r.x + c * d.x() - s * d.y(), r.y + s * d.x() + c * d.y());
+    try {
+      p.contour = placed_contour(packing, r.id, Vec2(r.x, r.y), r.angle);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(fmt::format("grain dump step {}: {}", dump.cell.step, e.what()));
     }
     out.push_back(std::move(p));
   }
@@ -45,44 +40,6 @@ std::string gnuplot_polygons(const std::vector<PlacedGrain>& grains) {
     s += "\n";
   }
   return s;
-}
-
-std::string vtp_polygons(const std::vector<PlacedGrain>& grains) {
-  std::size_t n_points = 0;
-  for (const auto& g : grains) n_points += g.contour.size();
-  std::string pts, conn, offs, rot, ids;
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < grains.size(); ++i) {
-    for (const Vec2& v : grains[i].contour) {
-      pts += fmt::format("{:.9g} {:.9g} 0\n", v.x(), v.y());
-      conn += fmt::format("{} ", k++);
-    }
-    offs += fmt::format("{} ", k);
-    rot += fmt::format("{:.9g} ", grains[i].rotation);
-    ids += fmt::format("{} ", i);
-  }
-  return fmt::format(
-      "<?xml version=\"1.0\"?>\n"
-      "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      "<PolyData><Piece NumberOfPoints=\"{}\" NumberOfPolys=\"{}\">\n"
-      "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n{}"
-      "</DataArray></Points>\n"
-      "<Polys><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n{}\n"
-      "</DataArray><DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n{}\n"
-      "</DataArray></Polys>\n"
-      "<CellData Scalars=\"rotation\"><DataArray type=\"Float64\" Name=\"rotation\" "
-      "format=\"ascii\">\n{}\n</DataArray><DataArray type=\"Int64\" Name=\"grain_id\" "
-      "format=\"ascii\">\n{}\n</DataArray></CellData>\n"
-      "</Piece></PolyData></VTKFile>\n",
-      n_points, grains.size(), pts, conn, offs, rot, ids);
-}
-
-std::string pvd_collection(const std::vector<std::pair<double, std::string>>& entries) {
-  std::string s =
-      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-  for (const auto& [t, file] : entries)
-    s += fmt::format("  <DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", t, file);
-  return s + "</Collection>\n</VTKFile>\n";
 }
 
 std::vector<std::pair<long long, std::string>> find_grain_dumps(const std::string& case_dir) {
@@ -108,21 +65,41 @@ std::vector<std::pair<long long, std::string>> find_grain_dumps(const std::strin
   return {by_step.begin(), by_step.end()};
 }
 
+SeriesFrame dump_frame(const GrainDump& grains, const ContactDump* contacts) {
+  SeriesFrame f;
+  f.step = grains.cell.step;
+  f.time = static_cast<double>(grains.cell.step);
+  f.cell_size = {grains.cell.lx, grains.cell.ly};
+  f.thickness = grains.cell.thickness;
+  f.has_velocities = false;
+  for (const GrainRecord& r : grains.grains) f.grains.push_back({r.id, {r.x, r.y}, r.angle, r.rotation});
+  if (contacts) f.contacts = contacts->contacts;
+  return f;
+}
+
 std::size_t write_paraview_series(const std::string& case_dir) {
   const auto dumps = find_grain_dumps(case_dir);
   if (dumps.empty()) return 0;
+  const auto contact_dump = [](const std::string& grain_dump) {
+    const fs::path p(grain_dump);
+    const std::string name = p.filename().string();  // grains.<step>.csv
+    return (p.parent_path() / ("contacts" + name.substr(std::string("grains").size()))).string();
+  };
+  const bool with_contacts = std::all_of(dumps.begin(), dumps.end(), [&](const auto& d) {
+    return fs::exists(contact_dump(d.second));
+  });
   const Packing packing = read_packing((fs::path(case_dir) / "packing").string());
-  const fs::path out = fs::path(case_dir) / "paraview";
-  fs::create_directories(out);
-  std::vector<std::pair<double, std::string>> entries;
+  ParaviewSeries series((fs::path(case_dir) / "paraview").string(), with_contacts);
   for (const auto& [step, path] : dumps) {
-    const std::string name = fmt::format("grains.{}.vtp", step);
-    const auto grains = place_grains(packing, read_grain_dump(path));
-    write_file_atomically((out / name).string(), [&](std::ostream& o) { o << vtp_polygons(grains); });
-    entries.emplace_back(static_cast<double>(step), name);
+    const GrainDump grains = read_grain_dump(path);
+    ContactDump contacts;
+    if (with_contacts) contacts = read_contact_dump(contact_dump(path));
+    try {
+      series.write(packing, dump_frame(grains, with_contacts ? &contacts : nullptr));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(fmt::format("{}: {}", path, e.what()));
+    }
   }
-  write_file_atomically((out / "grains.pvd").string(),
-                        [&](std::ostream& o) { o << pvd_collection(entries); });
   return dumps.size();
 }
 

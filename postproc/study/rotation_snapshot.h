@@ -1,14 +1,16 @@
 #pragma once
 // The sheared sample as the grains' true contours, each coloured by its accumulated
 // rotation since the start of shear: a PNG snapshot (gnuplot) and a ParaView time series
-// (one .vtp per grain dump, indexed by a .pvd). Inputs: the packing folder (contours at
-// insertion) and the per-grain dumps of fix fdem/dump (core/micro_dump.h).
+// (the grains and contacts of each dump, postproc/paraview/paraview_series.h, as fix
+// fdem/vtk writes them during a run). Inputs: the packing folder (contours at insertion)
+// and the dumps of fix fdem/dump (core/micro_dump.h).
 //
 // A body's current contour is R(angle − θ0)·(p − c0) + (x, y): fdem/insert gives body
-// id+1 the packing orientation θ0 about its centroid c0 (liggghts_plugin/fdem_insert.cpp),
-// and the dump gives the body's current angle and centroid.
+// id+1 the packing orientation θ0 about its centroid c0 (fdem::placed_contour), and the
+// dump gives the body's current angle and centroid.
 #include "core/micro_dump.h"
 #include "core/packing_reader.h"
+#include "postproc/paraview/paraview_series.h"
 #include "postproc/study/csv_columns.h"
 
 #include <string>
@@ -29,18 +31,18 @@ std::vector<PlacedGrain> place_grains(const Packing& packing, const GrainDump& d
 // gnuplot data: "x y rotation" per vertex, the polygon closed, blank line between grains.
 std::string gnuplot_polygons(const std::vector<PlacedGrain>& grains);
 
-// VTK XML PolyData (ASCII): one polygon per grain, cell data "rotation" and "grain_id".
-std::string vtp_polygons(const std::vector<PlacedGrain>& grains);
-
-// ParaView collection: (time value, file relative to the .pvd) per entry.
-std::string pvd_collection(const std::vector<std::pair<double, std::string>>& entries);
-
 // Grain dumps of a case: every grains.<step>.csv under CASE/run/dumps and
 // CASE/resume*/dumps, sorted by step (later attempts win for a repeated step).
 std::vector<std::pair<long long, std::string>> find_grain_dumps(const std::string& case_dir);
 
+// The series' frame of a grain dump (no velocities) and, if given, its contact dump.
+SeriesFrame dump_frame(const GrainDump& grains, const ContactDump* contacts);
+
 // Writes CASE/paraview/grains.<step>.vtp for every grain dump and CASE/paraview/grains.pvd
-// (time value = step). Returns the number of dumps (0: nothing written).
+// (time value = step), and when every grain dump has its contact dump (contacts.<step>.csv
+// in the same folder, as fix fdem/dump writes them) CASE/paraview/contacts.<step>.vtp and
+// contacts.pvd (postproc/paraview/paraview_series.h). Returns the number of dumps (0:
+// nothing written).
 std::size_t write_paraview_series(const std::string& case_dir);
 
 // The snapshot's title: "LABEL, ε_a = 0.300 (step S)" with the axial strain of the row of

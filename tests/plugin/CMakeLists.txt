@@ -28,8 +28,11 @@ gtest_discover_tests(test_plugin_math)
 
 if(TARGET liggghts_fdem)
   add_executable(test_plugin_runs test_plugin_runs.cpp test_disc_path.cpp test_rigid2d.cpp
-                 test_restart_files.cpp test_neighbor_trigger.cpp integrator_runs.cpp run_helpers.cpp)
-  target_link_libraries(test_plugin_runs PRIVATE fdem_test_packing fdem_core fdem_study GTest::gtest_main)
+                 test_restart_files.cpp test_neighbor_trigger.cpp test_vtk_series.cpp integrator_runs.cpp
+                 run_helpers.cpp)
+  # test_vtk_series.cpp reads the ParaView series with VTK's own readers.
+  target_link_libraries(test_plugin_runs PRIVATE fdem_test_packing fdem_core fdem_study fdem_paraview
+                        GTest::gtest_main)
   target_compile_definitions(test_plugin_runs PRIVATE
     FDEM_DRIVER="$<TARGET_FILE:liggghts_fdem>"
     FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -62,10 +65,14 @@ if(TARGET liggghts_fdem)
       DiscPath.SpheresOnOneAndTwoRanksAgree DiscPath.ResumedSphereShearContinuesTheCurve
       DiscPath.SpheresRefuseAPackingOfClumps
       Rigid2d.DiffersFromMultisphereAsRealisationsDo Rigid2d.SpheresStayInThePlane
-      Rigid2d.ResumedShearContinuesTheCurve)
+      Rigid2d.ResumedShearContinuesTheCurve
+      PluginVtk.Rigid2dSeriesIsTheShearsStateOnOneAndTwoRanks
+      PluginVtk.DiscSeriesIsTheShearsStateOnOneAndTwoRanks
+      PluginVtk.ASeriesWithoutThePackingFolderIsRefused)
   # A TEST of the files missing from the list would never run: refuse to configure.
   set(declared "")
-  foreach(src test_plugin_runs.cpp test_disc_path.cpp test_rigid2d.cpp test_restart_files.cpp test_neighbor_trigger.cpp)
+  foreach(src test_plugin_runs.cpp test_disc_path.cpp test_rigid2d.cpp test_restart_files.cpp test_neighbor_trigger.cpp
+          test_vtk_series.cpp)
     file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${src} found REGEX "^TEST\\([A-Za-z0-9_]+, *[A-Za-z0-9_]+\\)")
     # Only the TEST(...) part: the rest of a line may hold a ';', a CMake list separator.
     string(REGEX MATCHALL "TEST\\([A-Za-z0-9_]+, *[A-Za-z0-9_]+\\)" names "${found}")
@@ -82,6 +89,9 @@ if(TARGET liggghts_fdem)
     set_tests_properties(${case} PROPERTIES LABELS "long;plugin" RUN_SERIAL TRUE TIMEOUT 600)
   endforeach()
   set_tests_properties(PluginMain.ConsolidateAndShear PROPERTIES FIXTURES_SETUP plugin_main)
+  # The refusal resumes the rigid2d series run's consolidated.restart.
+  set_tests_properties(PluginVtk.Rigid2dSeriesIsTheShearsStateOnOneAndTwoRanks PROPERTIES FIXTURES_SETUP vtk_series)
+  set_tests_properties(PluginVtk.ASeriesWithoutThePackingFolderIsRefused PROPERTIES FIXTURES_REQUIRED vtk_series)
   set_tests_properties(PluginShear.FrictionlessShearIsMuchWeaker
       PluginShear.SameCurveOnOneAndTwoRanks PluginRestart.ResumedShearContinuesTheCurve
       PluginStress.EqualsOfflineReductionOfStockContactDump PluginStress.VirialFormEqualsContactSum

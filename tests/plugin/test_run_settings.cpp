@@ -34,7 +34,7 @@ Settings defaults() {
           {"tol_unbalanced", "0.01"}, {"consolidation_block", "2000"},
           {"consolidation_max_blocks", "500"}, {"dt", "0"}, {"dt_safety", "0.2"},
           {"skin", "1e-3"}, {"dtcrit_min_contacts", "6"}, {"output_every", "1000"}, {"thermo_every", "1000"},
-          {"restart_every", "20000"}, {"dump_every", "0"}};
+          {"restart_every", "20000"}, {"dump_every", "0"}, {"vtk_every", "0"}};
 }
 
 TEST(RunSettings, DefaultsPass) { EXPECT_TRUE(check(defaults()).empty()); }

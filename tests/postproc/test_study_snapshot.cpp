@@ -3,6 +3,9 @@
 #include "postproc/study/rotation_snapshot.h"
 
 #include <gtest/gtest.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkPolyData.h>
 
 #include <cmath>
 #include <filesystem>
@@ -58,9 +61,18 @@ TEST(StudySnapshot, TextsHaveOnePolygonPerGrain) {
   const std::string gp = gnuplot_polygons(placed);
   EXPECT_EQ(std::count(gp.begin(), gp.end(), '\n'), 6);  // 4 vertices + closing + blank
   EXPECT_NE(gp.find("-0.5"), std::string::npos);
-  const std::string vtp = vtp_polygons(placed);
-  EXPECT_NE(vtp.find("NumberOfPoints=\"4\" NumberOfPolys=\"1\""), std::string::npos) << vtp;
-  EXPECT_NE(vtp.find("Name=\"rotation\""), std::string::npos);
+  // The series' PolyData of the dump (postproc/paraview/paraview_series.h): the same
+  // contour, the rotation as cell data, no velocities (a grain dump has none).
+  const auto pd = grain_polydata(one_square(), dump_frame(d, nullptr));
+  ASSERT_EQ(pd->GetNumberOfPolys(), 1);
+  ASSERT_EQ(pd->GetNumberOfPoints(), 4);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(pd->GetPoint(k)[0], placed[0].contour[k].x(), 1e-15);
+    EXPECT_NEAR(pd->GetPoint(k)[1], placed[0].contour[k].y(), 1e-15);
+  }
+  ASSERT_NE(pd->GetCellData()->GetArray("rotation"), nullptr);
+  EXPECT_EQ(pd->GetCellData()->GetArray("rotation")->GetTuple1(0), -0.5);
+  EXPECT_EQ(pd->GetCellData()->GetArray("velocity"), nullptr);
   const std::string pvd = pvd_collection({{100, "grains.100.vtp"}, {200, "grains.200.vtp"}});
   EXPECT_NE(pvd.find("timestep=\"200\" part=\"0\" file=\"grains.200.vtp\""), std::string::npos);
 }

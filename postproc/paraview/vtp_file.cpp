@@ -1,4 +1,4 @@
-#include "fourier_gen/vtp_file.h"
+#include "postproc/paraview/vtp_file.h"
 
 #include "core/atomic_file.h"
 
