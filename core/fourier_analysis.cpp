@@ -141,9 +141,10 @@ std::string not_star_shaped_message(const Polygon& contour, const std::vector<st
   for (std::size_t i = 0; i < edges.size(); ++i)
     list += fmt::format("{}from {} to {}", i == 0 ? "" : i + 1 == edges.size() ? " and " : ", ", vertex(edges[i]),
                         vertex((edges[i] + 1) % contour.size()));
+  const char* all = edges.size() == 1 ? "it" : edges.size() == 2 ? "both" : edges.size() == 3 ? "all three" : "all";
   return fmt::format("not star-shaped: no interior point sees the whole contour, as its Fourier descriptor r(theta) "
-                     "needs: no interior point lies on the inner side of each of its edges {}",
-                     list);
+                     "needs; no point is on the inner side of {} of the edges {}",
+                     all, list);
 }
 
 ContourAnalysis analyze_contour(const Polygon& contour, int n_angles, int n_max) {

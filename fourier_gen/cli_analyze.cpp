@@ -8,10 +8,11 @@
 #include "core/atomic_file.h"
 #include "core/fourier_analysis.h"
 #include "fourier_gen/cli_commands.h"
+#include "fourier_gen/cli_image_options.h"
 #include "fourier_gen/cli_output.h"
 #include "fourier_gen/csv_io.h"
 #include "fourier_gen/grain_files.h"
-#include "fourier_gen/image_contours.h"
+#include "fourier_gen/own_grains.h"
 
 namespace fdem::cli {
 
@@ -33,9 +34,15 @@ void write_spectrum_file(const std::string& path, const std::vector<double>& D, 
 
 void run(const Opts& o) {
   if (!o.contour.empty()) {
-    const ContourAnalysis a = analyze_contour(read_contour_csv(o.contour), o.n_angles, o.n_max);
+    const OwnGrain g = read_own_grain_csv(o.contour);
+    const ContourAnalysis a = analyze_own_grain(g, o.n_angles, o.n_max);
     const auto& D = a.shape.spectrum.D;
-    fmt::print("r0 {} centroid {} {}\n", a.r0, a.origin.x(), a.origin.y());
+    const Vec2 c = polygon_properties(g.contour).centroid;
+    if (a.origin == c)
+      fmt::print("r0 {} centre {} {} (the area centroid)\n", a.r0, a.origin.x(), a.origin.y());
+    else
+      fmt::print("r0 {} centre {} {} (a point that sees the whole contour; the area centroid {} {} does not)\n", a.r0,
+                 a.origin.x(), a.origin.y(), c.x(), c.y());
     std::vector<std::vector<double>> rows;
     for (std::size_t n = 0; n < D.size(); ++n) rows.push_back({double(n), D[n], a.shape.phase[n]});
     for (int n = 1; n <= std::min(o.n_max, 8); ++n) fmt::print("D{} {:.6f}\n", n, D[n]);
@@ -43,20 +50,25 @@ void run(const Opts& o) {
     if (!o.spectrum_out.empty()) write_spectrum_file(o.spectrum_out, D, "fourier_gen analyze " + o.contour);
     return;
   }
-  const std::vector<Polygon> grains = image_grain_contours(o.image, o.img);
-  if (grains.empty()) throw std::runtime_error(fmt::format("{}: no closed grain outlines found", o.image));
+  const std::vector<OwnGrain> grains = read_own_grains_image(o.image, o.img);
   std::vector<double> sum(o.n_max + 1, 0.0), sum2(o.n_max + 1, 0.0);
   std::vector<std::vector<double>> per_grain;
+  // cx, cy: the area centroid; centre_x, centre_y (appended later): the descriptor's centre.
   std::vector<std::string> header{"grain", "r0", "area", "cx", "cy"};
   for (int n = 1; n <= o.n_max; ++n) header.push_back(fmt::format("D{}", n));
+  header.insert(header.end(), {"centre_x", "centre_y"});
+  int off_centroid = 0;
   for (std::size_t k = 0; k < grains.size(); ++k) {
-    const ContourAnalysis a = analyze_contour(grains[k], o.n_angles, o.n_max);
-    std::vector<double> row{double(k), a.r0, polygon_properties(grains[k]).area, a.origin.x(), a.origin.y()};
+    const ContourAnalysis a = analyze_own_grain(grains[k], o.n_angles, o.n_max);
+    const PolygonProperties pp = polygon_properties(grains[k].contour);
+    off_centroid += a.origin != pp.centroid;
+    std::vector<double> row{double(k), a.r0, pp.area, pp.centroid.x(), pp.centroid.y()};
     for (int n = 1; n <= o.n_max; ++n) {
       const double d = a.shape.spectrum.D[n];
       sum[n] += d, sum2[n] += d * d;
       row.push_back(d);
     }
+    row.insert(row.end(), {a.origin.x(), a.origin.y()});
     per_grain.push_back(std::move(row));
   }
   const double g = grains.size();
@@ -68,7 +80,11 @@ void run(const Opts& o) {
     const double var = g > 1 ? std::max(0.0, (sum2[n] - g * mean[n] * mean[n]) / (g - 1)) : 0.0;
     rows.push_back({double(n), mean[n], std::sqrt(var)});
   }
-  fmt::print("grains {}\n", grains.size());
+  if (off_centroid == 0)
+    fmt::print("grains {}\n", grains.size());
+  else
+    fmt::print("grains {} ({} about a point that sees the whole outline, not the area centroid: --grains centre_x, "
+               "centre_y)\n", grains.size(), off_centroid);
   for (int n = 1; n <= std::min(o.n_max, 8); ++n) fmt::print("D{} mean {:.6f} std {:.6f}\n", n, rows[n][1], rows[n][2]);
   if (!o.out.empty()) write_csv(o.out, {"n", "mean", "std"}, rows);
   if (!o.grains.empty()) write_csv(o.grains, header, per_grain);
@@ -80,22 +96,19 @@ void run(const Opts& o) {
 void add_analyze_command(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("analyze", "Fourier spectrum D_n of a contour CSV or of the grains of a binary image");
-  auto* c = cmd->add_option("--in", o->contour, "contour CSV (x,y); re-centred on its area centroid")->check(CLI::ExistingFile);
+  auto* c = cmd->add_option("--in", o->contour,
+                            "contour CSV (x,y), analysed about its area centroid, or if that does not see the whole "
+                            "contour, about a point that does")->check(CLI::ExistingFile);
   auto* i = cmd->add_option("--image", o->image, "binary image (.png or .pgm), one closed outline per grain")->check(CLI::ExistingFile);
   c->excludes(i);
   i->excludes(c);
   cmd->add_option("--angles", o->n_angles, "number N of resampling angles")->check(CLI::Range(16, 4096))->capture_default_str();
   cmd->add_option("--nmax", o->n_max, "highest harmonic (<= N/2)")->check(CLI::Range(1, 2048))->capture_default_str();
   cmd->add_option("--out", o->out, "CSV: n,D,phase for --in; n,mean,std for --image")->check(output_file());
-  cmd->add_option("--grains", o->grains, "per-grain CSV for --image: grain,r0,area,cx,cy,D1..Dnmax")->needs(i)->check(output_file());
+  cmd->add_option("--grains", o->grains, "per-grain CSV for --image: grain,r0,area,cx,cy,D1..Dnmax,centre_x,centre_y")->needs(i)->check(output_file());
   cmd->add_option("--spectrum-out", o->spectrum_out, "spectrum file 'n D_n' (the mean for --image), readable by --spectrum")
       ->check(output_file());
-  cmd->add_option("--threshold", o->img.threshold, "iso-level as a fraction of the grey range")
-      ->check(CLI::Range(0.01, 0.99))->capture_default_str()->needs(i);
-  cmd->add_option("--pixel-size", o->img.pixel_size, "pixel size (output length unit per pixel)")
-      ->check(length_m())->capture_default_str()->needs(i);
-  cmd->add_option("--min-pixels", o->img.min_pixels, "drop outlines enclosing fewer pixels")
-      ->check(non_negative())->capture_default_str()->needs(i);
+  add_image_options(cmd, o->img, i);
   cmd->callback([o] {
     if (o->contour.empty() && o->image.empty()) throw CLI::RequiredError("--in or --image");
     if (o->n_max > o->n_angles / 2)

@@ -1,6 +1,9 @@
-// fourier_gen cluster: ODEC circles for one contour file (--in) or for --count grains
-// generated from a spectrum (batch mode, used by bench/bench_shapes.sh), with the
-// quality of each cluster and the LIGGGHTS / template-library outputs.
+// fourier_gen cluster: ODEC circles for one contour file (--in), for the grains traced in
+// an image (--image) or for --count grains generated from a spectrum (batch mode, used by
+// bench/bench_shapes.sh), with the quality of each cluster and the LIGGGHTS /
+// template-library outputs. A user's grain (--in, --image) whose circles keep too little
+// of its shape is refused; batch mode only measures (bench/bench_odec_tradeoff.sh sweeps
+// d_min beyond the limits, and pack checks its own grains).
 #include "core/sample_defaults.h"
 #include <algorithm>
 #include <chrono>
@@ -15,6 +18,7 @@
 #include "core/fourier_contour.h"
 #include "core/grain_template_library.h"
 #include "fourier_gen/cli_commands.h"
+#include "fourier_gen/cli_image_options.h"
 #include "fourier_gen/cli_output.h"
 #include "fourier_gen/limits.h"
 #include "fourier_gen/cli_spectrum_options.h"
@@ -22,17 +26,30 @@
 #include "fourier_gen/grain_files.h"
 #include "fourier_gen/liggghts_template.h"
 #include "fourier_gen/odec.h"
+#include "fourier_gen/own_grains.h"
 
 namespace fdem::cli {
 
 namespace {
 
+// A user's grain below this area coverage is refused (--min-coverage). With the default
+// ODEC parameters generated grains reach 0.985 (tests/gen/test_odec.cpp), traced image
+// grains 0.98, an L of 1 mm wide, 10 mm long arms 0.89, a 10-vertex star 0.21, the same
+// star with each edge cut in 4 0.87 (tests/gen/test_own_grains.cpp).
+constexpr double kDefaultMinCoverage = 0.8;
+
+// Below this many vertices the refusal suggests a denser contour: ODEC's contour points
+// are the edge midpoints, and fewer points get fewer circles.
+constexpr std::size_t kFewVertices = 64;
+
 struct Opts {
-  std::string in, out, library, report, liggghts;
+  std::string in, image, out, library, report, liggghts;
   SpectrumOptions spec;
+  ImageContourOptions img;
   int count = 0;
   std::uint64_t seed = 1;
   OdecParams odec;
+  ShapeKeeping keep{0.0, kDefaultMinCoverage};  // the loss only if asked (odec.h, ShapeKeeping)
   double thickness = kDefaultThickness, density = kDefaultDensity;
   bool quality = true;
 };
@@ -41,8 +58,9 @@ struct Opts {
 constexpr const char* kLiggghtsExtensions[] = {".spheres", ".fix"};
 
 struct Grain {
-  Polygon contour;  // grain frame
+  Polygon contour;   // grain frame (generated) or the file's / image's frame (own)
   double r0;
+  std::string name;  // an own grain's name in messages (own_grains.h); empty if generated
 };
 
 // Translates a contour and its circles so the origin is the area centroid.
@@ -70,9 +88,20 @@ void run(const Opts& o) {
   check_odec_params(o.odec);
   std::vector<Grain> grains;
   const auto t0 = std::chrono::steady_clock::now();
-  if (!o.in.empty()) {
-    Polygon c = read_contour_csv(o.in);
-    grains.push_back({c, o.spec.r0_opt->count() > 0 ? o.spec.r0 : analyze_contour(c).r0});
+  if (!o.in.empty() || !o.image.empty()) {
+    const std::vector<OwnGrain> own =
+        o.in.empty() ? read_own_grains_image(o.image, o.img) : std::vector<OwnGrain>{read_own_grain_csv(o.in)};
+    if (own.size() > 1 && !o.out.empty())
+      throw std::runtime_error(fmt::format("{}: {} grains traced; --out writes one grain's circles: use --library",
+                                           o.image, own.size()));
+    // r0 is only the scale of ODEC's parameters and of the quality measures; ODEC itself
+    // needs no star-shaped contour, so --r0 lets any simple contour through.
+    for (const OwnGrain& g : own)
+      grains.push_back({g.contour,
+                        o.spec.r0_opt->count() > 0 ? o.spec.r0
+                                                   : analyze_own_grain(g, 128, 64, "give --r0 to cluster it without "
+                                                                                   "a descriptor").r0,
+                        g.name});
   } else {
     const Spectrum s = o.spec.spectrum();
     std::mt19937_64 rng(o.seed);
@@ -90,13 +119,27 @@ void run(const Opts& o) {
   // Quality first: a cluster whose circles leave the contour is refused before any
   // output is written.
   std::vector<OdecQuality> q;
+  std::vector<double> loss;
   double t_quality = 0.0;
   if (o.quality) {
     const auto t1 = std::chrono::steady_clock::now();
     for (std::size_t k = 0; k < grains.size(); ++k) q.push_back(odec_quality(grains[k].contour, grains[k].r0, clusters[k]));
     t_quality = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-    for (std::size_t k = 0; k < q.size(); ++k)
-      require_circles_inside(q[k], o.in.empty() ? fmt::format("generated grain {}", k) : o.in);
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      require_circles_inside(q[k], grains[k].name.empty() ? fmt::format("generated grain {}", k) : grains[k].name);
+      Polygon c = grains[k].contour;
+      std::vector<Circle> none;
+      centre_on_centroid(c, none);  // the departure from a disc is measured about the centroid
+      loss.push_back(shape_loss(q[k], shape_departure(c, grains[k].r0)));
+      if (grains[k].name.empty()) continue;
+      const std::size_t m = c.size();
+      require_shape_kept(q[k], shape_departure(c, grains[k].r0), o.keep, o.odec, grains[k].name,
+                         (m < kFewVertices ? fmt::format("ODEC's contour points are the midpoints of the contour's "
+                                                         "{} edges: a contour with more vertices gets more circles; ",
+                                                         m)
+                                           : std::string()) +
+                             "--min-coverage and --max-shape-loss set the limits");
+    }
   }
 
   if (!o.out.empty()) write_circles_csv(o.out, clusters.front());
@@ -118,8 +161,11 @@ void run(const Opts& o) {
   if (!o.report.empty()) {
     std::vector<std::vector<double>> rows;
     for (std::size_t k = 0; k < q.size(); ++k)
-      rows.push_back({double(k), double(q[k].n_circles), q[k].coverage, q[k].outside_area, q[k].hausdorff, q[k].max_protrusion});
-    write_csv(o.report, {"grain", "n_circles", "coverage", "outside_area", "hausdorff_r0", "max_protrusion_r0"}, rows);
+      rows.push_back({double(k), double(q[k].n_circles), q[k].coverage, q[k].outside_area, q[k].hausdorff,
+                      q[k].max_protrusion, loss[k], grains[k].r0});
+    write_csv(o.report,
+              {"grain", "n_circles", "coverage", "outside_area", "hausdorff_r0", "max_protrusion_r0", "shape_loss", "r0"},
+              rows);
   }
   auto mean = [&](auto f) { double s = 0; for (const auto& x : q) s += f(x); return s / q.size(); };
   auto max = [&](auto f) { double s = -INFINITY; for (const auto& x : q) s = std::max(s, f(x)); return s; };
@@ -129,6 +175,9 @@ void run(const Opts& o) {
   fmt::print("outside_area mean {:.6f} max {:.6f}\n", mean([](auto& x) { return x.outside_area; }), max([](auto& x) { return x.outside_area; }));
   fmt::print("hausdorff_r0 mean {:.5f} max {:.5f}\n", mean([](auto& x) { return x.hausdorff; }), max([](auto& x) { return x.hausdorff; }));
   fmt::print("max_protrusion_r0 mean {:.6f} max {:.6f}\n", mean([](auto& x) { return x.max_protrusion; }), max([](auto& x) { return x.max_protrusion; }));
+  double loss_sum = 0.0, loss_max = 0.0;
+  for (double l : loss) loss_sum += l, loss_max = std::max(loss_max, l);
+  fmt::print("shape_loss mean {:.5f} max {:.5f}\n", loss_sum / loss.size(), loss_max);
 }
 
 }  // namespace
@@ -138,19 +187,34 @@ void add_cluster_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "cluster",
       "fill grain contours with ODEC circles; prints circles per grain, area coverage, area "
-      "outside the contour, Hausdorff distance and largest protrusion (relative to r0)");
+      "outside the contour, Hausdorff distance, largest protrusion (relative to r0) and shape loss");
   auto* in = cmd->add_option("--in", o->in, "contour CSV (x,y)")->check(CLI::ExistingFile);
+  auto* image = cmd->add_option("--image", o->image,
+                                "binary image (.png or .pgm): cluster every grain traced in it (as analyze --image)")
+                    ->check(CLI::ExistingFile)->excludes(in);
   cmd->add_option("--out", o->out, "circles CSV (x,y,r) in the frame of the input contour")->check(output_file());
   o->spec.add_to(cmd, false);
-  o->spec.r0_opt->description("mean radius r0 (m); for --in, default: the contour's mean radius about its centroid");
+  o->spec.r0_opt->description("mean radius r0 (m); for --in and --image, default: each contour's mean radius about "
+                              "its descriptor's centre (analyze)");
   auto* count = cmd->add_option("--count", o->count, "batch mode: generate and cluster this many grains")
-                    ->check(count_up_to(limits::kMaxGrains, "the documented limit of grains per run"))->excludes(in);
+                    ->check(count_up_to(limits::kMaxGrains, "the documented limit of grains per run"))->excludes(in)
+                    ->excludes(image);
   in->excludes(o->spec.d3_opt)->excludes(o->spec.file_opt);
+  image->excludes(o->spec.d3_opt)->excludes(o->spec.file_opt);
+  add_image_options(cmd, o->img, image);
   cmd->add_option("--seed", o->seed, "seed (phases in batch mode; ODEC tie-breaking)")
       ->check(seed())->capture_default_str();
   cmd->add_option("--d-min", o->odec.d_min, "ODEC covered-band width d_min (× r0)")->capture_default_str();
   cmd->add_option("--r-min", o->odec.r_min, "ODEC smallest circle radius R_min (× r0)")->capture_default_str();
   cmd->add_option("--p-max", o->odec.p_max, "ODEC largest uncovered fraction of contour points")->capture_default_str();
+  cmd->add_option("--min-coverage", o->keep.min_coverage,
+                  "refuse a grain of --in or --image whose circles cover less than this fraction of its area")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--max-shape-loss", o->keep.max_shape_loss,
+                  "refuse a grain of --in or --image whose circles are further from its contour (Hausdorff) than "
+                  "this fraction of the grain's departure from a disc, as pack does (0: not checked; an uncovered "
+                  "spot inside the circles counts too, docs/formats.md)")
+      ->check(non_negative())->capture_default_str();
   cmd->add_option("--thickness", o->thickness, "prism thickness t (m) for mass and inertia")
       ->check(length_m())->capture_default_str();
   cmd->add_option("--density", o->density, "density (kg/m^3)")->check(positive("kg/m^3"))->capture_default_str();
@@ -171,13 +235,14 @@ void add_cluster_command(CLI::App& app) {
   cmd->add_option("--report", o->report, "per-grain quality CSV")->check(output_file());
   cmd->add_flag("!--no-quality", o->quality, "skip the quality measures (timing only)");
   cmd->callback([o] {
-    if (o->in.empty() && o->count == 0) throw CLI::RequiredError("--in or --count (with --d3/--spectrum)");
+    if (o->in.empty() && o->image.empty() && o->count == 0)
+      throw CLI::RequiredError("--in, --image or --count (with --d3/--spectrum)");
     if (o->count > 1 && !o->out.empty())
       throw CLI::ValidationError("--out", "writes one grain's circles; with --count > 1 use --library");
     std::vector<OptionFile> outputs{{"--out", o->out}, {"--library", o->library}, {"--report", o->report}};
     if (!o->liggghts.empty())
       for (const char* ext : kLiggghtsExtensions) outputs.push_back({"--liggghts", o->liggghts + ext});
-    refuse_output_over_input({{"--in", o->in}, {"--spectrum", o->spec.spectrum_file}}, outputs);
+    refuse_output_over_input({{"--in", o->in}, {"--image", o->image}, {"--spectrum", o->spec.spectrum_file}}, outputs);
     run(*o);
   });
 }

@@ -26,7 +26,7 @@ double signed_area(const Polygon& p, const std::string& path) {
 
 }  // namespace
 
-Polygon read_contour_csv(const std::string& path) {
+Polygon read_contour_csv(const std::string& path, std::vector<int>* lines) {
   const CsvTable t = read_csv_table(path, {}, {"x", "y"});
   const std::size_t ix = t.column("x"), iy = t.column("y");
   Polygon p;
@@ -57,7 +57,12 @@ Polygon read_contour_csv(const std::string& path) {
                                          t.lines[p.size() - 1], p.back().x(), p.back().y(), t.lines[0]));
   if (p.size() < 3) throw std::runtime_error(fmt::format("{}: a contour needs >= 3 points, got {}", path, p.size()));
   if (!polygon_is_simple(p)) throw std::runtime_error(fmt::format("{}: the contour self-intersects", path));
-  if (signed_area(p, path) < 0.0) std::reverse(p.begin(), p.end());
+  const bool clockwise = signed_area(p, path) < 0.0;
+  if (clockwise) std::reverse(p.begin(), p.end());
+  if (lines) {
+    lines->assign(t.lines.begin(), t.lines.begin() + static_cast<std::ptrdiff_t>(p.size()));
+    if (clockwise) std::reverse(lines->begin(), lines->end());
+  }
   return p;
 }
 

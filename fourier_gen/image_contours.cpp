@@ -43,6 +43,16 @@ std::string file_bytes(const std::string& path) {
   return s.str();
 }
 
+// The first n bytes (fewer for a shorter file).
+std::string file_bytes_head(const std::string& path, std::size_t n) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open image file", path));
+  std::string s(n, '\0');
+  in.read(s.data(), static_cast<std::streamsize>(n));
+  s.resize(static_cast<std::size_t>(in.gcount()));
+  return s;
+}
+
 [[noreturn]] void bad_image(const std::string& path, const std::string& what) {
   throw std::runtime_error(fmt::format("{}: {}", path, what));
 }
@@ -61,7 +71,7 @@ void check_pixel_count(const std::string& path, double w, double h) {
 void check_pnm(const std::string& path, const std::string& b) {
   if (b.size() < 2 || b[0] != 'P' || (b[1] != '5' && b[1] != '6')) {
     const std::string magic = b.substr(0, std::min<std::size_t>(2, b.size()));
-    bad_image(path, fmt::format("not a binary PGM/PPM: magic number '{}' (need P5 or P6; ASCII P2/P3 and "
+    bad_image(path, fmt::format("not a PGM/PPM: magic number '{}' (need P2, P5 or P6; ASCII PPM P3 and "
                                 "bitmaps are not read)", magic));
   }
   std::size_t at = 2;
@@ -98,6 +108,57 @@ void check_pnm(const std::string& path, const std::string& b) {
     bad_image(path, fmt::format("truncated: {} x {} pixels need {} bytes of data, the file has {}", w, h, need,
                                 b.size() - at));
 }
+
+// The tokens of an ASCII PGM, each with its line: whitespace separates them, '#' starts
+// a comment to the end of its line. A CR alone ends a line too: the file is read here,
+// not by VTK, whose reader ended comments at LF only.
+class PgmTokens {
+ public:
+  PgmTokens(const std::string& path, const std::string& bytes) : path_(path), b_(bytes) {}
+
+  // The next token, or "" at the end of the file; line() is its line.
+  std::string next() {
+    skip();
+    const std::size_t start = at_;
+    while (at_ < b_.size() && !std::isspace(static_cast<unsigned char>(b_[at_])) && b_[at_] != '#') ++at_;
+    return b_.substr(start, std::min<std::size_t>(at_ - start, 40));
+  }
+  std::size_t line() const { return line_; }
+  std::size_t bytes_left() const { return b_.size() - at_; }
+
+  // A whole number of at most 9 digits and at most `max` (named `max_name` if not empty);
+  // `what()` names it in errors (called only then: it is asked for every pixel).
+  template <class What>
+  long number(const What& what, long max, const char* max_name = "") {
+    const std::string t = next();
+    if (t.empty()) fail(fmt::format("the file ends where {} should be", what()));
+    if (t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos)
+      fail(fmt::format("{} must be a whole number 0..{}, got '{}'", what(), max, t));
+    const long v = std::stol(t);
+    if (v > max) fail(fmt::format("{} = {} exceeds {}{}{}", what(), v, max_name, *max_name ? " " : "", max));
+    return v;
+  }
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error(fmt::format("{}:{}: {}", path_, line_, what));
+  }
+
+ private:
+  void skip() {
+    while (at_ < b_.size()) {
+      const char c = b_[at_];
+      if (c == '\n' || (c == '\r' && (at_ + 1 == b_.size() || b_[at_ + 1] != '\n'))) ++line_, ++at_;
+      else if (std::isspace(static_cast<unsigned char>(c))) ++at_;
+      else if (c == '#') {
+        while (at_ < b_.size() && b_[at_] != '\n' && b_[at_] != '\r') ++at_;
+      } else break;
+    }
+  }
+
+  const std::string& path_;
+  const std::string& b_;
+  std::size_t at_ = 0, line_ = 1;
+};
 
 std::uint32_t be32(const std::string& b, std::size_t at) {
   return (std::uint32_t(static_cast<unsigned char>(b[at])) << 24) | (std::uint32_t(static_cast<unsigned char>(b[at + 1])) << 16) |
@@ -217,14 +278,32 @@ void check_png(const std::string& path, const std::string& b) {
   if (!error.empty()) bad_image(path, fmt::format("corrupt PNG: {}", error));  // warnings (e.g. iCCP) pass
 }
 
-vtkSmartPointer<vtkImageReader2> reader_for(const std::string& path) {
+// A P2 file as the image VTK's readers would give: one component per pixel, y up.
+vtkSmartPointer<vtkImageData> ascii_pgm_image(const std::string& path) {
+  const GreyImage g = read_ascii_pgm(path);
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->SetDimensions(g.width, g.height, 1);
+  img->AllocateScalars(VTK_UNSIGNED_SHORT, 1);
+  std::copy(g.value.begin(), g.value.end(), static_cast<std::uint16_t*>(img->GetScalarPointer()));
+  return img;
+}
+
+// The file name's extension, lower case.
+std::string extension(const std::string& path) {
   std::string ext = path.substr(path.find_last_of('.') + 1);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+bool pnm_extension(const std::string& ext) { return ext == "pgm" || ext == "pnm" || ext == "ppm"; }
+
+vtkSmartPointer<vtkImageReader2> reader_for(const std::string& path) {
+  const std::string ext = extension(path);
   vtkSmartPointer<vtkImageReader2> r;
   if (ext == "png") {
     check_png(path, file_bytes(path));
     r = vtkSmartPointer<vtkPNGReader>::New();
-  } else if (ext == "pgm" || ext == "pnm" || ext == "ppm") {
+  } else if (pnm_extension(ext)) {
     check_pnm(path, file_bytes(path));
     r = vtkSmartPointer<vtkPNMReader>::New();
   } else {
@@ -237,10 +316,48 @@ vtkSmartPointer<vtkImageReader2> reader_for(const std::string& path) {
 
 }  // namespace
 
+GreyImage read_ascii_pgm(const std::string& path) {
+  const std::string b = file_bytes(path);
+  PgmTokens t(path, b);
+  const std::string magic = t.next();
+  if (magic != "P2") t.fail(fmt::format("not an ASCII PGM: magic number '{}' (need P2)", magic));
+  GreyImage g;
+  const auto named = [](const char* name) { return [name] { return std::string(name); }; };
+  g.width = static_cast<int>(t.number(named("width"), 999999999));
+  g.height = static_cast<int>(t.number(named("height"), 999999999));
+  if (g.width == 0 || g.height == 0) t.fail(fmt::format("width {} and height {} must be > 0", g.width, g.height));
+  check_pixel_count(path, g.width, g.height);
+  g.maxval = static_cast<int>(t.number(named("maxval"), 65535));
+  if (g.maxval == 0) t.fail("maxval = 0 must be in 1..65535");
+  // Each value takes a digit and a separator but the last: fewer bytes cannot hold them,
+  // and nothing is allocated for a size the file does not have.
+  const double n = static_cast<double>(g.width) * g.height;
+  if (static_cast<double>(t.bytes_left()) < 2.0 * n)
+    t.fail(fmt::format("truncated: {} x {} pixels need at least {} bytes of values, {} are left", g.width, g.height,
+                       2.0 * n, t.bytes_left()));
+  g.value.resize(static_cast<std::size_t>(n));
+  for (int row = 0; row < g.height; ++row)
+    for (int col = 0; col < g.width; ++col) {
+      const auto what = [&] { return fmt::format("the pixel value of row {}, column {} (from 1, top left)", row + 1, col + 1); };
+      g.value[static_cast<std::size_t>(g.height - 1 - row) * g.width + col] =
+          static_cast<std::uint16_t>(t.number(what, g.maxval, "maxval"));
+    }
+  const std::string extra = t.next();
+  if (!extra.empty())
+    t.fail(fmt::format("'{}' after the last of the {} x {} pixel values", extra, g.width, g.height));
+  return g;
+}
+
 std::vector<Polygon> image_grain_contours(const std::string& path, const ImageContourOptions& opt) {
-  auto reader = reader_for(path);
-  reader->Update();
-  vtkImageData* img = reader->GetOutput();
+  // P2 is decoded here; every other format by its VTK reader, after its checks.
+  vtkSmartPointer<vtkImageData> img;
+  if (pnm_extension(extension(path)) && file_bytes_head(path, 2) == "P2") {
+    img = ascii_pgm_image(path);
+  } else {
+    auto reader = reader_for(path);
+    reader->Update();
+    img = reader->GetOutput();
+  }
   vtkDataArray* px = img->GetPointData()->GetScalars();
   if (!px || px->GetNumberOfTuples() == 0) throw std::runtime_error(fmt::format("{}: image has no pixels", path));
   // Grey level = mean of the colour components (alpha excluded), so RGB(A) works too.

@@ -1,5 +1,6 @@
 #pragma once
 // Grain outlines from a binary image (PNG or PGM), read and contoured with VTK.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,24 @@ struct ImageContourOptions {
 // the file if it cannot be read, has an unknown extension, or is uniform. The file is
 // validated before VTK reads it (binary PGM/PPM: header fields and data size; PNG:
 // signature, IHDR, every chunk whole with its CRC, IEND), since VTK's readers hang or
-// crash on truncated files; more than limits::kMaxImagePixels pixels are refused.
+// crash on truncated files; an ASCII PGM (P2) is read by read_ascii_pgm, VTK having no
+// reader for it; more than limits::kMaxImagePixels pixels are refused.
 std::vector<Polygon> image_grain_contours(const std::string& path, const ImageContourOptions& opt = {});
+
+// The grey values of a PGM image, the bottom row first (y up, as VTK's readers give them).
+struct GreyImage {
+  int width = 0, height = 0, maxval = 0;
+  std::vector<std::uint16_t> value;  // width·height values, value[y·width + x] <= maxval
+};
+
+// ASCII ("plain") PGM: "P2", width, height, maxval (1..65535), then width·height decimal
+// values <= maxval, the top row first, all separated by whitespace; a '#' starts a
+// comment to the end of its line (LF, CR LF or CR) anywhere before the last value.
+// Throws std::runtime_error "PATH:LINE: ..." naming the field or value (and for a pixel
+// its row and column) for a wrong magic number, a missing, non-numeric or out-of-range
+// field or value, too few values, or anything but comments after the last one; more
+// than limits::kMaxImagePixels pixels, or more than the file's bytes could hold, are
+// refused before any pixel is stored.
+GreyImage read_ascii_pgm(const std::string& path);
 
 }  // namespace fdem

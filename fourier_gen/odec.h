@@ -68,4 +68,24 @@ double shape_departure(const Polygon& contour, double r0);
 constexpr double kDiscDeparture = 1e-3;
 double shape_loss(const OdecQuality& q, double departure);
 
+// The least a grain's cluster must keep of its shape: fourier_gen pack bounds the shape
+// loss (--max-shape-loss), cluster the area coverage (--min-coverage) and, if asked, the
+// loss. A contour of few vertices has few ODEC contour points, its edge midpoints: a
+// 10-vertex star got 5 circles covering a fifth of it at a shape loss of 0.85. The loss
+// is no default of cluster because q.hausdorff also measures the boundary of a pocket
+// the circles leave uncovered inside the grain, far from its contour: the traced
+// outline of a D3 = 0.12 grain, 98 % covered by 32 circles whose union misses a spot
+// 0.6 r0 deep, has a loss of 2.9 (its contour is 0.03 r0 from the circles).
+struct ShapeKeeping {
+  double max_shape_loss = 1.0;  // refused above; 0: not checked
+  double min_coverage = 0.0;    // refused below; 0: not checked
+};
+
+// Returns shape_loss(q, departure), or throws std::runtime_error "WHAT keeps too little
+// of its shape in N ODEC circles: ..." with the coverage (when it is checked), the
+// Hausdorff distance, the departure, the loss, each limit exceeded with its option, the
+// ODEC parameters to lower for more circles, then `advice` if not empty.
+double require_shape_kept(const OdecQuality& q, double departure, const ShapeKeeping& limits, const OdecParams& p,
+                          const std::string& what, const std::string& advice = "");
+
 }  // namespace fdem

@@ -270,4 +270,24 @@ double shape_loss(const OdecQuality& q, double departure) {
   return departure < kDiscDeparture ? 0.0 : q.hausdorff / departure;
 }
 
+double require_shape_kept(const OdecQuality& q, double departure, const ShapeKeeping& limits, const OdecParams& p,
+                          const std::string& what, const std::string& advice) {
+  const double loss = shape_loss(q, departure);
+  const bool lost = limits.max_shape_loss > 0.0 && loss > limits.max_shape_loss;
+  const bool thin = q.coverage < limits.min_coverage;
+  if (!lost && !thin) return loss;
+  const std::string coverage =
+      limits.min_coverage > 0.0
+          ? fmt::format("cover {:.3f} of its area{} and are ", q.coverage,
+                        thin ? fmt::format(", below --min-coverage {:.2f},", limits.min_coverage) : "")
+          : "are ";
+  throw std::runtime_error(fmt::format(
+      "{} keeps too little of its shape in {} ODEC circle{}: the circles {}{:.3f} r0 from its contour (Hausdorff) "
+      "while the grain departs {:.3f} r0 from a disc, a shape loss of {:.2f}{}; lower --d-min (now {:.4g}) or "
+      "--r-min (now {:.4g}) for more circles{}",
+      what, q.n_circles, q.n_circles == 1 ? "" : "s", coverage, q.hausdorff, departure, loss,
+      lost ? fmt::format(" > --max-shape-loss {:.2f}", limits.max_shape_loss) : "", p.d_min, p.r_min,
+      advice.empty() ? "" : "; " + advice));
+}
+
 }  // namespace fdem

@@ -205,15 +205,9 @@ double cluster_packing(PackedSample& s, const OdecParams& p, double max_shape_lo
     g.circles = odec_cluster(g.frame_contour, g.r0, pi);
     const double departure = shape_departure(g.frame_contour, g.r0);
     if (departure < kDiscDeparture) continue;
-    const double loss = shape_loss(odec_quality(g.frame_contour, g.r0, g.circles, res), departure);
+    const double loss = require_shape_kept(odec_quality(g.frame_contour, g.r0, g.circles, res), departure,
+                                           {max_shape_loss, 0.0}, p, fmt::format("pack: grain {}", i));
     worst = std::max(worst, loss);
-    if (loss > max_shape_loss)
-      throw std::runtime_error(fmt::format(
-          "pack: grain {} keeps too little of its shape in {} ODEC circles: the circles are "
-          "{:.3f} r0 from its contour (Hausdorff) while the grain departs {:.3f} r0 from a disc, "
-          "a shape loss of {:.2f} > --max-shape-loss {:.2f}; lower --d-min (now {:.4g}) or "
-          "--r-min (now {:.4g}) for more circles", i, g.circles.size(), loss * departure,
-          departure, loss, max_shape_loss, p.d_min, p.r_min));
   }
   return worst;
 }

@@ -1,6 +1,6 @@
 # Fuzz harness (docs/reliability.md, "Fuzz harness"): fdem_fuzz writes seed inputs and
 # deterministic mutations; tests/fuzz/run.sh feeds them to every reader. CTest runs it
-# for ~45 s (label fuzz; 12 readers); failing inputs are kept in <build>/tests/fuzz/failures/.
+# for ~45 s (label fuzz; 13 readers); failing inputs are kept in <build>/tests/fuzz/failures/.
 find_package(PNG REQUIRED)
 add_executable(fdem_fuzz fdem_fuzz.cpp)
 # fdem_plugin_math: the settings check of fdem/check_settings (liggghts_plugin/run_settings.h).

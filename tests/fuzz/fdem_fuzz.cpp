@@ -2,7 +2,8 @@
 //
 //   fdem_fuzz seeds DIR
 //       writes the seed inputs that no fourier_gen subcommand makes: DIR/grains.pgm and
-//       DIR/grains.png (binary images of three D3 = 0.12 grains) and DIR/dumps/ (a pair of
+//       DIR/grains.png (binary images of three D3 = 0.12 grains), DIR/grains_ascii.pgm
+//       (the same as ASCII PGM, P2, of 16 bits) and DIR/dumps/ (a pair of
 //       micromechanics dumps, contacts.100.csv / grains.100.csv, of a ring of bodies).
 //       Also DIR/shear.csv, a shear curve of fix fdem/csv's columns (fdem_metrics), and
 //       DIR/restart/shear.1000.restart (4 kB of bytes standing for a restart file) with
@@ -449,6 +450,13 @@ void write_seeds(const std::string& dir) {
   const std::vector<unsigned char> px = grain_image(W, H);
   spit(dir + "/grains.pgm", "P5\n# fdem_fuzz seed\n" + std::to_string(W) + " " + std::to_string(H) + "\n255\n" +
                                 std::string(px.begin(), px.end()));
+  // The same picture as ASCII PGM of 16 bits, with comments in the header and the pixels.
+  std::string ascii = "P2\n# fdem_fuzz seed: ASCII PGM\n" + std::to_string(W) + " " + std::to_string(H) + "\n65535\n";
+  for (int j = 0; j < H; ++j) {
+    for (int i = 0; i < W; ++i) ascii += (i == 0 ? "" : " ") + std::to_string(px[static_cast<std::size_t>(j) * W + i] * 257);
+    ascii += j % 16 == 15 ? "\n# row " + std::to_string(j + 1) + "\n" : "\n";
+  }
+  spit(dir + "/grains_ascii.pgm", ascii);
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
   image.width = W;

@@ -15,6 +15,7 @@
 #   packing          fourier_gen check DIR        (one of its files mutated)
 #   dumps            fdem_reduce DIR -o OUT --per-grain   (one of the pair mutated)
 #   pgm, png         fourier_gen analyze --image F
+#   pgm_ascii        fourier_gen analyze --image F  (ASCII PGM, P2, of 16 bits)
 #   restate          fourier_gen restate PACK F --out OUT  (the grain dump mutated)
 #   metrics          fdem_metrics F                (a shear.csv)
 #   settings         fdem_fuzz settings F in.fdem_defaults  (the solver's -var options
@@ -64,7 +65,7 @@ done
 SEED=${FUZZ_SEED:-1}
 CASES=${FUZZ_CASES:-}
 TMO=${FUZZ_TIMEOUT:-10}
-READERS=(${FUZZ_READERS:-spectrum contour_cluster contour_analyze packing dumps pgm png restate metrics settings case_json restart_seal})
+READERS=(${FUZZ_READERS:-spectrum contour_cluster contour_analyze packing dumps pgm pgm_ascii png restate metrics settings case_json restart_seal})
 OUT=${FUZZ_OUT:-$BUILD/fuzz_failures}
 MEM_MB=${FUZZ_MEM_MB:-4096}
 # Sanitized builds: report, then exit non-zero; the report is what is looked for. The
@@ -127,6 +128,7 @@ prepare() {
     spectrum) src=$S/spectrum.txt ;;
     contour_cluster|contour_analyze) src=$S/grain.csv ;;
     pgm) src=$S/grains.pgm; mode=pgm; oracle= ;;
+    pgm_ascii) src=$S/grains_ascii.pgm; mode=pgm; oracle= ;;
     png) src=$S/grains.png; mode=png; oracle= ;;
     packing) src=$S/pack; f=${PACK_FILES[$(pick "$seed" ${#PACK_FILES[@]})]} ;;
     dumps) src=$S/dumps; f=${DUMP_FILES[$(pick "$seed" ${#DUMP_FILES[@]})]} ;;
@@ -161,7 +163,7 @@ prepare() {
     contour_analyze) CMD=("$GEN" analyze --in "$INPUT" --out "$dir/spectrum.csv") ;;
     packing) CMD=("$GEN" check "$INPUT") ;;
     dumps) CMD=("$REDUCE" "$INPUT" -o "$dir/reduced" --per-grain) ;;
-    pgm|png) CMD=("$GEN" analyze --image "$INPUT" --out "$dir/spectrum.csv") ;;
+    pgm|pgm_ascii|png) CMD=("$GEN" analyze --image "$INPUT" --out "$dir/spectrum.csv") ;;
     restate) CMD=("$GEN" restate "$S/pack" "$INPUT" --out "$dir/restated") ;;
     metrics) CMD=("$METRICS" "$INPUT") ;;
     settings) CMD=("$MUT" settings "$INPUT" "$DEFAULTS") ;;

@@ -215,6 +215,8 @@ TEST(CliCheck, AKeyGivenTwiceInPackingJsonIsRefused) {
 // tangent at edge midpoints only, and every edge of the valleys is a steep flank whose
 // circle is narrower than a lobe; the largest circle touches the valleys' vertices. A
 // concave vertex whose two edges' circles are below r_min now has one of its own.
+// With the valleys on vertices that one circle is the whole cluster, 47 % of the grain:
+// below cluster's --min-coverage 0.8, so it is asked for here with --min-coverage 0.
 TEST(CliCluster, StarOfTwoHundredLobesIsClustered) {
   TempDir t("star");
   std::string out;
@@ -227,7 +229,8 @@ TEST(CliCluster, StarOfTwoHundredLobesIsClustered) {
       rows.push_back({r * std::cos(a), r * std::sin(a)});
     }
     write_csv(t / "star.csv", {"x", "y"}, rows);
-    ASSERT_EQ(run_fourier_gen(fmt::format("cluster --in {} --r0 {} --out {}", t / "star.csv", r0, t / "c.csv"), out, t),
+    ASSERT_EQ(run_fourier_gen(fmt::format("cluster --in {} --r0 {} --out {} --min-coverage 0", t / "star.csv", r0,
+                                          t / "c.csv"), out, t),
               0) << "phase " << phase << "\n" << out;
     const std::vector<Circle> circles = read_circles_csv(t / "c.csv");
     EXPECT_FALSE(circles.empty());
@@ -235,6 +238,9 @@ TEST(CliCluster, StarOfTwoHundredLobesIsClustered) {
       ASSERT_EQ(circles.size(), 1u);
       EXPECT_NEAR(circles[0].r, 0.7 * r0, 1e-12);
       EXPECT_LT(circles[0].c.norm(), 1e-12);
+      EXPECT_EQ(run_fourier_gen(fmt::format("cluster --in {} --r0 {}", t / "star.csv", r0), out, t), 1);
+      EXPECT_NE(out.find("in 1 ODEC circle: the circles cover 0.470 of its area, below --min-coverage 0.80"),
+                std::string::npos) << out;
     }
   }
 }

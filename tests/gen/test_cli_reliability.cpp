@@ -184,7 +184,7 @@ TEST(CliAnalyze, TruncatedOrCorruptImagesAreRefusedQuickly) {
       {"no_maxval.pgm", "P5\n12 12\n"},
       {"big_maxval.pgm", "P5\n2 2\n65535\n\1\2\3\4\5\6\7\10"},
       {"short_data.pgm", good.substr(0, good.size() - 100)},
-      {"ascii.pgm", "P2\n2 2\n255\n0 0 0 0\n"},
+      {"ascii_short.pgm", "P2\n2 2\n255\n0 0 0\n"},  // ASCII PGM is read (test_own_grains.cpp): cut short
       {"empty.pgm", ""},
       {"signature.png", "\x89PNG\r\n\x1a\n"},
       {"text.png", "not a png"},
