@@ -2,10 +2,15 @@
 // centroid), and the gnuplot / VTK / ParaView texts made from them.
 #include "postproc/study/rotation_snapshot.h"
 
+#include "test_packing.h"  // tests/plugin: packing folders written by the tests
+
 #include <gtest/gtest.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <cmath>
 #include <filesystem>
@@ -91,5 +96,58 @@ TEST(StudySnapshot, DumpsOfAllAttemptsAreFoundInStepOrder) {
   EXPECT_EQ(dumps[0].first, 100);
   EXPECT_EQ(dumps[2].first, 300);
   EXPECT_NE(dumps[1].second.find("resume2"), std::string::npos);  // the later attempt wins
+  fs::remove_all(c);
+}
+
+// The study's series from a case's dumps (CASE/run/dumps, as fix fdem/dump writes them):
+// the same files as fix fdem/vtk's (postproc/paraview/paraview_series.h), read back with
+// VTK's reader, the contacts from the contact dumps, time = the step.
+TEST(StudySnapshot, SeriesOfTheDumpsHasTheGrainsAndTheContactNetwork) {
+  const fs::path c = fs::temp_directory_path() / ("fdem_series_" + std::to_string(getpid()));
+  fs::remove_all(c);
+  fdem::test::PlacedPolygon a{fdem::test::square_outline(0.5e-3), {{{0.0, 0.0}, 0.4e-3}}, 1e-3, 1e-3, 0.3};
+  fdem::test::PlacedPolygon b = a;
+  b.x = 2e-3;
+  b.theta = 0.0;
+  fdem::test::write_polygon_packing((c / "packing").string(), 4e-3, 4e-3, {a, b});
+  fs::create_directories(c / "run" / "dumps");
+  for (long step : {100, 200}) {
+    const CellHeader cell{step, 4e-3, 4e-3, 1.0};
+    GrainDump g{cell, {{1, 1e-3, 1e-3, 0.3 + 0.001 * step, 0.001 * step}, {2, 2e-3, 1e-3, 0.0, 0.0}}};
+    write_grain_dump((c / "run" / "dumps" / grain_dump_name(step)).string(), g);
+    Contact k;
+    k.body_p = 1;
+    k.body_q = 2;
+    k.normal = {1, 0};
+    k.force = {5, 1};
+    k.branch = {1e-3, 0};
+    k.contact_point = {0.5e-3, 0};
+    write_contact_dump((c / "run" / "dumps" / contact_dump_name(step)).string(), {cell, {k}});
+  }
+  ASSERT_EQ(write_paraview_series(c.string()), 2u);
+  const auto grains = read_pvd_collection((c / "paraview" / "grains.pvd").string());
+  const auto contacts = read_pvd_collection((c / "paraview" / "contacts.pvd").string());
+  ASSERT_EQ(grains.size(), 2u);
+  ASSERT_EQ(contacts.size(), 2u);
+  EXPECT_EQ(grains[1].first, 200.0);
+  EXPECT_EQ(contacts[1].second, "contacts.200.vtp");
+  vtkNew<vtkXMLPolyDataReader> r;
+  r->SetFileName((c / "paraview" / "grains.200.vtp").c_str());
+  r->Update();
+  ASSERT_EQ(r->GetOutput()->GetNumberOfPolys(), 2);
+  EXPECT_EQ(r->GetOutput()->GetCellData()->GetArray("rotation")->GetTuple1(0), 0.2);
+  vtkNew<vtkXMLPolyDataReader> l;
+  l->SetFileName((c / "paraview" / "contacts.100.vtp").c_str());
+  l->Update();
+  ASSERT_EQ(l->GetOutput()->GetNumberOfLines(), 1);
+  EXPECT_EQ(l->GetOutput()->GetCellData()->GetArray("f_n")->GetTuple1(0), 5.0);
+  EXPECT_EQ(l->GetOutput()->GetFieldData()->GetArray("TimeValue")->GetTuple1(0), 100.0);
+
+  // Without a contact dump for every grain dump: the grains only.
+  fs::remove(c / "run" / "dumps" / contact_dump_name(200));
+  fs::remove_all(c / "paraview");
+  ASSERT_EQ(write_paraview_series(c.string()), 2u);
+  EXPECT_TRUE(fs::exists(c / "paraview" / "grains.pvd"));
+  EXPECT_FALSE(fs::exists(c / "paraview" / "contacts.pvd"));
   fs::remove_all(c);
 }
