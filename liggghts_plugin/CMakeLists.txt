@@ -22,6 +22,7 @@ add_library(fdem_styles STATIC
   contact_gather.cpp
   sphere_body_centres.cpp
   style_timer.cpp
+  call_core.cpp
   micro_style_args.cpp
   fdem_insert.cpp
   fdem_integrator.cpp

@@ -2,6 +2,7 @@
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/call_core.h"
 #include "liggghts_plugin/contact_gather.h"
 #include "liggghts_plugin/critical_timestep.h"
 
@@ -57,8 +58,11 @@ double ComputeFdemDtcrit::compute_scalar() {
     clumps[c.body_q].lever_arms.push_back((c.contact_point - c.branch).norm());
   }
   double dt = std::numeric_limits<double>::infinity();
-  for (const fdem::BodyState& b : bodies.bodies())
-    dt = std::min(dt, fdem::clump_critical_timestep(clumps[b.id], kn_, min_contacts_));
+  // Every rank has every body and contact: a body without mass or inertia fails on all.
+  fdem::call_core(lmp, FLERR, fdem::FailingRanks::kAll, kStyle, [&] {
+    for (const fdem::BodyState& b : bodies.bodies())
+      dt = std::min(dt, fdem::clump_critical_timestep(clumps[b.id], kn_, min_contacts_));
+  });
   scalar = dt;
   // Past the critical step the explicit integration of the stiffest clump mode amplifies
   // itself each step: the run would write numbers, not a result. The estimate changes as

@@ -18,7 +18,6 @@
 #include "fix_multisphere.h"
 #include "force.h"
 #include "modify.h"
-#include "multisphere.h"
 
 #include <fmt/format.h>
 
@@ -99,8 +98,7 @@ std::vector<fdem::Vec2> create_grain_spheres(LAMMPS* lmp, const fdem::PackingGra
     atom->rmass[m] = g.mass;  // LIGGGHTS convention: every sphere carries the body mass
     for (int d = 0; d < 3; ++d)
       atom->v[m][d] = atom->omega[m][d] = atom->f[m][d] = atom->torque[m][d] = 0.0;
-    for (int f = 0; f < lmp->modify->nfix; ++f)
-      if (lmp->modify->fix[f]->create_attribute) lmp->modify->fix[f]->set_arrays(m);
+    fdem::internals::set_new_atom_fix_values(lmp, m);
   }
   return disp;
 }
@@ -113,25 +111,35 @@ void insert_grain(LAMMPS* lmp, FixMultisphere& fms, const fdem::PackingGrain& g,
   const int first_local = lmp->atom->nlocal;
   const std::vector<fdem::Vec2> d = create_grain_spheres(lmp, g, circles, tag0, type, density);
   const double c = std::cos(g.theta), s = std::sin(g.theta);
-  double ex[3] = {c, s, 0.0}, ey[3] = {-s, c, 0.0}, ez[3] = {0.0, 0.0, 1.0};
+  // Quasi-2D: translation in x, y and rotation about z only; z is a principal axis by
+  // construction. The in-plane moments never act (tflag), they only need to be > 0.
+  fdem::internals::MultisphereBody body;
+  body.nspheres = static_cast<int>(circles.size());
+  body.xcm[0] = g.x;
+  body.xcm[1] = g.y;
+  body.mass = g.mass;
+  body.density = density;
+  body.atom_type = type;
+  body.inertia[0] = body.inertia[1] = 0.5 * g.inertia;
+  body.inertia[2] = g.inertia;
+  body.ex[0] = c;
+  body.ex[1] = s;
+  body.ey[0] = -s;
+  body.ey[1] = c;
+  body.ez[2] = 1.0;
+  body.fflag[0] = body.fflag[1] = true;
+  body.tflag[2] = true;
   std::vector<double> disp(3 * circles.size());
   std::vector<double*> disp_rows(circles.size());
-  double r_bound = 0.0;
   for (std::size_t k = 0; k < circles.size(); ++k) {
     disp[3 * k] = d[k].x();
     disp[3 * k + 1] = d[k].y();
     disp[3 * k + 2] = 0.0;
     disp_rows[k] = &disp[3 * k];
-    r_bound = std::max(r_bound, d[k].norm() + circles[k].r);
+    body.r_bound = std::max(body.r_bound, d[k].norm() + circles[k].r);
   }
-
-  // Quasi-2D: translation in x, y and rotation about z only; z is a principal axis by
-  // construction. The in-plane moments never act (tflag), they only need to be > 0.
-  double xcm[3] = {g.x, g.y, 0.0}, zero[3] = {0.0, 0.0, 0.0};
-  double inertia[3] = {0.5 * g.inertia, 0.5 * g.inertia, g.inertia};
-  bool fflag[3] = {true, true, false}, tflag[3] = {false, false, true};
-  fms.data().add_body(static_cast<int>(circles.size()), xcm, zero, r_bound, zero, zero, g.mass,
-                      density, type, 1, inertia, ex, ey, ez, disp_rows.data(), fflag, tflag);
+  body.displace = disp_rows.data();
+  fdem::internals::add_multisphere_body(fms, body);
   const int body_tag = g.id + 1;
   for (std::size_t k = 0; k < circles.size(); ++k)
     fms.set_body_displace(first_local + static_cast<int>(k), disp_rows[k], body_tag, 1.0);
@@ -171,8 +179,7 @@ void insert_disc(LAMMPS* lmp, FixFdemNveDisc& discs, const fdem::PackingGrain& g
   atom->rmass[m] = g.mass;
   for (int d = 0; d < 3; ++d)
     atom->v[m][d] = atom->omega[m][d] = atom->f[m][d] = atom->torque[m][d] = 0.0;
-  for (int f = 0; f < lmp->modify->nfix; ++f)
-    if (lmp->modify->fix[f]->create_attribute) lmp->modify->fix[f]->set_arrays(m);
+  fdem::internals::set_new_atom_fix_values(lmp, m);
   discs.inertia(m) = g.inertia;
   discs.angle(m) = g.theta;
 }

@@ -1,5 +1,7 @@
 #include "liggghts_plugin/fdem_integrator.h"
 
+#include "liggghts_plugin/call_core.h"
+
 #include "core/packing_reader.h"
 
 #include "atom.h"
@@ -62,12 +64,8 @@ void FdemIntegrator::command(int narg, char** arg) {
       error->all(FLERR, fmt::format("{}: the box is empty: 'packing DIR' is needed to choose",
                                     kCmd).c_str());
     const std::string dir = arg[2];
-    fdem::Packing pk;
-    try {
-      pk = fdem::read_packing(dir, {false});
-    } catch (const std::exception& e) {
-      error->all(FLERR, fmt::format("{}: {}", kCmd, e.what()).c_str());
-    }
+    const fdem::Packing pk = fdem::call_core(lmp, FLERR, fdem::FailingRanks::kAll, kCmd,
+                                             [&] { return fdem::read_packing(dir, {false}); });
     const fdem::PackingGrain* clump = fdem::first_clump(pk);
     if (mode == kSpheres && clump)
       error->all(FLERR, fmt::format("{}: integrator spheres needs one circle per grain, but "

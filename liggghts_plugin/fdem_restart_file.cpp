@@ -1,5 +1,6 @@
 #include "liggghts_plugin/fdem_restart_file.h"
 
+#include "liggghts_plugin/call_core.h"
 #include "liggghts_plugin/restart_seal.h"
 
 #include "comm.h"
@@ -13,7 +14,6 @@
 
 #include <array>
 #include <cstdio>
-#include <stdexcept>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -36,13 +36,12 @@ namespace fdem {
 
 void seal_restart_file(LAMMPS* lmp, const std::string& file, const char* caller) {
   if (lmp->comm->me != 0) return;
-  try {
-    write_restart_seal(file, lmp->comm->nprocs,
-                       {lmp->comm->procgrid[0], lmp->comm->procgrid[1], lmp->comm->procgrid[2]});
-  } catch (const std::exception& e) {
-    lmp->error->one(FLERR, fmt::format("{}: cannot seal restart file {}: {}", caller, file,
-                                       e.what()).c_str());
-  }
+  call_core(lmp, FLERR, FailingRanks::kOne,
+            fmt::format("{}: cannot seal restart file {}", caller, file), [&] {
+              write_restart_seal(file, lmp->comm->nprocs,
+                                 {lmp->comm->procgrid[0], lmp->comm->procgrid[1],
+                                  lmp->comm->procgrid[2]});
+            });
 }
 
 }  // namespace fdem

@@ -11,7 +11,6 @@
 #include "liggghts_plugin/fix_fdem_restart.h"
 
 #include "atom.h"
-#include "atom_vec.h"
 #include "comm.h"
 #include "compute.h"
 #include "domain.h"
@@ -195,13 +194,9 @@ void FixFdemBiaxial::init() {
     error->all(FLERR, fmt::format("{}: only one fix fdem/biaxial may control the box",
                                   kStyle).c_str());
   velocities_from_bodies_ = bodies.integrator() == fdem::Integrator::kRigid2d;
-  // Ghost images across a periodic boundary must move with the box: velocity communication
-  // and the pbc wrap add the box-length rate h_rate to an image's velocity when
-  // deform_vremap is set (as for LAMMPS's `fix deform ... remap v`). Domain::init clears the
-  // flag every run and AtomVec keeps a copy, so both are set again here, after them.
-  domain->deform_vremap = 1;
-  domain->deform_groupbit = groupbit;
-  atom->avec->init();
+  // Ghost images across a periodic boundary must move with the box (the box-length rate
+  // h_rate added to an image's velocity), set again every run.
+  fdem::internals::remap_image_velocities(lmp, groupbit);
   set_box_velocity(false);
   // Long shears on several ranks lose bodies to a fix multisphere bug without it.
   if (bodies.integrator() == fdem::Integrator::kMultisphere && comm->nprocs > 1 &&
@@ -629,7 +624,7 @@ void FixFdemBiaxial::restart(char* buf) {
   const auto dt_given = std::find_if(settings_.begin(), settings_.end(),
                                      [](const auto& s) { return s.first == "dt"; });
   if (dt_given == settings_.end() || !(std::atof(dt_given->second.c_str()) > 0.0))
-    update->dt = v[TIME_STEP];
+    fdem::internals::set_time_step(lmp, v[TIME_STEP]);
   // ... nor the simulation time: keep the time column continuous.
   fdem::internals::set_simulation_time(lmp, v[TIME], static_cast<bigint>(v[TIME_AT_STEP]));
   // The box rates of the last move, which the streaming velocities (per-atom data) go with;

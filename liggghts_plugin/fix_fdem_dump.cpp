@@ -2,6 +2,7 @@
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/call_core.h"
 #include "liggghts_plugin/contact_gather.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
 #include "liggghts_plugin/micro_style_args.h"
@@ -81,11 +82,9 @@ void FixFdemDump::write_dumps() {
     grains.grains.push_back({b.id, b.xcm.x(), b.xcm.y(), b.angle,
                              rotation.tracker().accumulated(b.id)});
   const std::filesystem::path dir(dir_);
-  try {
+  fdem::call_core(lmp, FLERR, fdem::FailingRanks::kOne, kStyle, [&] {
     fdem::write_contact_dump((dir / fdem::contact_dump_name(cell.step)).string(),
                              {cell, contacts});
     fdem::write_grain_dump((dir / fdem::grain_dump_name(cell.step)).string(), grains);
-  } catch (const std::exception& e) {
-    error->one(FLERR, fmt::format("{}: {}", kStyle, e.what()).c_str());
-  }
+  });
 }

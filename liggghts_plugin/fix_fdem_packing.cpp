@@ -1,5 +1,6 @@
 #include "liggghts_plugin/fix_fdem_packing.h"
 
+#include "liggghts_plugin/call_core.h"
 #include "liggghts_plugin/sample_values.h"
 
 #include "core/packing_reader.h"
@@ -15,7 +16,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <stdexcept>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -49,12 +49,10 @@ FixFdemPacking::FixFdemPacking(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
     if (narg != 5)
       error->all(FLERR, fmt::format("Illegal {} command: 'packing DIR' comes alone (the "
                                     "thickness and density are the packing's)", kStyle).c_str());
-    try {
+    fdem::call_core(lmp, FLERR, fdem::FailingRanks::kAll, kStyle, [&] {
       const fdem::PackingSample sample = fdem::read_packing_sample(packing);
       record(sample.thickness, sample.density, packing + "/packing.json");
-    } catch (const std::exception& e) {
-      error->all(FLERR, fmt::format("{}: {}", kStyle, e.what()).c_str());
-    }
+    });
   } else if (narg > 3) {
     if (!(t > 0.0) || !(rho > 0.0))
       error->all(FLERR, fmt::format("Illegal {} command: give both 'thickness T' and "
@@ -144,15 +142,8 @@ double sample_value(LAMMPS* lmp, const char* style, const char* key, std::option
     recorded = (fix->*value)();
     from = fix->source();
   }
-  std::string message;
-  try {
-    return resolve_sample_value(style, key, given, recorded, from);
-  } catch (const std::exception& e) {
-    message = e.what();
-  }
-  // Outside the handler: error->all ends the run and must not see a destroyed exception.
-  lmp->error->all(FLERR, message.c_str());
-  return 0.0;  // not reached
+  return fdem::call_core(lmp, FLERR, fdem::FailingRanks::kAll, "",
+                         [&] { return resolve_sample_value(style, key, given, recorded, from); });
 }
 }  // namespace
 

@@ -1,5 +1,6 @@
 #include "liggghts_plugin/fix_fdem_rigid2d.h"
 
+#include "liggghts_plugin/liggghts_internals.h"
 #include "liggghts_plugin/style_timer.h"
 
 #include "core/periodic.h"
@@ -46,13 +47,11 @@ FixFdemRigid2d::FixFdemRigid2d(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
   if (!atom->sphere_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, fmt::format("{} needs atom_style granular (radius, rmass, omega, "
                                   "torque)", kStyle).c_str());
-  if (atom->molecular || atom->molecule_flag)
+  if (fdem::internals::atoms_have_molecule_ids(lmp))
     error->all(FLERR, fmt::format("{}: the atom style must not have molecule ids (the fix "
                                   "stores each sphere's body there)", kStyle).c_str());
   // Spheres of one body never touch each other: the neighbour lists exclude pairs of the
-  // same molecule, and the molecule id of a sphere is its body id (the pattern of LAMMPS's
-  // rigid-body fixes: the fix grows and fills the array, Atom frees it at the end).
-  atom->molecule_flag = 1;
+  // same molecule, and the molecule id of a sphere is its body id (grow_arrays).
   time_integrate = 1;
   create_attribute = 1;
   restart_global = 1;
@@ -265,7 +264,7 @@ void FixFdemRigid2d::sum_forces() {
 void FixFdemRigid2d::grow_arrays(int nmax) {
   memory->grow(body_, nmax, "fdem/rigid2d:body");
   memory->grow(displace_, nmax, 2, "fdem/rigid2d:displace");
-  atom->molecule = body_;
+  fdem::internals::use_as_molecule_ids(lmp, body_);
 }
 
 void FixFdemRigid2d::copy_arrays(int i, int j, int) {

@@ -1,6 +1,8 @@
 #include "liggghts_plugin/liggghts_internals.h"
 
 #include "atom.h"
+#include "atom_vec.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_multisphere.h"
 #include "fix_property_atom.h"
@@ -56,6 +58,17 @@ double body_mass(FixMultisphere& fms, int body) { return fms.data().mass(body); 
 
 int body_index(FixMultisphere& fms, int tag) { return fms.data().map(tag); }
 
+void set_new_atom_fix_values(LAMMPS* lmp, int i) {
+  for (int f = 0; f < lmp->modify->nfix; ++f)
+    if (lmp->modify->fix[f]->create_attribute) lmp->modify->fix[f]->set_arrays(i);
+}
+
+void add_multisphere_body(FixMultisphere& fms, MultisphereBody& b) {
+  double zero[3] = {0.0, 0.0, 0.0};  // offset to the bounding sphere, velocity, angular velocity
+  fms.data().add_body(b.nspheres, b.xcm, zero, b.r_bound, zero, zero, b.mass, b.density,
+                      b.atom_type, 1, b.inertia, b.ex, b.ey, b.ez, b.displace, b.fflag, b.tflag);
+}
+
 void set_last_body_tags(LAMMPS* lmp, FixMultisphere& fms, const int* tags, int count) {
   Multisphere& ms = fms.data();
   int len1 = 0, len2 = 0;
@@ -76,9 +89,26 @@ void run_as_at_step_zero(LAMMPS* lmp, const std::function<void()>& construct) {
   lmp->update->ntimestep = step;
 }
 
+void set_time_step(LAMMPS* lmp, double dt) { lmp->update->dt = dt; }
+
 void set_simulation_time(LAMMPS* lmp, double time, bigint at_step) {
   lmp->update->atime = time;
   lmp->update->atimestep = at_step;
+}
+
+void remap_image_velocities(LAMMPS* lmp, int groupbit) {
+  lmp->domain->deform_vremap = 1;
+  lmp->domain->deform_groupbit = groupbit;
+  lmp->atom->avec->init();
+}
+
+bool atoms_have_molecule_ids(LAMMPS* lmp) {
+  return lmp->atom->molecular || lmp->atom->molecule_flag;
+}
+
+void use_as_molecule_ids(LAMMPS* lmp, int* ids) {
+  lmp->atom->molecule_flag = 1;
+  lmp->atom->molecule = ids;
 }
 
 FixPropertyAtom* corner_ghost_flags(LAMMPS* lmp) {

@@ -51,8 +51,29 @@ double body_mass(LAMMPS_NS::FixMultisphere& fms, int body);
 int body_index(LAMMPS_NS::FixMultisphere& fms, int tag);
 
 // fdem/insert creates the spheres and bodies of a packing itself (fix
-// particletemplate/multisphere places random bodies). Three fields it must set that a
-// LIGGGHTS insertion sets internally:
+// particletemplate/multisphere places random bodies). What a LIGGGHTS insertion does
+// internally that it must do too:
+//   the per-atom values of every fix that keeps some (Fix::create_attribute: fix
+//   multisphere's body ids, fix fdem/rigid2d's bodies and offsets, ...) set for the new
+//   atom i, as the create_atoms command does (Fix::set_arrays);
+void set_new_atom_fix_values(LAMMPS_NS::LAMMPS* lmp, int i);
+//   a body of fix multisphere for the `nspheres` spheres just created (Multisphere's
+//   add_body, as fix particletemplate/multisphere adds one): at rest, centre of mass xcm,
+//   principal moments `inertia` about the axes ex, ey, ez (world frame), the spheres'
+//   offsets from xcm in the body frame, and the directions of translation (fflag) and
+//   rotation (tflag) the integration keeps; atom type and density of its spheres;
+struct MultisphereBody {
+  int nspheres = 0;
+  double xcm[3] = {0.0, 0.0, 0.0};
+  double r_bound = 0.0;  // bounding radius about xcm
+  double mass = 0.0, density = 0.0;
+  int atom_type = 0;
+  double inertia[3] = {0.0, 0.0, 0.0};
+  double ex[3] = {0.0, 0.0, 0.0}, ey[3] = {0.0, 0.0, 0.0}, ez[3] = {0.0, 0.0, 0.0};
+  double** displace = nullptr;  // nspheres rows of 3
+  bool fflag[3] = {false, false, false}, tflag[3] = {false, false, false};
+};
+void add_multisphere_body(LAMMPS_NS::FixMultisphere& fms, MultisphereBody& body);
 //   the body tags, grain id + 1 (Multisphere's "id_multisphere" array), for the last
 //   `count` bodies added on this rank;
 void set_last_body_tags(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::FixMultisphere& fms,
@@ -70,10 +91,29 @@ void keep_inserted_values(LAMMPS_NS::Fix& fix);
 // contact collector does not use. The construction is made to see step 0.
 void run_as_at_step_zero(LAMMPS_NS::LAMMPS* lmp, const std::function<void()>& construct);
 
+// Update::dt, restored by fix fdem/biaxial from its restart data (LAMMPS restart files do
+// not hold the time step): the value alone, as the timestep command sets it, without
+// marking it set by the script (Update::timestep_set).
+void set_time_step(LAMMPS_NS::LAMMPS* lmp, double dt);
+
 // Update::atime / atimestep, the simulation time at a step (read through the public
 // Update::get_cur_time()): LAMMPS restart files hold neither, so fix fdem/biaxial stores
 // and restores them, and the CSV time column stays continuous across restarts.
 void set_simulation_time(LAMMPS_NS::LAMMPS* lmp, double time, LAMMPS_NS::bigint at_step);
+
+// Ghost images across a periodic boundary move with the box when Domain::deform_vremap
+// is set (as by LAMMPS's `fix deform ... remap v`): velocity communication and the pbc wrap
+// add the box-length rate to the velocity of an image of an atom of the group. Domain::init
+// clears the flag every run and AtomVec::init keeps a copy: fix fdem/biaxial sets both in
+// its init, after them.
+void remap_image_velocities(LAMMPS_NS::LAMMPS* lmp, int groupbit);
+
+// Fix fdem/rigid2d stores each sphere's body id as its molecule id (Atom::molecule) so that
+// `neigh_modify exclude molecule` drops the pairs of one body, the pattern of LAMMPS's
+// rigid-body fixes: the fix grows and fills the array, Atom frees it at the end. That needs
+// an atom style without molecule ids of its own.
+bool atoms_have_molecule_ids(LAMMPS_NS::LAMMPS* lmp);
+void use_as_molecule_ids(LAMMPS_NS::LAMMPS* lmp, int* ids);
 
 // The flags LIGGGHTS's normal and tangential models set on a touching pair
 // (CONTACT_NORMAL_MODEL | CONTACT_TANGENTIAL_MODEL of its contact_model_constants.h, which
