@@ -278,6 +278,11 @@ TEST(ParaviewSeries, ACollectionThatIsNotOneIsRefusedNamingTheFile) {
     return false;
   };
   EXPECT_TRUE(refused("cut.pvd", "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\"><Collection>"));
+  try {
+    read_pvd_collection((dir / "cut.pvd").string());
+  } catch (const std::runtime_error& e) {  // the parser's own words, where it stopped
+    EXPECT_NE(std::string(e.what()).find("Error parsing XML in stream at line 2"), std::string::npos) << e.what();
+  }
   EXPECT_TRUE(refused("poly.pvd", "<VTKFile type=\"PolyData\"><PolyData/></VTKFile>"));
   EXPECT_TRUE(refused("no_time.pvd",
                       "<VTKFile type=\"Collection\"><Collection><DataSet file=\"a.vtp\"/></Collection></VTKFile>"));
