@@ -2,6 +2,7 @@
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/call_core.h"
 #include "liggghts_plugin/contact_gather.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
 #include "liggghts_plugin/fix_fdem_rotation.h"
@@ -72,23 +73,15 @@ FixFdemVtk::FixFdemVtk(LAMMPS* lmp, int narg, char** arg)
                                   "the packing folder (contours.csv); give it (in.biaxial_resume: "
                                   "-var packing DIR)", kStyle).c_str());
   // Every rank reads the folder, so that a bad one is refused by all of them alike.
-  std::string problem;
-  try {
-    packing_ = std::make_unique<fdem::Packing>(fdem::read_packing(packing_dir_));
-    if (packing_->contours.size() != packing_->grains.size())
-      problem = fmt::format("packing {} has no contours.csv (the grains' outlines)", packing_dir_);
-  } catch (const std::exception& e) {
-    problem = e.what();
-  }
-  if (!problem.empty()) error->all(FLERR, fmt::format("{}: {}", kStyle, problem).c_str());
-  if (comm->me == 0) {
-    try {
-      series_ = std::make_unique<fdem::ParaviewSeries>(dir_);
-    } catch (const std::exception& e) {
-      problem = e.what();
-    }
-    if (!problem.empty()) error->one(FLERR, fmt::format("{}: {}", kStyle, problem).c_str());
-  }
+  packing_ = fdem::call_core(lmp, FLERR, fdem::FailingRanks::kAll, kStyle, [&] {
+    return std::make_unique<fdem::Packing>(fdem::read_packing(packing_dir_));
+  });
+  if (packing_->contours.size() != packing_->grains.size())
+    error->all(FLERR, fmt::format("{}: packing {} has no contours.csv (the grains' outlines)",
+                                  kStyle, packing_dir_).c_str());
+  if (comm->me == 0)
+    series_ = fdem::call_core(lmp, FLERR, fdem::FailingRanks::kOne, kStyle,
+                              [&] { return std::make_unique<fdem::ParaviewSeries>(dir_); });
 }
 
 FixFdemVtk::~FixFdemVtk() = default;
@@ -160,11 +153,6 @@ void FixFdemVtk::write_frame() {
     frame.grains.push_back({b.id, b.xcm, b.angle, rotation.accumulated_at(b.id, b.angle), b.vcm,
                             b.omega_z});
   frame.contacts = contacts;
-  std::string problem;
-  try {
-    series_->write(*packing_, frame);
-  } catch (const std::exception& e) {
-    problem = e.what();
-  }
-  if (!problem.empty()) error->one(FLERR, fmt::format("{}: {}", kStyle, problem).c_str());
+  fdem::call_core(lmp, FLERR, fdem::FailingRanks::kOne, kStyle,
+                  [&] { series_->write(*packing_, frame); });
 }
