@@ -112,7 +112,12 @@ void run(const Opts& o) {
   for (std::size_t k = 0; k < grains.size(); ++k) {
     OdecParams p = o.odec;
     p.seed = o.seed + k;
-    clusters.push_back(odec_cluster(grains[k].contour, grains[k].r0, p));
+    try {
+      clusters.push_back(odec_cluster(grains[k].contour, grains[k].r0, p));
+    } catch (const std::exception& e) {
+      if (grains[k].name.empty()) throw;
+      throw std::runtime_error(fmt::format("{}: {}", grains[k].name, e.what()));  // which grain of an image
+    }
   }
   const double t_cluster = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -130,10 +135,11 @@ void run(const Opts& o) {
       Polygon c = grains[k].contour;
       std::vector<Circle> none;
       centre_on_centroid(c, none);  // the departure from a disc is measured about the centroid
-      loss.push_back(shape_loss(q[k], shape_departure(c, grains[k].r0)));
+      const double departure = shape_departure(c, grains[k].r0);
+      loss.push_back(shape_loss(q[k], departure));
       if (grains[k].name.empty()) continue;
       const std::size_t m = c.size();
-      require_shape_kept(q[k], shape_departure(c, grains[k].r0), o.keep, o.odec, grains[k].name,
+      require_shape_kept(q[k], departure, o.keep, o.odec, grains[k].name,
                          (m < kFewVertices ? fmt::format("ODEC's contour points are the midpoints of the contour's "
                                                          "{} edges: a contour with more vertices gets more circles; ",
                                                          m)

@@ -193,7 +193,8 @@ TEST(CliAnalyze, TruncatedOrCorruptImagesAreRefusedQuickly) {
     write_file(t / name, bytes);
     const int rc = run("analyze --image " + (t / name) + " --out " + (t / "m.csv"), out, t);
     EXPECT_EQ(rc, 1) << name << " (124 = hung, 139 = crashed)\n" << out;
-    EXPECT_NE(out.find(t / name + ": "), std::string::npos) << name << "\n" << out;
+    // "FILE: ", or "FILE:LINE: " for ASCII PGM
+    EXPECT_NE(out.find(t / name + (name == "ascii_short.pgm" ? ":3: " : ": ")), std::string::npos) << name << "\n" << out;
     EXPECT_FALSE(fs::exists(t / "m.csv")) << name;
   }
   // A PNG cut short inside its image data, and one whose data is not zlib (correct CRCs).
