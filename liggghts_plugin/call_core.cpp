@@ -14,7 +14,7 @@ void end_run(LAMMPS_NS::LAMMPS* lmp, const char* file, int line, FailingRanks ra
   const std::string message = context.empty() ? what : fmt::format("{}: {}", context, what);
   if (ranks == FailingRanks::kAll) lmp->error->all(file, line, message.c_str());
   else lmp->error->one(file, line, message.c_str());
-  std::abort();  // not reached: both end the process, but LIGGGHTS 3.8.0 does not declare them noreturn
+  std::abort();  // not reached: both end the process, but LIGGGHTS 3.8.0 declares neither noreturn
 }
 
 }  // namespace fdem

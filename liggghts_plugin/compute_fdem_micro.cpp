@@ -2,6 +2,7 @@
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/call_core.h"
 #include "liggghts_plugin/contact_gather.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
 #include "liggghts_plugin/micro_style_args.h"
@@ -54,8 +55,12 @@ void ComputeFdemMicro::compute_vector() {
   rotations.reserve(bodies.bodies().size());
   for (const fdem::BodyState& b : bodies.bodies())
     rotations.push_back({b.id, rotation.tracker().accumulated(b.id)});
-  const fdem::Micromechanics m = fdem::compute_micromechanics(
-      contacts, rotations, domain->xprd * domain->yprd, thickness_);
+  // Every rank has every contact and body.
+  const fdem::Micromechanics m =
+      fdem::call_core(lmp, FLERR, fdem::FailingRanks::kAll, kStyle, [&] {
+        return fdem::compute_micromechanics(contacts, rotations, domain->xprd * domain->yprd,
+                                            thickness_);
+      });
   const std::vector<double> values = fdem::micromechanics_values(m);
   std::copy(values.begin(), values.end(), vector);
 }

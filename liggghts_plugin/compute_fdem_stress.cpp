@@ -2,6 +2,7 @@
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/call_core.h"
 #include "liggghts_plugin/contact_gather.h"
 #include "liggghts_plugin/fix_fdem_packing.h"
 
@@ -95,7 +96,9 @@ void ComputeFdemStress::compute_vector() {
   // one MPI_Allreduce instead of gathering the contacts (compute fdem/micro does that).
   const fdem::ContactList contacts = gather_->local_contacts();
   const double area = domain->xprd * domain->yprd;
-  const Eigen::Matrix2d s_local = fdem::love_weber_stress(contacts, area, thickness_);
+  const Eigen::Matrix2d s_local = fdem::call_core(
+      lmp, FLERR, fdem::FailingRanks::kAll, kStyle,
+      [&] { return fdem::love_weber_stress(contacts, area, thickness_); });
   const fdem::BodyView bodies(lmp, kStyle);
   // sxx, syx, sxy, syy, n_contacts, sum |f_contact|, sum |F_body|, n_bodies
   double local[8] = {s_local(0, 0), s_local(1, 0), s_local(0, 1), s_local(1, 1),

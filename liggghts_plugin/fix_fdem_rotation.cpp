@@ -2,6 +2,7 @@
 #include "liggghts_plugin/style_timer.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/call_core.h"
 
 #include "comm.h"
 #include "error.h"
@@ -93,7 +94,9 @@ void FixFdemRotation::update_now() {
     ids.push_back(b.id);
     angles.push_back(b.angle);
   }
-  tracker_.update(ids, angles);
+  // Every rank has every body.
+  fdem::call_core(lmp, FLERR, fdem::FailingRanks::kAll, kStyle,
+                  [&] { tracker_.update(ids, angles); });
 }
 
 FixFdemRotation& LAMMPS_NS::find_fix_fdem_rotation(LAMMPS* lmp, const char* id,

@@ -47,7 +47,8 @@ TEST(HookeHistoryContact, SpheresAtZeroOverlapDoNotTouch) {
 
 TEST(HookeHistoryContact, AtZeroOverlapAtRestThereIsNoForce) {
   const double del[3] = {-(kRi + kRj), 0.0, 0.0};
-  const HookeHistoryPair p{del, (kRi + kRj) * (kRi + kRj), kRi, kRj, kRest, kRest, kRest, kRest, 2.0};
+  const HookeHistoryPair p{del, (kRi + kRj) * (kRi + kRj), kRi, kRj, kRest, kRest, kRest,
+                           kRest, 2.0};
   double shear[3] = {0.0, 0.0, 0.0};
   const HookeHistoryForces f = hooke_history_contact(p, kCoeff, kDt, true, shear);
   for (const double* v : {f.fi, f.fj, f.ti, f.tj}) expect_vector(v, 0.0, 0.0, 0.0);
