@@ -9,11 +9,9 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATHS /usr/include/liggghts NO_DEFAULT_PATH REQUIRED)
 find_library(LIGGGHTS_LIBRARY NAMES liggghts REQUIRED)
 
-# LIGGGHTS-free helpers of the plugin (unit-tested without LIGGGHTS).
-add_library(fdem_plugin_math STATIC critical_timestep.cpp box_servo.cpp servo_oscillation.cpp
-            run_settings.cpp sample_values.cpp restart_seal.cpp)
-target_link_libraries(fdem_plugin_math PUBLIC fdem_core)
-target_include_directories(fdem_plugin_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# LIGGGHTS-free helpers of the plugin (unit-tested without LIGGGHTS; sources in plugin_math.cmake).
+include(plugin_math.cmake)
+fdem_add_plugin_math()
 
 # Every style file: adapters over core/ that need LIGGGHTS.
 add_library(fdem_styles STATIC

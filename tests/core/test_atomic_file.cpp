@@ -6,6 +6,7 @@
 
 #include "error_of.h"
 #include "temp_dir.h"
+#include "test_files.h"
 
 #include <gtest/gtest.h>
 
@@ -20,17 +21,11 @@
 
 using namespace fdem;
 using fdem::test::error_of;
+using fdem::test::slurp;
 using Dir = fdem::test::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 bool is_fifo(const std::string& p) {
   struct stat st {};
@@ -45,7 +40,8 @@ std::vector<std::string> entries(const Dir& d) {
   return v;
 }
 
-void write_text(const std::string& path, const std::string& text) {
+// The writer under test, given the whole text.
+void write_atomically(const std::string& path, const std::string& text) {
   write_file_atomically(path, [&](std::ostream& o) { o << text; });
 }
 
@@ -56,7 +52,7 @@ TEST(AtomicFile, RefusesAFifoAndASymlinkToOneAndLeavesThemAsTheyWere) {
   ASSERT_EQ(mkfifo((d / "fifo").c_str(), 0644), 0);
   fs::create_symlink(d / "fifo", d / "link");
   for (const char* name : {"fifo", "link"}) {
-    const std::string e = error_of([&] { write_text(d / name, "x,y\n"); });
+    const std::string e = error_of([&] { write_atomically(d / name, "x,y\n"); });
     EXPECT_NE(e.find(d / name), std::string::npos) << e;
     EXPECT_NE(e.find("FIFO"), std::string::npos) << e;
     EXPECT_NE(e.find("refusing"), std::string::npos) << e;
@@ -74,9 +70,9 @@ TEST(AtomicFile, RefusesFoldersDanglingLinksAndMissingParents) {
   Dir d("kinds");
   fs::create_directory(d / "sub");
   fs::create_symlink(d / "nowhere", d / "dangling");
-  EXPECT_NE(error_of([&] { write_text(d / "sub", "1"); }).find("is a folder"), std::string::npos);
-  EXPECT_NE(error_of([&] { write_text(d / "dangling", "1"); }).find("dangling"), std::string::npos);
-  const std::string e = error_of([&] { write_text(d / "missing/out.csv", "1"); });
+  EXPECT_NE(error_of([&] { write_atomically(d / "sub", "1"); }).find("is a folder"), std::string::npos);
+  EXPECT_NE(error_of([&] { write_atomically(d / "dangling", "1"); }).find("dangling"), std::string::npos);
+  const std::string e = error_of([&] { write_atomically(d / "missing/out.csv", "1"); });
   EXPECT_NE(e.find(d / "missing" + ": folder does not exist"), std::string::npos) << e;
   EXPECT_FALSE(fs::exists(d / "missing"));
   EXPECT_TRUE(fs::is_directory(d / "sub"));
@@ -85,11 +81,11 @@ TEST(AtomicFile, RefusesFoldersDanglingLinksAndMissingParents) {
 
 TEST(AtomicFile, ReplacesARegularFileAndWritesThroughALinkToOne) {
   Dir d("regular");
-  write_text(d / "a.csv", "old\n");
-  write_text(d / "a.csv", "new\n");
+  write_atomically(d / "a.csv", "old\n");
+  write_atomically(d / "a.csv", "new\n");
   EXPECT_EQ(slurp(d / "a.csv"), "new\n");
   fs::create_symlink(d / "a.csv", d / "link.csv");
-  write_text(d / "link.csv", "through\n");
+  write_atomically(d / "link.csv", "through\n");
   EXPECT_TRUE(fs::is_symlink(d / "link.csv"));  // the link is kept, its file replaced
   EXPECT_EQ(slurp(d / "a.csv"), "through\n");
   EXPECT_EQ(entries(d), (std::vector<std::string>{"a.csv", "link.csv"}));
@@ -104,7 +100,7 @@ TEST(AtomicFile, FailedWriteLeavesNoFile) {
 
 TEST(AtomicFileSet, WritesAllOrNothing) {
   Dir d("set");
-  write_text(d / "b.csv", "previous\n");
+  write_atomically(d / "b.csv", "previous\n");
   ASSERT_EQ(mkfifo((d / "c.csv").c_str(), 0644), 0);
   AtomicFileSet bad;
   bad.add(d / "a.csv", "a\n");

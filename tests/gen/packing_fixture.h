@@ -4,6 +4,7 @@
 #include "fourier_gen/packing.h"
 
 #include "../core/temp_dir.h"
+#include "../core/test_files.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -21,13 +22,6 @@ inline PackParams small_pack(int n, double d3, std::uint64_t seed) {
   p.spectrum = spectrum_from_law(law);
   p.seed = seed;
   return p;
-}
-
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // Runs fourier_gen with `args`; returns its exit status, stdout+stderr in `output`.

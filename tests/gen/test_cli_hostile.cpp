@@ -19,13 +19,12 @@
 using namespace fdem;
 using fdem::test::run_fourier_gen;
 using fdem::test::slurp;
+using fdem::test::write_text;
 using fdem::test::TempDir;
 
 namespace {
 
 namespace fs = std::filesystem;
-
-void write_file(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
 // The entries of a folder, sorted.
 std::vector<std::string> entries(const std::string& dir) {
@@ -179,7 +178,7 @@ TEST(CliRefusals, PackOptionsAndCollinearContoursAreNamed) {
     EXPECT_NE(out.find(says), std::string::npos) << option << "\n" << out;
     EXPECT_FALSE(fs::exists(t / "pk")) << option;
   }
-  write_file(t / "line.csv", "x,y\n0,0\n1,0\n2,0\n3,0\n");
+  write_text(t / "line.csv", "x,y\n0,0\n1,0\n2,0\n3,0\n");
   for (const std::string cmd : {"cluster", "analyze"}) {
     EXPECT_NE(run_fourier_gen(cmd + " --in " + (t / "line.csv") + " --out " + (t / "o.csv"), out, t), 0) << cmd;
     EXPECT_NE(out.find(t / "line.csv" + ": the contour has zero area (its 4 points lie on one line)"),
@@ -202,11 +201,11 @@ TEST(CliCheck, AKeyGivenTwiceInPackingJsonIsRefused) {
        "key \"seed\" appears twice in the object \"generator\""},
   };
   for (const auto& [text, says] : twice) {
-    write_file(json_path, text);
+    write_text(json_path, text);
     EXPECT_EQ(run_fourier_gen("check " + (t / "pk"), out, t), 1) << text;
     EXPECT_NE(out.find(json_path + ": " + says), std::string::npos) << out;
   }
-  write_file(json_path, json);
+  write_text(json_path, json);
   EXPECT_EQ(run_fourier_gen("check " + (t / "pk"), out, t), 0) << out;
 }
 

@@ -27,6 +27,7 @@
 
 using namespace fdem;
 using fdem::test::slurp;
+using fdem::test::write_text;
 using fdem::test::TempDir;
 
 namespace {
@@ -55,8 +56,6 @@ std::string disc_pgm(int w, int h, double r, const std::string& comment = "") {
   return img;
 }
 
-void write_file(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
-
 }  // namespace
 
 // Item 3: every subcommand that writes refuses an existing FIFO, or a symbolic link to
@@ -66,7 +65,7 @@ TEST(CliOutputs, EverySubcommandRefusesAFifoOrALinkToOne) {
   std::string out;
   ASSERT_EQ(run("shape --d3 0.12 --seed 3 --out " + (t / "g.csv"), out, t), 0) << out;
   ASSERT_EQ(run("pack --n 30 --d3 0.12 --seed 2 --out " + (t / "pk"), out, t), 0) << out;
-  write_file(t / "disc.pgm", disc_pgm(120, 120, 40));
+  write_text(t / "disc.pgm", disc_pgm(120, 120, 40));
   ASSERT_EQ(mkfifo((t / "fifo").c_str(), 0644), 0);
   fs::create_symlink(t / "fifo", t / "link");
   ASSERT_EQ(mkfifo((t / "tpl.spheres").c_str(), 0644), 0);
@@ -118,7 +117,7 @@ TEST(CliCluster, ClosedContourIsReadAsTheOpenOne) {
   ASSERT_EQ(run("shape --d3 0.06 --seed 3 --out " + (t / "open.csv"), out, t), 0) << out;
   const std::string open = slurp(t / "open.csv");
   const std::string first_row = open.substr(4, open.find('\n', 4) - 4 + 1);
-  write_file(t / "closed.csv", open + first_row);
+  write_text(t / "closed.csv", open + first_row);
   ASSERT_EQ(run("cluster --in " + (t / "open.csv") + " --out " + (t / "c_open.csv"), out, t), 0) << out;
   ASSERT_EQ(run("cluster --in " + (t / "closed.csv") + " --out " + (t / "c_closed.csv") + " --report " +
                     (t / "r.csv"), out, t), 0) << out;
@@ -129,7 +128,7 @@ TEST(CliCluster, ClosedContourIsReadAsTheOpenOne) {
   // The same file with CRLF line ends (a spreadsheet's export).
   std::string crlf;
   for (char ch : open + first_row) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
-  write_file(t / "crlf.csv", crlf);
+  write_text(t / "crlf.csv", crlf);
   ASSERT_EQ(run("cluster --in " + (t / "crlf.csv") + " --out " + (t / "c_crlf.csv"), out, t), 0) << out;
   EXPECT_EQ(slurp(t / "c_crlf.csv"), slurp(t / "c_open.csv"));
   for (const Circle& c : read_circles_csv(t / "c_closed.csv")) EXPECT_LT(c.r, 0.0065);
@@ -139,7 +138,7 @@ TEST(CliCluster, ClosedContourIsReadAsTheOpenOne) {
   const std::size_t third = dup.find('\n', dup.find('\n', 4) + 1) + 1;  // start of line 4
   const std::string line3 = dup.substr(dup.find('\n', 4) + 1, third - dup.find('\n', 4) - 1);
   dup.insert(third, line3);
-  write_file(t / "dup.csv", dup);
+  write_text(t / "dup.csv", dup);
   EXPECT_NE(run("cluster --in " + (t / "dup.csv") + " --out " + (t / "c_dup.csv"), out, t), 0);
   EXPECT_NE(out.find("dup.csv:4: vertex"), std::string::npos) << out;
   EXPECT_NE(out.find("line 3"), std::string::npos) << out;
@@ -190,7 +189,7 @@ TEST(CliAnalyze, TruncatedOrCorruptImagesAreRefusedQuickly) {
       {"text.png", "not a png"},
   };
   for (const auto& [name, bytes] : bad) {
-    write_file(t / name, bytes);
+    write_text(t / name, bytes);
     const int rc = run("analyze --image " + (t / name) + " --out " + (t / "m.csv"), out, t);
     EXPECT_EQ(rc, 1) << name << " (124 = hung, 139 = crashed)\n" << out;
     // "FILE: ", or "FILE:LINE: " for ASCII PGM
@@ -198,7 +197,7 @@ TEST(CliAnalyze, TruncatedOrCorruptImagesAreRefusedQuickly) {
     EXPECT_FALSE(fs::exists(t / "m.csv")) << name;
   }
   // A PNG cut short inside its image data, and one whose data is not zlib (correct CRCs).
-  write_file(t / "good.pgm", good);
+  write_text(t / "good.pgm", good);
   ASSERT_EQ(run("analyze --image " + (t / "good.pgm") + " --grains " + (t / "each.csv"), out, t), 0) << out;
   EXPECT_EQ(read_csv_table(t / "each.csv").rows.size(), 1u);
   auto chunk = [](const std::string& type, const std::string& data) {
@@ -214,9 +213,9 @@ TEST(CliAnalyze, TruncatedOrCorruptImagesAreRefusedQuickly) {
   };
   const std::string sig("\x89PNG\r\n\x1a\n", 8);
   const std::string ihdr = chunk("IHDR", std::string("\0\0\0\x40\0\0\0\x40\x08\0\0\0\0", 13));
-  write_file(t / "garbage.png", sig + ihdr + chunk("IDAT", "not zlib data") + chunk("IEND", ""));
-  write_file(t / "cut.png", sig + ihdr + chunk("IDAT", std::string(40, 'x')).substr(0, 30));
-  write_file(t / "no_iend.png", sig + ihdr);
+  write_text(t / "garbage.png", sig + ihdr + chunk("IDAT", "not zlib data") + chunk("IEND", ""));
+  write_text(t / "cut.png", sig + ihdr + chunk("IDAT", std::string(40, 'x')).substr(0, 30));
+  write_text(t / "no_iend.png", sig + ihdr);
   for (const char* name : {"garbage.png", "cut.png", "no_iend.png"}) {
     EXPECT_EQ(run("analyze --image " + (t / name) + " --out " + (t / "m.csv"), out, t), 1) << name << "\n" << out;
     EXPECT_NE(out.find(t / name + ": "), std::string::npos) << name << "\n" << out;
@@ -233,15 +232,15 @@ TEST(CliAnalyze, PgmHeaderIsReadAsVtkReadsIt) {
   std::string out;
   std::string pixels = disc_pgm(120, 120, 40);
   pixels = pixels.substr(pixels.size() - 120 * 120);
-  write_file(t / "cr.pgm", "P5\r# CR line ends\r120 120\r255\r" + pixels);
+  write_text(t / "cr.pgm", "P5\r# CR line ends\r120 120\r255\r" + pixels);
   EXPECT_EQ(run("analyze --image " + (t / "cr.pgm") + " --out " + (t / "m.csv"), out, t), 1) << "124 = hung\n" << out;
   EXPECT_NE(out.find(t / "cr.pgm" + ": header: the comment at byte 3 has no line end (LF)"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(t / "m.csv"));
   // CR LF line ends are read; one pixel short of what VTK reads after "255\r\n" is refused.
-  write_file(t / "crlf.pgm", "P5\r\n# CR LF line ends\r\n120 120\r\n255\r\n" + pixels);
+  write_text(t / "crlf.pgm", "P5\r\n# CR LF line ends\r\n120 120\r\n255\r\n" + pixels);
   EXPECT_EQ(run("analyze --image " + (t / "crlf.pgm") + " --grains " + (t / "each.csv"), out, t), 0) << out;
   EXPECT_EQ(read_csv_table(t / "each.csv").rows.size(), 1u);
-  write_file(t / "short.pgm", "P5\r\n120 120\r\n255\r\n" + pixels.substr(1));
+  write_text(t / "short.pgm", "P5\r\n120 120\r\n255\r\n" + pixels.substr(1));
   EXPECT_EQ(run("analyze --image " + (t / "short.pgm") + " --out " + (t / "m.csv"), out, t), 1) << out;
   EXPECT_NE(out.find("truncated: 120 x 120 pixels need 14400 bytes of data, the file has 14399"), std::string::npos) << out;
 }
@@ -268,7 +267,7 @@ TEST(CliAnalyze, PngIsDecodedAsVtkDecodesIt) {
   // The same file with its IHDR chunk (bytes 8..32, CRC included) copied before IEND.
   const std::string png = slurp(t / "disc.png");
   ASSERT_EQ(png.compare(png.size() - 12, 12, std::string("\0\0\0\0IEND\xae\x42\x60\x82", 12)), 0);
-  write_file(t / "ihdr_after_idat.png", png.substr(0, png.size() - 12) + png.substr(8, 25) + png.substr(png.size() - 12));
+  write_text(t / "ihdr_after_idat.png", png.substr(0, png.size() - 12) + png.substr(8, 25) + png.substr(png.size() - 12));
   EXPECT_EQ(run("analyze --image " + (t / "ihdr_after_idat.png") + " --out " + (t / "m.csv"), out, t), 1)
       << "139 = crashed\n" << out;
   EXPECT_NE(out.find(t / "ihdr_after_idat.png" + ": corrupt PNG: IHDR: out of place"), std::string::npos) << out;
@@ -308,7 +307,7 @@ TEST(CliMessages, NonPhysicalAndUnknownInputIsNamed) {
   EXPECT_NE(out.find("huge.csv:2:"), std::string::npos) << out;
 
   // A spectrum file giving a mode twice names both lines.
-  write_file(t / "twice.txt", "3 0.1\n5 0.02\n3 0.2\n");
+  write_text(t / "twice.txt", "3 0.1\n5 0.02\n3 0.2\n");
   EXPECT_NE(run("shape --spectrum " + (t / "twice.txt") + " --out " + (t / "s.csv"), out, t), 0);
   EXPECT_NE(out.find("twice.txt:3: mode n = 3 given twice"), std::string::npos) << out;
   EXPECT_NE(out.find("line 1"), std::string::npos) << out;

@@ -23,6 +23,7 @@
 
 using namespace fdem;
 using fdem::test::slurp;
+using fdem::test::write_text;
 using fdem::test::TempDir;
 
 namespace {
@@ -35,8 +36,6 @@ int run(const std::string& args, std::string& out, const TempDir& t) {
   out = slurp(log);
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
-
-void write_file(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
 // Each edge of `p` cut into `n` equal pieces: the same polygon with more vertices.
 Polygon densified(const Polygon& p, int n) {
@@ -206,9 +205,9 @@ TEST(CliAnalyze, AsciiPgmReadsAsTheBinaryOne) {
   TempDir t("own_p2");
   std::string out;
   const std::vector<Polygon> grains = three_grains();
-  write_file(t / "p5.pgm", grain_pgm(grains, 170, 64, false));
-  write_file(t / "p2.pgm", grain_pgm(grains, 170, 64, true));
-  write_file(t / "p2_16.pgm", grain_pgm(grains, 170, 64, true, 65535));
+  write_text(t / "p5.pgm", grain_pgm(grains, 170, 64, false));
+  write_text(t / "p2.pgm", grain_pgm(grains, 170, 64, true));
+  write_text(t / "p2_16.pgm", grain_pgm(grains, 170, 64, true, 65535));
   ASSERT_EQ(run("analyze --image " + (t / "p5.pgm") + " --grains " + (t / "g5.csv"), out, t), 0) << out;
   for (const char* f : {"p2.pgm", "p2_16.pgm"}) {
     ASSERT_EQ(run("analyze --image " + (t / f) + " --grains " + (t / "g2.csv"), out, t), 0) << f << "\n" << out;
@@ -242,7 +241,7 @@ TEST(CliAnalyze, BadAsciiPgmIsRefusedNamingLineAndValue) {
   };
   for (std::size_t k = 0; k < bad.size(); ++k) {
     const std::string f = t / fmt::format("bad{}.pgm", k);
-    write_file(f, bad[k].first);
+    write_text(f, bad[k].first);
     EXPECT_EQ(run("analyze --image " + f + " --out " + (t / "m.csv"), out, t), 1) << k << "\n" << out;
     EXPECT_NE(out.find(f + bad[k].second), std::string::npos) << k << "\n" << out;
     EXPECT_FALSE(fs::exists(t / "m.csv")) << k;
@@ -255,7 +254,7 @@ TEST(CliAnalyze, BadAsciiPgmIsRefusedNamingLineAndValue) {
 TEST(CliCluster, ImageGrainsAreClusteredDirectly) {
   TempDir t("own_image");
   std::string out;
-  write_file(t / "three.pgm", grain_pgm(three_grains(), 170, 64, true));
+  write_text(t / "three.pgm", grain_pgm(three_grains(), 170, 64, true));
   const std::string opts = " --pixel-size 1e-4";
   ASSERT_EQ(run("cluster --image " + (t / "three.pgm") + opts + " --library " + (t / "lib.txt") + " --report " +
                     (t / "q.csv"), out, t), 0) << out;
@@ -274,7 +273,7 @@ TEST(CliCluster, ImageGrainsAreClusteredDirectly) {
   EXPECT_NE(out.find(t / "three.pgm" + ": 3 grains traced; --out writes one grain's circles: use --library"),
             std::string::npos) << out;
   EXPECT_FALSE(fs::exists(t / "c.csv"));
-  write_file(t / "one.pgm", grain_pgm({three_grains()[1]}, 170, 64, false));
+  write_text(t / "one.pgm", grain_pgm({three_grains()[1]}, 170, 64, false));
   ASSERT_EQ(run("cluster --image " + (t / "one.pgm") + opts + " --out " + (t / "c.csv"), out, t), 0) << out;
   EXPECT_GE(read_circles_csv(t / "c.csv").size(), 10u);
   const std::string before = slurp(t / "one.pgm");
@@ -284,7 +283,7 @@ TEST(CliCluster, ImageGrainsAreClusteredDirectly) {
   // A C-shaped grain in an image is named by its number and centroid.
   Polygon c = densified(scaled(c_shape(), 1e4), 4);
   for (Vec2& v : c) v += Vec2(10.0, 10.0);
-  write_file(t / "c.pgm", grain_pgm({c}, 60, 60, false));
+  write_text(t / "c.pgm", grain_pgm({c}, 60, 60, false));
   EXPECT_EQ(run("cluster --image " + (t / "c.pgm") + " --library " + (t / "lib.txt"), out, t), 1) << out;
   EXPECT_NE(out.find(t / "c.pgm" + ": grain 0 (centroid ("), std::string::npos) << out;
   EXPECT_NE(out.find("not star-shaped: no interior point sees the whole contour"), std::string::npos) << out;

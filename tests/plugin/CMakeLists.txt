@@ -1,16 +1,11 @@
 # Plugin tests: LIGGGHTS-free unit tests of the plugin's maths, and small LIGGGHTS runs
 # of liggghts_fdem on dimer-lattice packings written by the tests themselves.
 # With FDEM_BUILD_PLUGIN=OFF (the sanitizer build, tests/sanitize.sh) liggghts_plugin/ is
-# not configured: its LIGGGHTS-free helpers are built here from the same sources (keep
-# this list equal to fdem_plugin_math's in liggghts_plugin/CMakeLists.txt; a missing file
-# shows as an undefined symbol in test_plugin_math) and the LIGGGHTS runs are skipped.
+# not configured: its LIGGGHTS-free helpers are built here from the one source list,
+# liggghts_plugin/plugin_math.cmake, and the LIGGGHTS runs are skipped.
 if(NOT TARGET fdem_plugin_math)
-  set(plugin_dir ${PROJECT_SOURCE_DIR}/liggghts_plugin)
-  add_library(fdem_plugin_math STATIC ${plugin_dir}/critical_timestep.cpp ${plugin_dir}/box_servo.cpp
-              ${plugin_dir}/servo_oscillation.cpp ${plugin_dir}/run_settings.cpp ${plugin_dir}/sample_values.cpp
-              ${plugin_dir}/restart_seal.cpp)
-  target_link_libraries(fdem_plugin_math PUBLIC fdem_core)
-  target_include_directories(fdem_plugin_math PUBLIC ${PROJECT_SOURCE_DIR})
+  include(${PROJECT_SOURCE_DIR}/liggghts_plugin/plugin_math.cmake)
+  fdem_add_plugin_math()
 endif()
 add_library(fdem_test_packing STATIC test_packing.cpp)
 target_link_libraries(fdem_test_packing PUBLIC fdem_core)

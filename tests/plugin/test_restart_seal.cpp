@@ -3,6 +3,8 @@
 // with its seal named.
 #include "liggghts_plugin/restart_seal.h"
 
+#include "../core/test_files.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -15,6 +17,8 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+using fdem::test::write_text;
 
 TEST(RestartSeal, Sha256OfTheStandardsVectors) {
   EXPECT_EQ(fdem::sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
@@ -32,13 +36,11 @@ fs::path fresh(const std::string& name) {
   return d;
 }
 
-void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
-
 TEST(RestartSeal, FileSumIsSha256sums) {
   const fs::path d = fresh("sum");
   std::string bytes;
   for (int k = 0; k < 3000000; ++k) bytes += static_cast<char>((k * 7919) & 0xff);
-  write(d / "f.restart", bytes);
+  write_text(d / "f.restart", bytes);
   std::uint64_t size = 0;
   const std::string mine = fdem::sha256_of_file((d / "f.restart").string(), &size);
   EXPECT_EQ(size, bytes.size());
@@ -56,7 +58,7 @@ TEST(RestartSeal, FileSumIsSha256sums) {
 TEST(RestartSeal, EveryDisagreementIsNamed) {
   const fs::path d = fresh("problems");
   const std::string f = (d / "shear.100.restart").string();
-  write(f, std::string(5000, 'x') + "restart");
+  write_text(f, std::string(5000, 'x') + "restart");
   EXPECT_NE(fdem::restart_seal_problem(f).find("has no seal " + f + ".sum"), std::string::npos);
   const fdem::RestartSeal seal = fdem::write_restart_seal(f, 2, {2, 1, 1});
   EXPECT_EQ(seal.size, 5007u);
@@ -68,24 +70,24 @@ TEST(RestartSeal, EveryDisagreementIsNamed) {
   EXPECT_EQ(read.procgrid[0], 2);
 
   const std::string whole = std::string(5000, 'x') + "restart";
-  write(f, "");
+  write_text(f, "");
   EXPECT_NE(fdem::restart_seal_problem(f).find("is 0 bytes, its seal " + f + ".sum records 5007: the file is empty"),
             std::string::npos) << fdem::restart_seal_problem(f);
-  write(f, whole.substr(0, 1000));
+  write_text(f, whole.substr(0, 1000));
   EXPECT_NE(fdem::restart_seal_problem(f).find("is 1000 bytes, its seal " + f + ".sum records 5007: the file is truncated"),
             std::string::npos);
-  write(f, whole + "more");
+  write_text(f, whole + "more");
   EXPECT_NE(fdem::restart_seal_problem(f).find("longer than written"), std::string::npos);
   std::string changed = whole;
   changed[2500] = 'y';
-  write(f, changed);
+  write_text(f, changed);
   EXPECT_NE(fdem::restart_seal_problem(f).find("its contents were changed or damaged"), std::string::npos);
-  write(f, whole);
+  write_text(f, whole);
   EXPECT_EQ(fdem::restart_seal_problem(f), "");
 
-  write(f + ".sum", "size 5007\nsha256 xyz\n");
+  write_text(f + ".sum", "size 5007\nsha256 xyz\n");
   EXPECT_NE(fdem::restart_seal_problem(f).find("line 2 is not a seal line: 'sha256 xyz'"), std::string::npos);
-  write(f + ".sum", "size 5007\n");
+  write_text(f + ".sum", "size 5007\n");
   EXPECT_NE(fdem::restart_seal_problem(f).find("records no 'sha256'"), std::string::npos);
   fs::remove_all(d);
 }
@@ -95,7 +97,7 @@ TEST(RestartSeal, EveryDisagreementIsNamed) {
 TEST(RestartSeal, AnEditedSealIsRefused) {
   const fs::path d = fresh("edited");
   const std::string f = (d / "shear.100.restart").string();
-  write(f, std::string(300, 'x'));
+  write_text(f, std::string(300, 'x'));
   fdem::write_restart_seal(f, 2, {1, 2, 1});
   std::ifstream in(f + ".sum");
   const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -104,7 +106,7 @@ TEST(RestartSeal, AnEditedSealIsRefused) {
     std::string s = good;
     const auto at = s.find(from);
     EXPECT_NE(at, std::string::npos) << from;
-    write(f + ".sum", s.replace(at, from.size(), to));
+    write_text(f + ".sum", s.replace(at, from.size(), to));
     return fdem::restart_seal_problem(f);
   };
   const auto refused = [](const std::string& problem, const std::string& why) {

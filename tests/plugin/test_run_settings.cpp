@@ -2,6 +2,8 @@
 // with its name, value and allowed range; good defaults pass.
 #include "liggghts_plugin/run_settings.h"
 
+#include "../core/test_files.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +15,7 @@
 
 namespace {
 
+using fdem::test::slurp;
 using Settings = std::map<std::string, std::string>;
 
 std::vector<std::string> check(const Settings& s) {
@@ -97,13 +100,6 @@ TEST(RunSettings, ChoicesAreNamedWithTheAllowedWords) {
 }
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 const fs::path kScripts = fs::path(FDEM_SOURCE_DIR) / "input_scripts";
 

@@ -3,6 +3,7 @@
 // there, and writes its outputs all or nothing (no partial rose.*.csv after an error).
 #include "core/micro_dump.h"
 #include "temp_dir.h"  // tests/core
+#include "test_files.h"
 
 #include <gtest/gtest.h>
 
@@ -21,6 +22,7 @@
 
 using namespace fdem;
 namespace fs = std::filesystem;
+using fdem::test::slurp;
 
 namespace {
 
@@ -28,13 +30,6 @@ namespace {
 struct Dir : fdem::test::TempDir {
   explicit Dir(const std::string& tag) : TempDir("reduce_cli_" + tag) { fs::create_directories(path / "dumps"); }
 };
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 int reduce(const std::string& args, std::string& out, const Dir& d) {
   const std::string log = d / "reduce.log";

@@ -9,6 +9,7 @@
 #include "postproc/study/study_case.h"
 
 #include "error_of.h"
+#include "test_files.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -25,6 +26,7 @@
 namespace fs = std::filesystem;
 using namespace fdem::study;
 using fdem::test::error_of;
+using fdem::test::slurp;
 
 namespace {
 
@@ -48,16 +50,9 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void put(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
+  fdem::test::write_text(p, text);
 }
 
 // Shear rows "step,eps_a,q" for steps first, first + 10, ... last, q tagged by `tag`.

@@ -8,6 +8,7 @@
 #include "postproc/study/study_markdown.h"
 #include "postproc/study/summary_table.h"
 
+#include "test_files.h"  // tests/core
 #include "test_study_synthetic.h"
 
 #include <gtest/gtest.h>
@@ -20,6 +21,7 @@
 
 namespace fs = std::filesystem;
 using namespace fdem::study;
+using fdem::test::slurp;
 
 namespace {
 
@@ -28,13 +30,6 @@ fs::path fresh_dir(const std::string& name) {
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 fs::path write_default_study(const fs::path& root) {

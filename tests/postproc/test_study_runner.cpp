@@ -7,6 +7,8 @@
 #include "postproc/study/case_record.h"
 #include "postproc/study/csv_columns.h"
 
+#include "test_files.h"  // tests/core
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -20,6 +22,7 @@
 #include <unistd.h>
 
 namespace fs = std::filesystem;
+using fdem::test::slurp;
 
 namespace {
 
@@ -128,13 +131,6 @@ fs::path fresh_dir(const std::string& name) {
 void write_exe(const fs::path& p, const char* text) {
   std::ofstream(p) << text;
   fs::permissions(p, fs::perms::owner_all);
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 struct RunnerFixture : ::testing::Test {

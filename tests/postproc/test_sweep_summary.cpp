@@ -3,6 +3,7 @@
 // equivalence verdicts, the knee, the table and the chart data.
 #include "postproc/sweep/sweep_report.h"
 #include "temp_dir.h"  // tests/core
+#include "test_files.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -24,9 +25,8 @@ const char* kHeader =
     "knob,value,d3,seed,n_grains,ranks,steps,wall_s,peak_qp,post_peak_qp,max_contraction,final_eps_v,mb_plateau,"
     "peak_ac,status\n";
 
-
 std::string write(const fs::path& path, const std::string& text) {
-  std::ofstream(path) << text;
+  fdem::test::write_text(path, text);
   return path.string();
 }
 
