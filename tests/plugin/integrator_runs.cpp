@@ -50,7 +50,7 @@ const IntegratorRun& integrator_run(const std::string& packing, int n, const std
   r.out = work_dir("run_" + name);
   std::filesystem::remove_all(r.out);
   const std::string script = r.out + ".in";
-  write_file(script, kScript);
+  write_text(script, kScript);
   const auto res = run_driver(script,
                               {{"packing", packings[packing]}, {"out", r.out},
                                {"integrator", integrator},

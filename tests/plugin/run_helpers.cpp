@@ -49,12 +49,6 @@ RunResult run_driver(const std::string& script,
   return r;
 }
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path);
-}
-
 fdem::CsvTable read_output_csv(const std::string& path) {
   fdem::CsvReadOptions opt;
   opt.allow_non_finite = true;

@@ -3,6 +3,8 @@
 // on a script, read the CSV files and LAMMPS dumps it writes.
 #include "core/csv_table.h"
 
+#include "../core/test_files.h"  // slurp, write_text
+
 #include <map>
 #include <string>
 #include <utility>
@@ -31,9 +33,6 @@ RunResult run_driver(const std::string& script, const std::vector<std::pair<std:
 // A script that stops on one rank (error->one): fix fdem/csv cannot open
 // '/nonexistent_fdem_dir/x.csv.part' for writing.
 extern const char* const kScriptFailingOnOneRank;
-
-// Writes `text` to `path` (a small test script).
-void write_file(const std::string& path, const std::string& text);
 
 // A CSV file the run writes (fix fdem/csv): core/csv_table.h, where a quantity that is
 // undefined at a step is NaN.

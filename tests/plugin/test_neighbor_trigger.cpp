@@ -62,7 +62,7 @@ TEST(PluginNeighborTrigger, NoContactIsEverMissed) {
   for (std::size_t g = 0; g < circles.size(); ++g) grain_of_tag.insert(grain_of_tag.end(), circles[g].size(), int(g));
   const std::string out = work_dir("neighbor_trigger");
   std::filesystem::remove_all(out);
-  write_file(out + ".in", kScript);
+  write_text(out + ".in", kScript);
   // A skin of 20 µm (the study's is 1 mm): the lists are rebuilt every ten steps or so.
   const auto r = run_driver(out + ".in",
                             {{"packing", packing}, {"out", out}, {"neighbor_trigger", "affine"},

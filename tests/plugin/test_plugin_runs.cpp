@@ -327,7 +327,7 @@ TEST(PluginStress, EqualsOfflineReductionOfStockContactDump) {
   std::filesystem::remove_all(out);
   std::filesystem::create_directories(out);
   const std::string script = out + "/in.stress";
-  fdem::test::write_file(script, R"(variable scripts index input_scripts
+  fdem::test::write_text(script, R"(variable scripts index input_scripts
 include ${scripts}/in.fdem_defaults
 newton off
 atom_modify map array
@@ -403,7 +403,7 @@ void check_insertion(int nprocs) {
   const std::string out = work_dir("insert_np" + std::to_string(nprocs));
   std::filesystem::remove_all(out);
   const std::string script = work_dir("insert") + "/in.insert";
-  fdem::test::write_file(script, R"(variable scripts index input_scripts
+  fdem::test::write_text(script, R"(variable scripts index input_scripts
 include ${scripts}/in.fdem_defaults
 include ${scripts}/in.fdem_setup
 write_dump all custom ${out}/atoms.dump id x y z vx vy vz modify format "%d %.17g %.17g %.17g %.17g %.17g %.17g"
@@ -439,7 +439,7 @@ TEST(PluginStress, VirialFormEqualsContactSum) {
   const std::string out = work_dir("stress_virial");
   std::filesystem::create_directories(out);
   const std::string script = out + "/in.virial";
-  fdem::test::write_file(script, R"(variable scripts index input_scripts
+  fdem::test::write_text(script, R"(variable scripts index input_scripts
 include ${scripts}/in.fdem_defaults
 newton off
 atom_modify map array
@@ -489,7 +489,7 @@ TEST(PluginInsert, MalformedFileNamesFileAndLine) {
     text += line + "\n";
   }
   in.close();
-  fdem::test::write_file(bad + "/grains.csv", text);
+  fdem::test::write_text(bad + "/grains.csv", text);
   const std::string out = work_dir("bad_out");
   const auto r = run_driver(work_dir("insert") + "/in.insert", {{"packing", bad}, {"out", out}},
                             1, out + "/log");
@@ -504,7 +504,7 @@ TEST(PluginInsert, MalformedFileNamesFileAndLine) {
 TEST(PluginInsert, RefusesAPackingThatCheckRejects) {
   const std::string dir = work_dir("refused");
   const std::string script = dir + "/in.insert";
-  fdem::test::write_file(script, R"(variable scripts index input_scripts
+  fdem::test::write_text(script, R"(variable scripts index input_scripts
 include ${scripts}/in.fdem_defaults
 include ${scripts}/in.fdem_setup
 )");
@@ -558,7 +558,7 @@ TEST(PluginBiaxial, AffineRemapIsExact) {
   const std::string out = work_dir("affine");
   std::filesystem::remove_all(out);
   const std::string script = out + ".in";
-  fdem::test::write_file(script, R"(variable scripts index input_scripts
+  fdem::test::write_text(script, R"(variable scripts index input_scripts
 include ${scripts}/in.fdem_defaults
 include ${scripts}/in.fdem_setup
 compute s all fdem/stress thickness 1
@@ -628,7 +628,7 @@ TEST(PluginMultisphere, BodyMigratingAtPeriodicCornerKeepsItsSpheres) {
   fdem::test::write_dimer_packing(pk, shape, lx, ly, {{1e-4, ly - 1e-3, 0.0}});
   const std::string out = work_dir("corner");
   const std::string script = out + ".in";
-  fdem::test::write_file(script, R"(variable scripts index input_scripts
+  fdem::test::write_text(script, R"(variable scripts index input_scripts
 include ${scripts}/in.fdem_defaults
 include ${scripts}/in.fdem_setup
 if "${reset} == 0" then "unfix msghost"
@@ -680,7 +680,7 @@ TEST(PluginPacking, ThicknessAndDensityComeFromThePacking) {
   fdem::test::write_disc_packing(dir + "/pk", 0.05, 0.05,
                                  {{0.0125, 0.025, 4e-3}, {0.0375, 0.025, 4e-3}}, 0.5, 2000.0);
   const std::string inserted = dir + "/in.inserted", resumed = dir + "/in.resumed";
-  fdem::test::write_file(inserted, R"(variable scripts index input_scripts
+  fdem::test::write_text(inserted, R"(variable scripts index input_scripts
 include ${scripts}/in.fdem_defaults
 include ${scripts}/in.fdem_setup
 compute s all fdem/stress erate 1
@@ -691,7 +691,7 @@ fix d all fdem/dump 1 ${out}/dumps_inserted rotation rot
 run 0
 write_restart ${out}/sample.restart
 )");
-  fdem::test::write_file(resumed, R"(variable scripts index input_scripts
+  fdem::test::write_text(resumed, R"(variable scripts index input_scripts
 include ${scripts}/in.fdem_defaults
 newton off
 atom_modify map array
@@ -744,13 +744,13 @@ TEST(PluginPacking, RecordFromThePackingFolder) {
   const std::vector<fdem::test::PlacedDisc> discs = {{0.0125, 0.025, 4e-3}, {0.0375, 0.025, 4e-3}};
   fdem::test::write_disc_packing(dir + "/pk", 0.05, 0.05, discs, 0.5, 2000.0);
   fdem::test::write_disc_packing(dir + "/other", 0.05, 0.05, discs, 1.0, 2000.0);
-  fdem::test::write_file(dir + "/in.write", R"(variable scripts index input_scripts
+  fdem::test::write_text(dir + "/in.write", R"(variable scripts index input_scripts
 include ${scripts}/in.fdem_defaults
 include ${scripts}/in.fdem_setup
 run 0
 write_restart ${out}/sample.restart
 )");
-  fdem::test::write_file(dir + "/in.read", R"(variable scripts index input_scripts
+  fdem::test::write_text(dir + "/in.read", R"(variable scripts index input_scripts
 include ${scripts}/in.fdem_defaults
 newton off
 atom_modify map array
@@ -881,7 +881,7 @@ TEST(PluginContactLoop, OtherModelsRunThePackagedLoop) {
   std::filesystem::remove_all(out);
   std::filesystem::create_directories(out);
   const std::string script = out + "/in.other";
-  fdem::test::write_file(script,
+  fdem::test::write_text(script,
       "include ${scripts}/in.fdem_defaults\natom_modify map array\nread_restart ${resume}\n"
       "newton off\ninclude ${scripts}/in.fdem_contact_model\ntimestep ${dt}\n"
       "pair_style gran model hooke/stiffness tangential history tangential_damping off\n"
@@ -895,7 +895,7 @@ TEST(PluginContactLoop, OtherModelsRunThePackagedLoop) {
   EXPECT_NE(packaged, std::string::npos) << log;
   EXPECT_TRUE(lean == std::string::npos || lean < packaged) << "the last run must be packaged";
 
-  fdem::test::write_file(script, "include ${scripts}/in.fdem_defaults\natom_modify map array\n"
+  fdem::test::write_text(script, "include ${scripts}/in.fdem_defaults\natom_modify map array\n"
                                  "read_restart ${resume}\nnewton off\n"
                                  "include ${scripts}/in.fdem_contact_model\n"
                                  "pair_modify fdem_loop fast\n");
@@ -923,7 +923,7 @@ TEST(PluginFailures, TimeStepAboveTheCriticalStepStops) {
 TEST(PluginFailures, ErrorOnOneRankIsPrintedBeforeTheAbort) {
   const std::string dir = work_dir("error_one");
   const std::string script = dir + "/in.error_one";
-  fdem::test::write_file(script, fdem::test::kScriptFailingOnOneRank);
+  fdem::test::write_text(script, fdem::test::kScriptFailingOnOneRank);
   for (int np : {1, 2}) {
     const auto r = run_driver(script, {}, np, dir + "/log");
     EXPECT_NE(r.exit_code, 0);

@@ -60,7 +60,7 @@ TEST(PluginRestart, EveryShearRestartReadsBack) {
   const std::string packing = generated_packing("restart_files", 60, "0.12");
   const std::string out = work_dir("restart_files");
   std::filesystem::remove_all(out);
-  write_file(out + ".in", kShearScript);
+  write_text(out + ".in", kShearScript);
   const auto r = run_driver(out + ".in",
                             {{"packing", packing}, {"out", out}, {"target_strain", "0.006"},
                              {"strain_rate", "1.0"}, {"restart_every", std::to_string(kRestartEvery)},
@@ -92,7 +92,7 @@ TEST(PluginRestart, EveryShearRestartReadsBack) {
     for (const auto& f : files) list += f + "\n";
     return list;
   }();
-  write_file(out + "_read.in", kReadScript);
+  write_text(out + "_read.in", kReadScript);
   for (int nprocs : {1, 2}) {
     const std::string log = out + "_read_np" + std::to_string(nprocs) + ".log";
     const auto read = run_driver(out + "_read.in", {{"list", out + "/files.txt"}}, nprocs, log);
@@ -223,7 +223,7 @@ void expect_same_run_from(const std::string& out, const std::set<long>& chosen, 
                           long restart_every = kSameRunRestartEvery) {
   const auto full_dump = dump_snapshots(out + "/exact.dump");
   const auto full_csv = csv_rows(out + "/shear.csv");
-  write_file(out + "_resume.in", resume_script());
+  write_text(out + "_resume.in", resume_script());
   for (long step : chosen) {
     const std::string part = out + "_resumed" + std::to_string(step);
     std::filesystem::remove_all(part);
@@ -276,8 +276,8 @@ void expect_resumes_are_the_same_run(const std::string& integrator, const std::s
   const std::string packing = generated_packing(name, 60, d3);
   const std::string out = work_dir(name);
   std::filesystem::remove_all(out);
-  write_file(out + ".in", full_script());
-  write_file(out + "_resume.in", resume_script());
+  write_text(out + ".in", full_script());
+  write_text(out + "_resume.in", resume_script());
   auto vars = same_run_vars(out, integrator);
   vars.push_back({"packing", packing});
   const auto full = run_driver(out + ".in", vars, 1, out + ".log", 300);

@@ -15,20 +15,14 @@
 
 namespace {
 
+using fdem::test::slurp;
 using fdem::test::work_dir;
-using fdem::test::write_file;
+using fdem::test::write_text;
 
 struct DriverRun {
   int exit_code = -1;
   std::string output, log;
 };
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // FDEM_DRIVER `args` -log LOG in the source folder (np > 1: under mpirun), `env` before it.
 DriverRun run(const std::string& args, const std::string& log, int np = 1, const std::string& env = "") {
@@ -96,12 +90,12 @@ TEST(PluginSettings, ErrorsReachTheLogWithoutAScreen) {
                        "allowed: one of lean, packaged"), std::string::npos) << r.log;
   // Any error found on one rank (error->one) reaches the log too: LIGGGHTS's own (an
   // include that cannot be opened) and the project's, on 1 and 2 ranks.
-  write_file(dir + "/in.include", "include " + dir + "/in.missing\n");
+  write_text(dir + "/in.include", "include " + dir + "/in.missing\n");
   const DriverRun inc = run("-in '" + dir + "/in.include' -screen none", dir + "/log_include");
   EXPECT_NE(inc.exit_code, 0);
   EXPECT_NE(inc.log.find("ERROR on proc 0: Cannot open input script " + dir + "/in.missing"), std::string::npos)
       << inc.log;
-  write_file(dir + "/in.csv", fdem::test::kScriptFailingOnOneRank);
+  write_text(dir + "/in.csv", fdem::test::kScriptFailingOnOneRank);
   for (int np : {1, 2}) {
     const DriverRun csv = run("-in '" + dir + "/in.csv' -screen none", dir + "/log_csv", np);
     EXPECT_NE(csv.exit_code, 0);

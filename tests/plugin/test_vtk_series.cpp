@@ -55,11 +55,6 @@ std::vector<std::pair<std::string, std::string>> shear_vars(const std::string& o
 
 std::string tail_of(const std::string& s) { return s.substr(s.size() > 3000 ? s.size() - 3000 : 0); }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 // shear.csv's data rows (comment lines above the header skipped).
 std::string csv_data(const std::string& path) {
   const std::string s = slurp(path);

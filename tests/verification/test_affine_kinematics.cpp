@@ -82,7 +82,7 @@ Measured run_pair(const std::string& packing, int nprocs, double gamma_n) {
   const std::string out = packing + "_run" + std::to_string(nprocs);
   std::filesystem::remove_all(out);
   const std::string script = out + ".in";
-  fdem::test::write_file(script, kScript);
+  fdem::test::write_text(script, kScript);
   const auto r = run_driver(script,
                             {{"packing", packing}, {"out", out}, {"dt", std::to_string(kDt)},
                              {"kn", std::to_string(kKn)}, {"gamma_n", std::to_string(gamma_n)},

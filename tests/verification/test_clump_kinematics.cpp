@@ -156,7 +156,7 @@ run ${steps}
 fdem::Contact run_affine(const std::string& packing, int nprocs) {
   const std::string out = packing + "_run" + std::to_string(nprocs);
   std::filesystem::remove_all(out);
-  fdem::test::write_file(out + ".in", kAffineScript);
+  fdem::test::write_text(out + ".in", kAffineScript);
   auto vars = fdem::verify::run_vars(packing, out, {kKn, kKtOverKn, 0.0, 10.0, kDt});
   vars.insert(vars.end(), {{"rate", num(kRate)}, {"steps", std::to_string(kAffineSteps)}});
   const auto r = run_driver(out + ".in", vars, nprocs, out + ".log");
@@ -293,7 +293,7 @@ std::vector<Sample> run_spin(const std::string& name, const std::string& packing
                              const Torque& p, const Torque& q, int steps, int every, int np) {
   const std::string out = work_dir(name) + "_run" + std::to_string(np);
   std::filesystem::remove_all(out);
-  fdem::test::write_file(out + ".in", kSpinScript);
+  fdem::test::write_text(out + ".in", kSpinScript);
   auto vars = fdem::verify::run_vars(packing, out, {kKn, kKtOverKn, 0.0, mu, kDt});
   for (const auto& [body, torque] : {std::pair{std::string("p"), p}, {std::string("q"), q}})
     vars.insert(vars.end(), {{body + "_first", std::to_string(torque.first)},

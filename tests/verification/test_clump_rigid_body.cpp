@@ -57,7 +57,7 @@ TEST(ClumpRigidBody, PureTorqueThenFreeRotation) {
 
   const std::string out = work_dir("clump");
   std::filesystem::remove_all(out);
-  fdem::test::write_file(out + ".in", kScript);
+  fdem::test::write_text(out + ".in", kScript);
   auto num = [](double v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.17g", v);

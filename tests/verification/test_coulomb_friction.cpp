@@ -77,7 +77,7 @@ std::vector<Sample> run_case(const std::string& name, double tmax, bool ramp, do
   const std::string pk = write_row();
   const std::string out = work_dir(name);
   std::filesystem::remove_all(out);
-  fdem::test::write_file(out + ".in", kScript);
+  fdem::test::write_text(out + ".in", kScript);
   auto vars = fdem::verify::run_vars(pk, out, {kKn, kKtOverKn, gamma_n, kMu, kDt});
   vars.insert(vars.end(), {{"Tmax", std::to_string(tmax)}, {"ramp", ramp ? "ramp(0,1)" : "1"},
                            {"nload", std::to_string(nload)}, {"nhold", std::to_string(nhold)},

@@ -78,7 +78,7 @@ struct EnergyRun {
 EnergyRun run_energy(const std::string& pk, double dt) {
   const std::string out = work_dir("energy_dt" + std::to_string(static_cast<int>(dt * 1e9)));
   std::filesystem::remove_all(out);
-  fdem::test::write_file(out + ".in", kScript);
+  fdem::test::write_text(out + ".in", kScript);
   auto vars = fdem::verify::run_vars(pk, out, {kKn, 0.75, 0.0, 0.0, dt});
   vars.insert(vars.end(), {{"F", "800"},
                            {"nkick", std::to_string(std::lround(kKickTime / dt))},

@@ -65,7 +65,7 @@ void check(const Lattice& L, int nprocs) {
   fdem::test::write_disc_packing(pk, L.lx, L.ly, L.discs, L.thickness);
   const std::string out = work_dir("lattice_" + L.name + "_np" + std::to_string(nprocs));
   std::filesystem::remove_all(out);
-  fdem::test::write_file(out + ".in", kScript);
+  fdem::test::write_text(out + ".in", kScript);
   auto vars = fdem::verify::run_vars(pk, out, {kKn, 0.75, 1e4, 0.5, 1e-7});
   vars.push_back({"thickness", std::to_string(L.thickness)});
   const auto r = run_driver(out + ".in", vars, nprocs, out + ".log");

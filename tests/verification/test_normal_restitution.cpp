@@ -63,7 +63,7 @@ Collision collide(double gamma_n) {
   const std::string out = work_dir(name);
   std::filesystem::remove_all(out);
   const std::string script = out + ".in";
-  fdem::test::write_file(script, R"(variable scripts index input_scripts
+  fdem::test::write_text(script, R"(variable scripts index input_scripts
 include ${scripts}/in.fdem_defaults
 include ${scripts}/in.fdem_setup
 group g1 id 1
