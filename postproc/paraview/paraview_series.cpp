@@ -1,5 +1,6 @@
 #include "postproc/paraview/paraview_series.h"
 
+#include "postproc/paraview/vtk_error.h"
 #include "postproc/paraview/vtp_file.h"
 
 #include "core/atomic_file.h"
@@ -19,7 +20,6 @@
 #include <vtkXMLDataParser.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -192,29 +192,13 @@ std::string pvd_collection(const std::vector<std::pair<double, std::string>>& en
   return s + "</Collection>\n</VTKFile>\n";
 }
 
-namespace {
-// Keeps VTK's error message of an object (which it then does not print) for ours.
-class KeepError : public vtkCommand {
- public:
-  static KeepError* New() { return new KeepError; }
-  void Execute(vtkObject*, unsigned long, void* data) override {
-    if (!data) return;
-    const std::string m = static_cast<const char*>(data);
-    const auto at = m.find("Error parsing XML");
-    message = at == std::string::npos ? m : m.substr(at);
-    while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back()))) message.pop_back();
-  }
-  std::string message;
-};
-}  // namespace
-
 std::vector<std::pair<double, std::string>> read_pvd_collection(const std::string& path) {
   const auto bad = [&](const std::string& why) {
     return std::runtime_error(fmt::format("{}: not a ParaView collection: {}", path, why));
   };
   if (!fs::is_regular_file(path)) throw bad("no such file");
   vtkNew<vtkXMLDataParser> parser;
-  vtkNew<KeepError> error;
+  vtkNew<KeepVtkError> error;
   parser->AddObserver(vtkCommand::ErrorEvent, error);
   parser->SetFileName(path.c_str());
   if (parser->Parse() != 1)

@@ -1,10 +1,12 @@
 #include "postproc/paraview/vtp_file.h"
 
 #include "core/atomic_file.h"
+#include "postproc/paraview/vtk_error.h"
 
 #include <fmt/format.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <stdexcept>
@@ -25,6 +27,18 @@ void write_polydata(const std::string& path, vtkPolyData* pd, VtpEncoding encodi
         if (w->Write() != 1) throw std::runtime_error(fmt::format("{}: cannot write VTK PolyData file", path));
       },
       ".vtp");
+}
+
+vtkSmartPointer<vtkPolyData> read_polydata(const std::string& path) {
+  vtkNew<vtkXMLPolyDataReader> r;
+  vtkNew<KeepVtkError> error;
+  r->AddObserver(vtkCommand::ErrorEvent, error);
+  r->SetFileName(path.c_str());
+  r->Update();
+  if (!error->message.empty() || r->GetErrorCode() != 0)
+    throw std::runtime_error(fmt::format("{}: not a readable PolyData file: {}", path,
+                                         error->message.empty() ? "VTK's reader failed" : error->message));
+  return r->GetOutput();
 }
 
 }  // namespace fdem

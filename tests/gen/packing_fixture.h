@@ -24,10 +24,13 @@ inline PackParams small_pack(int n, double d3, std::uint64_t seed) {
   return p;
 }
 
-// Runs fourier_gen with `args`; returns its exit status, stdout+stderr in `output`.
-inline int run_fourier_gen(const std::string& args, std::string& output, const TempDir& tmp) {
+// Runs fourier_gen with `args`; returns its exit status, stdout+stderr in `output`. With
+// `timeout_s` > 0 a run that hangs is killed after that many seconds (status 124), so a
+// hostile input that hangs fails its test instead of the suite's time limit.
+inline int run_fourier_gen(const std::string& args, std::string& output, const TempDir& tmp, int timeout_s = 0) {
   const std::string log = tmp / "cli.log";
-  const int rc = std::system((std::string(FOURIER_GEN_EXE) + " " + args + " > " + log + " 2>&1").c_str());
+  const std::string limit = timeout_s > 0 ? "timeout " + std::to_string(timeout_s) + " " : "";
+  const int rc = std::system((limit + FOURIER_GEN_EXE + " " + args + " > " + log + " 2>&1").c_str());
   output = slurp(log);
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }

@@ -36,10 +36,7 @@ namespace fs = std::filesystem;
 
 // Exit status of fourier_gen `args` (124: killed by the timeout), output in `out`.
 int run(const std::string& args, std::string& out, const TempDir& t) {
-  const std::string log = t / "cli.log";
-  const int rc = std::system(fmt::format("timeout 60 {} {} > {} 2>&1", FOURIER_GEN_EXE, args, log).c_str());
-  out = slurp(log);
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return fdem::test::run_fourier_gen(args, out, t, 60);
 }
 
 bool is_fifo(const std::string& p) {

@@ -31,10 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 
 int run(const std::string& args, std::string& out, const TempDir& t) {
-  const std::string log = t / "cli.log";
-  const int rc = std::system(fmt::format("timeout 60 {} {} > {} 2>&1", FOURIER_GEN_EXE, args, log).c_str());
-  out = slurp(log);
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return fdem::test::run_fourier_gen(args, out, t, 60);
 }
 
 // Each edge of `p` cut into `n` equal pieces: the same polygon with more vertices.

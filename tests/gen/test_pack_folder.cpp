@@ -28,10 +28,7 @@ using test::slurp;
 using test::TempDir;
 
 int run(const std::string& args, std::string& out, const TempDir& t) {
-  const std::string log = t / "cli.log";
-  const int rc = std::system(fmt::format("timeout 120 {} {} > {} 2>&1", FOURIER_GEN_EXE, args, log).c_str());
-  out = slurp(log);
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return fdem::test::run_fourier_gen(args, out, t, 120);
 }
 
 // Entries of the folder whose names start with `prefix`.

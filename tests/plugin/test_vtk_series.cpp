@@ -14,6 +14,7 @@
 #include "run_helpers.h"
 
 #include "postproc/paraview/paraview_series.h"
+#include "postproc/paraview/vtp_file.h"
 
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>
@@ -23,7 +24,6 @@
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <Eigen/Core>
 
@@ -62,15 +62,6 @@ std::string csv_data(const std::string& path) {
   return header == std::string::npos ? std::string() : s.substr(header);
 }
 
-vtkSmartPointer<vtkPolyData> read_vtp(const std::string& path) {
-  vtkNew<vtkXMLPolyDataReader> r;
-  r->SetFileName(path.c_str());
-  r->Update();
-  EXPECT_EQ(r->GetErrorCode(), 0u) << path;
-  vtkSmartPointer<vtkPolyData> pd = r->GetOutput();
-  return pd;
-}
-
 // Checks the series of the run in `out` against its shear.csv; returns the number of
 // lines of its first frame.
 long expect_series_is_the_runs_state(const std::string& out, const std::string& what) {
@@ -107,13 +98,13 @@ long expect_series_is_the_runs_state(const std::string& out, const std::string& 
     const double eps_a = shear.at(row, "eps_a");
     EXPECT_NEAR(t, eps_a, 5e-10 * std::fabs(eps_a)) << file;
 
-    const auto g = read_vtp(dir + "/" + file);
+    const auto g = fdem::read_polydata(dir + "/" + file);
     EXPECT_EQ(g->GetNumberOfPolys(), kGrains) << file;
     EXPECT_EQ(g->GetFieldData()->GetArray("TimeValue")->GetTuple1(0), t) << file;
     for (const char* a : {"grain_id", "rotation", "velocity", "angular_velocity"})
       EXPECT_NE(g->GetCellData()->GetArray(a), nullptr) << file << " has no " << a;
 
-    const auto c = read_vtp(dir + "/" + contacts[k].second);
+    const auto c = fdem::read_polydata(dir + "/" + contacts[k].second);
     const long lines = c->GetNumberOfLines();
     if (k == 0) first_lines = lines;
     EXPECT_EQ(lines, static_cast<long>(shear.at(row, "n_contacts"))) << contacts[k].second;

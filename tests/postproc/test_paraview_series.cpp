@@ -2,6 +2,7 @@
 // the grains' contours at their poses with their per-grain data, the contact lines with
 // their forces, the files as VTK's own reader reads them back, and the .pvd collections.
 #include "postproc/paraview/paraview_series.h"
+#include "postproc/paraview/vtp_file.h"
 
 #include "core/love_weber_stress.h"
 
@@ -14,7 +15,6 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <cmath>
 #include <filesystem>
@@ -86,15 +86,6 @@ fs::path temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("fdem_paraview_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(d);
   return d;
-}
-
-vtkSmartPointer<vtkPolyData> read_vtp(const fs::path& path) {
-  vtkNew<vtkXMLPolyDataReader> r;
-  r->SetFileName(path.c_str());
-  r->Update();
-  EXPECT_EQ(r->GetErrorCode(), 0u) << path;
-  vtkSmartPointer<vtkPolyData> pd = r->GetOutput();
-  return pd;
 }
 
 }  // namespace
@@ -239,16 +230,16 @@ TEST(ParaviewSeries, FilesReadBackWithVtksReaderAndTheCollectionsListEveryStep) 
   EXPECT_EQ(grains[1].second, "grains.1300.vtp");
   EXPECT_EQ(contacts[0].second, "contacts.1200.vtp");
   for (const auto& [t, file] : grains) {
-    const auto pd = read_vtp(dir / "paraview" / file);
+    const auto pd = fdem::read_polydata((dir / "paraview" / file).string());
     ASSERT_EQ(pd->GetNumberOfPolys(), 2) << file;
     EXPECT_EQ(pd->GetFieldData()->GetArray("TimeValue")->GetTuple1(0), t);
   }
-  const auto last = read_vtp(dir / "paraview" / "grains.1300.vtp");
+  const auto last = fdem::read_polydata((dir / "paraview" / "grains.1300.vtp").string());
   const auto built = grain_polydata(p, f);
   ASSERT_EQ(last->GetNumberOfPoints(), built->GetNumberOfPoints());
   for (vtkIdType k = 0; k < built->GetNumberOfPoints(); ++k)  // binary: the same doubles
     for (int d = 0; d < 3; ++d) EXPECT_EQ(last->GetPoint(k)[d], built->GetPoint(k)[d]);
-  const auto lines = read_vtp(dir / "paraview" / "contacts.1300.vtp");
+  const auto lines = fdem::read_polydata((dir / "paraview" / "contacts.1300.vtp").string());
   EXPECT_EQ(lines->GetNumberOfLines(), 2);
   EXPECT_EQ(lines->GetCellData()->GetArray("f_t")->GetTuple1(0), 2.0);
   // Written atomically: no temporary file is left.
@@ -295,5 +286,20 @@ TEST(ParaviewSeries, ACollectionThatIsNotOneIsRefusedNamingTheFile) {
                 }())
                 .size(),
             2u);
+  fs::remove_all(dir);
+}
+
+TEST(ParaviewSeries, APolyDataFileThatIsNotOneIsRefusedNamingTheFile) {
+  const fs::path dir = temp_dir("bad_vtp");
+  fs::create_directories(dir);
+  const std::string cut = (dir / "cut.vtp").string();
+  std::ofstream(cut) << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><PolyData><Piece";
+  try {
+    fdem::read_polydata(cut);
+    ADD_FAILURE() << "a cut .vtp was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(cut), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(fdem::read_polydata((dir / "absent.vtp").string()), std::runtime_error);
   fs::remove_all(dir);
 }
