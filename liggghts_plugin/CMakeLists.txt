@@ -25,6 +25,7 @@ add_library(fdem_styles STATIC
   fdem_insert.cpp
   fdem_integrator.cpp
   fdem_restart_file.cpp
+  fdem_run_blocks.cpp
   fdem_check_settings.cpp
   fix_fdem_packing.cpp
   fix_fdem_biaxial.cpp

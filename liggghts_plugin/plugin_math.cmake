@@ -6,7 +6,7 @@ set(FDEM_PLUGIN_MATH_DIR ${CMAKE_CURRENT_LIST_DIR})
 
 function(fdem_add_plugin_math)
   set(sources critical_timestep.cpp box_servo.cpp servo_oscillation.cpp run_settings.cpp sample_values.cpp
-      restart_seal.cpp)
+      restart_seal.cpp block_log_filter.cpp diverted_stream.cpp)
   list(TRANSFORM sources PREPEND ${FDEM_PLUGIN_MATH_DIR}/)
   add_library(fdem_plugin_math STATIC ${sources})
   target_link_libraries(fdem_plugin_math PUBLIC fdem_core)

@@ -23,6 +23,7 @@
 #include "liggghts_plugin/fdem_insert.h"
 #include "liggghts_plugin/fdem_integrator.h"
 #include "liggghts_plugin/fdem_restart_file.h"
+#include "liggghts_plugin/fdem_run_blocks.h"
 #include "liggghts_plugin/fix_fdem_biaxial.h"
 #include "liggghts_plugin/fix_fdem_corner_ghost_reset.h"
 #include "liggghts_plugin/fix_fdem_neighbor_trigger.h"
@@ -161,6 +162,7 @@ void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
 #include "liggghts_plugin/fdem_insert.h"
 #include "liggghts_plugin/fdem_integrator.h"
 #include "liggghts_plugin/fdem_restart_file.h"
+#include "liggghts_plugin/fdem_run_blocks.h"
 #undef CommandStyle
 #undef COMMAND_CLASS
 }

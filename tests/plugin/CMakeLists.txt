@@ -15,7 +15,7 @@ add_executable(fdem_make_test_packing make_test_packing.cpp)
 target_link_libraries(fdem_make_test_packing PRIVATE fdem_test_packing)
 
 add_executable(test_plugin_math test_box_servo.cpp test_servo_oscillation.cpp test_critical_timestep.cpp test_run_settings.cpp
-  test_sample_values.cpp test_packing_writers.cpp test_restart_seal.cpp)
+  test_sample_values.cpp test_packing_writers.cpp test_restart_seal.cpp test_block_log_filter.cpp)
 target_link_libraries(test_plugin_math PRIVATE fdem_plugin_math fdem_test_packing GTest::gtest_main)
 # test_run_settings.cpp reads input_scripts/ (the settings the scripts define).
 target_compile_definitions(test_plugin_math PRIVATE FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
