@@ -2,11 +2,11 @@
 # One header + source per concept; new files are picked up by the glob.
 file(GLOB FDEM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # The exact overlap test needs CGAL's exact kernel, the polygon kernel CGAL's exact linear
-# programming: compiled on their own, so that CGAL's flags (-frounding-math) stay off the
-# other sources; consumers only link GMP/MPFR.
-list(FILTER FDEM_CORE_SOURCES EXCLUDE REGEX "/(overlap_check|polygon_kernel)\\.cpp$")
+# programming, the convex hull CGAL's exact predicates: compiled on their own, so that
+# CGAL's flags (-frounding-math) stay off the other sources; consumers only link GMP/MPFR.
+list(FILTER FDEM_CORE_SOURCES EXCLUDE REGEX "/(overlap_check|polygon_kernel|convex_hull)\\.cpp$")
 add_library(fdem_core_exact STATIC ${CMAKE_CURRENT_SOURCE_DIR}/overlap_check.cpp
-            ${CMAKE_CURRENT_SOURCE_DIR}/polygon_kernel.cpp)
+            ${CMAKE_CURRENT_SOURCE_DIR}/polygon_kernel.cpp ${CMAKE_CURRENT_SOURCE_DIR}/convex_hull.cpp)
 target_include_directories(fdem_core_exact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fdem_core_exact PUBLIC Eigen3::Eigen fmt::fmt PRIVATE CGAL::CGAL)
 target_compile_options(fdem_core_exact PRIVATE -Wall -Wextra)
