@@ -4,7 +4,9 @@
 #include "core/periodic.h"
 #include "liggghts_plugin/style_timer.h"
 
+#include "core/atomic_file.h"
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/call_core.h"
 #include "liggghts_plugin/liggghts_internals.h"
 #include "liggghts_plugin/compute_fdem_stress.h"
 #include "liggghts_plugin/compute_fdem_stress_virial.h"
@@ -40,12 +42,14 @@ static_assert(int{ComputeFdemStress::SXX} == int{ComputeFdemStressVirial::SXX} &
               int{ComputeFdemStress::SYY} == int{ComputeFdemStressVirial::SYY});
 }
 
-// fix ID group fdem/biaxial stress CID x (stress S | erate R) y (stress S | erate R)
+// fix ID group fdem/biaxial stress CID x (stress S | erate R | undrained)
+//     y (stress S | erate R | undrained | cyclic R A N FILE)
 //     [every N] [gain G] [max_rate R] [integral_time T] [target_strain E]
-//     [allow_changed_settings 0|1] [settings NAME VALUE [NAME VALUE ...]]  (last)
+//     [markers_tolerance T] [allow_changed_settings 0|1]
+//     [settings NAME VALUE [NAME VALUE ...]]  (last)
 FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
     : Fix(lmp, narg, arg), centres_(lmp, kStyle) {
-  double gain = 10.0, max_rate = 0.1, integral_time = 0.0;
+  double gain = 10.0, max_rate = 0.1, integral_time = 0.0, markers_tolerance = 0.02;
   bool have_axis[2] = {false, false};
   const auto fail = [&](const std::string& why) {
     error->all(FLERR, fmt::format("Illegal {} command: {}", kStyle, why).c_str());
@@ -65,8 +69,26 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
         if (!(axis_[a].settings.target > 0.0)) fail("target stress of " + key + " must be > 0");
       } else if (mode == "erate") {
         axis_[a].rate = force->numeric(FLERR, const_cast<char*>(value(2)));
+      } else if (mode == "undrained") {
+        axis_[a].undrained = true;
+        --iarg;  // no value
+      } else if (mode == "cyclic" && a == 1) {
+        cyclic_rate_ = force->numeric(FLERR, const_cast<char*>(value(2)));
+        const double amplitude = force->numeric(FLERR, const_cast<char*>(value(3)));
+        const int cycles = force->inumeric(FLERR, const_cast<char*>(value(4)));
+        cycles_path_ = value(5);
+        if (!(cyclic_rate_ > 0.0))
+          fail(fmt::format("y cyclic: the strain rate {} must be > 0 (its sign turns at the amplitude)",
+                           cyclic_rate_));
+        fdem::call_core(lmp, FLERR, fdem::FailingRanks::kAll,
+                        fmt::format("Illegal {} command: y cyclic", kStyle),
+                        [&] { cycles_.emplace(amplitude, cycles); });
+        iarg += 3;
+      } else if (mode == "cyclic") {
+        fail("axis x: cyclic is for the axial axis y only");
       } else {
-        fail("axis " + key + ": expected 'stress S' or 'erate R', got '" + mode + "'");
+        fail("axis " + key + ": expected 'stress S', 'erate R', 'undrained'" +
+             std::string(a == 1 ? " or 'cyclic R A N FILE'" : "") + ", got '" + mode + "'");
       }
       have_axis[a] = true;
       iarg += 2;
@@ -86,6 +108,10 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
       ++iarg;
     } else if (key == "max_rate") {
       max_rate = force->numeric(FLERR, const_cast<char*>(value(1)));
+      ++iarg;
+    } else if (key == "markers_tolerance") {
+      markers_tolerance = force->numeric(FLERR, const_cast<char*>(value(1)));
+      if (!(markers_tolerance > 0.0)) fail(fmt::format("markers_tolerance {} must be > 0", markers_tolerance));
       ++iarg;
     } else if (key == "target_strain") {
       target_strain_ = force->numeric(FLERR, const_cast<char*>(value(1)));
@@ -110,6 +136,15 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
     }
   }
   if (!have_axis[0] || !have_axis[1]) fail("both 'x' and 'y' must be given");
+  // The undrained axis follows the other one: that one must move by itself.
+  if (axis_[0].undrained && axis_[1].undrained)
+    fail("x undrained and y undrained: one axis keeps the area for the other, which must be "
+         "stress-, strain-rate- or cycle-controlled");
+  // Monotonic undrained loading: its phase transformation and instability are marked.
+  if ((axis_[0].undrained || axis_[1].undrained) && !cycles_) markers_.emplace(markers_tolerance);
+  if (cycles_ && comm->me == 0)
+    fdem::call_core(lmp, FLERR, fdem::FailingRanks::kOne, fmt::format("{}: y cyclic", kStyle),
+                    [&] { fdem::check_output_file(cycles_path_); });
   if (stress_id_.empty())
     fail("'stress CID' (a compute fdem/stress or fdem/stress/virial) is required");
   if (!(gain > 0.0) || !(max_rate > 0.0)) fail("gain and max_rate must be > 0");
@@ -276,6 +311,12 @@ void FixFdemBiaxial::measure_and_servo() {
                                     "diverged (time step {} s; lower dt_safety)", kStyle,
                                     d ? "yy" : "xx", axis_[d].sigma, update->ntimestep,
                                     update->dt).c_str());
+  if (cycles_ || markers_) {
+    const double eps_a = fdem::cell_strain(domain->xprd, domain->yprd, len0_[0], len0_[1]).axial;
+    const double p = 0.5 * (axis_[0].sigma + axis_[1].sigma), q = 0.5 * (axis_[1].sigma - axis_[0].sigma);
+    if (cycles_) cycles_->add_sample(eps_a, p, q);
+    if (markers_) markers_->add({eps_a, p, q});
+  }
   const bigint since = last_servo_step_ < 0 ? 0 : update->ntimestep - last_servo_step_;
   last_servo_step_ = update->ntimestep;
   for (int d = 0; d < 2; ++d) {
@@ -326,10 +367,55 @@ void FixFdemBiaxial::end_of_step() {
   const fdem::ScopedStyleTime timer(kStyle);
   if (update->ntimestep % every_ == 0) measure_and_servo();
   if (neighbor->ago == 0) check_bodies_kept();
+  if (cycles_) drive_cycles();
   const double dt = update->dt;
-  const double scale[2] = {1.0 + axis_[0].rate * dt, 1.0 + axis_[1].rate * dt};
-  change_box(scale);
+  const double len[2] = {domain->xprd, domain->yprd};
+  double len_new[2] = {len[0] * (1.0 + axis_[0].rate * dt), len[1] * (1.0 + axis_[1].rate * dt)};
+  // Undrained: the length that gives the reference area exactly, not through a rate, so
+  // that ε_v stays at round-off however long the run; its rate is the one of that move.
+  for (int d = 0; d < 2; ++d)
+    if (axis_[d].undrained) {
+      len_new[d] = len0_[0] * len0_[1] / len_new[1 - d];
+      axis_[d].rate = (len_new[d] / len[d] - 1.0) / dt;
+    }
+  change_box(len_new);
   if (FixFdemRestart::writes_now(lmp)) reneighbour_for_restart_file();
+}
+
+// The strain the box has reached turns the cycles, and y's rate follows their direction
+// (compression: Ly shrinks). A closed cycle's row goes to the screen and, with the rows
+// before it, to the cycles file (written whole each time, through a temporary file).
+void FixFdemBiaxial::drive_cycles() {
+  const fdem::CellStrain e = fdem::cell_strain(domain->xprd, domain->yprd, len0_[0], len0_[1]);
+  if (cycles_->strain_reached(e.axial, update->ntimestep, e.volumetric)) {
+    const fdem::CycleRow& r = cycles_->row();
+    print_line(fmt::format("fdem: cycle {} of {} at step {}: excess pore pressure {:.6g} Pa (p {:.6g} Pa), "
+                           "eps_v {:.6g}, damping ratio {:.6g}\n", r.cycle, cycles_->cycles(), r.step,
+                           r.excess_pore_pressure, r.p, r.eps_v, r.loop.damping_ratio));
+    if (comm->me == 0)
+      fdem::call_core(lmp, FLERR, fdem::FailingRanks::kOne, fmt::format("{}: cycles file", kStyle), [&] {
+        fdem::write_file_atomically(cycles_path_, [&](std::ostream& os) { os << fdem::cycles_csv(cycles_->rows()); });
+      });
+  }
+  axis_[1].rate = -cyclic_rate_ * cycles_->direction();
+}
+
+void FixFdemBiaxial::print_line(const std::string& text) const {
+  if (comm->me != 0) return;
+  if (screen) std::fputs(text.c_str(), screen);
+  if (logfile) std::fputs(text.c_str(), logfile);
+}
+
+// The marked points of an undrained path so far (docs/loading_paths.md "Undrained").
+void FixFdemBiaxial::post_run() {
+  if (!markers_) return;
+  const auto point = [](const std::optional<fdem::PathPoint>& m) {
+    return m ? fmt::format("eps_a {:.6g} p {:.6g} Pa q {:.6g} Pa", m->eps_a, m->p, m->q)
+             : std::string("not reached");
+  };
+  print_line(fmt::format("fdem: undrained path: phase transformation {}; instability {}\n",
+                         point(markers_->markers().phase_transformation),
+                         point(markers_->markers().instability)));
 }
 
 // The end of this step goes into a restart file: the atoms are re-neighboured now as the
@@ -442,10 +528,9 @@ void FixFdemBiaxial::set_box_velocity(bool on) {
   }
 }
 
-void FixFdemBiaxial::change_box(const double scale[2]) {
+void FixFdemBiaxial::change_box(const double len_new[2]) {
   const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
   const double len[2] = {domain->xprd, domain->yprd};
-  const double len_new[2] = {len[0] * scale[0], len[1] * scale[1]};
   // Each sphere's body centre before the centres move (a local sphere's body may be
   // owned by another rank), and from it the motion the remap gives every sphere. The
   // spheres are moved now to where fix multisphere will put them, so that this step's
@@ -609,10 +694,15 @@ void FixFdemBiaxial::restart(char* buf) {
                                   "(written by another version of the plugin); resume it with "
                                   "that version", kStyle, id).c_str());
   const double* v = data + 2;
-  // Only the rates of stress-controlled axes are state; prescribed rates come from the
-  // (possibly changed) command of the restarted script.
+  // The record holds no cycle (the loop so far, the direction, the rows written).
+  if (cycles_)
+    error->all(FLERR, fmt::format("{} {}: y cyclic does not resume from a restart file (the open "
+                                  "cycle's loop is not recorded): start the cycles from "
+                                  "consolidated.restart", kStyle, id).c_str());
+  // Only the rates of stress-controlled and undrained axes are state; prescribed rates come
+  // from the (possibly changed) command of the restarted script.
   for (int a = 0; a < 2; ++a) {
-    if (axis_[a].stress_controlled) axis_[a].rate = v[RATE_X + a];
+    if (axis_[a].stress_controlled || axis_[a].undrained) axis_[a].rate = v[RATE_X + a];
     axis_[a].sigma = v[SIGMA_X + a];
     len0_[a] = v[LEN0_X + a];
     axis_[a].servo.set_integral(v[INTEGRAL_X + a]);

@@ -1,5 +1,6 @@
 // fix fdem/biaxial: controls the periodic box in x and y, each axis at a constant strain
-// rate or at a target stress through a servo, remapping the bodies (multisphere clumps or
+// rate, at a target stress through a servo, or at the length that keeps the cell's area
+// (undrained), y also through strain cycles, remapping the bodies (multisphere clumps or
 // plain spheres) affinely (docs/fix_fdem_biaxial.md).
 #ifdef FIX_CLASS
 
@@ -12,10 +13,13 @@ FixStyle(fdem/biaxial, FixFdemBiaxial)
 
 #include "fix.h"
 
+#include "core/strain_cycles.h"
+#include "core/undrained_path.h"
 #include "liggghts_plugin/box_servo.h"
 #include "liggghts_plugin/servo_oscillation.h"
 #include "liggghts_plugin/sphere_body_centres.h"
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,6 +36,7 @@ class FixFdemBiaxial : public Fix {
   void post_integrate() override;
   void post_force(int vflag) override;
   void end_of_step() override;
+  void post_run() override;
   double compute_vector(int i) override;
   void write_restart(FILE* fp) override;
   void restart(char* buf) override;
@@ -56,6 +61,7 @@ class FixFdemBiaxial : public Fix {
  private:
   struct Axis {
     bool stress_controlled = false;
+    bool undrained = false;  // its length keeps Lx·Ly at the reference area
     fdem::ServoSettings settings;
     fdem::StressServo servo;
     double rate = 0.0;   // current (dL/dt)/L, 1/s
@@ -64,7 +70,9 @@ class FixFdemBiaxial : public Fix {
   };
   void measure_and_servo();
   void schedule_next_measurement();
-  void change_box(const double scale[2]);
+  void change_box(const double len_new[2]);
+  void drive_cycles();
+  void print_line(const std::string& text) const;
   void streaming_velocities(double move_dt);
   void set_box_velocity(bool on);
   void remove_streaming_velocities();
@@ -101,6 +109,12 @@ class FixFdemBiaxial : public Fix {
   bool allow_changed_settings_ = false;
   std::string changed_settings_note_;
   double target_strain_ = -1.0;  // `target_strain X`: the axial strain the run shears to
+  // `y cyclic R A N FILE`: strain cycles of y at |rate| R, their rows written to FILE.
+  std::optional<fdem::StrainCycles> cycles_;
+  double cyclic_rate_ = 0.0;
+  std::string cycles_path_;
+  // An undrained monotonic path: its phase transformation and instability (post_run).
+  std::optional<fdem::PathMarkerFinder> markers_;
   void check_recorded_settings(const std::string& recorded);
   bool stream_restored_ = false;
   bool box_rate_restored_ = false;

@@ -96,6 +96,11 @@ const std::vector<SettingRule>& biaxial_setting_rules() {
       choice("integrator", {"auto", "rigid2d", "multisphere", "spheres"}, "integrator of the grains"),
       choice("contact_loop", {"lean", "packaged"}, "force loop of the contacts"),
       choice("neighbor_trigger", {"lammps", "affine"}, "when the neighbour lists are rebuilt"),
+      // Include files too: in.fdem_loading_<loading>, in.fdem_lateral_<cyclic_drainage>.
+      choice("loading", {"drained", "undrained", "cyclic"}, "loading path of the shear"),
+      choice("cyclic_drainage", {"drained", "undrained"}, "lateral axis of the cyclic loading"),
+      interval("cyclic_amplitude", 0.0, 0.5, true, false, "axial strain amplitude of the cycles"),
+      count("cyclic_cycles", 1, "number of strain cycles"),
   };
   return rules;
 }

@@ -47,7 +47,9 @@ TEST(RunSettings, EveryBadValueIsNamedWithItsRange) {
       {"target_strain", "-0.05"}, {"target_strain", "abc"}, {"target_strain", "2"},
       {"strain_rate", "0"},       {"strain_rate", "-1"},    {"mu_shear", "-0.1"},
       {"dt_safety", "50"},        {"damping_shear", "1"},   {"output_every", "10.5"},
-      {"kn", "nan"},              {"pressure", "1e6x"},     {"restart_every", "0"}};
+      {"kn", "nan"},              {"pressure", "1e6x"},     {"restart_every", "0"},
+      {"loading", "stress_path"}, {"cyclic_drainage", "partly"}, {"cyclic_amplitude", "0"},
+      {"cyclic_amplitude", "-0.001"}, {"cyclic_cycles", "0"},    {"cyclic_cycles", "-3"}};
   for (const auto& [name, value] : bad) {
     Settings s = defaults();
     s[name] = value;
@@ -144,7 +146,10 @@ TEST(RunSettings, RulesAreTheSettingsOfTheDefaultsAndChoicesAreTheIncludeFiles) 
   for (const fdem::SettingRule& r : fdem::biaxial_setting_rules()) {
     if (r.choices.empty()) continue;
     ++choices;
-    std::set<std::string> included = files("in.fdem_" + r.name + "_");
+    // The cyclic loading's lateral axis is the one the drained and undrained loadings
+    // include too: in.fdem_lateral_<X>.
+    std::set<std::string> included =
+        files(r.name == "cyclic_drainage" ? "in.fdem_lateral_" : "in.fdem_" + r.name + "_");
     if (r.name == "integrator") included.insert("auto");
     EXPECT_EQ(std::set<std::string>(r.choices.begin(), r.choices.end()), included) << r.name;
   }
