@@ -80,6 +80,24 @@ TEST(PluginSettings, UnknownRepeatedAndPackingVarsAreRefusedBeforeAnythingRuns) 
   EXPECT_EQ(resumed.log.find("\nread_restart"), std::string::npos) << "ran past the check:\n" << resumed.log;
 }
 
+// The loading path's settings (issue 31): a loading that is not built, a cyclic amplitude
+// or a number of cycles <= 0, each named with its value before the packing is read.
+TEST(PluginSettings, ContradictoryLoadingSettingsAreRefusedBeforeAnythingRuns) {
+  const std::string dir = work_dir("settings_loading");
+  const DriverRun r = run(biaxial(dir, "-var loading stress_path -var cyclic_amplitude 0 -var cyclic_cycles 0 "
+                                 "-var cyclic_drainage partly"),
+                          dir + "/log");
+  EXPECT_NE(r.exit_code, 0);
+  for (const char* what :
+       {"setting loading = 'stress_path' (loading path of the shear): not one of the choices; allowed: one of "
+        "drained, undrained, cyclic",
+        "setting cyclic_amplitude = '0' (axial strain amplitude of the cycles): out of range; allowed: in (0, 0.5]",
+        "setting cyclic_cycles = '0' (number of strain cycles): out of range",
+        "setting cyclic_drainage = 'partly'"})
+    EXPECT_NE(r.log.find(what), std::string::npos) << what << "\n" << r.log;
+  EXPECT_EQ(r.log.find("\nfdem/insert"), std::string::npos) << "ran past the check:\n" << r.log;
+}
+
 TEST(PluginSettings, ErrorsReachTheLogWithoutAScreen) {
   const std::string dir = work_dir("settings_no_screen");
   // The include of in.fdem_contact_loop_foo failed in LIGGGHTS's include (error->one, on

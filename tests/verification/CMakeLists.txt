@@ -9,7 +9,8 @@ if(TARGET liggghts_fdem)
       test_energy_conservation.cpp
       test_clump_rigid_body.cpp
       test_clump_kinematics.cpp
-      test_love_weber_static.cpp)
+      test_love_weber_static.cpp
+      test_loading_paths.cpp)
   add_executable(test_verification ${verification_sources}
                  ${PROJECT_SOURCE_DIR}/tests/plugin/run_helpers.cpp)
   target_include_directories(test_verification PRIVATE ${PROJECT_SOURCE_DIR}/tests/plugin)
