@@ -10,6 +10,10 @@
 # Ensemble (`--seeds N`): d3_<D3>_s<k> for seeds k = 1..N at every D3 (seed-major: all
 # D3 of seed 1, then seed 2, ...), then d3_<R>_slow4_s<k> (the sample of d3_<R>_s<k>,
 # 4× slower) for the same seeds; no separate scatter case (the seeds are the scatter).
+# Case list (`--cases FILE`, input_scripts/studies/*.json, docs/study_howto.md "Case
+# lists"): the grains, seeds, strain and cases come from FILE instead, each case with its
+# own D3, extra fourier_gen pack options and in.biaxial settings; input_scripts/studies/
+# paper.json is the paper's ensemble (the same list as --seeds 4).
 # A case of an earlier single-seed run in the same folder that is the very same case
 # (d3_<D3> for seed 1, d3_<D3>_seed<k>, d3_<R>_slow4; same D3, seed, grains, strain,
 # rate, finished) counts as done and is not run again; the report reads both namings.
@@ -70,6 +74,9 @@ LIST_ONLY=0
 POLL=10
 DUMP_EVERY=20000   # per-grain/contact dumps (snapshot, ParaView series); 0: none
 EXTRA_VARS=()
+CASES_FILE=""
+STUDY_NAME=paper
+LIST_OPTS=()      # options a case list defines itself (refused with --cases)
 LIGGGHTS=${FDEM_LIGGGHTS:-}   # override the solver (tests use a stand-in)
 FOURIER_GEN=${FDEM_FOURIER_GEN:-}
 REPORT_EXE=${FDEM_STUDY_REPORT:-}
@@ -83,6 +90,8 @@ Usage: input_scripts/run_study.sh [options]
   --build DIR          build tree with the executables (default $BUILD)
   --docs DIR           where study.md and figures/ go (default $DOCS)
   --results DIR        where the finished cases (DIR/NAME/) and study_summary.csv go (default $RESULTS)
+  --cases FILE         run the case list FILE (input_scripts/studies/*.json): grains, seeds,
+                       strain and every case's D3, pack options and settings come from it
   --d3 "LIST"          D3 values of the main series (default "$D3_LIST")
   --n N                grains per packing (default $N_GRAINS)
   --seed S             seed of the main series (default $SEED)
@@ -119,6 +128,10 @@ while [[ $# -gt 0 ]]; do
     --*) [[ $# -ge 2 && $2 != --* ]] || die "option $1 needs a value" ;;
   esac
   case $1 in
+    --d3|--n|--seed|--seeds|--target-strain|--scatter-d3|--no-scatter|--rate-d3|--no-rate) LIST_OPTS+=("$1") ;;
+  esac
+  case $1 in
+    --cases) CASES_FILE=$2; shift 2 ;;
     --study) STUDY=$2; shift 2 ;;
     --build) BUILD=$2; shift 2 ;;
     --docs) DOCS=$2; shift 2 ;;
@@ -154,6 +167,18 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 
+CASE_TOOL=${CASE_TOOL:-$BUILD/postproc/study/fdem_case}
+if [[ -n $CASES_FILE ]]; then
+  [[ ${#LIST_OPTS[@]} -eq 0 ]] || die "${LIST_OPTS[0]}: the case list $CASES_FILE defines the cases, grains, seeds and strain"
+  [[ -x $CASE_TOOL ]] || die "$CASE_TOOL not found or not executable (build first: bash scripts/build.sh, or --build DIR)"
+  settings=$("$CASE_TOOL" study-settings "$CASES_FILE" 2>&1) || die "${settings#fdem_case study-settings: }"
+  while IFS='=' read -r key value; do
+    case $key in
+      STUDY_NAME) STUDY_NAME=$value ;; N_GRAINS) N_GRAINS=$value ;; SEED) SEED=$value ;;
+      SEEDS) SEEDS=$value ;; TARGET) TARGET=$value ;;
+    esac
+  done <<< "$settings"
+fi
 [[ $SEED =~ ^[0-9]+$ ]] || die "--seed must be a non-negative integer, not '$SEED'"
 # Each numeric option refused naming option and value (--jobs 0 ran nothing; --poll 0
 # killed the progress monitor while the study went on).
@@ -199,21 +224,26 @@ fi
 LIGGGHTS=${LIGGGHTS:-$BUILD/liggghts_plugin/liggghts_fdem}
 FOURIER_GEN=${FOURIER_GEN:-$BUILD/fourier_gen/fourier_gen}
 REPORT_EXE=${REPORT_EXE:-$BUILD/postproc/study/fdem_study_report}
-CASE_TOOL=${CASE_TOOL:-$BUILD/postproc/study/fdem_case}
 INPUT=$ROOT/input_scripts/in.biaxial
 
-# Default rate from I = rate · d · sqrt(rho/p).
-if [[ -z $RATE ]]; then
-  RATE=$(awk -v I="$INERTIAL" -v d="$DIAMETER" -v r="$DENSITY" -v p="$PRESSURE" \
-    'BEGIN { printf "%.6g", I / (d * sqrt(r / p)) }')
-fi
+# Default rate from I = rate · d · sqrt(rho/p), at the study's pressure; a case of a case
+# list at another pressure (its setting `pressure`) gets the rate of the same I there.
+RATE_GIVEN=${RATE:+1}
+rate_at() {  # pressure
+  awk -v I="$INERTIAL" -v d="$DIAMETER" -v r="$DENSITY" -v p="$1" 'BEGIN { printf "%.6g", I / (d * sqrt(r / p)) }'
+}
+[[ -n $RATE ]] || RATE=$(rate_at "$PRESSURE")
 
 d3_name() { awk -v x="$1" 'BEGIN { printf "d3_%.2f", x }'; }
 
 slow_name() { awk -v f="$RATE_FACTOR" 'BEGIN { printf "%g", 1 / f }'; }
 
-# One line per case: NAME D3 SEED ROLE REFERENCE RATE_FACTOR
+# One line per case: NAME D3 SEED ROLE REFERENCE RATE_FACTOR PACK VARS (PACK: extra pack
+# options joined by commas, VARS: NAME=VALUE settings joined by commas, "-" for none).
 case_list() {
+  if [[ -n $CASES_FILE ]]; then "$CASE_TOOL" expand-cases "$CASES_FILE"; else paper_case_list | sed 's/$/ - -/'; fi
+}
+paper_case_list() {
   local d3 s
   if [[ -n $SEEDS ]]; then
     for ((s = SEED; s < SEED + SEEDS; s++)); do
@@ -235,7 +265,10 @@ case_list() {
   fi
 }
 
-if [[ $LIST_ONLY == 1 ]]; then case_list | awk '{ print NR - 1, $1 }'; exit 0; fi
+if [[ $LIST_ONLY == 1 ]]; then
+  list=$(case_list) || die "the case list $CASES_FILE cannot be read (see above)"
+  awk '{ print NR - 1, $1 }' <<< "$list"; exit 0
+fi
 
 now() { date +%s.%N; }
 # Atomic small-file write: content on stdin.
@@ -261,8 +294,20 @@ restart_problem() {  # FILE
     echo "its SHA-256 is not the one its seal records: its contents were changed"
 }
 
-# The strain rate of a case: the study's rate times the case's factor.
-case_rate() { awk -v r="$RATE" -v f="$1" 'BEGIN { printf "%.6g", r * f }'; }
+# The words of a case line's PACK or VARS column ("-": none), space separated.
+words_of() { [[ $1 == - ]] || echo "${1//,/ }"; }
+# The value of setting $2 in a VARS column $1, if it has one.
+var_of() { local kv; for kv in $(words_of "$1"); do [[ ${kv%%=*} == "$2" ]] && echo "${kv#*=}"; done; return 0; }
+# The solver's -var options of a VARS column, into the array SOLVER_VARS.
+solver_vars() { local kv; SOLVER_VARS=(); for kv in $(words_of "$1"); do SOLVER_VARS+=(-var "${kv%%=*}" "${kv#*=}"); done; }
+
+# The strain rate of a case: the study's rate (or that of the study's inertial number at
+# the case's own pressure) times the case's factor.
+case_rate() {  # factor [VARS]
+  local base=$RATE p; p=$(var_of "${2:--}" pressure)
+  [[ -n $p && -z $RATE_GIVEN ]] && base=$(rate_at "$p")
+  awk -v r="$base" -v f="$1" 'BEGIN { printf "%.6g", r * f }'
+}
 
 # The time step factor the solver runs with: --var dt_safety (given once), else
 # in.fdem_defaults'. A case of another factor is another run (same-case).
@@ -276,10 +321,17 @@ dt_safety_of_run() {
 DT_SAFETY=$(dt_safety_of_run)
 [[ -n $DT_SAFETY ]] || die "no dt_safety in --var or input_scripts/in.fdem_defaults"
 
-write_case_json() {  # dir name d3 seed role reference rate_factor status
+write_case_json() {  # dir name d3 seed role reference rate_factor status pack vars
   fdem_case write-case-json "$1" --name "$2" --d3 "$3" --seed "$4" --role "$5" --reference "$6" \
-    --n-grains "$N_GRAINS" --ranks "$RANKS" --strain-rate "$(case_rate "$7")" --rate-factor "$7" \
-    --target-strain "$TARGET" --inertial-target "$INERTIAL" --status "$8" --dt-safety "$DT_SAFETY"
+    --n-grains "$N_GRAINS" --ranks "$RANKS" --strain-rate "$(case_rate "$7" "${10}")" --rate-factor "$7" \
+    --target-strain "$TARGET" --inertial-target "$INERTIAL" --status "$8" --dt-safety "$DT_SAFETY" \
+    --pack "$(words_of "$9")" --vars "$(words_of "${10}")"
+}
+
+# fourier_gen pack of a case: its D3 and seed, then its own options.
+pack_case() {  # d3 seed pack out log
+  # shellcheck disable=SC2046  # the options are words by construction (study_spec.h)
+  "$FOURIER_GEN" pack --n "$N_GRAINS" --d3 "$1" --seed "$2" $(words_of "$3") --out "$4" > "$5" 2>&1
 }
 
 mpirun_cmd() {
@@ -295,8 +347,8 @@ mpirun_cmd() {
   return 0
 }
 
-run_case() {  # name d3 seed role reference rate_factor [folder of the reference]
-  local name=$1 d3=$2 seed=$3 role=$4 ref=$5 factor=$6 ref_dir=${7:+$STUDY/$7}
+run_case() {  # name d3 seed role reference rate_factor pack vars [folder of the reference]
+  local name=$1 d3=$2 seed=$3 role=$4 ref=$5 factor=$6 pack=$7 vars=$8 ref_dir=${9:+$STUDY/$9}
   local dir=$STUDY/$name attempts
   # DONE is written after the curve; a DONE without it (the curve lost or never copied)
   # is not a finished case.
@@ -307,16 +359,15 @@ run_case() {  # name d3 seed role reference rate_factor [folder of the reference
   fi
   mkdir -p "$dir"
   attempts=$(fdem_case stage-times new-attempt "$dir") || return 1
-  write_case_json "$dir" "$name" "$d3" "$seed" "$role" "$ref" "$factor" running || return 1
+  write_case_json "$dir" "$name" "$d3" "$seed" "$role" "$ref" "$factor" running "$pack" "$vars" || return 1
 
   # The rate case shears the very same packing as its reference case.
   local pack_seed=$seed
   if [[ ! -f $dir/packing/packing.json ]]; then
-    echo "[$name] pack: n=$N_GRAINS d3=$d3 seed=$pack_seed"
+    echo "[$name] pack: n=$N_GRAINS d3=$d3 seed=$pack_seed $(words_of "$pack")"
     rm -rf "$dir/packing.partial"
     local t0; t0=$(now)
-    "$FOURIER_GEN" pack --n "$N_GRAINS" --d3 "$d3" --seed "$pack_seed" \
-      --out "$dir/packing.partial" > "$dir/pack.log" 2>&1 ||
+    pack_case "$d3" "$pack_seed" "$pack" "$dir/packing.partial" "$dir/pack.log" ||
       { echo "[$name] fourier_gen pack failed, see $dir/pack.log" >&2; return 1; }
     mv "$dir/packing.partial" "$dir/packing"
     fdem_case stage-times pack "$dir" --since "$t0" || return 1
@@ -364,17 +415,18 @@ run_case() {  # name d3 seed role reference rate_factor [folder of the reference
     input=$ROOT/input_scripts/in.biaxial_resume
     resume=(-var resume "$ref_dir/run/consolidated.restart")
     cp "$ref_dir/run/consolidation.csv" "$dir/consolidation_of_reference.csv"
-    echo "[$name] shearing the consolidated state of $7 ($ref_dir/run/consolidated.restart)"
+    echo "[$name] shearing the consolidated state of $9 ($ref_dir/run/consolidated.restart)"
   fi
   mkdir -p "$out"
-  local rate; rate=$(case_rate "$factor")
+  local rate; rate=$(case_rate "$factor" "$vars")
+  solver_vars "$vars"
   echo "[$name] biaxial: strain rate $rate 1/s, target eps_a $TARGET, $RANKS ranks"
   echo "$(date -u +%FT%TZ) attempt $attempts ${resume[*]}" >> "$dir/attempts.log"
   mpirun_cmd
   fdem_case stage-times solver-start "$dir" || return 1
   "${MPI[@]}" "$LIGGGHTS" -in "$input" -var scripts "$ROOT/input_scripts" \
     -var packing "$dir/packing" -var out "$out" -var target_strain "$TARGET" \
-    -var strain_rate "$rate" -var dump_every "$DUMP_EVERY" "${resume[@]}" "${EXTRA_VARS[@]}" \
+    -var strain_rate "$rate" -var dump_every "$DUMP_EVERY" "${resume[@]}" "${EXTRA_VARS[@]}" "${SOLVER_VARS[@]}" \
     -log "$dir/liggghts.log.attempt$attempts" -screen "$dir/screen.attempt$attempts" \
     > "$dir/mpirun.log.attempt$attempts" 2>&1 &
   local pid=$!
@@ -424,7 +476,7 @@ run_case() {  # name d3 seed role reference rate_factor [folder of the reference
     echo "[$name] solver stopped at eps_a=${eps:-none} < $TARGET: not finished" >&2
     return 1
   fi
-  write_case_json "$dir" "$name" "$d3" "$seed" "$role" "$ref" "$factor" done || return 1
+  write_case_json "$dir" "$name" "$d3" "$seed" "$role" "$ref" "$factor" done "$pack" "$vars" || return 1
   date -u +%FT%TZ | write_atomically "$dir/DONE"
   publish_case "$dir" "$name"
   echo "[$name] done: eps_a=$eps, $(fdem_case stage-times summary "$dir")"
@@ -448,7 +500,7 @@ publish_case() {  # dir name
 # psi6, results/study_2000_run1), and the
 # packing regenerated from its seed, which must reproduce the committed packing.json. A
 # committed case of other parameters (grains, strain, rate) is not this study's: left alone.
-restore_case() {  # folder d3 seed rate_factor
+restore_case() {  # folder d3 seed rate_factor pack vars
   local name=$1 src=$RESULTS/$1 dir=$STUDY/$1 tmp=$STUDY/.$1.restoring f
   [[ ! -e $dir && -f $src/case.json && -f $src/shear.csv ]] || return 0
   rm -rf "$tmp"; mkdir -p "$tmp/run"
@@ -458,11 +510,12 @@ restore_case() {  # folder d3 seed rate_factor
   [[ -f $tmp/DONE ]] || echo "restored from $src" > "$tmp/DONE"
   local rc=0
   fdem_case same-case "$tmp" --d3 "$2" --seed "$3" --n-grains "$N_GRAINS" --target-strain "$TARGET" \
-    --rate-factor "$4" --strain-rate "$(case_rate "$4")" --dt-safety "$DT_SAFETY" || rc=$?
+    --rate-factor "$4" --strain-rate "$(case_rate "$4" "$6")" --dt-safety "$DT_SAFETY" \
+    --pack "$(words_of "$5")" --vars "$(words_of "$6")" || rc=$?
   # 1: another case (not restored); 2: a case.json that cannot be read (said on stderr).
   if [[ $rc -ne 0 ]]; then rm -rf "$tmp"; [[ $rc -eq 1 ]] && return 0; return 1; fi
   echo "[$name] restoring the finished case from $src (packing regenerated: n=$N_GRAINS d3=$2 seed=$3)"
-  "$FOURIER_GEN" pack --n "$N_GRAINS" --d3 "$2" --seed "$3" --out "$tmp/packing" > "$tmp/pack.log" 2>&1 ||
+  pack_case "$2" "$3" "$5" "$tmp/packing" "$tmp/pack.log" ||
     { echo "[$name] fourier_gen pack failed, see $tmp/pack.log" >&2; return 1; }
   fdem_case same-packing "$src/packing.json" "$tmp/packing/packing.json" || {
     echo "[$name] not restored: the packing regenerated from seed $3 is not the one the committed case sheared (the generator changed?); run the case again after removing $src" >&2
@@ -474,29 +527,29 @@ restore_case() {  # folder d3 seed rate_factor
 # Every folder a case of the list may have been committed under: its own name and, in an
 # ensemble, the single-seed study's name of the same case (reused_case).
 restore_committed_cases() {
-  local c name d3 seed role ref factor base
+  local c name d3 seed role ref factor pack vars base
   for c in "${CASES[@]}"; do
-    read -r name d3 seed role ref factor <<< "$c"
-    restore_case "$name" "$d3" "$seed" "$factor" || return 1
+    read -r name d3 seed role ref factor pack vars <<< "$c"
+    restore_case "$name" "$d3" "$seed" "$factor" "$pack" "$vars" || return 1
     [[ -n $SEEDS ]] || continue
     base=${name%_s$seed}
-    restore_case "$base" "$d3" "$seed" "$factor" || return 1
-    [[ $role == rate ]] || restore_case "${base}_seed$seed" "$d3" "$seed" "$factor" || return 1
+    restore_case "$base" "$d3" "$seed" "$factor" "$pack" "$vars" || return 1
+    [[ $role == rate ]] || restore_case "${base}_seed$seed" "$d3" "$seed" "$factor" "$pack" "$vars" || return 1
   done
 }
 
 # Ensembles: the old-style folder (single-seed studies) that holds the very same case as
 # NAME, if finished: d3_<D3> or d3_<D3>_slow4 (no seed in the name) or d3_<D3>_seed<k>,
 # with the same D3, seed, grains, target strain, rate factor and strain rate.
-reused_case() {  # name d3 seed role rate_factor
-  local name=$1 d3=$2 seed=$3 role=$4 factor=$5 base=${1%_s$3} old
+reused_case() {  # name d3 seed role rate_factor pack vars
+  local name=$1 d3=$2 seed=$3 role=$4 factor=$5 pack=$6 vars=$7 base=${1%_s$3} old
   local candidates=("$base")
   [[ $role != rate ]] && candidates+=("${base}_seed$seed")
   for old in "${candidates[@]}"; do
     [[ $old != "$name" ]] || continue
     if fdem_case same-case "$STUDY/$old" --d3 "$d3" --seed "$seed" --n-grains "$N_GRAINS" \
-        --target-strain "$TARGET" --rate-factor "$factor" --strain-rate "$(case_rate "$factor")" \
-        --dt-safety "$DT_SAFETY"; then
+        --target-strain "$TARGET" --rate-factor "$factor" --strain-rate "$(case_rate "$factor" "$vars")" \
+        --dt-safety "$DT_SAFETY" --pack "$(words_of "$pack")" --vars "$(words_of "$vars")"; then
       echo "$old"; return 0
     fi
   done
@@ -504,7 +557,7 @@ reused_case() {  # name d3 seed role rate_factor
 }
 
 # The folder name holding a case: NAME, or in an ensemble the reused old-style folder.
-case_folder() {  # name d3 seed role rate_factor
+case_folder() {  # name d3 seed role rate_factor pack vars
   local old
   if [[ -n $SEEDS && ! -e $STUDY/$1 ]] && old=$(reused_case "$@"); then echo "$old"; else echo "$1"; fi
 }
@@ -535,7 +588,19 @@ make_report() {
 }
 
 mkdir -p "$STUDY"
-mapfile -t CASES < <(case_list)
+CASE_LINES=$(case_list) || die "the case list $CASES_FILE cannot be read (see above)"
+mapfile -t CASES <<< "$CASE_LINES"
+# A case's settings are settings of in.fdem_defaults that no --var gives too (the solver
+# would see them twice and refuse them).
+for c in "${CASES[@]}"; do
+  read -r nm _ _ _ _ _ _ vars <<< "$c"
+  for kv in $(words_of "$vars"); do
+    awk -v n="${kv%%=*}" '$1 == "variable" && $2 == n && $3 == "index" { found = 1 } END { exit !found }' \
+      "$ROOT/input_scripts/in.fdem_defaults" ||
+      die "case $nm of $CASES_FILE: setting ${kv%%=*}: not a setting of input_scripts/in.fdem_defaults"
+    [[ -z ${VAR_GIVEN[${kv%%=*}]+x} ]] || die "--var ${kv%%=*}: case $nm of $CASES_FILE sets it itself"
+  done
+done
 if [[ -n $ONLY_CASE ]]; then
   sel=()
   for i in "${!CASES[@]}"; do
@@ -557,15 +622,15 @@ echo "study $STUDY: ${#CASES[@]} cases${SEEDS:+ (seeds $SEED..$((SEED + ${SEEDS:
 
 failed=0
 run_one() {  # case line [pid of the job that runs its reference case]
-  local name d3 seed role ref factor folder ref_folder=""
-  read -r name d3 seed role ref factor <<< "$1"
-  folder=$(case_folder "$name" "$d3" "$seed" "$role" "$factor")
+  local name d3 seed role ref factor pack vars folder ref_folder=""
+  read -r name d3 seed role ref factor pack vars <<< "$1"
+  folder=$(case_folder "$name" "$d3" "$seed" "$role" "$factor" "$pack" "$vars")
   if [[ $folder != "$name" ]]; then
     echo "[$name] finished earlier as $folder (same D3, seed, grains, strain and rate): skipped"
     return 0
   fi
   if [[ $role == rate ]]; then
-    ref_folder=$(case_folder "$ref" "$d3" "$seed" main 1)
+    ref_folder=$(case_folder "$ref" "$d3" "$seed" main 1 "$pack" "$vars")
     # With --jobs > 1 the reference may still be consolidating: wait for its consolidated
     # state (or its end).
     if [[ -n ${2:-} ]]; then
@@ -575,12 +640,12 @@ run_one() {  # case line [pid of the job that runs its reference case]
     fi
     prepare_rate_packing "$name" "$ref_folder"
   fi
-  run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor" "$ref_folder" && return 0
+  run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor" "$pack" "$vars" "$ref_folder" && return 0
   # A multisphere body can be lost in LIGGGHTS's body exchange between ranks
   # (docs/known_issues.md): continue such a case from its newest restart on fewer ranks.
   [[ $RETRY_RANKS -gt 0 && $RETRY_RANKS -lt $RANKS ]] || return 1
   echo "[$name] retrying from its newest restart on $RETRY_RANKS rank(s), see docs/known_issues.md" >&2
-  RANKS=$RETRY_RANKS run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor" "$ref_folder"
+  RANKS=$RETRY_RANKS run_case "$name" "$d3" "$seed" "$role" "$ref" "$factor" "$pack" "$vars" "$ref_folder"
 }
 # Rate cases wait for their reference's consolidated state, so they go last.
 ordered=()

@@ -222,7 +222,7 @@ std::string format_case_json(const CaseRecord& r) {
       "  \"name\": {}, \"d3\": {}, \"seed\": {}, \"role\": {}, \"reference\": {},\n"
       "  \"n_grains\": {}, \"ranks\": {}, \"strain_rate\": {}, \"rate_factor\": {},\n"
       "  \"target_strain\": {}, \"inertial_target\": {}, \"status\": {},\n"
-      "  {}{}\"attempts\": {},\n"
+      "  {}{}{}\"attempts\": {},\n"
       "  \"stages\": {{\n"
       "    \"pack\": {{\"wall_s\": {}, \"steps\": 0}},\n"
       "    \"consolidate\": {{\"wall_s\": {}, \"steps\": {}}},\n"
@@ -234,6 +234,8 @@ std::string format_case_json(const CaseRecord& r) {
       quoted(r.status),
       r.integrator.empty() ? std::string() : fmt::format("\"integrator\": {}, ", quoted(r.integrator)),
       r.dt_safety ? fmt::format("\"dt_safety\": {}, ", r.dt_safety->text()) : std::string(),
+      (r.pack.empty() ? std::string() : fmt::format("\"pack\": {}, ", quoted(r.pack))) +
+          (r.vars.empty() ? std::string() : fmt::format("\"vars\": {}, ", quoted(r.vars))),
       t.attempts, t.pack_s.text(), t.consolidate_s.text(), t.consolidate_steps,
       t.shear_s.text(), t.shear_steps);
 }
@@ -255,6 +257,8 @@ CaseRecord parse_case_json(const std::string& text, const std::string& path) {
   r.status = j.str("status");
   if (j.has("integrator")) r.integrator = j.str("integrator");
   if (j.has("dt_safety")) r.dt_safety = j.number("dt_safety");
+  if (j.has("pack")) r.pack = j.str("pack");
+  if (j.has("vars")) r.vars = j.str("vars");
   r.timing.attempts = static_cast<int>(j.integer("attempts"));
   j.at("stages", 'o');
   r.timing.pack_s = j.number("stages/pack/wall_s");
@@ -319,6 +323,11 @@ bool is_same_finished_case(const std::string& case_dir, const CaseIdentity& want
     if (!near(dt_safety, *want.dt_safety))
       return no(fmt::format("dt_safety {} != {}", dt_safety, *want.dt_safety));
   }
+  const auto text = [&](const char* key) {
+    return j.contains(key) && j.at(key).is_string() ? j.at(key).get<std::string>() : std::string();
+  };
+  if (text("pack") != want.pack) return no(fmt::format("pack '{}' != '{}'", text("pack"), want.pack));
+  if (text("vars") != want.vars) return no(fmt::format("vars '{}' != '{}'", text("vars"), want.vars));
   if (why) why->clear();
   return true;
 }

@@ -68,6 +68,10 @@ struct CaseRecord {
   // dt_safety); nullopt in a case.json written before the field existed, all of which
   // ran at 0.2 (kDtSafetyBeforeRecorded).
   std::optional<JsonNumber> dt_safety;
+  // A case of a case list (study_spec.h): its extra fourier_gen pack options, space
+  // separated ("--sand toyoura --d2 0"), and its in.biaxial settings ("pressure=3e6");
+  // "" for none, and then not written (the paper's cases keep their case.json).
+  std::string pack, vars;
   CaseTiming timing;   // attempts, stage wall times and steps (the solver_* are not written)
 };
 
@@ -78,6 +82,7 @@ struct CaseRecord {
 //     "target_strain": 0.30, "inertial_target": 6.7e-4, "status": "done",
 //     "integrator": "rigid2d", "dt_safety": 0.2, "attempts": 1,
 //                                   (no "integrator" while it is "", no "dt_safety" if unset)
+//     "pack": "--sand toyoura", "vars": "pressure=3e6",   (each only when not "")
 //     "stages": {
 //       "pack": {"wall_s": 2.223, "steps": 0},
 //       "consolidate": {"wall_s": 151.145, "steps": 46000},
@@ -103,6 +108,7 @@ struct CaseIdentity {
   int seed = 0, n_grains = 0;
   double target_strain = 0, rate_factor = 1, strain_rate = 0;
   std::optional<double> dt_safety;  // unset: any time step
+  std::string pack, vars;           // as CaseRecord's; a case.json without them: ""
 };
 
 // The time step factor of every case whose case.json has no "dt_safety": the only
@@ -112,7 +118,7 @@ inline constexpr double kDtSafetyBeforeRecorded = 0.2;
 // Whether `case_dir` holds that run, finished: CASE/DONE and CASE/case.json exist, seed
 // and n_grains are equal, d3, target_strain, rate_factor and strain_rate (and dt_safety
 // when `want` has one; kDtSafetyBeforeRecorded for a case.json without it) equal to 1e-5
-// relative (plus 1e-12). Any case.json the report reads is accepted (a missing key means
+// relative (plus 1e-12), pack and vars the same text. Any case.json the report reads is accepted (a missing key means
 // "not the same"); `why` says what differs. Throws std::runtime_error for malformed JSON.
 bool is_same_finished_case(const std::string& case_dir, const CaseIdentity& want,
                            std::string* why = nullptr);

@@ -17,6 +17,8 @@
 //   fdem_case check-target CASE_DIR --target E  exit 0: eps_a reached 0.999 E
 //   fdem_case same-packing COMMITTED REGENERATED   exit 0: a regenerated packing.json is
 //                                               the committed one (else 1, what differs)
+//   fdem_case expand-cases LIST.json            the case lines of a case list (study_spec.h)
+//   fdem_case study-settings LIST.json          its shared settings, KEY=VALUE lines
 //
 // Exit status: 0 done (or "yes"), 1 "no" or an error (message on stderr), 2 same-case
 // could not read the case; CLI11's codes for a bad command line.
@@ -25,6 +27,7 @@
 #include "postproc/study/case_timing.h"
 #include "postproc/study/packing_identity.h"
 #include "postproc/study/solver_log.h"
+#include "postproc/study/study_spec.h"
 
 #include "fdem_version.h"
 
@@ -201,6 +204,9 @@ int main(int argc, char** argv) {
   wcj->add_option("--inertial-target", inertial_target, "inertial number the rate was chosen for")->required();
   wcj->add_option("--status", status, "running | done")->required();
   wcj->add_option("--dt-safety", dt_safety, "time step over the critical step the solver was given");
+  std::string pack, vars;
+  wcj->add_option("--pack", pack, "extra fourier_gen pack options of a case-list case (space separated)");
+  wcj->add_option("--vars", vars, "in.biaxial settings of a case-list case (NAME=VALUE, space separated)");
 
   CaseIdentity want;
   auto* same = app.add_subcommand("same-case", "exit 0 if CASE_DIR is this run, finished (else 1)");
@@ -212,6 +218,8 @@ int main(int argc, char** argv) {
   same->add_option("--rate-factor", want.rate_factor)->required();
   same->add_option("--strain-rate", want.strain_rate)->required();
   same->add_option("--dt-safety", want.dt_safety, "time step factor (a case.json without one: 0.2)");
+  same->add_option("--pack", want.pack, "extra pack options (space separated; none: '')");
+  same->add_option("--vars", want.vars, "in.biaxial settings (space separated; none: '')");
 
   std::optional<double> since;
   double since_value = 0;
@@ -260,6 +268,13 @@ int main(int argc, char** argv) {
   sp->add_option("committed", committed_packing, "packing.json of the committed case")->required();
   sp->add_option("regenerated", regenerated_packing, "packing.json of the regenerated packing")->required();
 
+  std::string case_list;
+  auto* expand = app.add_subcommand("expand-cases", "the case lines of a case list: NAME D3 SEED ROLE REF "
+                                                    "FACTOR PACK VARS (input_scripts/studies/*.json)");
+  expand->add_option("list", case_list, "case list (JSON)")->required();
+  auto* settings = app.add_subcommand("study-settings", "the shared settings of a case list, KEY=VALUE lines");
+  settings->add_option("list", case_list, "case list (JSON)")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -289,6 +304,8 @@ int main(int argc, char** argv) {
       r.timing = read_timing(case_dir);
       r.integrator = case_integrator(case_dir);
       if (!dt_safety.empty()) r.dt_safety = JsonNumber::parse(dt_safety, "--dt-safety");
+      r.pack = pack;
+      r.vars = vars;
       write_case_json(case_dir, r);
     } else if (*same) {
       try {
@@ -312,6 +329,10 @@ int main(int argc, char** argv) {
       const auto eps = final_axial_strain(case_dir);
       fmt::print("{}\n", eps ? fmt::format("{}", *eps) : std::string("none"));
       return reached_target(eps, target) ? 0 : 1;
+    } else if (*expand) {
+      for (const CaseLine& c : expand_cases(read_study_spec(case_list))) fmt::print("{}\n", format_case_line(c));
+    } else if (*settings) {
+      fmt::print("{}", format_study_settings(read_study_spec(case_list)));
     } else if (*sp) {
       if (const auto d = packing_file_difference(committed_packing, regenerated_packing)) {
         fmt::print(stderr, "{} and {} differ at {}\n", committed_packing, regenerated_packing, *d);

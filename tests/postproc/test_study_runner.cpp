@@ -37,8 +37,10 @@ const std::string kRunner = std::getenv("FDEM_TEST_RUNNER")
 // packing.json), so that a case shearing another's packing shows whether it was copied.
 const char* kFakeGen = R"SH(#!/usr/bin/env bash
 set -e
+args="$*"
 while [[ $# -gt 0 ]]; do case $1 in --out) out=$2; shift 2;; --d3) d3=$2; shift 2;; *) shift;; esac; done
 mkdir -p "$out"
+echo "$args" > "$out/pack_args"
 token=0
 if [[ -n ${FAKE_GEN_UNIQUE:-} ]]; then sleep 1; token="$$$(date +%N)"; fi
 echo "{\"n_grains\": 2, \"d3\": $d3, \"token\": $token}" > "$out/packing.json"
@@ -78,6 +80,7 @@ if [[ -n ${FAKE_CHECK_ERROR:-} ]]; then  # a message of three lines, as fdem/che
 fi
 if [[ -n ${v_dt:-} ]]; then echo "$v_dt" > "$v_out/dt_given"; fi
 echo "$v_strain_rate" > "$v_out/strain_rate_given"
+echo "${v_pressure:-}" > "$v_out/pressure_given"
 start=0
 if [[ -n ${v_resume:-} ]]; then start=$(cat "$v_resume"); else
   printf 'step,time,lx,eps_v,p\n' > "$v_out/consolidation.csv"
@@ -143,12 +146,14 @@ struct RunnerFixture : ::testing::Test {
   }
   void TearDown() override { fs::remove_all(root); }
   // Runs the runner; `prefix` goes before it (environment settings). Returns the exit status.
+  // Two grains a packing, unless a case list (--cases) sets them.
   int run(const std::string& args, const std::string& prefix = "") {
+    const std::string grains = args.find("--cases") == std::string::npos ? "--n 2" : "";
     const std::string cmd = fmt::format(
         "FDEM_NO_MPI=1 FDEM_FOURIER_GEN='{0}/fake_gen' FDEM_LIGGGHTS='{0}/fake_solver' "
         "FDEM_STUDY_REPORT='{1}' FDEM_CASE='{5}' {2} bash '{3}' --study '{0}/study' "
-        "--docs '{0}/docs' --results '{0}/results' --n 2 --poll 0.2 {4} >> '{0}/runner.log' 2>&1",
-        root.string(), FDEM_STUDY_REPORT_EXE, prefix, kRunner, args, FDEM_CASE_EXE);
+        "--docs '{0}/docs' --results '{0}/results' {6} --poll 0.2 {4} >> '{0}/runner.log' 2>&1",
+        root.string(), FDEM_STUDY_REPORT_EXE, prefix, kRunner, args, FDEM_CASE_EXE, grains);
     const int rc = std::system(cmd.c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   }
@@ -754,4 +759,55 @@ TEST_F(RunnerFixture, AProgressMonitorThatFailsFailsTheCase) {
   EXPECT_NE(log.find("[d3_0.06] the progress monitor (fdem_case monitor --poll 0.2) failed (exit 105)"),
             std::string::npos) << log;
   EXPECT_FALSE(fs::exists(root / "study" / "d3_0.06" / "DONE"));
+}
+
+TEST_F(RunnerFixture, ThePapersCaseListIsTheEnsemble) {
+  ASSERT_EQ(run("--list --seeds 4"), 0) << slurp(root / "runner.log");
+  const auto ensemble = list_lines(slurp(root / "runner.log"));
+  fs::remove(root / "runner.log");
+  ASSERT_EQ(run(fmt::format("--list --cases '{}/input_scripts/studies/paper.json'", FDEM_SOURCE_DIR)), 0)
+      << slurp(root / "runner.log");
+  EXPECT_EQ(list_lines(slurp(root / "runner.log")), ensemble);
+  EXPECT_EQ(ensemble.size(), 24u);
+}
+
+TEST_F(RunnerFixture, ACaseListRunsEveryCaseWithItsPackOptionsAndSettings) {
+  std::ofstream(root / "list.json") << R"({"study": "t", "grains": 2, "seeds": 2, "target_strain": 0.01,
+    "cases": [{"name": "a", "d3": 0.1, "pack": ["--sand", "toyoura", "--d2", 0]},
+              {"name": "b", "d3": 0, "vars": {"pressure": 4e6}}]})";
+  const std::string args = fmt::format("--cases '{}/list.json' --no-report --jobs 2", root.string());
+  ASSERT_EQ(run(args), 0) << slurp(root / "runner.log");
+  for (const char* c : {"a_s1", "a_s2", "b_s1", "b_s2"}) EXPECT_TRUE(fs::exists(root / "study" / c / "DONE")) << c;
+  const fs::path a = root / "study" / "a_s2", b = root / "study" / "b_s1";
+  EXPECT_NE(slurp(a / "packing" / "pack_args").find("--n 2 --d3 0.1 --seed 2 --sand toyoura --d2 0 --out"),
+            std::string::npos) << slurp(a / "packing" / "pack_args");
+  EXPECT_EQ(slurp(b / "run" / "pressure_given"), "4000000\n");
+  EXPECT_EQ(slurp(a / "run" / "pressure_given"), "\n");
+  // The rate of the same inertial number at 4 MPa: twice that at 1 MPa.
+  EXPECT_NEAR(std::stod(slurp(b / "run" / "strain_rate_given")) / std::stod(slurp(a / "run" / "strain_rate_given")),
+              2.0, 1e-5);
+  EXPECT_NE(slurp(a / "case.json").find("\"pack\": \"--sand toyoura --d2 0\""), std::string::npos);
+  EXPECT_NE(slurp(b / "case.json").find("\"vars\": \"pressure=4000000\""), std::string::npos);
+  EXPECT_FALSE(fs::exists(root / "study" / "d3_0.00"));  // no case of the paper ran
+  // Run again: every case is the same run, finished.
+  ASSERT_EQ(run(args), 0);
+  const std::string log = slurp(root / "runner.log");
+  for (const char* c : {"a_s1", "a_s2", "b_s1", "b_s2"})
+    EXPECT_NE(log.find(fmt::format("[{}] finished earlier: skipped", c)), std::string::npos) << c;
+}
+
+TEST_F(RunnerFixture, ACaseListItCannotRunIsRefusedNamingTheEntry) {
+  std::ofstream(root / "bad.json") << R"({"study": "t", "grains": 2, "target_strain": 0.01,
+    "cases": [{"name": "a", "d3": 0.1}, {"name": "b", "d3": 0.1, "pack": ["--seed", "3"]}]})";
+  EXPECT_EQ(run(fmt::format("--list --cases '{}/bad.json'", root.string())), 2);
+  EXPECT_NE(slurp(root / "runner.log").find("cases[1] \"b\": pack option --seed: set by the runner"),
+            std::string::npos) << slurp(root / "runner.log");
+  std::ofstream(root / "unknown_setting.json") << R"({"study": "t", "grains": 2, "target_strain": 0.01,
+    "cases": [{"name": "a", "d3": 0.1, "vars": {"presure": 3e6}}]})";
+  EXPECT_EQ(run(fmt::format("--no-report --cases '{}/unknown_setting.json'", root.string())), 2);
+  EXPECT_NE(slurp(root / "runner.log").find("case a of " + (root / "unknown_setting.json").string() +
+                                            ": setting presure: not a setting of input_scripts/in.fdem_defaults"),
+            std::string::npos) << slurp(root / "runner.log");
+  EXPECT_EQ(run(fmt::format("--list --seeds 2 --cases '{}/bad.json'", root.string())), 2);
+  EXPECT_NE(slurp(root / "runner.log").find("--seeds: the case list"), std::string::npos);
 }
