@@ -1,28 +1,41 @@
 #include "core/fourier_spectrum.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
 namespace fdem {
 
 Spectrum spectrum_from_law(const SpectrumLaw& law) {
-  if (law.n_max < 8) throw std::invalid_argument("spectrum: n_max must be >= 8");
-  for (double v : {law.d2, law.d3, law.tail})
+  if (law.n_max < 8) throw std::invalid_argument(fmt::format("spectrum: n_max = {} must be >= 8", law.n_max));
+  using Named = std::initializer_list<std::pair<const char*, double>>;
+  for (const auto& [name, v] : Named{{"D2", law.d2}, {"D3", law.d3}, {"D8", law.d8}})
     if (!std::isfinite(v) || v < 0.0)
-      throw std::invalid_argument(fmt::format("spectrum: D2, D3 and tail must be finite and >= 0 (got {})", v));
+      throw std::invalid_argument(fmt::format("spectrum: {} = {} must be finite and >= 0", name, v));
+  for (const auto& [name, v] : Named{{"decay_low (beta1)", law.decay_low}, {"decay_high (beta2)", law.decay_high}})
+    if (!std::isfinite(v)) throw std::invalid_argument(fmt::format("spectrum: {} = {} must be finite", name, v));
   Spectrum s;
   s.D.assign(law.n_max + 1, 0.0);
   s.D[0] = 1.0;
   s.D[2] = law.d2;
-  for (int n = 3; n <= 7; ++n) s.D[n] = law.d3 * (3.0 / n) * (3.0 / n);
-  for (int n = 8; n <= law.n_max; ++n) s.D[n] = law.tail * (8.0 / n) * (8.0 / n);
+  set_power_law_band(s, 3, 7, law.d3, law.decay_low);
+  set_power_law_band(s, 8, law.n_max, law.d8, law.decay_high);
   return s;
+}
+
+void set_power_law_band(Spectrum& s, int first, int last, double amplitude, double decay) {
+  for (int n = first; n <= last; ++n) {
+    const double ratio = static_cast<double>(first) / n;
+    s.D[n] = decay == -2.0 ? amplitude * ratio * ratio : amplitude * std::pow(static_cast<double>(n) / first, decay);
+  }
 }
 
 Spectrum read_spectrum_file(const std::string& path, int n_max) {
@@ -73,6 +86,63 @@ Spectrum read_spectrum_file(const std::string& path, int n_max) {
   }
   if (count == 0) throw std::runtime_error(fmt::format("{}: no 'n D_n' lines", path));
   return s;
+}
+
+namespace {
+
+// "D2 0.6 + D3 0.3 + ...": every mode with D_n > 0, or, when there are many, the modes up
+// to 8 one by one and those above as one band with its sum.
+std::string amplitude_terms(const Spectrum& s) {
+  std::vector<int> modes;
+  for (int n = 1; n <= s.n_max(); ++n)
+    if (s.D[n] > 0.0) modes.push_back(n);
+  std::string text;
+  const auto add = [&text](const std::string& term) { text += (text.empty() ? "" : " + ") + term; };
+  double band = 0.0;
+  int band_first = 0, band_last = 0;
+  for (int n : modes) {
+    if (modes.size() <= 10 || n <= 8) {
+      add(fmt::format("D{} {:.4g}", n, s.D[n]));
+    } else {
+      band += s.D[n];
+      band_last = n;
+      if (band_first == 0) band_first = n;
+    }
+  }
+  if (band_first != 0) add(fmt::format("D{}..D{} {:.4g}", band_first, band_last, band));
+  return text;
+}
+
+}  // namespace
+
+void require_valid_for_random_phases(const Spectrum& s) {
+  double sum = 0.0;
+  for (int n = 1; n <= s.n_max(); ++n) sum += s.D[n];
+  if (sum < 1.0) return;
+  throw std::invalid_argument(fmt::format(
+      "spectrum refused: {} = {:.4f}, a sum of amplitudes >= 1: the phases are random per grain, and where they "
+      "align (every delta_n = pi) r(theta)/r0 = 1 - {:.4f} = {:.4f} at theta = 0, so some grains would not be "
+      "contours; reduce the amplitudes so that their sum is below 1",
+      amplitude_terms(s), sum, sum, 1.0 - sum));
+}
+
+int highest_mode(const Spectrum& s) {
+  for (int n = s.n_max(); n >= 1; --n)
+    if (s.D[n] != 0.0) return n;
+  return 0;
+}
+
+int min_contour_points(const Spectrum& s) { return 2 * highest_mode(s) + 1; }
+
+int default_contour_points(const Spectrum& s) { return std::max(128, 8 * highest_mode(s)); }
+
+void require_contour_points(const Spectrum& s, int n_points, const std::string& option) {
+  if (n_points >= min_contour_points(s)) return;
+  const int n = highest_mode(s);
+  throw std::invalid_argument(fmt::format(
+      "{} {} is too few contour points for the spectrum's highest mode n = {} (D_{} = {:.4g}): need more than "
+      "2 x {} = {} (Nyquist); the default for this spectrum is {}",
+      option, n_points, n, n, s.D[n], n, 2 * n, default_contour_points(s)));
 }
 
 }  // namespace fdem

@@ -14,6 +14,13 @@ find_package(PNG REQUIRED)
 target_link_libraries(fdem_gen PUBLIC fdem_core fdem_paraview CGAL::CGAL ${VTK_LIBRARIES} PRIVATE PNG::PNG)
 target_compile_definitions(fdem_gen PUBLIC FDEM_VERSION="${FDEM_VERSION_STRING}")
 target_compile_options(fdem_gen PRIVATE -Wall -Wextra)
+# The sand presets (sand_presets.cpp): an installed executable reads the copy in
+# DATADIR/fourierdem, found from its own folder so that the prefix may be moved; the
+# build tree and the tests read the source tree's file.
+file(RELATIVE_PATH FDEM_DATA_FROM_BIN "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_DATADIR}/fourierdem")
+target_compile_definitions(fdem_gen PRIVATE FDEM_DATA_FROM_BIN="${FDEM_DATA_FROM_BIN}"
+                           FDEM_SANDS_SOURCE_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/sands.json")
+install(FILES data/sands.json DESTINATION ${CMAKE_INSTALL_DATADIR}/fourierdem)
 vtk_module_autoinit(TARGETS fdem_gen MODULES ${VTK_LIBRARIES})
 
 add_executable(fourier_gen ${FDEM_GEN_CLI_SOURCES})

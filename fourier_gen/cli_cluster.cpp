@@ -104,9 +104,10 @@ void run(const Opts& o) {
                         g.name});
   } else {
     const Spectrum s = o.spec.spectrum();
+    const int n_points = o.spec.contour_points(s);
     std::mt19937_64 rng(o.seed);
     for (int k = 0; k < o.count; ++k)
-      grains.push_back({grain_contour(random_grain_shape(s, rng), o.spec.r0, o.spec.n_points), o.spec.r0});
+      grains.push_back({grain_contour(random_grain_shape(s, rng), o.spec.r0, n_points), o.spec.r0});
   }
   std::vector<std::vector<Circle>> clusters;
   for (std::size_t k = 0; k < grains.size(); ++k) {
@@ -205,8 +206,8 @@ void add_cluster_command(CLI::App& app) {
   auto* count = cmd->add_option("--count", o->count, "batch mode: generate and cluster this many grains")
                     ->check(count_up_to(limits::kMaxGrains, "the documented limit of grains per run"))->excludes(in)
                     ->excludes(image);
-  in->excludes(o->spec.d3_opt)->excludes(o->spec.file_opt);
-  image->excludes(o->spec.d3_opt)->excludes(o->spec.file_opt);
+  in->excludes(o->spec.d3_opt)->excludes(o->spec.file_opt)->excludes(o->spec.sand_opt);
+  image->excludes(o->spec.d3_opt)->excludes(o->spec.file_opt)->excludes(o->spec.sand_opt);
   add_image_options(cmd, o->img, image);
   cmd->add_option("--seed", o->seed, "seed (phases in batch mode; ODEC tie-breaking)")
       ->check(seed())->capture_default_str();

@@ -10,4 +10,5 @@ void add_figure_command(CLI::App& app);
 void add_pack_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_restate_command(CLI::App& app);
+void add_sands_command(CLI::App& app);
 }  // namespace fdem::cli

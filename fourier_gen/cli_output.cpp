@@ -105,6 +105,10 @@ CLI::Validator non_negative() {
       "NONNEGATIVE", "non_negative");
 }
 
+CLI::Validator finite_number() {
+  return number_validator([](const std::string&, double) { return std::string(); }, "NUMBER", "finite_number");
+}
+
 CLI::Validator count_up_to(int max, const std::string& why) {
   return CLI::Validator(
       [max, why](std::string& s) -> std::string {

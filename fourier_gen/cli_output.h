@@ -21,6 +21,8 @@ CLI::Validator length_m_or_zero();
 CLI::Validator positive(const std::string& unit);
 // A finite number >= 0.
 CLI::Validator non_negative();
+// Any finite number.
+CLI::Validator finite_number();
 // An integer count in [1, max].
 CLI::Validator count_up_to(int max, const std::string& why);
 

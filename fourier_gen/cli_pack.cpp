@@ -35,18 +35,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-nlohmann::json spectrum_json(const SpectrumOptions& s, const Spectrum& sp) {
-  nlohmann::json j;
-  if (!s.spectrum_file.empty()) {
-    j["source"] = "file";
-    j["file"] = s.spectrum_file;
-  } else {
-    j = {{"source", "law"}, {"d3", s.d3}, {"d2", s.d2}, {"tail", s.tail}, {"n_max", s.n_max}};
-  }
-  j["D"] = sp.D;
-  return j;
-}
-
 void run(Opts& o) {
   // Fail before the work, not after it, when the output cannot be written.
   check_packing_target(o.out, o.force);
@@ -56,7 +44,7 @@ void run(Opts& o) {
   check_odec_params(o.odec);
   PackParams& p = o.pack;
   p.spectrum = o.spec.spectrum();
-  p.n_points = o.spec.n_points;
+  p.n_points = o.spec.contour_points(p.spectrum);
 
   const auto t0 = std::chrono::steady_clock::now();
   PackedSample s = generate_packing(p);
@@ -85,7 +73,7 @@ void run(Opts& o) {
 
   nlohmann::json meta;
   meta["seed"] = p.seed;
-  meta["spectrum"] = spectrum_json(o.spec, p.spectrum);
+  meta["spectrum"] = o.spec.record(p.spectrum);
   meta["odec"] = {{"d_min", o.odec.d_min}, {"r_min", o.odec.r_min}, {"p_max", o.odec.p_max},
                   {"seed", "packing seed + grain id"}};
   meta["generator"] = {{"radius_min", p.r_min}, {"radius_max", p.r_max}, {"box_requested", p.box},

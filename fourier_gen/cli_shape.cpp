@@ -24,7 +24,7 @@ void add_shape_command(CLI::App& app) {
     refuse_output_over_input({{"--spectrum", o->spec.spectrum_file}}, {{"--out", o->out}});
     std::mt19937_64 rng(o->seed);
     const GrainShape g = random_grain_shape(o->spec.spectrum(), rng);
-    write_contour_csv(o->out, grain_contour(g, o->spec.r0, o->spec.n_points));
+    write_contour_csv(o->out, grain_contour(g, o->spec.r0, o->spec.contour_points(g.spectrum)));
   });
 }
 

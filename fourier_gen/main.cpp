@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   fdem::cli::add_pack_command(app);
   fdem::cli::add_check_command(app);
   fdem::cli::add_restate_command(app);
+  fdem::cli::add_sands_command(app);
   // CLI11 says only "A subcommand is required" for a misspelt one: name it and list them.
   std::string names;
   for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) names += (names.empty() ? "" : ", ") + sub->get_name();

@@ -64,6 +64,8 @@ void check_params(const PackParams& p) {
   require(p.lloyd_iterations >= 0, "--lloyd", p.lloyd_iterations, ">= 0");
   require(p.n_angles >= 1, "--angles", p.n_angles, ">= 1");
   require(p.n_points >= 8, "--points", p.n_points, ">= 8");
+  require_valid_for_random_phases(p.spectrum);
+  require_contour_points(p.spectrum, p.n_points, "pack: --points");
   require(p.max_redraws >= 0, "--max-redraws", p.max_redraws, ">= 0");
   require(p.redraw_quantile >= 0 && p.redraw_quantile < 1, "--redraw-quantile", p.redraw_quantile, "in [0, 1)");
 }

@@ -93,3 +93,37 @@ TEST(FourierAnalysis, RejectsOriginOutsideAndBadNmax) {
   EXPECT_THROW(analyze_contour_about(p, {5.0, 0.0}), std::invalid_argument);
   EXPECT_THROW(analyze_contour(p, 128, 65), std::invalid_argument);
 }
+
+// With a tail to n = 64 the default contour has 8 points per wavelength of mode 64
+// (default_contour_points: 512). About the polar centre its radii give back every D_n
+// exactly; the written, re-centred contour gives them back within twice the first-order
+// shift of RecoversSpectrumAfterRecentring (its second-order terms are not small for the
+// many modes of the tail: 1.06 times the first-order bound was seen) plus 2e-4 for the chords. The study's 128 points
+// cannot: mode 64 sits at their Nyquist frequency and half of it is lost.
+TEST(FourierAnalysis, RecoversTheSpectrumToMode64WithTheDefaultPointCount) {
+  SpectrumLaw law;
+  law.d2 = 0.14;
+  law.d3 = 0.1;
+  law.d8 = 0.018;
+  law.decay_low = -1.7;
+  law.decay_high = -1.5;
+  const Spectrum spectrum = spectrum_from_law(law);
+  const int N = default_contour_points(spectrum);
+  ASSERT_EQ(N, 512);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    std::mt19937_64 rng(seed);
+    const GrainShape g = random_grain_shape(spectrum, rng);
+    const Polygon polar = grain_contour_polar(g, 1.0, N);
+    const ContourAnalysis exact = analyze_contour_about(polar, {0, 0}, N, 64);
+    for (int n = 1; n <= 64; ++n) EXPECT_NEAR(exact.shape.spectrum.D[n], g.spectrum.D[n], 1e-12) << n;
+    const double s = polygon_properties(polar).centroid.norm();
+    const ContourAnalysis a = analyze_contour(grain_contour(g, 1.0, N), N, 64);
+    const auto& D = g.spectrum.D;
+    for (int m = 2; m <= 64; ++m) {
+      const double next = m < 64 ? (m + 1) * D[m + 1] : 0.0;
+      EXPECT_NEAR(a.shape.spectrum.D[m], D[m], s * ((m - 1) * D[m - 1] + next) + 2e-4) << "seed " << seed << " m " << m;
+    }
+    const ContourAnalysis coarse = analyze_contour_about(grain_contour_polar(g, 1.0, 128), {0, 0}, 128, 64);
+    EXPECT_GT(std::abs(coarse.shape.spectrum.D[64] - D[64]), 1e-3 * D[64]) << seed;
+  }
+}

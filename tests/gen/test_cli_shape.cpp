@@ -51,7 +51,7 @@ TEST(CliShape, ErrorsLeaveNoOutput) {
   const std::string o = t / "out.csv";
   { std::ofstream(t / "bad_spectrum.txt") << "0 1\n2 1.4\n"; }
   EXPECT_NE(run("shape --spectrum " + (t / "bad_spectrum.txt") + " --out " + o, out, t), 0);
-  EXPECT_NE(out.find("mode n = 2"), std::string::npos) << out;
+  EXPECT_NE(out.find("spectrum refused: D2 1.4 ="), std::string::npos) << out;
   { std::ofstream(t / "malformed.txt") << "3 0.1\n4 zero\n"; }
   EXPECT_NE(run("shape --spectrum " + (t / "malformed.txt") + " --out " + o, out, t), 0);
   EXPECT_NE(out.find("malformed.txt:2:"), std::string::npos) << out;
