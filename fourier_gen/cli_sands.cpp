@@ -1,4 +1,4 @@
-// fourier_gen sands: the sand presets of --sand (fourier_gen/data/sands.json, docs/sands.md).
+// fourier_gen sands: the sand presets of --sand (fourier_gen/data/sands.json, docs/sand_presets.md).
 #include <iostream>
 #include <memory>
 #include <set>

@@ -1,6 +1,6 @@
 #pragma once
 // The spectrum options shared by the subcommands that generate grains (docs/method.md
-// §2.2, docs/sands.md): the law (--d3 [--d2 --d8/--tail --decay-low --decay-high]), a
+// §2.2, docs/sand_presets.md): the law (--d3 [--d2 --d8/--tail --decay-low --decay-high]), a
 // sand preset (--sand NAME, whose modes --d2/--d3/--d8/--decay-high override) or a
 // spectrum file (--spectrum FILE), plus --nmax, --r0 and --points.
 #include <CLI/CLI.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// Published Fourier spectra of natural sands (fourier_gen/data/sands.json, docs/sands.md):
+// Published Fourier spectra of natural sands (fourier_gen/data/sands.json, docs/sand_presets.md):
 // the measured D_2..D_8 of each sand, the exponent of its tail above mode 8, and where
 // the numbers come from.
 #include <array>

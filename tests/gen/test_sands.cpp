@@ -1,4 +1,4 @@
-// Sand presets (fourier_gen/data/sands.json, docs/sands.md): every preset and its source,
+// Sand presets (fourier_gen/data/sands.json, docs/sand_presets.md): every preset and its source,
 // the fitted β1 of the listing, name matching, `fourier_gen sands`, --sand on shape and
 // pack with its overrides, and the data file of an installed prefix.
 #include "core/fourier_analysis.h"
