@@ -57,7 +57,7 @@ if(FDEM_BUILD_PLUGIN)
 endif()
 add_subdirectory(postproc)
 
-install(TARGETS fourier_gen fdem_reduce fdem_metrics fdem_case fdem_sweep fdem_study_report
+install(TARGETS fourier_gen fdem_reduce fdem_metrics fdem_case fdem_sweep fdem_study_report fdem_group_report
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(FDEM_BUILD_PLUGIN)
   install(TARGETS liggghts_fdem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

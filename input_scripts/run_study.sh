@@ -80,6 +80,7 @@ LIST_OPTS=()      # options a case list defines itself (refused with --cases)
 LIGGGHTS=${FDEM_LIGGGHTS:-}   # override the solver (tests use a stand-in)
 FOURIER_GEN=${FDEM_FOURIER_GEN:-}
 REPORT_EXE=${FDEM_STUDY_REPORT:-}
+GROUP_REPORT_EXE=${FDEM_GROUP_REPORT:-}
 CASE_TOOL=${FDEM_CASE:-}
 MPIRUN=${FDEM_MPIRUN:-mpirun}
 
@@ -112,7 +113,7 @@ Usage: input_scripts/run_study.sh [options]
   --var NAME VALUE     extra in.biaxial variable (repeatable), e.g. --var output_every 500
   --dump-every N       micromechanics dumps every N steps, 0 = none (default $DUMP_EVERY)
   --poll S             progress interval in seconds (default $POLL)
-  --no-report | --report-only
+  --no-report | --report-only   (a case list's report: DOCS/<study>.md, figures in DOCS/figures/<study>/)
   --restore-only       restore the committed cases (RESULTS) into the study folder, run nothing
 EOF
 }
@@ -224,6 +225,7 @@ fi
 LIGGGHTS=${LIGGGHTS:-$BUILD/liggghts_plugin/liggghts_fdem}
 FOURIER_GEN=${FOURIER_GEN:-$BUILD/fourier_gen/fourier_gen}
 REPORT_EXE=${REPORT_EXE:-$BUILD/postproc/study/fdem_study_report}
+GROUP_REPORT_EXE=${GROUP_REPORT_EXE:-$BUILD/postproc/study/fdem_group_report}
 INPUT=$ROOT/input_scripts/in.biaxial
 
 # Default rate from I = rate · d · sqrt(rho/p), at the study's pressure; a case of a case
@@ -571,6 +573,14 @@ prepare_rate_packing() {  # name reference
 }
 
 make_report() {
+  # A case list other than the paper's: its own report (fdem_group_report), DOCS/NAME.md.
+  if [[ -n $CASES_FILE && $STUDY_NAME != paper ]]; then
+    [[ -x $GROUP_REPORT_EXE ]] || die "$GROUP_REPORT_EXE not found (build first: bash scripts/build.sh, or --build DIR)"
+    echo "[report] $GROUP_REPORT_EXE $STUDY"
+    "$GROUP_REPORT_EXE" "$STUDY" --cases "$CASES_FILE" --markdown "$DOCS/$STUDY_NAME.md" \
+      --figures "$DOCS/figures/$STUDY_NAME" --summary "$RESULTS/study_summary.csv"
+    return
+  fi
   [[ -x $REPORT_EXE ]] || die "$REPORT_EXE not found (build first: bash scripts/build.sh, or --build DIR)"
   mkdir -p "$DOCS/figures"
   if [[ ! -f $DOCS/figures/fig2_grains.png && -x $FOURIER_GEN ]]; then

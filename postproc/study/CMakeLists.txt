@@ -4,7 +4,7 @@
 # report's CLI; fdem_case: the runner's (input_scripts/run_study.sh).
 file(GLOB FDEM_STUDY_ALL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 set(FDEM_STUDY_LIB_SOURCES ${FDEM_STUDY_ALL})
-list(FILTER FDEM_STUDY_LIB_SOURCES EXCLUDE REGEX "/(main|fdem_case)\\.cpp$")
+list(FILTER FDEM_STUDY_LIB_SOURCES EXCLUDE REGEX "/(main|fdem_case|fdem_group_report)\\.cpp$")
 
 add_library(fdem_study STATIC ${FDEM_STUDY_LIB_SOURCES})
 target_include_directories(fdem_study PUBLIC ${PROJECT_SOURCE_DIR})
@@ -16,6 +16,10 @@ target_compile_options(fdem_study PRIVATE -Wall -Wextra)
 
 add_executable(fdem_study_report main.cpp)
 target_link_libraries(fdem_study_report PRIVATE fdem_study CLI11::CLI11)
+
+# fdem_group_report: the report of a study run from a case list other than the paper's.
+add_executable(fdem_group_report fdem_group_report.cpp)
+target_link_libraries(fdem_group_report PRIVATE fdem_study CLI11::CLI11)
 
 add_executable(fdem_case fdem_case.cpp)
 target_link_libraries(fdem_case PRIVATE fdem_study CLI11::CLI11)

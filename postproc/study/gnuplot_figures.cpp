@@ -104,7 +104,7 @@ std::vector<FigureSpec> study_figures(const std::vector<StudyCase>& cases,
 }
 
 std::vector<FigureSpec> ensemble_figures(const std::vector<CaseGroup>& groups,
-                                         const std::string& figures_dir) {
+                                         const std::string& figures_dir, const std::string& grouped_by) {
   const fs::path data_dir = fs::path(figures_dir) / "ensemble";
   fs::create_directories(data_dir);
   struct Mean {
@@ -156,16 +156,16 @@ std::vector<FigureSpec> ensemble_figures(const std::vector<CaseGroup>& groups,
     const std::string base = all_optional || caption_without.empty() ? caption : caption_without;
     const std::string seeds_n = seeds_text(seeds_per_group);
     FigureSpec mean{script, (fs::path(figures_dir) / (stem + ".png")).string(),
-                    fmt::format("{}. Mean over the seeds per D3 ({}); shaded band: ± one standard "
+                    fmt::format("{}. Mean over the seeds per {} ({}); shaded band: ± one standard "
                                 "error of that mean (sd/√n)",
-                                base, seeds_n),
+                                base, grouped_by, seeds_n),
                     csvs, titles, {}};
     mean.extra = fmt::format("band=1; lts='{}'; band_note='± 1 SE ({})'", lts(mean_lt), seeds_n);
     if (all_optional) mean.extra += fmt::format("; {}=1", flag);
     figs.push_back(mean);
     // Every seed, thin, one key entry per group.
     FigureSpec seeds{script, (fs::path(figures_dir) / (stem + "_seeds.png")).string(),
-                     base + ". Every seed (thin lines), coloured by D3", {}, {}, {}};
+                     base + ". Every seed (thin lines), coloured by " + grouped_by, {}, {}, {}};
     bool seeds_optional = optional != nullptr;
     std::vector<int> seed_lt;
     for (std::size_t i = 0; i < groups.size(); ++i) {
@@ -186,7 +186,7 @@ std::vector<FigureSpec> ensemble_figures(const std::vector<CaseGroup>& groups,
     seeds.extra = fmt::format("curve_lw=0.5; lts='{}'", lts(seed_lt));
     if (seeds_optional) seeds.extra += fmt::format("; {}=1", flag);
     if (seeds_optional != all_optional && !caption_without.empty())
-      seeds.caption = (seeds_optional ? caption : caption_without) + ". Every seed (thin lines), coloured by D3";
+      seeds.caption = (seeds_optional ? caption : caption_without) + ". Every seed (thin lines), coloured by " + grouped_by;
     figs.push_back(seeds);
   };
   add("fig3_stress_volume.gp", "Fig. 3: stress ratio q/p and volumetric strain ε_v vs axial strain",

@@ -32,8 +32,11 @@ std::vector<FigureSpec> study_figures(const std::vector<StudyCase>& cases,
 // NAME_seeds.png with every seed as a thin line in its group's colour. Fig. 3 draws the
 // slow-rate groups too, Figs. 4, 7, 8 the default-rate groups; Fig. 5 the mean curves of
 // the default-rate group with D3 closest to 0.06.
+// `grouped_by` names what a group stands for in the captions ("D3"; "case" for a case
+// list's groups).
 std::vector<FigureSpec> ensemble_figures(const std::vector<CaseGroup>& groups,
-                                         const std::string& figures_dir);
+                                         const std::string& figures_dir,
+                                         const std::string& grouped_by = "D3");
 
 // The gnuplot -e variables of a figure (run_gnuplot adds `out`). Throws if a path or
 // title contains a space or a quote (gnuplot word lists cannot hold them).

@@ -15,8 +15,9 @@ foreach(src ${FDEM_POSTPROC_TESTS})
     target_compile_definitions(${name} PRIVATE
       FDEM_STUDY_REPORT_EXE="$<TARGET_FILE:fdem_study_report>"
       FDEM_CASE_EXE="$<TARGET_FILE:fdem_case>"
+      FDEM_GROUP_REPORT_EXE="$<TARGET_FILE:fdem_group_report>"
       FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    add_dependencies(${name} fdem_study_report fdem_case)
+    add_dependencies(${name} fdem_study_report fdem_case fdem_group_report)
   endif()
   # test_study_snapshot writes packing folders with the plugin tests' writers.
   if(name STREQUAL "test_study_snapshot")

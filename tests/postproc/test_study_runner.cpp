@@ -151,9 +151,10 @@ struct RunnerFixture : ::testing::Test {
     const std::string grains = args.find("--cases") == std::string::npos ? "--n 2" : "";
     const std::string cmd = fmt::format(
         "FDEM_NO_MPI=1 FDEM_FOURIER_GEN='{0}/fake_gen' FDEM_LIGGGHTS='{0}/fake_solver' "
-        "FDEM_STUDY_REPORT='{1}' FDEM_CASE='{5}' {2} bash '{3}' --study '{0}/study' "
+        "FDEM_STUDY_REPORT='{1}' FDEM_GROUP_REPORT='{7}' FDEM_CASE='{5}' {2} bash '{3}' --study '{0}/study' "
         "--docs '{0}/docs' --results '{0}/results' {6} --poll 0.2 {4} >> '{0}/runner.log' 2>&1",
-        root.string(), FDEM_STUDY_REPORT_EXE, prefix, kRunner, args, FDEM_CASE_EXE, grains);
+        root.string(), FDEM_STUDY_REPORT_EXE, prefix, kRunner, args, FDEM_CASE_EXE, grains,
+        FDEM_GROUP_REPORT_EXE);
     const int rc = std::system(cmd.c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   }
@@ -789,11 +790,16 @@ TEST_F(RunnerFixture, ACaseListRunsEveryCaseWithItsPackOptionsAndSettings) {
   EXPECT_NE(slurp(a / "case.json").find("\"pack\": \"--sand toyoura --d2 0\""), std::string::npos);
   EXPECT_NE(slurp(b / "case.json").find("\"vars\": \"pressure=4000000\""), std::string::npos);
   EXPECT_FALSE(fs::exists(root / "study" / "d3_0.00"));  // no case of the paper ran
-  // Run again: every case is the same run, finished.
-  ASSERT_EQ(run(args), 0);
+  // Run again: every case is the same run, finished; then the case list's own report.
+  ASSERT_EQ(run(fmt::format("--cases '{}/list.json'", root.string())), 0) << slurp(root / "runner.log");
   const std::string log = slurp(root / "runner.log");
   for (const char* c : {"a_s1", "a_s2", "b_s1", "b_s2"})
     EXPECT_NE(log.find(fmt::format("[{}] finished earlier: skipped", c)), std::string::npos) << c;
+  const std::string md = slurp(root / "docs" / "t.md");
+  EXPECT_NE(md.find("| a | 0.1 | `--sand toyoura --d2 0` | – | 1, 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("**b** against a:"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(root / "docs" / "figures" / "t" / "fig3_stress_volume.png"));
+  EXPECT_FALSE(fs::exists(root / "docs" / "study.md"));
 }
 
 TEST_F(RunnerFixture, ACaseListItCannotRunIsRefusedNamingTheEntry) {

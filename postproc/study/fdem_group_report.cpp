@@ -1,0 +1,67 @@
+// fdem_group_report: the report of a study run from a case list (input_scripts/run_study.sh
+// --cases FILE): the cases, per-case means with 95 % intervals, the differences from the
+// first case with Welch's intervals, the ensemble figures, and the per-case summary CSV.
+#include "core/atomic_file.h"
+#include "postproc/study/group_report.h"
+#include "postproc/study/summary_table.h"
+
+#include "fdem_version.h"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+
+namespace fs = std::filesystem;
+using namespace fdem::study;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Report of a study run from a case list: means, 95 % intervals, differences, figures"};
+  app.set_version_flag("--version", fdem::version_line("fdem_group_report"), "print the version and exit");
+  std::string study_dir, list, markdown, figures_dir, summary, scripts = FDEM_FIGURE_SCRIPTS_DIR;
+  bool no_figures = false;
+  app.add_option("study_dir", study_dir, "study folder: one subfolder per case")->required()->check(CLI::ExistingDirectory);
+  app.add_option("--cases", list, "the case list the study ran (input_scripts/studies/*.json)")->required();
+  app.add_option("--markdown", markdown, "report to write")->required();
+  app.add_option("--figures", figures_dir, "folder for the PNG figures")->required();
+  app.add_option("--summary", summary, "per-case summary CSV to write")->required();
+  app.add_option("--scripts", scripts, "folder of the gnuplot scripts")->capture_default_str();
+  app.add_flag("--no-figures", no_figures, "skip gnuplot (tables only)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const StudySpec spec = read_study_spec(list);
+    const std::vector<StudyCase> cases = load_study(study_dir);
+    const std::vector<CaseGroup> groups = group_by_entry(cases, spec);
+    std::size_t finished = 0;
+    for (const auto& g : groups) finished += g.cases.size();
+    if (finished == 0) throw std::runtime_error(fmt::format("{}: no finished case of {}", study_dir, list));
+    const fs::path md_dir = fs::absolute(markdown).parent_path();
+    std::vector<FigureSpec> figures;
+    if (!no_figures) {
+      std::vector<CaseGroup> drawn;
+      for (const auto& g : groups)
+        if (!g.cases.empty()) drawn.push_back(g);
+      for (FigureSpec f : ensemble_figures(drawn, figures_dir, "case")) {
+        // q/p, ε_v and the anisotropies; the paper's other figures test its own claims.
+        if (f.script != "fig3_stress_volume.gp" && f.script != "fig4_anisotropy.gp") continue;
+        render_figure(f, scripts);
+        f.png = fs::relative(fs::absolute(f.png), md_dir).generic_string();
+        figures.push_back(f);
+      }
+    }
+    for (const auto& out : {summary, markdown})
+      if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
+    fdem::write_file_atomically(summary, [&](std::ostream& o) { o << summary_csv(cases); });
+    const std::string summary_rel = fs::relative(fs::absolute(summary), md_dir).generic_string();
+    fdem::write_file_atomically(markdown, [&](std::ostream& o) {
+      o << group_report_markdown(spec, groups, figures, summary_rel);
+    });
+    fmt::print("wrote {} ({} finished cases in {} groups), {}, {} figures\n", markdown, finished, groups.size(),
+               summary, figures.size());
+  } catch (const std::exception& e) {
+    std::cerr << "fdem_group_report: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
