@@ -19,14 +19,15 @@ namespace fs = std::filesystem;
 TEST(GeneratorStability, SpectrumWithNonPositiveRadiusIsRefusedNamingTheMode) {
   TempDir t("stab_spectrum");
   std::string out;
-  // D_3 = 1.2 alone gives r(θ)/r0 = 1 + 1.2 cos(3θ + φ), negative over a third of the turn.
+  // D_3 = 1.2 alone gives r(θ)/r0 = 1 + 1.2 cos(3θ + φ), negative over a third of the turn:
+  // refused before any grain is drawn (the modes sum to >= 1), naming the mode.
   std::ofstream(t / "bad.txt") << "3 1.2\n";
   EXPECT_NE(run_fourier_gen("shape --spectrum " + (t / "bad.txt") + " --out " + (t / "g.csv"), out, t), 0);
-  EXPECT_NE(out.find("r(theta)/r0 ="), std::string::npos) << out;
-  EXPECT_NE(out.find("mode n = 3"), std::string::npos) << out;
+  EXPECT_NE(out.find("spectrum refused: D3 1.2 = 1.2000"), std::string::npos) << out;
+  EXPECT_NE(out.find("r(theta)/r0 = 1 - 1.2000 = -0.2000"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(t / "g.csv"));
   EXPECT_NE(run_fourier_gen("pack --n 20 --spectrum " + (t / "bad.txt") + " --out " + (t / "p"), out, t), 0);
-  EXPECT_NE(out.find("<= 0"), std::string::npos) << out;
+  EXPECT_NE(out.find("spectrum refused: D3 1.2"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(t / "p"));
 }
 
