@@ -87,7 +87,7 @@ std::vector<SandPreset> read_sand_presets(const std::string& path) {
   } catch (const nlohmann::json::parse_error& e) {
     throw std::runtime_error(fmt::format("{}: not JSON: {}", path, e.what()));
   }
-  if (!doc.is_object() || doc.value("format", "") != "fdem_sands" || doc.value("format_version", 0) != 1)
+  if (!doc.is_object() || doc["format"] != "fdem_sands" || doc["format_version"] != 1)
     throw std::runtime_error(fmt::format("{}: not an fdem_sands file of format_version 1", path));
   if (!doc.contains("sands") || !doc["sands"].is_array() || doc["sands"].empty())
     throw std::runtime_error(fmt::format("{}: no \"sands\"", path));

@@ -192,6 +192,9 @@ TEST(Sands, AMalformedPresetFileIsRefusedNamingTheSandAndEntry) {
   negative.replace(negative.find("0.05"), 4, "-0.05");
   EXPECT_NE(error(R"({"name": "A", )" + negative + "}").find("sand 'A': D3 = -0.05 must be"), std::string::npos);
   EXPECT_NE(error(R"({"name": "A", )" + good + R"(}, {"name": "a", )" + good + "}").find("same name"), std::string::npos);
+  std::ofstream(t / "other.json") << R"({"format": 7, "sands": []})";
+  EXPECT_NE(test::error_of([&] { read_sand_presets(t / "other.json"); }).find("other.json: not an fdem_sands file"),
+            std::string::npos);
 }
 
 }  // namespace
