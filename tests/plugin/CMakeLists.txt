@@ -23,7 +23,8 @@ gtest_discover_tests(test_plugin_math)
 
 if(TARGET liggghts_fdem)
   add_executable(test_plugin_runs test_plugin_runs.cpp test_disc_path.cpp test_rigid2d.cpp
-                 test_restart_files.cpp test_neighbor_trigger.cpp test_vtk_series.cpp integrator_runs.cpp
+                 test_restart_files.cpp test_neighbor_trigger.cpp test_vtk_series.cpp test_loading_runs.cpp
+                 integrator_runs.cpp
                  run_helpers.cpp)
   # test_vtk_series.cpp reads the ParaView series with VTK's own readers.
   target_link_libraries(test_plugin_runs PRIVATE fdem_test_packing fdem_core fdem_study fdem_paraview
@@ -63,11 +64,14 @@ if(TARGET liggghts_fdem)
       Rigid2d.ResumedShearContinuesTheCurve
       PluginVtk.Rigid2dSeriesIsTheShearsStateOnOneAndTwoRanks
       PluginVtk.DiscSeriesIsTheShearsStateOnOneAndTwoRanks
-      PluginVtk.ASeriesWithoutThePackingFolderIsRefused)
+      PluginVtk.ASeriesWithoutThePackingFolderIsRefused
+      PluginLoading.DrainedLoadingIsTheFormerShearCommand
+      PluginLoading.UndrainedShearKeepsTheAreaAndResumesOnlyUndrained
+      PluginLoading.CyclicLoadingRunsItsCyclesDrainedAndUndrained)
   # A TEST of the files missing from the list would never run: refuse to configure.
   set(declared "")
   foreach(src test_plugin_runs.cpp test_disc_path.cpp test_rigid2d.cpp test_restart_files.cpp test_neighbor_trigger.cpp
-          test_vtk_series.cpp)
+          test_vtk_series.cpp test_loading_runs.cpp)
     file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${src} found REGEX "^TEST\\([A-Za-z0-9_]+, *[A-Za-z0-9_]+\\)")
     # Only the TEST(...) part: the rest of a line may hold a ';', a CMake list separator.
     string(REGEX MATCHALL "TEST\\([A-Za-z0-9_]+, *[A-Za-z0-9_]+\\)" names "${found}")
