@@ -311,16 +311,16 @@ case_rate() {  # factor [VARS]
   awk -v r="$base" -v f="$1" 'BEGIN { printf "%.6g", r * f }'
 }
 
-# The time step factor the solver runs with: --var dt_safety (given once), else
-# in.fdem_defaults'. A case of another factor is another run (same-case).
-dt_safety_of_run() {
+# A setting the solver runs with: --var NAME (given once), else in.fdem_defaults'.
+setting_of_run() {  # name
   local k
   for ((k = 0; k + 2 < ${#EXTRA_VARS[@]}; k += 3)); do
-    [[ ${EXTRA_VARS[k+1]} == dt_safety ]] && { echo "${EXTRA_VARS[k+2]}"; return 0; }
+    [[ ${EXTRA_VARS[k+1]} == "$1" ]] && { echo "${EXTRA_VARS[k+2]}"; return 0; }
   done
-  awk '$1 == "variable" && $2 == "dt_safety" { print $4; exit }' "$ROOT/input_scripts/in.fdem_defaults"
+  awk -v n="$1" '$1 == "variable" && $2 == n { print $4; exit }' "$ROOT/input_scripts/in.fdem_defaults"
 }
-DT_SAFETY=$(dt_safety_of_run)
+# The time step factor: a case of another factor is another run (same-case).
+DT_SAFETY=$(setting_of_run dt_safety)
 [[ -n $DT_SAFETY ]] || die "no dt_safety in --var or input_scripts/in.fdem_defaults"
 
 write_case_json() {  # dir name d3 seed role reference rate_factor status pack vars
@@ -578,7 +578,7 @@ make_report() {
     [[ -x $GROUP_REPORT_EXE ]] || die "$GROUP_REPORT_EXE not found (build first: bash scripts/build.sh, or --build DIR)"
     echo "[report] $GROUP_REPORT_EXE $STUDY"
     "$GROUP_REPORT_EXE" "$STUDY" --cases "$CASES_FILE" --markdown "$DOCS/$STUDY_NAME.md" \
-      --figures "$DOCS/figures/$STUDY_NAME" --summary "$RESULTS/study_summary.csv"
+      --figures "$DOCS/figures/$STUDY_NAME" --summary "$RESULTS/study_summary.csv" --kn "$(setting_of_run kn)"
     return
   fi
   [[ -x $REPORT_EXE ]] || die "$REPORT_EXE not found (build first: bash scripts/build.sh, or --build DIR)"

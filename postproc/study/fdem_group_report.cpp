@@ -2,6 +2,7 @@
 // --cases FILE): the cases, per-case means with 95 % intervals, the differences from the
 // first case with Welch's intervals, the ensemble figures, and the per-case summary CSV.
 #include "core/atomic_file.h"
+#include "postproc/study/critical_state_line.h"
 #include "postproc/study/group_report.h"
 #include "postproc/study/summary_table.h"
 
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", fdem::version_line("fdem_group_report"), "print the version and exit");
   std::string study_dir, list, markdown, figures_dir, summary, scripts = FDEM_FIGURE_SCRIPTS_DIR;
   bool no_figures = false;
+  double kn = 4e8;
+  fdem::CriticalStateCriteria cs;
   app.add_option("study_dir", study_dir, "study folder: one subfolder per case")->required()->check(CLI::ExistingDirectory);
   app.add_option("--cases", list, "the case list the study ran (input_scripts/studies/*.json)")->required();
   app.add_option("--markdown", markdown, "report to write")->required();
@@ -28,6 +31,15 @@ int main(int argc, char** argv) {
   app.add_option("--summary", summary, "per-case summary CSV to write")->required();
   app.add_option("--scripts", scripts, "folder of the gnuplot scripts")->capture_default_str();
   app.add_flag("--no-figures", no_figures, "skip gnuplot (tables only)");
+  app.add_option("--kn", kn, "contact stiffness (N/m) of the cases that do not set kn, for kappa")
+      ->capture_default_str();
+  app.add_option("--cs-window", cs.window, "critical state: the last delta eps_a its rates are measured over")
+      ->capture_default_str();
+  app.add_option("--cs-max-dilatancy", cs.max_dilatancy, "critical state: largest |d eps_v / d eps_a|")
+      ->capture_default_str();
+  app.add_option("--cs-max-stress-ratio-rate", cs.max_stress_ratio_rate,
+                 "critical state: largest |d(q/p) / d eps_a|")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     const StudySpec spec = read_study_spec(list);
@@ -55,7 +67,8 @@ int main(int argc, char** argv) {
     fdem::write_file_atomically(summary, [&](std::ostream& o) { o << summary_csv(cases); });
     const std::string summary_rel = fs::relative(fs::absolute(summary), md_dir).generic_string();
     fdem::write_file_atomically(markdown, [&](std::ostream& o) {
-      o << group_report_markdown(spec, groups, figures, summary_rel);
+      o << group_report_markdown(spec, groups, figures, summary_rel,
+                                 critical_state_markdown(critical_state_series(spec, groups, kn, cs), cs));
     });
     fmt::print("wrote {} ({} finished cases in {} groups), {}, {} figures\n", markdown, finished, groups.size(),
                summary, figures.size());

@@ -29,7 +29,9 @@ const std::vector<GroupMetric>& group_metrics();
 
 // The markdown report. `figures`: the rendered ensemble figures, png paths relative to
 // the report.
+// `critical_state`: its section (critical_state_line.h), "" for none.
 std::string group_report_markdown(const StudySpec& spec, const std::vector<CaseGroup>& groups,
-                                  const std::vector<FigureSpec>& figures, const std::string& summary_csv);
+                                  const std::vector<FigureSpec>& figures, const std::string& summary_csv,
+                                  const std::string& critical_state = "");
 
 }  // namespace fdem::study
