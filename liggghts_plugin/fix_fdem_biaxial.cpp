@@ -63,6 +63,9 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
     if (key == "x" || key == "y") {
       const int a = key == "x" ? 0 : 1;
       const std::string mode = value(1);
+      // An axis given again takes its last mode.
+      axis_[a].stress_controlled = axis_[a].undrained = false;
+      if (a == 1) cycles_.reset();
       if (mode == "stress") {
         axis_[a].stress_controlled = true;
         axis_[a].settings.target = force->numeric(FLERR, const_cast<char*>(value(2)));
@@ -111,7 +114,8 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
       ++iarg;
     } else if (key == "markers_tolerance") {
       markers_tolerance = force->numeric(FLERR, const_cast<char*>(value(1)));
-      if (!(markers_tolerance > 0.0)) fail(fmt::format("markers_tolerance {} must be > 0", markers_tolerance));
+      if (!(markers_tolerance > 0.0))
+        fail(fmt::format("markers_tolerance {} must be > 0", markers_tolerance));
       ++iarg;
     } else if (key == "target_strain") {
       target_strain_ = force->numeric(FLERR, const_cast<char*>(value(1)));
@@ -389,12 +393,14 @@ void FixFdemBiaxial::drive_cycles() {
   const fdem::CellStrain e = fdem::cell_strain(domain->xprd, domain->yprd, len0_[0], len0_[1]);
   if (cycles_->strain_reached(e.axial, update->ntimestep, e.volumetric)) {
     const fdem::CycleRow& r = cycles_->row();
-    print_line(fmt::format("fdem: cycle {} of {} at step {}: excess pore pressure {:.6g} Pa (p {:.6g} Pa), "
-                           "eps_v {:.6g}, damping ratio {:.6g}\n", r.cycle, cycles_->cycles(), r.step,
-                           r.excess_pore_pressure, r.p, r.eps_v, r.loop.damping_ratio));
+    print_line(fmt::format("fdem: cycle {} of {} at step {}: excess pore pressure {:.6g} Pa "
+                           "(p {:.6g} Pa), eps_v {:.6g}, damping ratio {:.6g}\n", r.cycle,
+                           cycles_->cycles(), r.step, r.excess_pore_pressure, r.p, r.eps_v,
+                           r.loop.damping_ratio));
+    const std::string text = fdem::cycles_csv(cycles_->rows());
     if (comm->me == 0)
       fdem::call_core(lmp, FLERR, fdem::FailingRanks::kOne, fmt::format("{}: cycles file", kStyle), [&] {
-        fdem::write_file_atomically(cycles_path_, [&](std::ostream& os) { os << fdem::cycles_csv(cycles_->rows()); });
+        fdem::write_file_atomically(cycles_path_, [&](std::ostream& os) { os << text; });
       });
   }
   axis_[1].rate = -cyclic_rate_ * cycles_->direction();
