@@ -391,7 +391,11 @@ void FixFdemBiaxial::end_of_step() {
 // before it, to the cycles file (written whole each time, through a temporary file).
 void FixFdemBiaxial::drive_cycles() {
   const fdem::CellStrain e = fdem::cell_strain(domain->xprd, domain->yprd, len0_[0], len0_[1]);
-  if (cycles_->strain_reached(e.axial, update->ntimestep, e.volumetric)) {
+  // A cycle of fewer than 3 stress evaluations has no loop (every N too large for A/R).
+  const bool closed = fdem::call_core(
+      lmp, FLERR, fdem::FailingRanks::kAll, fmt::format("{}: y cyclic", kStyle),
+      [&] { return cycles_->strain_reached(e.axial, update->ntimestep, e.volumetric); });
+  if (closed) {
     const fdem::CycleRow& r = cycles_->row();
     print_line(fmt::format("fdem: cycle {} of {} at step {}: excess pore pressure {:.6g} Pa "
                            "(p {:.6g} Pa), eps_v {:.6g}, damping ratio {:.6g}\n", r.cycle,
