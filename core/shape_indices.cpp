@@ -98,10 +98,11 @@ std::vector<Vec2> gaussian_smoothed(const std::vector<Vec2>& p, double sigma_poi
 }
 
 Roundness roundness_with(const Polygon& ccw, double inscribed_radius, const RoundnessOptions& opt) {
-  if (opt.points < 8 || !(opt.smoothing >= 0.0 && opt.smoothing < 0.5) || opt.min_corner_points < 1)
+  if (opt.points < 8 || !(opt.smoothing >= 0.0 && opt.smoothing < 0.5) || opt.min_corner_points < 1 ||
+      !(opt.min_corner_turn >= 0.0 && opt.min_corner_turn < 2 * M_PI))
     throw std::invalid_argument(fmt::format("wadell_roundness: points = {} (need >= 8), smoothing = {} (need 0..0.5), "
-                                            "min_corner_points = {} (need >= 1)",
-                                            opt.points, opt.smoothing, opt.min_corner_points));
+                                            "min_corner_points = {} (need >= 1), min_corner_turn = {} (need 0..2π)",
+                                            opt.points, opt.smoothing, opt.min_corner_points, opt.min_corner_turn));
   const std::vector<Vec2> q = gaussian_smoothed(resampled(ccw, opt.points), opt.smoothing * opt.points);
   const int n = static_cast<int>(q.size());
   std::vector<double> kappa(n), ds(n);
@@ -134,7 +135,7 @@ Roundness roundness_with(const Polygon& ccw, double inscribed_radius, const Roun
       length += ds[i % n];
       turn += kappa[i % n] * ds[i % n];
     }
-    if (count < opt.min_corner_points) continue;
+    if (count < opt.min_corner_points || turn < opt.min_corner_turn) continue;
     ++r.corners;
     radius_sum += std::min(length / turn, inscribed_radius);
   }
@@ -202,6 +203,16 @@ double sphericity(const Polygon& poly) {
 Roundness wadell_roundness(const Polygon& poly, const RoundnessOptions& opt) {
   checked_area(poly);
   return roundness_with(counter_clockwise(poly), largest_inscribed_circle(poly).r, opt);
+}
+
+Polygon smoothed_outline(const Polygon& poly, double sigma) {
+  checked_area(poly);
+  if (!(sigma > 0.0) || !std::isfinite(sigma))
+    throw std::invalid_argument(fmt::format("smoothed_outline: sigma = {} must be > 0", sigma));
+  const double points = std::ceil(polygon_perimeter(poly) / (0.5 * sigma));
+  if (points > 1e7) throw std::invalid_argument(fmt::format("smoothed_outline: sigma = {} is too small for the outline", sigma));
+  const int n = std::max(16, static_cast<int>(points));
+  return gaussian_smoothed(resampled(counter_clockwise(poly), n), sigma / (polygon_perimeter(poly) / n));
 }
 
 ShapeIndices shape_indices(const Polygon& poly) {

@@ -6,6 +6,7 @@
 #include "core/circle.h"
 #include "core/polygon.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -42,18 +43,20 @@ double sphericity(const Polygon& poly);
 
 // Wadell roundness, a discrete variant of Zheng & Hryciw (2015) (docs/method.md §2.4):
 // the outline is resampled at `points` points equally spaced in arc length, smoothed by
-// a periodic Gaussian of width `smoothing` × the perimeter, and its curvature taken at
+// a periodic Gaussian of width σ = `smoothing` × the perimeter, and its curvature taken at
 // each point from the circle through it and its two neighbours. A corner is a run of at
 // least `min_corner_points` consecutive points whose curvature exceeds 1/R_in, R_in the
 // radius of the largest inscribed circle; its radius is its length over the angle it
 // turns through (the radius of the circular arc that does the same). Roundness = mean
-// corner radius / R_in; 1 when there is no corner, as for a circle. The smoothing widens
-// a corner: an arc of radius ρ reads about 1.2 σ larger (σ the Gaussian's width), so a
-// sharp corner gets a radius of about that.
+// corner radius / R_in; 1 when there is no corner, as for a circle. A corner must also
+// turn through `min_corner_turn`, so that the ripples of a near-circle are none. The
+// smoothing widens a corner: an arc of radius ρ reads up to σ larger (σ the Gaussian's
+// width), a sharp corner about 2σ.
 struct RoundnessOptions {
   int points = 360;
   double smoothing = 0.005;
   int min_corner_points = 3;
+  double min_corner_turn = M_PI / 12;
 };
 struct Roundness {
   double roundness = 1.0;
@@ -61,6 +64,13 @@ struct Roundness {
   double inscribed_radius = 0.0;
 };
 Roundness wadell_roundness(const Polygon& poly, const RoundnessOptions& opt = {});
+
+// The outline resampled at points equally spaced in arc length, sigma/2 apart (at least
+// 16), and smoothed by a periodic Gaussian of standard deviation `sigma` (a length),
+// counter-clockwise. For outlines traced from pixels, whose staircase is noise to every
+// index: a binary disc of 12 pixels traced at half a pixel had circularity 0.86. Throws
+// std::invalid_argument for sigma <= 0.
+Polygon smoothed_outline(const Polygon& poly, double sigma);
 
 // Everything above for one grain, the hull and the circles computed once.
 struct ShapeIndices {

@@ -9,6 +9,7 @@
 #include "fourier_gen/cli_output.h"
 #include "fourier_gen/packing_stats.h"
 #include "fourier_gen/packing_writer.h"
+#include "fourier_gen/shape_summary.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -54,12 +55,14 @@ void run(const Opts& o) {
   }
   double area = 0;
   std::vector<double> r0, axis, theta;
+  std::vector<ShapeIndices> shapes;
   for (std::size_t i = 0; i < n; ++i) {
     area += p.grains[i].area;
     r0.push_back(p.grains[i].r0);
     theta.push_back(p.grains[i].theta);
     try {
       axis.push_back(principal_axis(p.contours[i]).angle);
+      shapes.push_back(shape_indices(p.contours[i]));
     } catch (const std::exception&) {  // a degenerate contour, already a problem
     }
   }
@@ -108,10 +111,13 @@ void run(const Opts& o) {
                            iso_axis.a, iso_axis.a_isotropic_noise, iso_axis.direction * 180 / M_PI, iso_axis.rayleigh_p)
             << fmt::format("orientation isotropy, frame angle theta: a = {:.4f}, Rayleigh p = {:.3g}\n", iso_theta.a,
                            iso_theta.rayleigh_p);
+  // Measured on contours.csv, so that a folder of any version is reported alike.
+  if (!shapes.empty()) std::cout << shape_summary_text(shapes);
   nlohmann::json j = {{"n_grains", n}, {"overlaps", overlaps.size()},
                       {"circle_overlap_pairs", co.pairs}, {"circle_overlap_max_depth", co.max_depth}, {"solid_fraction", phi},
                       {"r0", to_json(rd)}, {"isotropy_major_axis", to_json(iso_axis)},
                       {"isotropy_theta", to_json(iso_theta)}};
+  if (!shapes.empty()) j["shape_indices"] = shape_summary_json(shapes);
   for (const Overlap& ov : overlaps) j["overlap_pairs"].push_back({ov.a, ov.b, ov.kx, ov.ky});
   write_json(j);
   if (!pc.problems.empty()) fail();

@@ -90,7 +90,7 @@ void run(const Opts& o) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!o.in.empty() || !o.image.empty()) {
     const std::vector<OwnGrain> own =
-        o.in.empty() ? read_own_grains_image(o.image, o.img) : std::vector<OwnGrain>{read_own_grain_csv(o.in)};
+        o.in.empty() ? read_own_grains_image(o.image, o.img).grains : std::vector<OwnGrain>{read_own_grain_csv(o.in)};
     if (own.size() > 1 && !o.out.empty())
       throw std::runtime_error(fmt::format("{}: {} grains traced; --out writes one grain's circles: use --library",
                                            o.image, own.size()));

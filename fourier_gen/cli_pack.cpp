@@ -9,6 +9,7 @@
 #include "fourier_gen/packing.h"
 #include "fourier_gen/packing_stats.h"
 #include "fourier_gen/packing_writer.h"
+#include "fourier_gen/shape_summary.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -57,7 +58,9 @@ void run(Opts& o) {
   double area = 0;
   int clipped = 0, redrawn = 0;
   std::vector<double> n_circles;
+  std::vector<ShapeIndices> shapes;
   for (const PackedGrain& g : s.grains) {
+    shapes.push_back(g.indices);
     r0.push_back(g.r0);
     fill.push_back(g.area / g.cell_area);
     area += g.area;
@@ -83,7 +86,8 @@ void run(Opts& o) {
                        {"max_redraws", p.max_redraws}};
   meta["stats"] = {{"solid_fraction", phi}, {"cell_fill", to_json(fd)}, {"r0", to_json(rd)},
                    {"clipped_at_radius_max", clipped}, {"phases_redrawn", redrawn},
-                   {"circles_per_grain", to_json(cd)}, {"shape_loss_max", shape_loss_max}};
+                   {"circles_per_grain", to_json(cd)}, {"shape_loss_max", shape_loss_max},
+                   {"shape_indices", shape_summary_json(shapes)}};
   const auto t2 = std::chrono::steady_clock::now();
   write_packing_folder(s, meta, o.out, o.force);
   const double t_write = seconds_since(t2);
@@ -99,6 +103,7 @@ void run(Opts& o) {
             << histogram_text(rd, 1e3)
             << fmt::format("ODEC circles per grain: min {:.0f} mean {:.2f} max {:.0f}; largest shape loss {:.3f} "
                            "(Hausdorff error / departure from a disc)\n", cd.min, cd.mean, cd.max, shape_loss_max)
+            << shape_summary_text(shapes)
             << fmt::format("time: tessellation+fit {:.2f} s, ODEC {:.2f} s, writing {:.2f} s\n", t_pack, t_odec, t_write);
 }
 

@@ -6,8 +6,10 @@
 // state is the circles' (fdem/insert inserts circles). --out is replaced whole
 // (write_folder_atomically), never the source packing.
 #include "core/atomic_file.h"
+#include "core/csv_table.h"
 #include "core/micro_dump.h"
 #include "core/packing_restate.h"
+#include "core/shape_indices.h"
 #include "fourier_gen/cli_commands.h"
 #include "fourier_gen/cli_output.h"
 #include "fourier_gen/packing_writer.h"
@@ -30,6 +32,21 @@ struct Opts {
 
 std::string number(double v) { return fmt::format("{}", v); }  // shortest exact form
 
+// A grain's shape does not change with its pose: the shape index columns of the source
+// grains.csv (docs/formats.md), by grain id, as text; empty if it has none (an older
+// packing).
+std::vector<std::string> shape_index_fields(const std::string& packing, std::size_t n) {
+  const CsvTable t = read_csv_table(packing + "/grains.csv");
+  for (const std::string& name : shape_index_names())
+    if (!t.has(name)) return {};
+  std::vector<std::string> by_id(n);
+  for (const std::vector<double>& row : t.rows) {
+    std::string& fields = by_id.at(static_cast<std::size_t>(row[t.column("id")]));
+    for (const std::string& name : shape_index_names()) fields += "," + number(row[t.column(name)]);
+  }
+  return by_id;
+}
+
 void run(const Opts& o) {
   // --out is replaced whole: the source packing would lose its contours and template library.
   refuse_output_over_input({{"packing", o.packing}}, {{"--out", o.out}});
@@ -50,11 +67,15 @@ void run(const Opts& o) {
     for (const PackingGrain& g : p.grains) area += g.area;
     meta["stats"]["solid_fraction"] = area / (p.Lx * p.Ly);
   }
-  std::string grains = "id,x,y,theta,r0,area,mass,inertia\n", circles = "id,x,y,r\n";
+  const std::vector<std::string> shape = shape_index_fields(o.packing, p.grains.size());
+  std::string grains = "id,x,y,theta,r0,area,mass,inertia", circles = "id,x,y,r\n";
+  if (!shape.empty()) grains += fmt::format(",{}", fmt::join(shape_index_names(), ","));
+  grains += "\n";
   for (std::size_t i = 0; i < p.grains.size(); ++i) {
     const PackingGrain& g = p.grains[i];
-    grains += fmt::format("{},{},{},{},{},{},{},{}\n", g.id, number(g.x), number(g.y), number(g.theta),
-                          number(g.r0), number(g.area), number(g.mass), number(g.inertia));
+    grains += fmt::format("{},{},{},{},{},{},{},{}{}\n", g.id, number(g.x), number(g.y), number(g.theta),
+                          number(g.r0), number(g.area), number(g.mass), number(g.inertia),
+                          shape.empty() ? "" : shape[i]);
     for (const PackingCircle& c : p.circles[i])
       circles += fmt::format("{},{},{},{}\n", c.id, number(c.x), number(c.y), number(c.r));
   }

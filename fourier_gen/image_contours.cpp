@@ -295,6 +295,15 @@ std::string extension(const std::string& path) {
   return ext;
 }
 
+// The shoelace sum, zero for a degenerate polygon (polygon_properties refuses one: an
+// open iso-line along a straight stretch of the border encloses nothing).
+double signed_area(const Polygon& p) {
+  double a2 = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) a2 += (p[k] - p[0]).x() * (p[(k + 1) % p.size()] - p[0]).y() -
+                                                  (p[k] - p[0]).y() * (p[(k + 1) % p.size()] - p[0]).x();
+  return 0.5 * a2;
+}
+
 bool pnm_extension(const std::string& ext) { return ext == "pgm" || ext == "pnm" || ext == "ppm"; }
 
 vtkSmartPointer<vtkImageReader2> reader_for(const std::string& path) {
@@ -348,7 +357,7 @@ GreyImage read_ascii_pgm(const std::string& path) {
   return g;
 }
 
-std::vector<Polygon> image_grain_contours(const std::string& path, const ImageContourOptions& opt) {
+TracedGrains image_grain_contours(const std::string& path, const ImageContourOptions& opt) {
   // P2 is decoded here; every other format by its VTK reader, after its checks.
   vtkSmartPointer<vtkImageData> img;
   if (pnm_extension(extension(path)) && file_bytes_head(path, 2) == "P2") {
@@ -385,32 +394,37 @@ std::vector<Polygon> image_grain_contours(const std::string& path, const ImageCo
   vtkPolyData* lines = stripper->GetOutput();
 
   std::vector<Polygon> loops;
+  TracedGrains traced;
   vtkCellArray* cells = lines->GetLines();
   vtkNew<vtkIdList> ids;
   for (cells->InitTraversal(); cells->GetNextCell(ids);) {
     const vtkIdType n = ids->GetNumberOfIds();
-    if (n < 4 || ids->GetId(0) != ids->GetId(n - 1)) continue;  // open: cut by the border
+    const bool open = ids->GetId(0) != ids->GetId(n - 1);
     Polygon p;
-    for (vtkIdType k = 0; k + 1 < n; ++k) {
+    for (vtkIdType k = 0; k + (open ? 0 : 1) < n; ++k) {
       double x[3];
       lines->GetPoint(ids->GetId(k), x);
       p.emplace_back(x[0] * opt.pixel_size, x[1] * opt.pixel_size);
     }
-    const double a = polygon_properties(p).area;
+    if (p.size() < 3) continue;
+    const double a = signed_area(p);  // for an open line, closed by its chord
     if (std::abs(a) < opt.min_pixels * opt.pixel_size * opt.pixel_size) continue;
+    if (open) {
+      ++traced.cut_by_border;
+      continue;
+    }
     if (a < 0.0) std::reverse(p.begin(), p.end());
     loops.push_back(std::move(p));
   }
   // The iso-lines are the same whichever side is the grain, so bright and dark grains
   // need no option; a loop inside another loop is a hole of that grain and is skipped.
-  std::vector<Polygon> grains;
   for (std::size_t i = 0; i < loops.size(); ++i) {
     bool nested = false;
     for (std::size_t j = 0; j < loops.size() && !nested; ++j)
       nested = j != i && polygon_contains(loops[j], loops[i].front());
-    if (!nested) grains.push_back(loops[i]);
+    if (!nested) traced.grains.push_back(loops[i]);
   }
-  return grains;
+  return traced;
 }
 
 }  // namespace fdem

@@ -15,14 +15,20 @@ struct ImageContourOptions {
 };
 
 // One counter-clockwise polygon per grain (bright or dark grains alike), in image coordinates (origin at the
-// bottom-left pixel centre, x right, y up) × pixel_size. Outlines cut by the image border
-// (open iso-lines) and holes inside grains are skipped. Throws std::runtime_error naming
+// bottom-left pixel centre, x right, y up) × pixel_size. Holes inside grains are skipped.
+// A grain that touches the image border is not whole, so it is dropped and counted: its
+// iso-line is open, and it counts when the region between the line and the chord
+// joining its ends holds at least min_pixels (less is noise along the border). Throws std::runtime_error naming
 // the file if it cannot be read, has an unknown extension, or is uniform. The file is
 // validated before VTK reads it (binary PGM/PPM: header fields and data size; PNG:
 // signature, IHDR, every chunk whole with its CRC, IEND), since VTK's readers hang or
 // crash on truncated files; an ASCII PGM (P2) is read by read_ascii_pgm, VTK having no
 // reader for it; more than limits::kMaxImagePixels pixels are refused.
-std::vector<Polygon> image_grain_contours(const std::string& path, const ImageContourOptions& opt = {});
+struct TracedGrains {
+  std::vector<Polygon> grains;
+  int cut_by_border = 0;  // grains dropped for touching the image border
+};
+TracedGrains image_grain_contours(const std::string& path, const ImageContourOptions& opt = {});
 
 // The grey values of a PGM image, the bottom row first (y up, as VTK's readers give them).
 struct GreyImage {

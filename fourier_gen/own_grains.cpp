@@ -15,13 +15,21 @@ OwnGrain read_own_grain_csv(const std::string& path) {
   return g;
 }
 
-std::vector<OwnGrain> read_own_grains_image(const std::string& path, const ImageContourOptions& opt) {
-  std::vector<OwnGrain> out;
-  for (Polygon& p : image_grain_contours(path, opt)) {
+OwnImageGrains read_own_grains_image(const std::string& path, const ImageContourOptions& opt) {
+  TracedGrains traced = image_grain_contours(path, opt);
+  OwnImageGrains out;
+  out.cut_by_border = traced.cut_by_border;
+  for (Polygon& p : traced.grains) {
     const Vec2 c = polygon_properties(p).centroid;
-    out.push_back({std::move(p), fmt::format("{}: grain {} (centroid ({:.6g}, {:.6g}))", path, out.size(), c.x(), c.y()), {}});
+    out.grains.push_back(
+        {std::move(p), fmt::format("{}: grain {} (centroid ({:.6g}, {:.6g}))", path, out.grains.size(), c.x(), c.y()), {}});
   }
-  if (out.empty()) throw std::runtime_error(fmt::format("{}: no closed grain outlines found", path));
+  if (out.grains.empty())
+    throw std::runtime_error(fmt::format("{}: no closed grain outlines found{}", path,
+                                         traced.cut_by_border == 0
+                                             ? std::string()
+                                             : fmt::format(" ({} grain{} touching the image border dropped)",
+                                                           traced.cut_by_border, traced.cut_by_border == 1 ? "" : "s")));
   return out;
 }
 

@@ -20,9 +20,14 @@ struct OwnGrain {
 // read_contour_csv with the lines kept.
 OwnGrain read_own_grain_csv(const std::string& path);
 
-// image_grain_contours, one grain per outline, numbered as analyze --grains numbers them;
-// throws std::runtime_error naming the image if it has no closed outline.
-std::vector<OwnGrain> read_own_grains_image(const std::string& path, const ImageContourOptions& opt);
+// image_grain_contours, one grain per outline, numbered as analyze --grains numbers them,
+// and how many grains were dropped for touching the image border; throws
+// std::runtime_error naming the image (and what was dropped) if it has no whole grain.
+struct OwnImageGrains {
+  std::vector<OwnGrain> grains;
+  int cut_by_border = 0;
+};
+OwnImageGrains read_own_grains_image(const std::string& path, const ImageContourOptions& opt);
 
 // analyze_contour, with a NotStarShaped contour refused as std::runtime_error
 // "NAME: not star-shaped: ..." naming each vertex by its file line (or its coordinates

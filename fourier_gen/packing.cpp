@@ -161,6 +161,7 @@ PackedGrain assemble_grain(const PackParams& p, const Trial& t, const VoronoiCel
   g.area = props.area;
   g.mass = body.mass;
   g.inertia = body.inertia_zz;
+  g.indices = shape_indices(g.frame_contour);
   const Eigen::Rotation2Dd R(g.theta);
   const Vec2 c = g.seed + R * props.centroid;
   g.centroid = {wrap_periodic(c.x(), L), wrap_periodic(c.y(), L)};

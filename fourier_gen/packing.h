@@ -6,6 +6,7 @@
 #include "core/sample_defaults.h"
 #include "core/fourier_contour.h"
 #include "core/polygon.h"
+#include "core/shape_indices.h"
 #include "fourier_gen/odec.h"
 
 #include <cstdint>
@@ -41,6 +42,7 @@ struct PackedGrain {
   Polygon frame_contour;     // contour in the grain frame (origin at the centroid)
   Polygon world_contour;     // R(theta)·frame_contour + centroid (not wrapped)
   double area = 0, mass = 0, inertia = 0;
+  ShapeIndices indices;      // of the contour (grains.csv, the pack report)
   double cell_area = 0.0;    // m²
   int redraws = 0;           // phase redraws this grain needed
   std::vector<Circle> circles;  // ODEC circles, grain frame (filled by cluster_packing)

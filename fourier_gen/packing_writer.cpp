@@ -45,6 +45,7 @@ void write_files(const PackedSample& s, const nlohmann::json& meta, const fs::pa
     if (g.circles.empty()) throw std::invalid_argument(fmt::format("write_packing_folder: grain {} has no ODEC circles", i));
     const double id = static_cast<double>(i);
     grains.push_back({id, g.centroid.x(), g.centroid.y(), g.theta, g.r0, g.area, g.mass, g.inertia});
+    for (double v : shape_index_values(g.indices)) grains.back().push_back(v);
     for (const Vec2& v : g.world_contour) contours.push_back({id, v.x(), v.y()});
     for (const Circle& c : g.circles) {
       world[i].push_back(world_circle(g, c));
@@ -55,7 +56,9 @@ void write_files(const PackedSample& s, const nlohmann::json& meta, const fs::pa
     library.push_back(make_template_entry(static_cast<int>(i), g.frame_contour, g.r0, g.circles, s.thickness, s.density));
   }
   throw_if_interrupted();
-  write_csv((dir / "grains.csv").string(), {"id", "x", "y", "theta", "r0", "area", "mass", "inertia"}, grains);
+  std::vector<std::string> grain_columns{"id", "x", "y", "theta", "r0", "area", "mass", "inertia"};
+  grain_columns.insert(grain_columns.end(), shape_index_names().begin(), shape_index_names().end());
+  write_csv((dir / "grains.csv").string(), grain_columns, grains);
   throw_if_interrupted();
   write_csv((dir / "contours.csv").string(), {"id", "x", "y"}, contours);
   throw_if_interrupted();

@@ -111,7 +111,7 @@ TEST(ShapeIndices, Square) {
   EXPECT_NEAR(s.circularity, M_PI / 4, 1e-12);
   EXPECT_NEAR(s.solidity, 1.0, 1e-12);
   EXPECT_NEAR(s.sphericity, 1 / std::sqrt(2.0), 2e-4);
-  // Sharp corners: only the smoothing gives them a radius, about 1.2 σ = 0.05 = 5 % of R_in.
+  // Sharp corners: only the smoothing gives them a radius, about 2σ = 0.08 of R_in.
   const Roundness r = wadell_roundness(square(2.0));
   EXPECT_EQ(r.corners, 4);
   EXPECT_LT(r.roundness, 0.1);
@@ -119,8 +119,8 @@ TEST(ShapeIndices, Square) {
 }
 
 // Corners that are circles of radius ρ, flat sides between them: roundness is ρ / (side/2)
-// exactly; the smoothing widens each arc by about 1.2 σ = 0.045, 10 % of ρ = 0.3 and less
-// of the larger ones.
+// exactly; the smoothing widens each arc by up to σ = 0.037, 10 % of ρ = 0.3 and less of
+// the larger ones.
 TEST(ShapeIndices, RoundedSquareRoundnessIsCornerRadiusOverHalfSide) {
   for (double rho : {0.3, 0.5, 0.7}) {
     const Roundness r = wadell_roundness(rounded_square(2.0, rho, 90));
@@ -152,6 +152,27 @@ TEST(ShapeIndices, OrientationAndPositionDoNotMatter) {
   const std::vector<double> cw = shape_index_values(shape_indices(e));
   ASSERT_EQ(ccw.size(), shape_index_names().size());
   for (std::size_t k = 0; k < ccw.size(); ++k) EXPECT_NEAR(cw[k], ccw[k], 1e-3) << shape_index_names()[k];
+}
+
+// A disc of radius 12 on a half-pixel grid, as a threshold traces it: its steps read as
+// corners and its perimeter as too long until smoothed at a few pixels.
+TEST(ShapeIndices, SmoothingTakesOutAPixelStaircase) {
+  Polygon steps;
+  for (const Vec2& v : ellipse(12.0, 12.0, 720)) {
+    const Vec2 on_grid = (2.0 * v).array().round() / 2.0;
+    if (steps.empty() || on_grid != steps.back()) steps.push_back(on_grid);
+  }
+  if (steps.back() == steps.front()) steps.pop_back();
+  const ShapeIndices raw = shape_indices(steps), smooth = shape_indices(smoothed_outline(steps, 3.0));
+  EXPECT_LT(raw.circularity, 0.97);
+  EXPECT_GT(smooth.circularity, 0.995);
+  EXPECT_GT(smooth.roundness, 0.95);
+  EXPECT_NEAR(smooth.sphericity, 1.0, 0.02);
+  // A Gaussian of σ pulls a circle of radius R in by about σ²/(2R) of its arc length:
+  // under 0.4 pixel here.
+  const auto radius = [](const Polygon& p) { return std::sqrt(std::abs(polygon_properties(p).area) / M_PI); };
+  EXPECT_NEAR(radius(smoothed_outline(steps, 3.0)), radius(steps), 0.4);
+  EXPECT_THROW(smoothed_outline(steps, 0.0), std::invalid_argument);
 }
 
 TEST(ShapeIndices, PolygonsWithNothingToMeasureAreRefused) {
