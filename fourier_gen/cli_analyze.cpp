@@ -64,7 +64,12 @@ void run(const Opts& o) {
   std::vector<ShapeIndices> shapes;
   for (const OwnGrain& grain : grains) {
     areas.push_back(polygon_properties(grain.contour).area);
-    shapes.push_back(shape_indices(smoothed_outline(grain.contour, o.index_smoothing * o.img.pixel_size)));
+    try {
+      shapes.push_back(shape_indices(smoothed_outline(grain.contour, o.index_smoothing * o.img.pixel_size)));
+    } catch (const std::invalid_argument& e) {  // an outline the indices refuse, named by its grain
+      throw std::runtime_error(fmt::format("{}: {} (--index-smoothing {} pixels; raise --min-pixels to leave it out)",
+                                           grain.name, e.what(), o.index_smoothing));
+    }
   }
   const MergedBlobs merged = find_merged_blobs(areas, shapes, o.merged);
   std::vector<double> sum(o.n_max + 1, 0.0), sum2(o.n_max + 1, 0.0);

@@ -97,14 +97,16 @@ TEST(ShapeIndicesCli, AnalyzeOfAContourPrintsThem) {
     EXPECT_TRUE(has(out, line)) << line << "\n" << out;
 }
 
-// Three whole discs, a fourth cut by the right border, and two overlapping by a pixel,
-// which the threshold traces as one outline.
+// Three whole discs, a fourth cut by the right border, two overlapping by a pixel, which
+// the threshold traces as one outline, and a speck of 6 pixels on the bottom border, too
+// small (--min-pixels 50) to count as a grain.
 TEST(ShapeIndicesCli, AnalyzeImageDropsBorderGrainsAndFlagsTouchingOnes) {
   TempDir t("shape_image");
   std::string out;
   const double r = 12;
-  write_text(t / "sand.pgm", discs_pgm({{25, 70, r}, {65, 70, r}, {25, 28, r}, {150, 75, r}, {90, 30, r}, {113, 30, r}},
-                                       160, 100));
+  write_text(t / "sand.pgm",
+             discs_pgm({{25, 70, r}, {65, 70, r}, {25, 28, r}, {150, 75, r}, {90, 30, r}, {113, 30, r}, {80, 0, 1.5}},
+                       160, 100));
   ASSERT_EQ(run("analyze --image " + (t / "sand.pgm") + " --grains " + (t / "g.csv"), out, t), 0) << out;
   EXPECT_TRUE(has(out, "grains 4\n")) << out;
   EXPECT_TRUE(has(out, "dropped: 1 grain touching the image border")) << out;
