@@ -474,7 +474,11 @@ run_case() {  # name d3 seed role reference rate_factor pack vars [folder of the
       mv "$dir/run/consolidation.csv.tmp" "$dir/run/consolidation.csv"
   fi
   local eps
-  if ! eps=$(fdem_case check-target "$dir" --target "$TARGET"); then
+  # A cyclic loading ends after its last cycle, near eps_a 0 (docs/loading_paths.md).
+  if [[ $(var_of "$vars" loading) == cyclic ]]; then
+    [[ -s $dir/run/cycles.csv ]] || { echo "[$name] the cyclic loading ended without run/cycles.csv: not finished" >&2; return 1; }
+    eps="$(($(wc -l < "$dir/run/cycles.csv") - 1)) cycles"
+  elif ! eps=$(fdem_case check-target "$dir" --target "$TARGET"); then
     echo "[$name] solver stopped at eps_a=${eps:-none} < $TARGET: not finished" >&2
     return 1
   fi
@@ -492,6 +496,7 @@ publish_case() {  # dir name
   rm -rf "$tmp"; mkdir -p "$tmp"
   cp "$1/run/shear.csv" "$1/run/consolidation.csv" "$1/case.json" "$tmp/"
   cp "$1/packing/packing.json" "$1/DONE" "$1/attempts.log" "$tmp/"
+  [[ ! -f $1/run/cycles.csv ]] || cp "$1/run/cycles.csv" "$tmp/"
   rm -rf "$dst"; mv "$tmp" "$dst"
 }
 
@@ -508,6 +513,7 @@ restore_case() {  # folder d3 seed rate_factor pack vars
   rm -rf "$tmp"; mkdir -p "$tmp/run"
   cp "$src/case.json" "$tmp/"
   cp "$src/shear.csv" "$src/consolidation.csv" "$tmp/run/"
+  [[ ! -f $src/cycles.csv ]] || cp "$src/cycles.csv" "$tmp/run/"
   for f in consolidated_micro.csv attempts.log DONE; do [[ -f $src/$f ]] && cp "$src/$f" "$tmp/"; done
   [[ -f $tmp/DONE ]] || echo "restored from $src" > "$tmp/DONE"
   local rc=0
@@ -628,7 +634,7 @@ restore_committed_cases || die "a committed case could not be restored (see abov
 [[ $REPORT_ONLY == 1 ]] && { make_report; exit 0; }
 [[ -f $INPUT ]] || die "$INPUT not found"
 [[ -x $LIGGGHTS ]] || die "$LIGGGHTS not found or not executable (build first: bash scripts/build.sh, or --build DIR)"
-echo "study $STUDY: ${#CASES[@]} cases${SEEDS:+ (seeds $SEED..$((SEED + ${SEEDS:-1} - 1)) per D3)}, n=$N_GRAINS, eps_a=$TARGET, rate $RATE 1/s (I=$INERTIAL at d=$DIAMETER m, p=$PRESSURE Pa), $RANKS ranks x $JOBS jobs"
+echo "study $STUDY: ${#CASES[@]} cases${SEEDS:+ (seeds $SEED..$((SEED + ${SEEDS:-1} - 1)) per ${CASES_FILE:+case}${CASES_FILE:-D3})}, n=$N_GRAINS, eps_a=$TARGET, rate $RATE 1/s (I=$INERTIAL at d=$DIAMETER m, p=$PRESSURE Pa), $RANKS ranks x $JOBS jobs"
 
 failed=0
 run_one() {  # case line [pid of the job that runs its reference case]

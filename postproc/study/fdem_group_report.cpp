@@ -3,6 +3,7 @@
 // first case with Welch's intervals, the ensemble figures, and the per-case summary CSV.
 #include "core/atomic_file.h"
 #include "postproc/study/critical_state_line.h"
+#include "postproc/study/group_figures.h"
 #include "postproc/study/group_report.h"
 #include "postproc/study/summary_table.h"
 
@@ -49,14 +50,19 @@ int main(int argc, char** argv) {
     for (const auto& g : groups) finished += g.cases.size();
     if (finished == 0) throw std::runtime_error(fmt::format("{}: no finished case of {}", study_dir, list));
     const fs::path md_dir = fs::absolute(markdown).parent_path();
+    const auto series = critical_state_series(spec, groups, kn, cs);
     std::vector<FigureSpec> figures;
     if (!no_figures) {
       std::vector<CaseGroup> drawn;
       for (const auto& g : groups)
         if (!g.cases.empty()) drawn.push_back(g);
-      for (FigureSpec f : ensemble_figures(drawn, figures_dir, "case")) {
+      std::vector<FigureSpec> specs;
+      for (FigureSpec f : ensemble_figures(drawn, figures_dir, "case"))
         // q/p, ε_v and the anisotropies; the paper's other figures test its own claims.
-        if (f.script != "fig3_stress_volume.gp" && f.script != "fig4_anisotropy.gp") continue;
+        if (f.script == "fig3_stress_volume.gp" || f.script == "fig4_anisotropy.gp") specs.push_back(f);
+      for (const auto& list : {loading_path_figures(spec, groups, figures_dir), critical_state_figures(series, figures_dir)})
+        specs.insert(specs.end(), list.begin(), list.end());
+      for (FigureSpec f : specs) {
         render_figure(f, scripts);
         f.png = fs::relative(fs::absolute(f.png), md_dir).generic_string();
         figures.push_back(f);
@@ -68,7 +74,7 @@ int main(int argc, char** argv) {
     const std::string summary_rel = fs::relative(fs::absolute(summary), md_dir).generic_string();
     fdem::write_file_atomically(markdown, [&](std::ostream& o) {
       o << group_report_markdown(spec, groups, figures, summary_rel,
-                                 critical_state_markdown(critical_state_series(spec, groups, kn, cs), cs));
+                                 critical_state_markdown(series, cs));
     });
     fmt::print("wrote {} ({} finished cases in {} groups), {}, {} figures\n", markdown, finished, groups.size(),
                summary, figures.size());

@@ -43,6 +43,9 @@ if(TARGET liggghts_fdem)
   add_test(NAME scripts.readable_log COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_readable_log.sh)
   set_tests_properties(scripts.readable_log PROPERTIES LABELS plugin RUN_SERIAL TRUE TIMEOUT 300
     ENVIRONMENT "FOURIER_GEN=$<TARGET_FILE:fourier_gen>;LIGGGHTS_FDEM=$<TARGET_FILE:liggghts_fdem>;FDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  add_test(NAME scripts.servo_pressure COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_servo_pressure.sh)
+  set_tests_properties(scripts.servo_pressure PROPERTIES LABELS plugin RUN_SERIAL TRUE TIMEOUT 300
+    ENVIRONMENT "FOURIER_GEN=$<TARGET_FILE:fourier_gen>;LIGGGHTS_FDEM=$<TARGET_FILE:liggghts_fdem>;FDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   add_test(NAME scripts.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh)
   set_tests_properties(scripts.install PROPERTIES LABELS plugin RUN_SERIAL TRUE TIMEOUT 300
     ENVIRONMENT "CMAKE_COMMAND=${CMAKE_COMMAND};FDEM_BUILD_DIR=${PROJECT_BINARY_DIR}")
