@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace fdem::study {
 
@@ -132,15 +133,25 @@ std::string group_report_markdown(const StudySpec& spec, const std::vector<CaseG
   for (const GroupMetric& m : group_metrics()) md += fmt::format("**{}**: {}; ", m.name, m.meaning);
   md.resize(md.size() - 2);
   md += ".\n";
-  if (groups.size() > 1) {
-    const CaseGroup& base = groups.front();
+  // The pairs compared: the list's own, else every case against the first.
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  const auto index_of = [&](const std::string& name) {
+    for (std::size_t i = 0; i < groups.size(); ++i)
+      if (groups[i].id == name) return i;
+    throw std::invalid_argument("group_report_markdown: no case " + name);
+  };
+  for (const auto& [a, b] : spec.compare) pairs.emplace_back(index_of(a), index_of(b));
+  if (spec.compare.empty())
+    for (std::size_t i = 1; i < groups.size(); ++i) pairs.emplace_back(i, 0);
+  if (!pairs.empty()) {
     md += fmt::format(
-        "\n## Findings: every case against {}\n\n"
-        "The difference of the means (case − {}) with Welch's 95 % interval (unequal variances). "
+        "\n## Findings: {}\n\n"
+        "The difference of the means (case − other) with Welch's 95 % interval (unequal variances). "
         "**higher** / **lower**: the interval excludes 0 on that side; **not resolved**: it contains 0 "
         "(more seeds may resolve it); n/a: fewer than two seeds in a group.\n\n",
-        base.label, base.label);
-    for (std::size_t i = 1; i < groups.size(); ++i) {
+        spec.compare.empty() ? "every case against " + groups.front().label : std::string("the compared cases"));
+    for (const auto& [i, b] : pairs) {
+      const CaseGroup& base = groups[b];
       md += fmt::format("**{}** against {}:\n\n| metric | difference | 95 % interval | verdict |\n|---|---|---|---|\n",
                         groups[i].label, base.label);
       for (const GroupMetric& m : group_metrics()) {

@@ -131,7 +131,7 @@ StudySpec read_study_spec(const std::string& path) {
     refuse(path, fmt::format("not JSON: {}", e.what()));
   }
   if (!j.is_object()) refuse(path, "must be a JSON object");
-  only_keys(j, path, {"study", "description", "grains", "seed", "seeds", "target_strain", "cases"});
+  only_keys(j, path, {"study", "description", "grains", "seed", "seeds", "target_strain", "cases", "compare"});
   StudySpec s;
   if (!j.contains("study") || !j["study"].is_string()) refuse(path, "needs a \"study\" name (a string)");
   s.study = j["study"].get<std::string>();
@@ -166,6 +166,18 @@ StudySpec read_study_spec(const std::string& path) {
     if (ref->d3 != t.d3 || ref->pack != t.pack)
       refuse(path, fmt::format("cases[{}] \"{}\": d3 and pack must be those of its reference '{}', whose "
                                "sample it shears", k, t.name, t.reference));
+  }
+  if (j.contains("compare")) {
+    if (!j["compare"].is_array()) refuse(path, "compare: must be a list of [case, against] pairs");
+    for (std::size_t k = 0; k < j["compare"].size(); ++k) {
+      const json& pair = j["compare"][k];
+      if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
+        refuse(path, fmt::format("compare[{}] {}: must be a pair of case names", k, pair.dump()));
+      for (const json& name : pair)
+        if (!names.count(name.get<std::string>()))
+          refuse(path, fmt::format("compare[{}]: '{}' is no case of the list", k, name.get<std::string>()));
+      s.compare.emplace_back(pair[0].get<std::string>(), pair[1].get<std::string>());
+    }
   }
   return s;
 }

@@ -29,6 +29,9 @@ struct StudySpec {
   std::optional<int> seeds;  // ensemble: seeds seed..seed+seeds-1 of every case
   std::string target_strain;
   std::vector<CaseTemplate> cases;
+  // The pairs of cases the report compares (case, against); empty: every case against
+  // the first.
+  std::vector<std::pair<std::string, std::string>> compare;
 };
 
 // Reads and checks a case list. Throws std::runtime_error naming the file, the entry
@@ -37,7 +40,8 @@ struct StudySpec {
 // case of the list, a rate factor or target strain that is not a positive number, pack
 // options the runner sets itself (--n, --seed, --out, --d3), settings it sets itself
 // (target_strain, strain_rate, dump_every, scripts, packing, out, resume), or a value
-// with a space or comma (the runner's case lines are words).
+// with a space or comma (the runner's case lines are words), a "compare" pair naming no
+// case of the list.
 StudySpec read_study_spec(const std::string& path);
 
 // One case to run, as the runner's case line holds it.

@@ -66,6 +66,21 @@ TEST(GroupReport, ADifferenceTheSeedsResolveIsStatedWithItsIntervalAndSide) {
   EXPECT_NE(md_flat.substr(r, md_flat.find('\n', r) - r).find("| not resolved |"), std::string::npos) << md_flat;
 }
 
+TEST(GroupReport, TheListsOwnPairsAreCompared) {
+  Law law;
+  law.random_noise = true;
+  const auto cases = cases_of(law, 4);
+  auto spec = two_entries(4);
+  spec.compare = {{"round", "angular_grains"}};
+  const auto md = group_report_markdown(spec, group_by_entry(cases, spec), {}, "summary.csv");
+  EXPECT_NE(md.find("## Findings: the compared cases"), std::string::npos) << md;
+  EXPECT_NE(md.find("**round** against angular_grains:"), std::string::npos) << md;
+  EXPECT_EQ(md.find("**angular_grains** against round"), std::string::npos) << md;
+  const auto row = md.find("| peak q/p | -0.1", md.find("**round** against"));
+  ASSERT_NE(row, std::string::npos) << md;
+  EXPECT_NE(md.substr(row, md.find('\n', row) - row).find("| lower |"), std::string::npos) << md;
+}
+
 TEST(GroupReport, OneSeedGivesMeansWithoutIntervals) {
   const auto cases = cases_of(Law{}, 1);
   const auto spec = two_entries(1);

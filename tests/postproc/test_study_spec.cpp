@@ -83,6 +83,8 @@ TEST_F(StudySpecTest, WhatTheRunnerCannotRunIsRefusedNamingTheEntryKeyAndValue) 
        "grains 0: must be a whole number >= 1"},
       {R"({"study": "s", "grains": 10, "target_strain": -1, "cases": [{"name": "a", "d3": 0}]})",
        "target_strain -1: must be a positive number"},
+      {h + R"("cases": [{"name": "a", "d3": 0}], "compare": [["a", "b"]]})", "compare[0]: 'b' is no case of the list"},
+      {h + R"("cases": [{"name": "a", "d3": 0}], "compare": [["a"]]})", "compare[0] [\"a\"]: must be a pair"},
       {R"({"study": "s", "grains": 10, )", "not JSON"}};
   for (const auto& [text, expected] : bad) {
     const std::string why = refusal(text);
