@@ -14,8 +14,8 @@ namespace fdem {
 Polygon convex_hull(const std::vector<Vec2>& points);
 
 // The smallest circle holding every point (CGAL::Min_circle_2, Welzl's randomised
-// algorithm, in double precision: a radius within a few ulps of the exact one). Throws
-// std::invalid_argument for no points.
+// algorithm, in double precision: the circle is built through 2 or 3 of the points).
+// Throws std::invalid_argument for no points.
 Circle smallest_enclosing_circle(const std::vector<Vec2>& points);
 
 }  // namespace fdem

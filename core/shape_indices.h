@@ -1,8 +1,9 @@
 #pragma once
 // The classic 2D shape indices of a grain outline (docs/method.md §2.4): aspect ratio,
 // circularity, solidity, Wadell roundness, sphericity. Every function takes a simple
-// polygon of either orientation (at least 3 vertices, non-zero area) and throws
-// std::invalid_argument otherwise.
+// polygon of either orientation (simplicity is the caller's: generated and traced
+// outlines are simple) and throws std::invalid_argument for fewer than 3 vertices, a
+// vertex that is not finite, or zero area.
 #include "core/circle.h"
 #include "core/polygon.h"
 
@@ -12,6 +13,7 @@
 
 namespace fdem {
 
+// The sum of the edge lengths, the closing edge included.
 double polygon_perimeter(const Polygon& poly);
 
 // sqrt(λ_max/λ_min) of the second moment of area about the centroid: the a/b of an
