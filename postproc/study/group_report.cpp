@@ -80,17 +80,17 @@ std::vector<CaseGroup> group_by_entry(const std::vector<StudyCase>& cases, const
 
 const std::vector<GroupMetric>& group_metrics() {
   static const std::vector<GroupMetric> m = {
-      {"peak q/p", "largest q/p of the shear", [](const CaseMetrics& x) { return x.peak_qp; }},
-      {"ε_a at peak", "axial strain of the peak q/p", [](const CaseMetrics& x) { return x.eps_at_peak_qp; }},
-      {"residual q/p", "mean q/p over the last 20 % of ε_a", [](const CaseMetrics& x) { return x.residual_qp; }},
-      {"max contraction", "largest ε_v (compression positive)", [](const CaseMetrics& x) { return x.max_contraction; }},
-      {"final ε_v", "ε_v at the end of the shear", [](const CaseMetrics& x) { return x.final_eps_v; }},
-      {"dilation rate", "−dε_v/dε_a over the last 20 % of ε_a", [](const CaseMetrics& x) { return x.dilation_rate; }},
-      {"solid fraction", "after consolidation", [](const CaseMetrics& x) { return x.solid_fraction_initial; }},
-      {"peak a_c", "largest contact-normal anisotropy", [](const CaseMetrics& x) { return x.peak_ac; }},
-      {"peak a_n", "largest normal-force anisotropy", [](const CaseMetrics& x) { return x.peak_an; }},
-      {"peak a_t", "largest tangential-force anisotropy", [](const CaseMetrics& x) { return x.peak_at; }},
-      {"coordination", "mean over the last 20 % of ε_a", [](const CaseMetrics& x) { return x.coordination_residual; }},
+      {"peak q/p", "strength and volume", "largest q/p of the shear", [](const CaseMetrics& x) { return x.peak_qp; }},
+      {"ε_a at peak", "strength and volume", "axial strain of the peak q/p", [](const CaseMetrics& x) { return x.eps_at_peak_qp; }},
+      {"residual q/p", "strength and volume", "mean q/p over the last 20 % of ε_a", [](const CaseMetrics& x) { return x.residual_qp; }},
+      {"max contraction", "strength and volume", "largest ε_v (compression positive)", [](const CaseMetrics& x) { return x.max_contraction; }},
+      {"final ε_v", "strength and volume", "ε_v at the end of the shear", [](const CaseMetrics& x) { return x.final_eps_v; }},
+      {"dilation rate", "strength and volume", "−dε_v/dε_a over the last 20 % of ε_a", [](const CaseMetrics& x) { return x.dilation_rate; }},
+      {"solid fraction", "strength and volume", "after consolidation", [](const CaseMetrics& x) { return x.solid_fraction_initial; }},
+      {"peak a_c", "fabric and forces", "largest contact-normal anisotropy", [](const CaseMetrics& x) { return x.peak_ac; }},
+      {"peak a_n", "fabric and forces", "largest normal-force anisotropy", [](const CaseMetrics& x) { return x.peak_an; }},
+      {"peak a_t", "fabric and forces", "largest tangential-force anisotropy", [](const CaseMetrics& x) { return x.peak_at; }},
+      {"coordination", "fabric and forces", "mean over the last 20 % of ε_a", [](const CaseMetrics& x) { return x.coordination_residual; }},
   };
   return m;
 }
@@ -114,20 +114,28 @@ std::string group_report_markdown(const StudySpec& spec, const std::vector<CaseG
     md += fmt::format("| {} | {} | {} | {} | {} |\n", t.name, t.d3, words(t.pack), settings(t.vars),
                       seeds.empty() ? "none" : seeds);
   }
-  md += "\n## Per case: mean and 95 % interval over the seeds\n\n"
-        "Each cell: the mean over the finished seeds, then its two-sided 95 % Student t-interval "
-        "(mean ± t·sd/√n); one seed gives no interval.\n\n| metric |";
-  for (const auto& g : groups) md += fmt::format(" {} |", g.label);
-  md += "\n|---|";
-  for (std::size_t i = 0; i < groups.size(); ++i) md += "---|";
-  md += "\n";
-  for (const GroupMetric& m : group_metrics()) {
-    md += fmt::format("| {} |", m.name);
-    for (const auto& g : groups) {
-      const SampleStats s = sample_stats(values(g, m));
-      md += s.n == 0 ? " n/a |" : fmt::format(" {} {} (n={}) |", number(s.mean), interval(s.low, s.high), s.n);
-    }
+  md += "\n## Per case: mean ± 95 % half-width over the seeds\n\n"
+         "Each cell: the mean over the case's n finished seeds ± the half-width t·sd/√n of its two-sided "
+         "95 % Student t-interval; with one seed, the value alone.\n";
+  for (const char* part : {"strength and volume", "fabric and forces"}) {
+    md += fmt::format("\n{}:\n\n| case | n |", part);
+    std::vector<const GroupMetric*> cols;
+    for (const GroupMetric& m : group_metrics())
+      if (std::string(m.part) == part) cols.push_back(&m);
+    for (const GroupMetric* m : cols) md += fmt::format(" {} |", m->name);
+    md += "\n|---|---|";
+    for (std::size_t i = 0; i < cols.size(); ++i) md += "---|";
     md += "\n";
+    for (const auto& g : groups) {
+      md += fmt::format("| {} | {} |", g.label, g.cases.size());
+      for (const GroupMetric* m : cols) {
+        const SampleStats st = sample_stats(values(g, *m));
+        md += st.n == 0   ? " n/a |"
+              : st.n == 1 ? fmt::format(" {} |", number(st.mean))
+                          : fmt::format(" {} ± {} |", number(st.mean), number(st.half_width));
+      }
+      md += "\n";
+    }
   }
   md += "\nWhat each metric is: ";
   for (const GroupMetric& m : group_metrics()) md += fmt::format("**{}**: {}; ", m.name, m.meaning);

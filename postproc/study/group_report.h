@@ -22,6 +22,7 @@ std::vector<CaseGroup> group_by_entry(const std::vector<StudyCase>& cases, const
 // A metric of the report: its name, what it is, and its value for one case.
 struct GroupMetric {
   const char* name;
+  const char* part;  // the report's table: "strength and volume" or "fabric and forces"
   const char* meaning;
   double (*of)(const CaseMetrics&);
 };

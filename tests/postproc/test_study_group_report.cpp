@@ -54,6 +54,8 @@ TEST(GroupReport, ADifferenceTheSeedsResolveIsStatedWithItsIntervalAndSide) {
   const auto spec = two_entries(4);
   const auto md = group_report_markdown(spec, group_by_entry(cases, spec), {}, "summary.csv");
   EXPECT_NE(md.find("| angular_grains | 0.18 | `--d2 0.1` | `pressure=3000000` | 1, 2, 3, 4 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| angular_grains | 4 | 0.6"), std::string::npos) << md;  // peak q/p 0.45 + 0.18, ± its half-width
+  EXPECT_NE(md.find(" ± "), std::string::npos);
   // Peak q/p: 0.45 + 1.0·D3 in the synthetic law, 1 % seed noise: 0.18 higher, resolved.
   const auto row = md.find("| peak q/p | 0.1", md.find("**angular_grains** against round"));
   ASSERT_NE(row, std::string::npos) << md;
@@ -85,7 +87,7 @@ TEST(GroupReport, OneSeedGivesMeansWithoutIntervals) {
   const auto cases = cases_of(Law{}, 1);
   const auto spec = two_entries(1);
   const auto md = group_report_markdown(spec, group_by_entry(cases, spec), {}, "summary.csv");
-  EXPECT_NE(md.find("no interval (n=1)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| round | 1 | 0.45 |"), std::string::npos) << md;  // the value alone
   EXPECT_NE(md.find("| peak q/p | 0.18", md.find("against round")), std::string::npos) << md;
   EXPECT_NE(md.find("| n/a |"), std::string::npos);
 }
