@@ -10,7 +10,8 @@ set_tests_properties(scripts.help_is_safe PROPERTIES TIMEOUT 300 ENVIRONMENT "FD
 
 # --version of every executable (tests/scripts/test_version.sh).
 set(_fdem_version_exes $<TARGET_FILE:fourier_gen> $<TARGET_FILE:fdem_reduce> $<TARGET_FILE:fdem_metrics>
-    $<TARGET_FILE:fdem_case> $<TARGET_FILE:fdem_sweep> $<TARGET_FILE:fdem_study_report>)
+    $<TARGET_FILE:fdem_case> $<TARGET_FILE:fdem_sweep> $<TARGET_FILE:fdem_study_report>
+    $<TARGET_FILE:fdem_group_report>)
 if(TARGET liggghts_fdem)
   list(APPEND _fdem_version_exes $<TARGET_FILE:liggghts_fdem>)
 endif()
