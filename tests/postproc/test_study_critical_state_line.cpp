@@ -6,11 +6,11 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "temp_dir.h"  // tests/core
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-
-#include <unistd.h>
 
 using namespace fdem::study;
 namespace fs = std::filesystem;
@@ -98,7 +98,8 @@ TEST(CriticalStateLine, TheSectionNamesTheCriteriaAndWarnsForSoftGrains) {
   EXPECT_EQ(md.find("Warning"), std::string::npos);
   // With its packing (13 mm grains, 1 m thick) and soft contacts, the 1 and 3 MPa cases are soft, e.g. at 3 MPa
   // κ = 1e7 / (3e6 · 0.013 · 1) = 256.
-  const fs::path dir = fs::temp_directory_path() / fmt::format("fdem_csl_{}", getpid());
+  const fdem::test::TempDir tmp("csl");
+  const fs::path dir = tmp.path;
   fs::create_directories(dir / "packing");
   std::ofstream(dir / "packing" / "packing.json")
       << R"({"generator": {"radius_min": 0.006, "radius_max": 0.007}, "thickness": 1.0})";
@@ -108,7 +109,6 @@ TEST(CriticalStateLine, TheSectionNamesTheCriteriaAndWarnsForSoftGrains) {
   const auto soft_series = critical_state_series(soft.spec, soft_groups, 1e7, criteria);
   EXPECT_NEAR(soft_series.front().points[4].stiffness_number, 1e7 / (3e6 * 0.013), 1e-6);
   const std::string soft_md = critical_state_markdown(soft_series, criteria);
-  fs::remove_all(dir);
   EXPECT_NE(soft_md.find("**Warning:** κ below the rigid-grain regime in p1_s1, p1_s2, p3_s1, p3_s2:"), std::string::npos) << soft_md;
   // A window longer than the steady part: not reached.
   criteria.window = 0.3;

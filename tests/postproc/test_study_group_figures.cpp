@@ -3,11 +3,11 @@
 #include "postproc/study/group_figures.h"
 #include "postproc/study/group_report.h"
 
+#include "temp_dir.h"    // tests/core
 #include "test_files.h"  // tests/core
 #include "test_study_synthetic.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 
@@ -17,11 +17,11 @@ namespace fs = std::filesystem;
 namespace {
 
 struct GroupFigures : ::testing::Test {
-  fs::path dir = fs::temp_directory_path() / fmt::format("fdem_group_figures_{}", getpid());
+  fdem::test::TempDir tmp{"group_figures"};
+  fs::path dir = tmp.path;
   StudySpec spec;
   std::vector<StudyCase> cases;
   void SetUp() override {
-    fs::remove_all(dir);
     spec.study = "paths";
     spec.grains = 4;
     spec.seeds = 2;
@@ -41,7 +41,6 @@ struct GroupFigures : ::testing::Test {
         cases.push_back(std::move(c));
       }
   }
-  void TearDown() override { fs::remove_all(dir); }
 };
 
 TEST_F(GroupFigures, StressPathsDrawTheUndrainedAndCyclicSeedsAndTheLoopsTheFirstCyclicSeed) {

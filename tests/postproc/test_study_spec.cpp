@@ -1,24 +1,22 @@
 // Case lists (postproc/study/study_spec.h): what they expand to, and what they refuse.
 #include "postproc/study/study_spec.h"
 
+#include "temp_dir.h"  // tests/core
+
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
 
-#include <unistd.h>
-
-namespace fs = std::filesystem;
 using namespace fdem::study;
 
 namespace {
 
 struct StudySpecTest : ::testing::Test {
-  fs::path file = fs::temp_directory_path() / ("fdem_study_spec_" + std::to_string(getpid()) + ".json");
-  void TearDown() override { fs::remove(file); }
+  fdem::test::TempDir dir{"study_spec"};
+  std::string file = dir / "list.json";
   StudySpec read(const std::string& text) {
     std::ofstream(file) << text;
-    return read_study_spec(file.string());
+    return read_study_spec(file);
   }
   // The message read_study_spec() refuses `text` with, "" if it takes it.
   std::string refusal(const std::string& text) {
@@ -89,14 +87,14 @@ TEST_F(StudySpecTest, WhatTheRunnerCannotRunIsRefusedNamingTheEntryKeyAndValue) 
   for (const auto& [text, expected] : bad) {
     const std::string why = refusal(text);
     EXPECT_NE(why.find(expected), std::string::npos) << text << "\n -> '" << why << "'";
-    EXPECT_EQ(why.rfind(file.string(), 0), 0u) << why;  // names the file first
+    EXPECT_EQ(why.rfind(file, 0), 0u) << why;  // names the file first
   }
 }
 
 TEST_F(StudySpecTest, TheCommittedCaseListsAreValid) {
   for (const char* name : {"paper.json", "sands.json"}) {
-    const fs::path p = fs::path(FDEM_SOURCE_DIR) / "input_scripts" / "studies" / name;
-    EXPECT_NO_THROW(read_study_spec(p.string())) << p;
+    const std::string p = std::string(FDEM_SOURCE_DIR) + "/input_scripts/studies/" + name;
+    EXPECT_NO_THROW(read_study_spec(p)) << p;
   }
   EXPECT_EQ(expand_cases(read_study_spec(std::string(FDEM_SOURCE_DIR) + "/input_scripts/studies/paper.json")).size(),
             24u);
