@@ -9,13 +9,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <functional>
 
 using namespace fdem;
 using fdem::test::error_of;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -120,7 +118,8 @@ TEST(CsvTable, IncompleteLastLineIsDroppedOnlyWithTheOption) {
 }
 
 TEST(CsvTable, MissingFileAndMissingHeaderAreNamed) {
-  const std::string missing = (fs::temp_directory_path() / "fdem_csv_no_such_file.csv").string();
+  const fdem::test::TempDir dir("csv_missing");
+  const std::string missing = dir / "no_such_file.csv";
   EXPECT_EQ(error_of([&] { read_csv_table(missing); }), missing + ": cannot open file");
   EXPECT_EQ(error_of([&] { read_text_file(missing); }), "cannot open " + missing);
   const TempCsv empty("no_header", "# only a comment\n\n");

@@ -1,5 +1,7 @@
 #include "core/micro_dump.h"
 
+#include "temp_dir.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,15 +11,6 @@
 
 using namespace fdem;
 namespace fs = std::filesystem;
-
-namespace {
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("fdem_test_micro_dump_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-}  // namespace
 
 TEST(MicroDump, RoundTripsDoublesExactly) {
   std::mt19937_64 rng(3);
@@ -35,7 +28,8 @@ TEST(MicroDump, RoundTripsDoublesExactly) {
     c.contact_point = {u(rng), u(rng) * 1e-300};
     dump.contacts.push_back(c);
   }
-  const fs::path path = temp_dir("contacts") / contact_dump_name(1200);
+  const fdem::test::TempDir tmp("micro_dump_contacts");
+  const fs::path path = tmp.path / contact_dump_name(1200);
   write_contact_dump(path.string(), dump);
   const ContactDump back = read_contact_dump(path.string());
   EXPECT_EQ(back.cell.step, 1200);
@@ -57,7 +51,8 @@ TEST(MicroDump, RoundTripsDoublesExactly) {
 TEST(MicroDump, GrainDumpRoundTrips) {
   GrainDump dump{{5, 0.2, 0.3, 1.0}, {{1, 0.01, 0.02, -M_PI + 1e-9, 7.123456789012345},
                                       {2, 0.1, 0.2, M_PI, -0.5}}};
-  const fs::path path = temp_dir("grains") / grain_dump_name(5);
+  const fdem::test::TempDir tmp("micro_dump_grains");
+  const fs::path path = tmp.path / grain_dump_name(5);
   write_grain_dump(path.string(), dump);
   const GrainDump back = read_grain_dump(path.string());
   ASSERT_EQ(back.grains.size(), 2u);
@@ -67,7 +62,8 @@ TEST(MicroDump, GrainDumpRoundTrips) {
 }
 
 TEST(MicroDump, BadLineIsReportedWithFileAndLine) {
-  const fs::path path = temp_dir("bad") / grain_dump_name(9);
+  const fdem::test::TempDir tmp("micro_dump_bad");
+  const fs::path path = tmp.path / grain_dump_name(9);
   {
     std::ofstream out(path);
     out << "# fdem grains step=9 lx=1 ly=1 thickness=1\nid,x,y,angle,rotation\n"
@@ -82,7 +78,8 @@ TEST(MicroDump, BadLineIsReportedWithFileAndLine) {
 }
 
 TEST(MicroDump, WrongKindOfDumpIsRejected) {
-  const fs::path dir = temp_dir("kind");
+  const fdem::test::TempDir tmp("micro_dump_kind");
+  const fs::path dir = tmp.path;
   write_grain_dump((dir / "g.csv").string(), GrainDump{});
   EXPECT_THROW(read_contact_dump((dir / "g.csv").string()), std::runtime_error);
   EXPECT_THROW(read_contact_dump((dir / "missing.csv").string()), std::runtime_error);
@@ -106,7 +103,8 @@ std::string read_error(const fs::path& path, const std::string& text, bool conta
 // "Nothing wrong accepted": NaN, infinities, numbers with trailing text, fractional ids
 // and non-positive cell sizes are refused with file:line and the value.
 TEST(MicroDump, NonFiniteAndMalformedValuesAreRefusedWithFileLineAndValue) {
-  const fs::path dir = temp_dir("nonfinite");
+  const fdem::test::TempDir tmp("micro_dump_nonfinite");
+  const fs::path dir = tmp.path;
   const std::string g = "# fdem grains step=9 lx=1 ly=1 thickness=1\nid,x,y,angle,rotation\n";
   const fs::path gp = dir / "grains.9.csv";
   std::string e = read_error(gp, g + "1,0,0,0,0\n2,0.5,nan,0,0\n", false);
@@ -133,7 +131,8 @@ TEST(MicroDump, NonFiniteAndMalformedValuesAreRefusedWithFileLineAndValue) {
 }
 
 TEST(MicroDump, CrlfLineEndsAreRead) {
-  const fs::path path = temp_dir("crlf") / grain_dump_name(9);
+  const fdem::test::TempDir tmp("micro_dump_crlf");
+  const fs::path path = tmp.path / grain_dump_name(9);
   {
     std::ofstream out(path, std::ios::binary);
     out << "# fdem grains step=9 lx=1 ly=2 thickness=1\r\nid,x,y,angle,rotation\r\n1,0.25,0,0,0.5\r\n\r\n";

@@ -3,30 +3,29 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <initializer_list>
-#include <fstream>
 #include <random>
-#include <unistd.h>
 
 #include "core/fourier_contour.h"
 #include "core/fourier_spectrum.h"
 #include "core/polygon.h"
 #include "error_of.h"
+#include "temp_dir.h"
+#include "test_files.h"
 
 using namespace fdem;
 
 namespace {
-std::string write_temp(const std::string& text) {
-  static int k = 0;
-  const auto p = std::filesystem::temp_directory_path() /
-                 ("fdem_spec_" + std::to_string(getpid()) + "_" + std::to_string(k++) + ".txt");
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
+// `text` as the spectrum file of `dir`.
+std::string spectrum_file(const fdem::test::TempDir& dir, const std::string& text) {
+  const std::string p = dir / "spectrum.txt";
+  fdem::test::write_text(p, text);
+  return p;
 }
 std::string error_of(const std::string& text) {
+  const fdem::test::TempDir dir("spec");
   try {
-    read_spectrum_file(write_temp(text));
+    read_spectrum_file(spectrum_file(dir, text));
   } catch (const std::runtime_error& e) {
     return e.what();
   }
@@ -52,7 +51,8 @@ TEST(Spectrum, StudyLaw) {
 }
 
 TEST(Spectrum, FileRoundTrip) {
-  const Spectrum s = read_spectrum_file(write_temp("# measured\n0 1\n3 0.1   # comment\n\n5 0.02\n"));
+  const fdem::test::TempDir dir("spec");
+  const Spectrum s = read_spectrum_file(spectrum_file(dir, "# measured\n0 1\n3 0.1   # comment\n\n5 0.02\n"));
   EXPECT_DOUBLE_EQ(s.D[3], 0.1);
   EXPECT_DOUBLE_EQ(s.D[5], 0.02);
   EXPECT_EQ(s.D[4], 0.0);
@@ -83,7 +83,8 @@ TEST(Spectrum, ModeGivenTwiceIsRefusedWithBothLines) {
 // Issue 26 part 3, item 3: a NUL byte ended the line where it stood, so "3 0.1<NUL>9"
 // gave D_3 = 0.1 without a word. Refused with file and line, in a comment too.
 TEST(Spectrum, NulByteIsRefusedNamingFileAndLine) {
-  const std::string path = write_temp(std::string("0 1\n3 0.1\0" "9\n5 0.02\n", 19));
+  const fdem::test::TempDir dir("spec");
+  const std::string path = spectrum_file(dir, std::string("0 1\n3 0.1\0" "9\n5 0.02\n", 19));
   try {
     read_spectrum_file(path);
     FAIL() << "a NUL byte was accepted";

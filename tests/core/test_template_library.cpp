@@ -4,17 +4,14 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <unistd.h>
 
 #include "core/fourier_contour.h"
 #include "core/grain_template_library.h"
+#include "temp_dir.h"
 
 using namespace fdem;
 
 namespace {
-std::string temp(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("fdem_tl_" + std::to_string(getpid()) + "_" + name)).string();
-}
 std::vector<TemplateEntry> sample_entries() {
   SpectrumLaw law;
   law.d3 = 0.12;
@@ -27,7 +24,8 @@ std::vector<TemplateEntry> sample_entries() {
   return v;
 }
 std::string read_error(const std::string& text) {
-  const std::string p = temp("bad.txt");
+  const fdem::test::TempDir dir("tl_bad");
+  const std::string p = dir / "bad.txt";
   std::ofstream(p) << text;
   try {
     read_template_library(p);
@@ -41,7 +39,8 @@ std::string read_error(const std::string& text) {
 TEST(TemplateLibrary, RoundTripIsExact) {
   const auto in = sample_entries();
   EXPECT_NEAR(in[0].body.mass, in[0].area * 1.0 * 2650.0, 1e-15);
-  const std::string p = temp("lib.txt");
+  const fdem::test::TempDir dir("tl_lib");
+  const std::string p = dir / "lib.txt";
   write_template_library(p, in);
   const auto out = read_template_library(p);
   ASSERT_EQ(out.size(), 2u);
@@ -56,13 +55,13 @@ TEST(TemplateLibrary, RoundTripIsExact) {
     EXPECT_EQ(out[k].circles[1].c, in[k].circles[1].c);
     EXPECT_EQ(out[k].circles[1].r, in[k].circles[1].r);
   }
-  std::filesystem::remove(p);
 }
 
 TEST(TemplateLibrary, WriterRejectsBadEntries) {
   auto v = sample_entries();
   v[1].id = v[0].id;
-  const std::string p = temp("dup.txt");
+  const fdem::test::TempDir dir("tl_dup");
+  const std::string p = dir / "dup.txt";
   EXPECT_THROW(write_template_library(p, v), std::invalid_argument);
   EXPECT_FALSE(std::filesystem::exists(p));
   Polygon off = v[0].contour;
