@@ -5,6 +5,7 @@
 #include "fourier_gen/cli_spectrum_options.h"
 #include "fourier_gen/interrupt.h"
 #include "fourier_gen/limits.h"
+#include "fourier_gen/matched_grains.h"
 #include "fourier_gen/odec.h"
 #include "fourier_gen/packing.h"
 #include "fourier_gen/packing_stats.h"
@@ -14,10 +15,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace fdem::cli {
 
@@ -28,9 +31,13 @@ struct Opts {
   SpectrumOptions spec;
   OdecParams odec;
   double max_shape_loss = 1.0;
-  std::string out;
+  std::string out, match;
   bool force = false;
 };
+
+// The mean r0 of a matched packing: the middle of pack's default range, the rows' sizes
+// (in the image's units) giving only its spread.
+const double kMatchedMeanRadius = 0.5 * (PackParams{}.r_min + PackParams{}.r_max);
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -44,8 +51,24 @@ void run(Opts& o) {
   for (const std::string& line : remove_stale_packing_temporaries(o.out)) std::cerr << "pack: " << line << "\n";
   check_odec_params(o.odec);
   PackParams& p = o.pack;
-  p.spectrum = o.spec.spectrum();
-  p.n_points = o.spec.contour_points(p.spectrum);
+  std::optional<MatchRows> rows;
+  RadiusRange range;
+  if (o.match.empty()) {
+    p.spectrum = o.spec.spectrum();
+    p.n_points = o.spec.contour_points(p.spectrum);
+  } else {
+    rows = read_match_rows(o.match);
+    p.grain_spectra = draw_grain_spectra(*rows, p.n, p.seed);
+    p.polar_centre_at_centroid = true;
+    range = matched_radius_range(*rows, kMatchedMeanRadius);
+    p.r_min = range.min;
+    p.r_max = range.max;
+    p.spectrum = mean_spectrum(p.grain_spectra);
+    // Enough points for the roughest grain's spectrum.
+    p.n_points = o.spec.contour_points(*std::max_element(
+        p.grain_spectra.begin(), p.grain_spectra.end(),
+        [](const Spectrum& a, const Spectrum& b) { return highest_mode(a) < highest_mode(b); }));
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   PackedSample s = generate_packing(p);
@@ -76,7 +99,10 @@ void run(Opts& o) {
 
   nlohmann::json meta;
   meta["seed"] = p.seed;
-  meta["spectrum"] = o.spec.record(p.spectrum);
+  if (rows)
+    meta["spectrum"] = {{"source", "match"}, {"file", o.match}, {"n_max", rows->n_max}, {"D", p.spectrum.D}};
+  else
+    meta["spectrum"] = o.spec.record(p.spectrum);
   meta["odec"] = {{"d_min", o.odec.d_min}, {"r_min", o.odec.r_min}, {"p_max", o.odec.p_max},
                   {"seed", "packing seed + grain id"}};
   meta["generator"] = {{"radius_min", p.r_min}, {"radius_max", p.r_max}, {"box_requested", p.box},
@@ -88,6 +114,12 @@ void run(Opts& o) {
                    {"clipped_at_radius_max", clipped}, {"phases_redrawn", redrawn},
                    {"circles_per_grain", to_json(cd)}, {"shape_loss_max", shape_loss_max},
                    {"shape_indices", shape_summary_json(shapes)}};
+  std::string match_report;
+  if (rows) {
+    const std::vector<MatchTest> tests = compare_with_rows(*rows, s);
+    meta["match"] = match_json(*rows, range, kMatchedMeanRadius, tests);
+    match_report = match_text(*rows, range, kMatchedMeanRadius, tests);
+  }
   const auto t2 = std::chrono::steady_clock::now();
   write_packing_folder(s, meta, o.out, o.force);
   const double t_write = seconds_since(t2);
@@ -103,7 +135,7 @@ void run(Opts& o) {
             << histogram_text(rd, 1e3)
             << fmt::format("ODEC circles per grain: min {:.0f} mean {:.2f} max {:.0f}; largest shape loss {:.3f} "
                            "(Hausdorff error / departure from a disc)\n", cd.min, cd.mean, cd.max, shape_loss_max)
-            << shape_summary_text(shapes)
+            << shape_summary_text(shapes) << match_report
             << fmt::format("time: tessellation+fit {:.2f} s, ODEC {:.2f} s, writing {:.2f} s\n", t_pack, t_odec, t_write);
 }
 
@@ -120,12 +152,27 @@ void add_pack_command(CLI::App& app) {
   o->spec.add_to(cmd, true);
   // A packing's r0 comes from the cells (--radius-min/--radius-max), not from --r0.
   cmd->remove_option(o->spec.r0_opt);
+  CLI::Option* match =
+      cmd->add_option("--match", o->match,
+                      "per-grain CSV of traced grains (analyze --image --grains): every grain takes the D2..D<nmax> of "
+                      "a row drawn at random (merged rows left out), and r0 spans the rows' r0/mean range about "
+                      "6.5 mm; the report gives a KS test per descriptor (instead of --d3, --sand or --spectrum)")
+          ->check(CLI::ExistingFile);
+  for (CLI::Option* other : {o->spec.d3_opt, o->spec.sand_opt, o->spec.file_opt, o->spec.d2_opt, o->spec.d8_opt,
+                             o->spec.tail_opt, o->spec.decay_low_opt, o->spec.decay_high_opt, cmd->get_option("--nmax")}) {
+    match->excludes(other);
+    other->excludes(match);
+  }
   cmd->add_option("--seed", o->pack.seed, "seed of seeds and phases")->check(seed())->capture_default_str();
   cmd->add_option("--out", o->out, "packing folder to create (its parent folder must exist)")->required();
   cmd->add_flag("--force", o->force, "replace an existing packing folder (only a folder written by pack, holding nothing else)");
-  cmd->add_option("--radius-min", o->pack.r_min, "smallest grain r0 (m)")->check(length_m())->capture_default_str();
-  cmd->add_option("--radius-max", o->pack.r_max, "largest grain r0 (m); grains that could be larger are capped")
-      ->check(length_m())->capture_default_str();
+  for (CLI::Option* radius :
+       {cmd->add_option("--radius-min", o->pack.r_min, "smallest grain r0 (m)")->check(length_m())->capture_default_str(),
+        cmd->add_option("--radius-max", o->pack.r_max, "largest grain r0 (m); grains that could be larger are capped")
+            ->check(length_m())->capture_default_str()}) {
+    match->excludes(radius);  // the rows' size spread sets the range
+    radius->excludes(match);
+  }
   cmd->add_option("--box", o->pack.box, "side of the square box (m); default: chosen so the smallest grain is radius-min")
       ->check(length_m_or_zero())->capture_default_str();
   cmd->add_option("--clearance", o->pack.clearance, "gap between a grain and its cell boundary (× r0)")

@@ -31,11 +31,26 @@ struct Trial {
   GrainFit fit;
 };
 
+// Sets g's D_1, δ_1 so that the area centroid of its contour (n_points, r0 = 1) is the
+// polar centre. Adding D_1 cos(θ − δ_1) moves the contour by D_1 (cos δ_1, sin δ_1) to
+// first order, so subtracting the centroid from that vector converges: the offset falls
+// by about the factor Σ D_n per step, below 1e-12 in a few.
+void centre_on_centroid(GrainShape& g, int n_points) {
+  for (int step = 0; step < 20; ++step) {
+    const Vec2 c = polygon_properties(grain_contour_polar(g, 1.0, n_points)).centroid;
+    if (c.norm() < 1e-12) return;
+    const Vec2 d = g.spectrum.D[1] * Vec2(std::cos(g.phase[1]), std::sin(g.phase[1])) - c;
+    g.spectrum.D[1] = d.norm();
+    g.phase[1] = std::atan2(d.y(), d.x());
+  }
+}
+
 Trial try_grain(const PackParams& p, const VoronoiCell& cell, int grain, int draw) {
   auto rng = grain_rng(p.seed, grain, draw);
   Trial t;
-  t.shape = random_grain_shape(p.spectrum, rng);
+  t.shape = random_grain_shape(p.spectrum_of(grain), rng);
   try {
+    if (p.polar_centre_at_centroid) centre_on_centroid(t.shape, p.n_points);
     t.unit_polar = grain_contour_polar(t.shape, 1.0, p.n_points);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(fmt::format(
@@ -64,8 +79,20 @@ void check_params(const PackParams& p) {
   require(p.lloyd_iterations >= 0, "--lloyd", p.lloyd_iterations, ">= 0");
   require(p.n_angles >= 1, "--angles", p.n_angles, ">= 1");
   require(p.n_points >= 8, "--points", p.n_points, ">= 8");
-  require_valid_for_random_phases(p.spectrum);
-  require_contour_points(p.spectrum, p.n_points, "pack: --points");
+  if (p.grain_spectra.empty()) {
+    require_valid_for_random_phases(p.spectrum);
+    require_contour_points(p.spectrum, p.n_points, "pack: --points");
+  } else {
+    if (p.grain_spectra.size() != static_cast<std::size_t>(p.n))
+      throw std::invalid_argument(
+          fmt::format("pack: {} grain spectra for --n = {} grains", p.grain_spectra.size(), p.n));
+    for (int i = 0; i < p.n; ++i) try {
+        require_valid_for_random_phases(p.grain_spectra[i]);
+        require_contour_points(p.grain_spectra[i], p.n_points, "pack: --points");
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(fmt::format("pack: the spectrum of grain {}: {}", i, e.what()));
+      }
+  }
   require(p.max_redraws >= 0, "--max-redraws", p.max_redraws, ">= 0");
   require(p.redraw_quantile >= 0 && p.redraw_quantile < 1, "--redraw-quantile", p.redraw_quantile, "in [0, 1)");
 }
@@ -107,14 +134,12 @@ double redraw_floor(const PackParams& p, const std::vector<Trial>& trials, doubl
 
 // New phases (draws 1..max_redraws) for the grains that fit below floor_unit, keeping the
 // best draw; returns the number of draws tried per grain. New phases cannot change a
-// disc, so a disc spectrum tries none.
+// disc, so a grain whose spectrum is a disc's tries none.
 std::vector<int> redraw_small_grains(const PackParams& p, const std::vector<VoronoiCell>& cells,
                                      std::vector<Trial>& trials, double floor_unit) {
   std::vector<int> redraws(p.n, 0);
-  bool disc = true;
-  for (std::size_t k = 1; k < p.spectrum.D.size(); ++k) disc = disc && p.spectrum.D[k] == 0.0;
-  for (int i = 0; i < p.n && !disc; ++i, throw_if_interrupted())
-    for (int d = 1; d <= p.max_redraws && trials[i].fit.scale < floor_unit; ++d) {
+  for (int i = 0; i < p.n; ++i, throw_if_interrupted())
+    for (int d = 1; d <= p.max_redraws && trials[i].fit.scale < floor_unit && highest_mode(p.spectrum_of(i)) > 0; ++d) {
       Trial t = try_grain(p, cells[i], i, d);
       redraws[i] = d;
       if (t.fit.scale > trials[i].fit.scale) trials[i] = std::move(t);

@@ -16,7 +16,16 @@ namespace fdem {
 
 struct PackParams {
   int n = 2500;                    // number of grains
-  Spectrum spectrum;               // shape spectrum shared by all grains
+  Spectrum spectrum;               // shape spectrum of every grain, unless grain_spectra is given
+  // One spectrum per grain (n of them), grain i drawing its phases from grain_spectra[i]:
+  // a packing whose grains follow a measured per-grain distribution (pack --match).
+  std::vector<Spectrum> grain_spectra;
+  // Each grain's D_1, δ_1 set so that its area centroid is its polar centre (pack --match):
+  // its spectrum about the centroid, where analyze measures a traced grain, is then the
+  // one drawn. With D_1 = 0 the centroid sits ~Σ D_n D_{n+1} r0 off the polar centre, and
+  // the spectrum about it moves by that much times the neighbouring modes: remeasured,
+  // a drawn row would carry that scatter twice, the image's and the generator's.
+  bool polar_centre_at_centroid = false;
   std::uint64_t seed = 1;
   double r_min = 6.0e-3;           // m: every grain's r0 ends in [r_min, r_max]
   double r_max = 7.0e-3;
@@ -30,6 +39,8 @@ struct PackParams {
   int max_redraws = 20;            // ... up to this many times (the best draw is kept)
   double thickness = kDefaultThickness;  // m (quasi-2D, docs/method.md §1)
   double density = kDefaultDensity;      // kg/m³
+
+  const Spectrum& spectrum_of(int grain) const { return grain_spectra.empty() ? spectrum : grain_spectra[grain]; }
 };
 
 struct PackedGrain {
@@ -56,7 +67,8 @@ struct PackedSample {
 
 // Throws std::invalid_argument naming the parameter for impossible input: n < 1,
 // r_min <= 0 or r_max < r_min, a box too small for n grains of r0 >= r_min, a spectrum
-// whose random grains are not star-shaped. Deterministic for a given seed.
+// whose random grains are not star-shaped (grain_spectra: one that is not n long, or
+// such a spectrum, named by its grain). Deterministic for a given seed.
 PackedSample generate_packing(const PackParams& p);
 
 // ODEC circles for every grain (grain i uses ODEC seed p.seed + i). Returns the largest
