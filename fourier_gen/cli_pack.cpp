@@ -54,6 +54,7 @@ void run(Opts& o) {
   std::optional<MatchRows> rows;
   RadiusRange range;
   if (o.match.empty()) {
+    if (!o.spec.given()) throw CLI::RequiredError("--d3, --sand, --spectrum or --match");
     p.spectrum = o.spec.spectrum();
     p.n_points = o.spec.contour_points(p.spectrum);
   } else {

@@ -50,6 +50,9 @@ MatchRows read_match_rows(const std::string& path) {
   if (rows.n_max < kMatchedModes)
     throw CsvError(path, 1, fmt::format("the D columns end at D{}: --match needs D2..D{} at least (analyze --image "
                                         "--grains writes D1..D<nmax>)", rows.n_max, kMatchedModes));
+  if (rows.n_max > kMaxMatchedMode)
+    throw CsvError(path, 1, fmt::format("the D columns run to D{}: pack takes n_max <= {} (write the rows with analyze "
+                                        "--nmax {} or less)", rows.n_max, kMaxMatchedMode, kMaxMatchedMode));
   for (int n = 2; n <= rows.n_max; ++n)
     if (!t.has(fmt::format("D{}", n)))
       throw CsvError(path, 1, fmt::format("missing column 'D{}' (the D columns run to D{})", n, rows.n_max));

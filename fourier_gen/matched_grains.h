@@ -28,12 +28,14 @@ struct MatchRows {
 
 // The lowest highest-mode a rows file must have: the KS tests run over D2..D8.
 constexpr int kMatchedModes = 8;
+// The highest it may have: pack's --nmax range, whose grains take 8 n_max contour points.
+constexpr int kMaxMatchedMode = 64;
 
 // Reads the rows of `path` (analyze --image --grains, or any CSV with columns r0, merged
 // and D2..D_nmax; grain, if present, names a row). Throws std::runtime_error "PATH: ..."
 // or "PATH:LINE: ..." naming the column and value for: a missing or unreadable file; a
-// missing r0 or merged column; D columns that end below D8 or leave one out between D2
-// and the highest; a D_n that is not a finite number >= 0; an r0 that is not a finite
+// missing r0 or merged column; D columns that end below D8 or above D64, or leave one out
+// between D2 and the highest; a D_n that is not a finite number >= 0; an r0 that is not a finite
 // number > 0; a merged that is neither 0 nor 1; a row whose amplitudes sum to >= 1 (no
 // phase draw may then give a contour, require_valid_for_random_phases); no row left
 // with merged = 0.

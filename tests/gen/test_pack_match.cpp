@@ -35,10 +35,10 @@ bool has(const std::string& out, const std::string& what) { return out.find(what
 std::string grains_pgm(const std::vector<Polygon>& grains, int W, int H) {
   std::string px(static_cast<std::size_t>(W) * H, '\0');
   for (const Polygon& g : grains) {
-    double x0 = g[0].x(), x1 = x0, y0 = g[0].y(), y1 = y0;
-    for (const Vec2& v : g) x0 = std::min(x0, v.x()), x1 = std::max(x1, v.x()), y0 = std::min(y0, v.y()), y1 = std::max(y1, v.y());
-    for (int y = std::max(0, int(std::floor(y0))); y <= std::min(H - 1, int(std::ceil(y1))); ++y)
-      for (int x = std::max(0, int(std::floor(x0))); x <= std::min(W - 1, int(std::ceil(x1))); ++x)
+    Vec2 lo = g[0], hi = g[0];  // only the pixels of the grain's bounding box can be inside it
+    for (const Vec2& v : g) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+    for (int y = std::max(0, int(std::floor(lo.y()))); y <= std::min(H - 1, int(std::ceil(hi.y()))); ++y)
+      for (int x = std::max(0, int(std::floor(lo.x()))); x <= std::min(W - 1, int(std::ceil(hi.x()))); ++x)
         if (polygon_contains(g, Vec2(x, y))) px[static_cast<std::size_t>(H - 1 - y) * W + x] = static_cast<char>(255);
   }
   return fmt::format("P5\n{} {}\n255\n", W, H) + px;
@@ -238,6 +238,15 @@ TEST(PackMatch, RefusesBadRowsNamingFileLineAndValue) {
   EXPECT_TRUE(has(out, "a sum of amplitudes >= 1")) << out;
   std::string short_rows = "grain,r0,D1,D2,D3,D4,merged\n0,20,0,0.1,0.1,0.05,0\n";
   refused("short.csv", short_rows, t / "short.csv" + ":1: the D columns end at D4: --match needs D2..D8 at least");
+  std::string long_rows = "grain,r0,merged";
+  for (int n = 1; n <= 65; ++n) long_rows += fmt::format(",D{}", n);
+  long_rows += "\n0,20,0";
+  for (int n = 1; n <= 65; ++n) long_rows += ",0.001";
+  long_rows += "\n";
+  refused("long.csv", long_rows, t / "long.csv" + ":1: the D columns run to D65: pack takes n_max <= 64");
+
+  EXPECT_NE(run("pack --n 10 --out " + (t / "pk"), out, t), 0);
+  EXPECT_TRUE(has(out, "--d3, --sand, --spectrum or --match is required")) << out;
 
   write_text(t / "rows.csv", rows_csv(good));
   write_text(t / "s.txt", "3 0.1\n");
