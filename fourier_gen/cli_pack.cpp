@@ -155,9 +155,10 @@ void add_pack_command(CLI::App& app) {
   cmd->remove_option(o->spec.r0_opt);
   CLI::Option* match =
       cmd->add_option("--match", o->match,
-                      "per-grain CSV of traced grains (analyze --image --grains): every grain takes the D2..D<nmax> of "
-                      "a row drawn at random (merged rows left out), and r0 spans the rows' r0/mean range about "
-                      "6.5 mm; the report gives a KS test per descriptor (instead of --d3, --sand or --spectrum)")
+                      fmt::format("per-grain CSV of traced grains (analyze --image --grains): every grain takes the "
+                                  "D2..D<nmax> of a row drawn at random (merged rows left out), and r0 spans the rows' "
+                                  "r0/mean range about {:g} mm; the report gives a KS test per descriptor (instead of "
+                                  "--d3, --sand or --spectrum)", kMatchedMeanRadius * 1e3))
           ->check(CLI::ExistingFile);
   for (CLI::Option* other : {o->spec.d3_opt, o->spec.sand_opt, o->spec.file_opt, o->spec.d2_opt, o->spec.d8_opt,
                              o->spec.tail_opt, o->spec.decay_low_opt, o->spec.decay_high_opt, cmd->get_option("--nmax")}) {

@@ -208,6 +208,26 @@ TEST(PackMatch, ATwoPopulationRowsFileGivesABimodalPacking) {
   EXPECT_NE(slurp(t / "other/contours.csv"), slurp(t / "pk/contours.csv"));
 }
 
+// The grains' D_1 is solved so that each centroid is its polar centre: measured about the
+// centroid, as analyze measures the rows, a grain gives back its drawn spectrum to
+// round-off (with D_1 = 0 these D_2..D_8 move by up to 8e-3, median 2e-4).
+TEST(PackMatch, EveryGrainMeasuredAboutItsCentroidGivesBackItsSpectrum) {
+  std::mt19937_64 rng(4);
+  PackParams p = fdem::test::small_pack(30, 0.0, 6);
+  for (int i = 0; i < p.n; ++i) {
+    Spectrum s;
+    s.D = {1.0, 0.0};
+    for (double d : law_row(i % 2 == 0 ? 0.05 : 0.15, rng)) s.D.push_back(d);
+    p.grain_spectra.push_back(s);
+  }
+  p.polar_centre_at_centroid = true;
+  const PackedSample sample = generate_packing(p);
+  for (int i = 0; i < p.n; ++i) {
+    const ContourAnalysis a = analyze_contour(sample.grains[i].frame_contour, 128, 8);
+    for (int n = 2; n <= 8; ++n) EXPECT_NEAR(a.shape.spectrum.D[n], p.grain_spectra[i].D[n], 1e-9) << i << " D" << n;
+  }
+}
+
 TEST(PackMatch, RefusesBadRowsNamingFileLineAndValue) {
   TempDir t("pack_match_refusals");
   std::string out;
