@@ -5,57 +5,47 @@
 // without contours, through the bounds the circles give.
 #include "test_packing.h"
 
+#include "../core/temp_dir.h"
 #include "core/packing_validation.h"
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <filesystem>
 #include <fstream>
 
 namespace {
-
-namespace fs = std::filesystem;
-
-std::string fresh(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("fdem_writers_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(p);
-  return p.string();
-}
 
 void expect_valid(const std::string& dir, bool contours) {
   const fdem::PackingCheck c = fdem::check_packing(dir);
   EXPECT_TRUE(c.problems.empty()) << dir << ":\n" << fdem::problems_text(c.problems);
   EXPECT_EQ(c.contours_checked, contours) << dir;
-  fs::remove_all(dir);
 }
 
 TEST(PackingWriters, TestPackingsPassTheValidationOfFdemInsert) {
-  std::string d = fresh("lattice");
+  const fdem::test::TempDir tmp("writers");
+  std::string d = tmp / "lattice";
   fdem::test::write_dimer_packing(d, fdem::test::DimerLattice{});
   expect_valid(d, false);
 
   // Centroids on the periodic boundaries and at a corner (PluginBiaxial, PluginMultisphere).
-  d = fresh("loose");
+  d = tmp / "loose";
   fdem::test::DimerLattice loose;
   std::vector<fdem::test::PlacedDimer> grains;
   for (int j = 0; j < 3; ++j)
     for (int i = 0; i < 3; ++i) grains.push_back({i * 16e-3, j * 16e-3, 0.7 * (i + 3 * j)});
   fdem::test::write_dimer_packing(d, loose, 48e-3, 48e-3, grains);
   expect_valid(d, false);
-  d = fresh("corner");
+  d = tmp / "corner";
   fdem::test::write_dimer_packing(d, loose, 0.1, 0.05, {{1e-4, 0.05 - 1e-3, 0.0}});
   expect_valid(d, false);
 
   // Discs overlapping by 1e-5 m through the boundary (verification lattices) and of
   // different radii, other thickness and density.
-  d = fresh("discs");
+  d = tmp / "discs";
   fdem::test::write_disc_packing(d, 0.02, 0.01, {{0.005, 0.005, 0.005 + 5e-6}, {0.015, 0.005, 0.005 + 5e-6}}, 0.5,
                                  2000.0);
   expect_valid(d, false);
 
-  d = fresh("polygons");
+  d = tmp / "polygons";
   fdem::test::write_polygon_packing(
       d, 0.05, 0.05,
       {{fdem::test::square_outline(4e-3), {{{0, 0}, 3.9e-3}}, 0.0125, 0.025, 0.0},
@@ -64,7 +54,8 @@ TEST(PackingWriters, TestPackingsPassTheValidationOfFdemInsert) {
 }
 
 TEST(PackingWriters, WithoutContoursTheCirclesStillBoundTheInertia) {
-  const std::string d = fresh("bounds");
+  const fdem::test::TempDir tmp("writers");
+  const std::string d = tmp / "bounds";
   fdem::test::write_disc_packing(d, 0.02, 0.02, {{0.005, 0.005, 0.004}, {0.015, 0.015, 0.004}});
   // Grain 0: half the inertia of its disc; grain 1: its circle 5 mm away from it.
   std::ofstream(d + "/grains.csv") << "id,x,y,theta,r0,area,mass,inertia\n"
@@ -85,7 +76,6 @@ TEST(PackingWriters, WithoutContoursTheCirclesStillBoundTheInertia) {
   std::ofstream(d + "/circles.csv") << "id,x,y,r\n0,0.005,0.005,0.0041\n1,0.015,0.015,0.004\n";
   const std::string all2 = fdem::problems_text(fdem::check_packing(d).problems);
   EXPECT_NE(all2.find(d + "/circles.csv:2: circle of grain 0 (r = 0.0041): its area"), std::string::npos) << all2;
-  fs::remove_all(d);
 }
 
 }  // namespace

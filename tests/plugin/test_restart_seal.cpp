@@ -3,16 +3,14 @@
 // with its seal named.
 #include "liggghts_plugin/restart_seal.h"
 
+#include "../core/temp_dir.h"
 #include "../core/test_files.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <string>
-
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -29,15 +27,9 @@ TEST(RestartSeal, Sha256OfTheStandardsVectors) {
             "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("fdem_seal_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 TEST(RestartSeal, FileSumIsSha256sums) {
-  const fs::path d = fresh("sum");
+  const fdem::test::TempDir tmp("seal_sum");
+  const fs::path d = tmp.path;
   std::string bytes;
   for (int k = 0; k < 3000000; ++k) bytes += static_cast<char>((k * 7919) & 0xff);
   write_text(d / "f.restart", bytes);
@@ -52,11 +44,11 @@ TEST(RestartSeal, FileSumIsSha256sums) {
   ASSERT_EQ(std::fread(buf, 1, 64, p), 64u);
   pclose(p);
   EXPECT_EQ(mine, std::string(buf, 64));
-  fs::remove_all(d);
 }
 
 TEST(RestartSeal, EveryDisagreementIsNamed) {
-  const fs::path d = fresh("problems");
+  const fdem::test::TempDir tmp("seal_problems");
+  const fs::path d = tmp.path;
   const std::string f = (d / "shear.100.restart").string();
   write_text(f, std::string(5000, 'x') + "restart");
   EXPECT_NE(fdem::restart_seal_problem(f).find("has no seal " + f + ".sum"), std::string::npos);
@@ -89,18 +81,17 @@ TEST(RestartSeal, EveryDisagreementIsNamed) {
   EXPECT_NE(fdem::restart_seal_problem(f).find("line 2 is not a seal line: 'sha256 xyz'"), std::string::npos);
   write_text(f + ".sum", "size 5007\n");
   EXPECT_NE(fdem::restart_seal_problem(f).find("records no 'sha256'"), std::string::npos);
-  fs::remove_all(d);
 }
 
 // A seal is written whole by write_restart_seal: a changed one is refused, line by line,
 // before its processor grid reaches a `processors` command.
 TEST(RestartSeal, AnEditedSealIsRefused) {
-  const fs::path d = fresh("edited");
+  const fdem::test::TempDir tmp("seal_edited");
+  const fs::path d = tmp.path;
   const std::string f = (d / "shear.100.restart").string();
   write_text(f, std::string(300, 'x'));
   fdem::write_restart_seal(f, 2, {1, 2, 1});
-  std::ifstream in(f + ".sum");
-  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string good = fdem::test::slurp(f + ".sum");
   ASSERT_EQ(fdem::restart_seal_problem(f), "");
   const auto with = [&](const std::string& from, const std::string& to) {
     std::string s = good;
@@ -124,7 +115,6 @@ TEST(RestartSeal, AnEditedSealIsRefused) {
   EXPECT_TRUE(refused(with("procgrid 1 2 1\n", ""), "records no 'procgrid'"));
   EXPECT_EQ(with("nprocs 2", "nprocs 2"), "");
   EXPECT_NE(fdem::restart_seal_problem((d / "none.restart").string()).find("does not exist"), std::string::npos);
-  fs::remove_all(d);
 }
 
 }  // namespace

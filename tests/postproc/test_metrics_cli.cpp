@@ -3,18 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
-namespace fs = std::filesystem;
+#include "temp_dir.h"    // tests/core
+#include "test_files.h"  // tests/core
 
 namespace {
 
@@ -23,34 +20,35 @@ struct Output {
   std::string text;
 };
 
-Output metrics(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / fmt::format("fdem_metrics_cli_{}.log", getpid());
-  const int rc = std::system(fmt::format("timeout 60 {} {} > {} 2>&1", FDEM_METRICS_EXE, args, log.string()).c_str());
-  std::ifstream in(log);
-  std::ostringstream s;
-  s << in.rdbuf();
-  fs::remove(log);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, s.str()};
-}
-
 const std::string kHeader = "step,eps_a,eps_v,sxx,q_over_p,psi6_local,psi6_global\n";
 const std::vector<std::string> kRows = {"0,0,0,1e6,0,0.8,0.3\n", "100,0.01,0.001,1.01e6,0.5,0.7,0.2\n",
                                         "200,0.02,-0.001,1.2e6,0.3,0.7,0.2\n", "300,0.03,-0.003,0.99e6,0.3,0.7,0.2\n"};
 
-// A curve file holding `text`.
-std::string curve_file(const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / fmt::format("fdem_metrics_cli_{}.csv", getpid());
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
-}
+// The log and the curve file of a test, in a folder of its own.
+struct MetricsCli : ::testing::Test {
+  fdem::test::TempDir dir{"metrics_cli"};
 
-// q/p rises to 0.5 at eps_a 0.01 and settles at 0.3; sigma_xx leaves 1 MPa ± 5 % in one
-// row of four; psi6 of the first row 0.8.
-std::string curve() { return curve_file(kHeader + kRows[0] + kRows[1] + kRows[2] + kRows[3]); }
+  Output metrics(const std::string& args) const {
+    const std::string log = dir / "metrics.log";
+    const int rc = std::system(fmt::format("timeout 60 {} {} > {} 2>&1", FDEM_METRICS_EXE, args, log).c_str());
+    return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, fdem::test::slurp(log)};
+  }
+
+  // A curve file holding `text`.
+  std::string curve_file(const std::string& text) const {
+    const std::string p = dir / "curve.csv";
+    fdem::test::write_text(p, text);
+    return p;
+  }
+
+  // q/p rises to 0.5 at eps_a 0.01 and settles at 0.3; sigma_xx leaves 1 MPa ± 5 % in one
+  // row of four; psi6 of the first row 0.8.
+  std::string curve() const { return curve_file(kHeader + kRows[0] + kRows[1] + kRows[2] + kRows[3]); }
+};
 
 }  // namespace
 
-TEST(MetricsCli, ColumnsByNameInTheOrderAsked) {
+TEST_F(MetricsCli, ColumnsByNameInTheOrderAsked) {
   const std::string csv = curve();
   const Output o = metrics(fmt::format("--no-header --columns lateral_off_target,peak_qp,psi6_local_initial {}", csv));
   EXPECT_EQ(o.status, 0) << o.text;
@@ -59,20 +57,18 @@ TEST(MetricsCli, ColumnsByNameInTheOrderAsked) {
   EXPECT_EQ(h.text, "peak_qp,psi6_global_initial\n0.5,0.3\n");
   const Output all = metrics(csv);  // without --columns: the file name and every metric
   EXPECT_EQ(all.text.rfind("file,eps_a_reached,peak_qp,", 0), 0u) << all.text;
-  fs::remove(csv);
 }
 
-TEST(MetricsCli, UnknownColumnIsRefused) {
+TEST_F(MetricsCli, UnknownColumnIsRefused) {
   const std::string csv = curve();
   const Output o = metrics(fmt::format("--columns peak_qp,peak_q {}", csv));
   EXPECT_EQ(o.status, 2);
   EXPECT_NE(o.text.find("--columns: no metric 'peak_q'"), std::string::npos) << o.text;
-  fs::remove(csv);
 }
 
 // Issue 26 part 3, item 8: a NaN row, a header alone, rows in reverse, a row cut short
 // and a duplicated row all gave exit 0 with NaN or wrong metrics.
-TEST(MetricsCli, DamagedCurvesAreRefusedNamingFileAndLine) {
+TEST_F(MetricsCli, DamagedCurvesAreRefusedNamingFileAndLine) {
   const std::vector<std::pair<std::string, std::string>> damaged{  // the file, what the message says
       {kHeader + kRows[0] + "100,nan,0.001,1.01e6,0.5,0.7,0.2\n" + kRows[2], ":3: column 'eps_a': 'nan' is not a finite"},
       {kHeader, ":1: a header and no rows"},
@@ -88,6 +84,5 @@ TEST(MetricsCli, DamagedCurvesAreRefusedNamingFileAndLine) {
     EXPECT_EQ(o.status, 1) << text << o.text;
     EXPECT_NE(o.text.find("fdem_metrics: " + csv + says), std::string::npos) << text << o.text;
     EXPECT_EQ(o.text.find('\n'), o.text.rfind('\n')) << "one line, the refusal: " << o.text;
-    fs::remove(csv);
   }
 }

@@ -5,6 +5,7 @@
 #include "postproc/paraview/vtp_file.h"
 
 #include "core/love_weber_stress.h"
+#include "temp_dir.h"  // tests/core
 
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>
@@ -19,8 +20,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-
-#include <unistd.h>
 
 using namespace fdem;
 namespace fs = std::filesystem;
@@ -80,12 +79,6 @@ SeriesFrame frame() {
 vtkIdType points_of_cell(vtkCellArray* cells, vtkIdType k, vtkIdList* ids) {
   cells->GetCellAtId(k, ids);
   return ids->GetNumberOfIds();
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("fdem_paraview_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  return d;
 }
 
 }  // namespace
@@ -208,7 +201,8 @@ TEST(ParaviewSeries, LinesAndForcesGiveTheLoveWeberStress) {
 }
 
 TEST(ParaviewSeries, FilesReadBackWithVtksReaderAndTheCollectionsListEveryStep) {
-  const fs::path dir = temp_dir("series");
+  const fdem::test::TempDir tmp("paraview_series");
+  const fs::path dir = tmp.path;
   const Packing p = two_squares();
   ParaviewSeries series((dir / "paraview").string());
   SeriesFrame f = frame();
@@ -252,12 +246,11 @@ TEST(ParaviewSeries, FilesReadBackWithVtksReaderAndTheCollectionsListEveryStep) 
   EXPECT_TRUE(fs::exists(dir / "grains_only" / "grains.pvd"));
   EXPECT_FALSE(fs::exists(dir / "grains_only" / "contacts.pvd"));
   EXPECT_FALSE(fs::exists(dir / "grains_only" / "contacts.1300.vtp"));
-  fs::remove_all(dir);
 }
 
 TEST(ParaviewSeries, ACollectionThatIsNotOneIsRefusedNamingTheFile) {
-  const fs::path dir = temp_dir("bad_pvd");
-  fs::create_directories(dir);
+  const fdem::test::TempDir tmp("paraview_bad_pvd");
+  const fs::path dir = tmp.path;
   const auto refused = [&](const std::string& name, const std::string& text) {
     const fs::path path = dir / name;
     std::ofstream(path) << text;
@@ -286,12 +279,11 @@ TEST(ParaviewSeries, ACollectionThatIsNotOneIsRefusedNamingTheFile) {
                 }())
                 .size(),
             2u);
-  fs::remove_all(dir);
 }
 
 TEST(ParaviewSeries, APolyDataFileThatIsNotOneIsRefusedNamingTheFile) {
-  const fs::path dir = temp_dir("bad_vtp");
-  fs::create_directories(dir);
+  const fdem::test::TempDir tmp("paraview_bad_vtp");
+  const fs::path dir = tmp.path;
   const std::string cut = (dir / "cut.vtp").string();
   std::ofstream(cut) << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><PolyData><Piece";
   try {
@@ -301,5 +293,4 @@ TEST(ParaviewSeries, APolyDataFileThatIsNotOneIsRefusedNamingTheFile) {
     EXPECT_NE(std::string(e.what()).find(cut), std::string::npos) << e.what();
   }
   EXPECT_THROW(fdem::read_polydata((dir / "absent.vtp").string()), std::runtime_error);
-  fs::remove_all(dir);
 }

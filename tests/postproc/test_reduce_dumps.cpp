@@ -2,6 +2,7 @@
 #include "postproc/rose_diagram.h"
 
 #include "synthetic_contacts.h"
+#include "temp_dir.h"  // tests/core
 
 #include <gtest/gtest.h>
 
@@ -28,22 +29,21 @@ Sample synthetic_sample() {
   return s;
 }
 
-fs::path write_dumps(const Sample& s, const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("fdem_test_reduce_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+// Writes the dumps of `s` into `dir`.
+void write_dumps(const Sample& s, const fs::path& dir) {
   write_contact_dump((dir / contact_dump_name(s.cell.step)).string(), {s.cell, s.contacts});
   GrainDump grains{s.cell, {}};
   for (const BodyRotation& b : s.bodies) grains.grains.push_back({b.id, 0, 0, 0, b.rotation});
   write_grain_dump((dir / grain_dump_name(s.cell.step)).string(), grains);
-  return dir;
 }
 
 }  // namespace
 
 TEST(ReduceDumps, ReproducesTheInMemoryResultBitForBit) {
   const Sample s = synthetic_sample();
-  const fs::path dir = write_dumps(s, "exact");
+  const fdem::test::TempDir tmp("reduce_exact");
+  const fs::path dir = tmp.path;
+  write_dumps(s, dir);
   ASSERT_EQ(dump_steps(dir.string()), std::vector<std::int64_t>{4000});
   const ReducedStep r = reduce_dump_step(dir.string(), 4000);
   const Micromechanics direct =
@@ -54,7 +54,9 @@ TEST(ReduceDumps, ReproducesTheInMemoryResultBitForBit) {
 
 TEST(ReduceDumps, HeadersMustAgree) {
   Sample s = synthetic_sample();
-  const fs::path dir = write_dumps(s, "mismatch");
+  const fdem::test::TempDir tmp("reduce_mismatch");
+  const fs::path dir = tmp.path;
+  write_dumps(s, dir);
   s.cell.lx *= 1.01;
   write_contact_dump((dir / contact_dump_name(s.cell.step)).string(), {s.cell, s.contacts});
   EXPECT_THROW(reduce_dump_step(dir.string(), 4000), std::runtime_error);

@@ -3,7 +3,8 @@
 // tangential forces in polar form with their fits), within the same all-or-nothing
 // commit as the CSVs: a plot that cannot be drawn leaves the output folder as it was.
 #include "core/micro_dump.h"
-#include "temp_dir.h"  // tests/core
+#include "temp_dir.h"    // tests/core
+#include "test_files.h"  // tests/core
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -29,10 +29,7 @@ struct Dir : fdem::test::TempDir {
 int reduce(const std::string& args, std::string& out, const Dir& d) {
   const std::string log = d / "reduce.log";
   const int rc = std::system(fmt::format("timeout 120 {} {} > {} 2>&1", FDEM_REDUCE_EXE, args, log).c_str());
-  std::ifstream in(log);
-  std::ostringstream s;
-  s << in.rdbuf();
-  out = s.str();
+  out = fdem::test::slurp(log);
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 

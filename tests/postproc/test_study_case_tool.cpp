@@ -9,6 +9,7 @@
 #include "postproc/study/study_case.h"
 
 #include "error_of.h"
+#include "temp_dir.h"
 #include "test_files.h"
 
 #include <fmt/format.h>
@@ -21,34 +22,12 @@
 #include <sstream>
 #include <vector>
 
-#include <unistd.h>
-
 namespace fs = std::filesystem;
 using namespace fdem::study;
 using fdem::test::error_of;
 using fdem::test::slurp;
 
 namespace {
-
-// Temporary folders, removed when the tests end.
-std::vector<fs::path>& made_dirs() {
-  static std::vector<fs::path> dirs;
-  return dirs;
-}
-struct RemoveDirs : ::testing::Environment {
-  void TearDown() override {
-    for (const auto& d : made_dirs()) fs::remove_all(d);
-  }
-};
-[[maybe_unused]] auto* const kRemoveDirs = ::testing::AddGlobalTestEnvironment(new RemoveDirs);
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / fmt::format("fdem_case_{}_{}", name, getpid());
-  fs::remove_all(d);
-  fs::create_directories(d);
-  made_dirs().push_back(d);
-  return d;
-}
 
 void put(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
@@ -77,7 +56,8 @@ int temporaries_next_to(const fs::path& p) {
 // --- CSV merge ------------------------------------------------------------------------
 
 TEST(CaseCsvMerge, ResumedRowsReplaceTheOverlappingStepsAndKeepTheirText) {
-  const fs::path d = fresh_dir("merge");
+  const fdem::test::TempDir tmp("case_merge");
+  const fs::path d = tmp.path;
   put(d / "a.csv", std::string(kHeader) + shear_rows(1000, 1230, 1));  // killed at 1230
   put(d / "b.csv", std::string(kHeader) + shear_rows(1200, 1500, 2));  // resumed from 1200
   const std::string merged = merge_csv_parts({(d / "a.csv").string(), (d / "b.csv").string()});
@@ -90,7 +70,8 @@ TEST(CaseCsvMerge, ResumedRowsReplaceTheOverlappingStepsAndKeepTheirText) {
 }
 
 TEST(CaseCsvMerge, ARowCutShortByTheInterruptionAndCommentsAreDropped) {
-  const fs::path d = fresh_dir("merge_cut");
+  const fdem::test::TempDir tmp("case_merge_cut");
+  const fs::path d = tmp.path;
   put(d / "a.csv", std::string("# fix fdem/csv\n") + kHeader + shear_rows(1000, 1050, 1) + "1060,0.00");
   put(d / "b.csv", std::string(kHeader) + shear_rows(1050, 1100, 2));
   EXPECT_EQ(merge_csv_parts({(d / "a.csv").string(), (d / "b.csv").string()}),
@@ -98,7 +79,8 @@ TEST(CaseCsvMerge, ARowCutShortByTheInterruptionAndCommentsAreDropped) {
 }
 
 TEST(CaseCsvMerge, AHeaderMismatchIsRefusedWithFileAndLine) {
-  const fs::path d = fresh_dir("merge_header");
+  const fdem::test::TempDir tmp("case_merge_header");
+  const fs::path d = tmp.path;
   put(d / "a.csv", std::string(kHeader) + shear_rows(1000, 1050, 1));
   put(d / "b.csv", "# resumed\nstep,eps_a,q,p\n1050,0.005,1e5,1e6\n");
   const fs::path out = d / "merged.csv";
@@ -112,7 +94,8 @@ TEST(CaseCsvMerge, AHeaderMismatchIsRefusedWithFileAndLine) {
 }
 
 TEST(CaseCsvMerge, AMissingFileABadRowAndNoStepColumnAreRefused) {
-  const fs::path d = fresh_dir("merge_bad");
+  const fdem::test::TempDir tmp("case_merge_bad");
+  const fs::path d = tmp.path;
   put(d / "a.csv", std::string(kHeader) + shear_rows(1000, 1050, 1));
   std::string e = error_of([&] { merge_csv_parts({(d / "a.csv").string(), (d / "missing.csv").string()}); });
   EXPECT_NE(e.find("cannot open " + (d / "missing.csv").string()), std::string::npos) << e;
@@ -134,7 +117,8 @@ TEST(CaseCsvMerge, AMissingFileABadRowAndNoStepColumnAreRefused) {
 }
 
 TEST(CaseCsvMerge, TheOutputMayBeAPartAndIsWrittenAtomically) {
-  const fs::path d = fresh_dir("merge_inplace");
+  const fdem::test::TempDir tmp("case_merge_inplace");
+  const fs::path d = tmp.path;
   put(d / "a.csv", std::string(kHeader) + shear_rows(1000, 1050, 1));
   put(d / "b.csv", std::string(kHeader) + shear_rows(1030, 1060, 2));
   merge_csv_files({(d / "a.csv").string(), (d / "b.csv").string()}, (d / "a.csv").string());
@@ -143,7 +127,8 @@ TEST(CaseCsvMerge, TheOutputMayBeAPartAndIsWrittenAtomically) {
 }
 
 TEST(CaseCsvMerge, CaseAttemptsMergeInAttemptOrderAndKeepTheFirstAttempt) {
-  const fs::path c = fresh_dir("attempts");
+  const fdem::test::TempDir tmp("case_attempts");
+  const fs::path c = tmp.path;
   // No resumed attempt: nothing to do, run/shear.csv untouched.
   put(c / "run" / "shear.csv", std::string(kHeader) + shear_rows(1000, 1500, 1));
   EXPECT_FALSE(merge_case_attempts(c.string()));
@@ -171,7 +156,8 @@ TEST(CaseCsvMerge, CaseAttemptsMergeInAttemptOrderAndKeepTheFirstAttempt) {
 }
 
 TEST(CaseCsvMerge, LiveCsvPrefersTheFinishedFile) {
-  const fs::path d = fresh_dir("live");
+  const fdem::test::TempDir tmp("case_live");
+  const fs::path d = tmp.path;
   const std::string p = (d / "shear.csv").string();
   EXPECT_EQ(live_csv(p), p);
   put(p + ".part", "step\n");
@@ -242,7 +228,8 @@ TEST(CaseJson, RoundTripKeepsTheRunnersLayoutAndNumbersByteForByte) {
 }
 
 TEST(CaseJson, WrittenFileReadsBackAndTheReportReadsIt) {
-  const fs::path c = fresh_dir("json_write") / "d3_0.06_slow4";
+  const fdem::test::TempDir tmp("case_json_write");
+  const fs::path c = tmp.path / "d3_0.06_slow4";
   fs::create_directories(c / "run");
   const CaseRecord r = example_record();
   write_case_json(c.string(), r);
@@ -278,7 +265,8 @@ TEST(CaseJson, NumbersMustBeJsonNumbers) {
 }
 
 TEST(CaseJson, RecordsThatAreNoCaseAndMalformedFilesAreRefused) {
-  const fs::path c = fresh_dir("json_bad");
+  const fdem::test::TempDir tmp("case_json_bad");
+  const fs::path c = tmp.path;
   CaseRecord r = example_record();
   r.role = "slow";
   EXPECT_THROW(write_case_json(c.string(), r), std::invalid_argument);
@@ -303,7 +291,8 @@ TEST(CaseJson, RecordsThatAreNoCaseAndMalformedFilesAreRefused) {
 }
 
 TEST(CaseJson, SameFinishedCaseComparesTheRunNotTheName) {
-  const fs::path c = fresh_dir("same") / "d3_0.12_seed2";
+  const fdem::test::TempDir tmp("case_same");
+  const fs::path c = tmp.path / "d3_0.12_seed2";
   fs::create_directories(c);
   put(c / "case.json", kCaseJson);
   const CaseIdentity want{0.12, 2, 2000, 0.3, 1, 1.00117};
@@ -335,7 +324,8 @@ TEST(CaseJson, SameFinishedCaseComparesTheRunNotTheName) {
 // --- timing.env and the stage split ----------------------------------------------------
 
 TEST(CaseTiming, TimingEnvRoundTripDefaultsAndErrors) {
-  const fs::path c = fresh_dir("timing");
+  const fdem::test::TempDir tmp("case_timing");
+  const fs::path c = tmp.path;
   CaseTiming t = read_timing(c.string());  // no file: zeros
   EXPECT_EQ(t.attempts, 0);
   EXPECT_EQ(t.shear_s.text(), "0");
@@ -395,7 +385,8 @@ TEST(CaseTiming, AnAttemptIsSplitBetweenTheStagesAndAddsUpToItsWallTime) {
 }
 
 TEST(CaseTiming, StepsStageAndTargetFromTheRunsCsvs) {
-  const fs::path c = fresh_dir("steps");
+  const fdem::test::TempDir tmp("case_steps");
+  const fs::path c = tmp.path;
   CaseTiming t;
   count_steps(t, c.string());  // no run yet
   EXPECT_EQ(t.consolidate_steps, 0);
@@ -450,7 +441,8 @@ TEST(CaseTiming, ProgressLineAsTheRunnerPrintsIt) {
 }
 
 TEST(SolverLog, NewFdemMessagesSinceTheLastReadCompleteLinesOnly) {
-  const fs::path d = fresh_dir("messages");
+  const fdem::test::TempDir tmp("case_messages");
+  const fs::path d = tmp.path;
   const std::string log = (d / "log").string();
   std::uintmax_t offset = 0;
   EXPECT_TRUE(new_fdem_messages(log, offset).empty());  // no log yet
@@ -463,7 +455,8 @@ TEST(SolverLog, NewFdemMessagesSinceTheLastReadCompleteLinesOnly) {
 }
 
 TEST(CaseTiming, MonitorPollsAddTheirIntervalToTheRunsStage) {
-  const fs::path c = fresh_dir("monitor");
+  const fdem::test::TempDir tmp("case_monitor");
+  const fs::path c = tmp.path;
   const fs::path run = c / "run";
   put(run / "consolidation.csv.part", "step,p\n0,0\n100,5e5\n");
   MonitorState s;
@@ -504,7 +497,8 @@ TEST(SolverLog, TimeStepFromTheLineInFdemSetupPrints) {
       [] { find_time_step("x\nfdem: critical time step 1e-5 s, time step abc s (dt_safety 0.2)\n", "a/log"); });
   EXPECT_NE(e.find("a/log:2: time step 'abc' is not a positive number"), std::string::npos) << e;
 
-  const fs::path d = fresh_dir("log");
+  const fdem::test::TempDir tmp("case_log");
+  const fs::path d = tmp.path;
   put(d / "with", log);
   put(d / "without", "ERROR: lost atoms\n");
   EXPECT_EQ(time_step_from_log((d / "with").string()).text, "3.17731206525954e-06");
@@ -515,7 +509,8 @@ TEST(SolverLog, TimeStepFromTheLineInFdemSetupPrints) {
 }
 
 TEST(SolverLog, NewestRestartOfAnyAttemptElseTheConsolidatedOne) {
-  const fs::path c = fresh_dir("restart");
+  const fdem::test::TempDir tmp("case_restart");
+  const fs::path c = tmp.path;
   EXPECT_EQ(newest_restart(c.string()), "");
   put(c / "run" / "consolidation.csv", "step\n");
   EXPECT_EQ(newest_restart(c.string()), "");
@@ -541,7 +536,8 @@ TEST(SolverLog, IntegratorOfTheNewestAttemptThatReportsOne) {
   // The echo of the command itself is not the answer.
   EXPECT_EQ(integrator_in_log("fdem/integrator ${integrator} packing out/p\n"), "");
   EXPECT_EQ(integrator_in_log(""), "");
-  const fs::path c = fresh_dir("integrator");
+  const fdem::test::TempDir tmp("case_integrator");
+  const fs::path c = tmp.path;
   EXPECT_EQ(case_integrator(c.string()), "");  // not run yet
   put(c / "liggghts.log.attempt1", "LIGGGHTS (Version 3.8.0)\nrun 1000\n");
   EXPECT_EQ(case_integrator(c.string()), "");  // no attempt reports one
@@ -573,7 +569,8 @@ TEST(CaseJson, DtSafetyIsRecordedAndAnotherTimeStepIsAnotherRun) {
   EXPECT_EQ(parse_case_json(text, "case.json").dt_safety->text(), "0.35");
   EXPECT_EQ(format_case_json(parse_case_json(text, "case.json")), text);
 
-  const fs::path c = fresh_dir("same_dt") / "d3_0.12_seed2";
+  const fdem::test::TempDir tmp("case_same_dt");
+  const fs::path c = tmp.path / "d3_0.12_seed2";
   fs::create_directories(c);
   put(c / "DONE", "x\n");
   CaseIdentity want{0.12, 2, 2000, 0.3, 1, 1.00117};
@@ -611,7 +608,8 @@ ToolRun fdem_case(const fs::path& dir, const std::string& args) {
 }  // namespace
 
 TEST(CaseTool, SubcommandsWriteFilesAndAnswerWithTheirStatus) {
-  const fs::path d = fresh_dir("exe");
+  const fdem::test::TempDir tmp("case_exe");
+  const fs::path d = tmp.path;
   const fs::path c = d / "case";
   fs::create_directories(c);
   EXPECT_EQ(fdem_case(d, fmt::format("stage-times new-attempt '{}'", c.string())).out, "1\n");

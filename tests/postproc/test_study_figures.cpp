@@ -5,10 +5,10 @@
 #include "postproc/study/case_groups.h"
 #include "postproc/study/gnuplot_figures.h"
 
+#include "temp_dir.h"  // tests/core
 #include "test_study_synthetic.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 
@@ -16,13 +16,6 @@ using namespace fdem::study;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / fmt::format("fdem_{}_{}", name, getpid());
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 std::vector<StudyCase> ensemble(bool with_bounded) {
   auto cases = synthetic::ensemble_study(synthetic::Law{}, 4);
@@ -41,7 +34,8 @@ bool has(const std::string& text, const std::string& part) { return text.find(pa
 }  // namespace
 
 TEST(StudyFigures, EveryEnsembleBandIsNamedWithItsSeedCount) {
-  const fs::path dir = fresh_dir("figures_bands");
+  const fdem::test::TempDir tmp("figures_bands");
+  const fs::path dir = tmp.path;
   const auto cases = ensemble(true);
   int mean_figures = 0;
   for (const FigureSpec& f : ensemble_figures(group_cases(cases), dir.string())) {
@@ -52,11 +46,11 @@ TEST(StudyFigures, EveryEnsembleBandIsNamedWithItsSeedCount) {
     EXPECT_TRUE(has(f.caption, "(4 seeds)")) << f.caption;
   }
   EXPECT_EQ(mean_figures, 4);  // Figs. 3, 4, 7, 8 (Fig. 5 draws one mean curve, no band)
-  fs::remove_all(dir);
 }
 
 TEST(StudyFigures, BlockingMomentHasTheBoundedPanelAndExplainsItsSpikes) {
-  const fs::path dir = fresh_dir("figures_fig7");
+  const fdem::test::TempDir tmp("figures_fig7");
+  const fs::path dir = tmp.path;
   for (bool bounded : {true, false}) {
     const auto cases = ensemble(bounded);
     int fig7 = 0;
@@ -71,5 +65,4 @@ TEST(StudyFigures, BlockingMomentHasTheBoundedPanelAndExplainsItsSpikes) {
     for (const FigureSpec& f : study_figures(one, dir.string()))
       if (f.script == "fig7_blocking_moment.gp") EXPECT_FALSE(has(f.extra, "bounded=1"));
   }
-  fs::remove_all(dir);
 }

@@ -2,14 +2,13 @@
 // fdem_case same-packing): what counts as the same, and what the message names.
 #include "postproc/study/packing_identity.h"
 
-#include <fmt/format.h>
+#include "temp_dir.h"  // tests/core
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 using fdem::study::packing_difference;
@@ -52,8 +51,8 @@ TEST(PackingIdentity, AChangedOrMissingEntryIsNamedWithBothValues) {
 }
 
 TEST(PackingIdentity, FilesThatCannotBeReadAreNamed) {
-  const fs::path dir = fs::temp_directory_path() / fmt::format("fdem_packid_{}", getpid());
-  fs::create_directories(dir);
+  const fdem::test::TempDir tmp("packid");
+  const fs::path dir = tmp.path;
   const fs::path good = dir / "packing.json", bad = dir / "bad.json";
   std::ofstream(good) << kCommitted.dump(2);
   std::ofstream(bad) << "{\"Lx\": 0.6,";
@@ -70,5 +69,4 @@ TEST(PackingIdentity, FilesThatCannotBeReadAreNamed) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("none.json"), std::string::npos) << e.what();
   }
-  fs::remove_all(dir);
 }

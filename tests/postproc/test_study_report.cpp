@@ -8,6 +8,7 @@
 #include "postproc/study/study_markdown.h"
 #include "postproc/study/summary_table.h"
 
+#include "temp_dir.h"    // tests/core
 #include "test_files.h"  // tests/core
 #include "test_study_synthetic.h"
 
@@ -25,13 +26,6 @@ using fdem::test::slurp;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / fmt::format("fdem_{}_{}", name, getpid());
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 fs::path write_default_study(const fs::path& root) {
   const fs::path study = root / "study";
   for (const auto& c : synthetic::default_study(synthetic::Law{}))
@@ -44,7 +38,8 @@ fs::path write_default_study(const fs::path& root) {
 // The integrator of each case is read from case.json and shown; a D3 whose cases ran with
 // different integrators is named, with its cases, so that a mixed ensemble is never hidden.
 TEST(StudyReport, CasesShowTheirIntegratorAndMixedOnesAreNamed) {
-  const fs::path d = fresh_dir("integrators");
+  const fdem::test::TempDir tmp("integrators");
+  const fs::path d = tmp.path;
   auto cases = synthetic::default_study(synthetic::Law{});
   for (auto& c : cases) c.integrator = c.d3 == 0 ? "spheres" : "rigid2d";
   for (auto& c : cases)
@@ -62,11 +57,11 @@ TEST(StudyReport, CasesShowTheirIntegratorAndMixedOnesAreNamed) {
             std::string::npos)
       << md;
   EXPECT_EQ(md.find("- D3 = 0: the cases ran with different"), std::string::npos) << md;
-  fs::remove_all(d);
 }
 
 TEST(StudyCsv, ColumnsByNameAndErrorsNameTheLine) {
-  const fs::path d = fresh_dir("csv");
+  const fdem::test::TempDir tmp("csv");
+  const fs::path d = tmp.path;
   std::ofstream(d / "a.csv") << "step,eps_a,q\n0,0,1\n1,0.1,\n2,0.2,nan\n";
   const auto t = read_csv_columns((d / "a.csv").string());
   ASSERT_EQ(t.rows(), 3u);
@@ -82,18 +77,18 @@ TEST(StudyCsv, ColumnsByNameAndErrorsNameTheLine) {
     EXPECT_NE(std::string(e.what()).find("bad.csv:3"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("x0.1"), std::string::npos) << e.what();
   }
-  fs::remove_all(d);
 }
 
 TEST(StudyCsv, IncompleteLastLineOfARunningCaseIsDropped) {
-  const fs::path d = fresh_dir("csv_partial");
+  const fdem::test::TempDir tmp("csv_partial");
+  const fs::path d = tmp.path;
   std::ofstream(d / "a.csv") << "step,eps_a,q\n0,0,1\n1,0.1,2\n2,0.2";
   EXPECT_EQ(read_csv_columns((d / "a.csv").string()).rows(), 2u);
-  fs::remove_all(d);
 }
 
 TEST(StudyFolder, LoadsCasesWithRolesTimingsAndSolidFraction) {
-  const fs::path root = fresh_dir("load");
+  const fdem::test::TempDir tmp("load");
+  const fs::path root = tmp.path;
   const auto cases = load_study(write_default_study(root).string());
   ASSERT_EQ(cases.size(), 7u);
   EXPECT_EQ(cases.front().name, "d3_0.00");  // main series first, by D3
@@ -104,14 +99,14 @@ TEST(StudyFolder, LoadsCasesWithRolesTimingsAndSolidFraction) {
   EXPECT_DOUBLE_EQ(cases[0].stages.at("shear").wall_s, 100.0);
   EXPECT_EQ(cases[0].stages.at("consolidate").steps, 20000);
   EXPECT_NEAR(cases[0].metrics.solid_fraction_initial, 4 * 0.0425 / (0.25 * 0.8), 1e-12);
-  fs::remove_all(root);
 }
 
 // The study's elapsed time: first attempt (less the pack time) to the last DONE, over the
 // cases that have both stamps; a case without them (DONE "done", no attempts.log) is left
 // out, and so is the elapsed line when no case has them.
 TEST(StudyFolder, ElapsedTimeRunsFromTheFirstStartToTheLastFinish) {
-  const fs::path root = fresh_dir("elapsed");
+  const fdem::test::TempDir tmp("elapsed");
+  const fs::path root = tmp.path;
   const fs::path study = write_default_study(root);
   EXPECT_EQ(timing_table(load_study(study.string())).find("Elapsed"), std::string::npos);
   // d3_0.00 from 10:00:00 (attempt at 10:00:01.5, after 1.5 s of packing) to 10:30;
@@ -135,11 +130,11 @@ TEST(StudyFolder, ElapsedTimeRunsFromTheFirstStartToTheLastFinish) {
                    "wall times add up to 223 s (0.06 cases at a time"),
             std::string::npos)
       << t;
-  fs::remove_all(root);
 }
 
 TEST(StudyFolder, MalformedCaseJsonNamesTheFile) {
-  const fs::path root = fresh_dir("badjson");
+  const fdem::test::TempDir tmp("badjson");
+  const fs::path root = tmp.path;
   const fs::path study = write_default_study(root);
   std::ofstream(study / "d3_0.06" / "case.json") << "{\"name\": \"d3_0.06\"";
   try {
@@ -148,7 +143,6 @@ TEST(StudyFolder, MalformedCaseJsonNamesTheFile) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("d3_0.06/case.json"), std::string::npos) << e.what();
   }
-  fs::remove_all(root);
 }
 
 TEST(StudySummary, OneRowPerCaseWithEveryMetric) {
@@ -196,7 +190,8 @@ int run_report(const fs::path& study, const fs::path& docs, const std::string& e
 // --rerun: the claims of a second run of the study beside this one's. The re-run here has
 // no shape effect on peak q/p (peak_slope 0): claim 1 must change and be marked.
 TEST(StudyReportExe, RerunSetsTheOtherRunsVerdictsBesideAndMarksTheChangedOnes) {
-  const fs::path root = fresh_dir("report_rerun");
+  const fdem::test::TempDir tmp("report_rerun");
+  const fs::path root = tmp.path;
   synthetic::Law law;
   law.seed_noise = 0.02;
   for (const auto& c : synthetic::ensemble_study(law, 4))
@@ -231,12 +226,12 @@ TEST(StudyReportExe, RerunSetsTheOtherRunsVerdictsBesideAndMarksTheChangedOnes) 
   ASSERT_EQ(run_report(root / "study", docs, "--no-figures"), 0);
   EXPECT_EQ(slurp(docs / "study.md").find("## The verdicts on a re-run"), std::string::npos);
   EXPECT_NE(run_report(root / "study", docs, "--no-figures --rerun /nonexistent/study"), 0);
-  fs::remove_all(root);
 }
 
 TEST(StudyReportExe, WritesMarkdownSummaryAndFiguresDeterministically) {
   if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
-  const fs::path root = fresh_dir("report");
+  const fdem::test::TempDir tmp("report");
+  const fs::path root = tmp.path;
   const fs::path study = write_default_study(root);
   const auto run = [&](const fs::path& docs) { return run_report(study, docs); };
   ASSERT_EQ(run(root / "docs"), 0) << slurp(root / "docs" / "log.txt");
@@ -258,12 +253,12 @@ TEST(StudyReportExe, WritesMarkdownSummaryAndFiguresDeterministically) {
   EXPECT_EQ(md, slurp(root / "docs2" / "study.md"));
   EXPECT_EQ(slurp(root / "docs" / "study_summary.csv"),
             slurp(root / "docs2" / "study_summary.csv"));
-  fs::remove_all(root);
 }
 
 TEST(StudyReportExe, EnsembleReportHasMeansIntervalsTestsAndBandFigures) {
   if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
-  const fs::path root = fresh_dir("report_ensemble");
+  const fdem::test::TempDir tmp("report_ensemble");
+  const fs::path root = tmp.path;
   const fs::path study = root / "study";
   synthetic::Law law;
   law.seed_noise = 0.02;
@@ -305,11 +300,11 @@ TEST(StudyReportExe, EnsembleReportHasMeansIntervalsTestsAndBandFigures) {
   ASSERT_FALSE(summary.rows.empty());
   EXPECT_EQ(summary.rows[0][summary.column("group")], "d3_0.00");
   EXPECT_EQ(summary.rows[0][summary.column("group_n")], "4");
-  fs::remove_all(root);
 }
 
 TEST(StudyReportExe, SingleSeedStudyMarksEveryVerdictAndSaysNoInterval) {
-  const fs::path root = fresh_dir("report_single");
+  const fdem::test::TempDir tmp("report_single");
+  const fs::path root = tmp.path;
   const fs::path study = write_default_study(root);
   const std::string cmd = fmt::format("'{}' '{}' --no-figures --markdown '{}' --summary '{}' > '{}' 2>&1",
                                       FDEM_STUDY_REPORT_EXE, study.string(),
@@ -323,17 +318,16 @@ TEST(StudyReportExe, SingleSeedStudyMarksEveryVerdictAndSaysNoInterval) {
   EXPECT_NE(md.find("n = 1, no interval"), std::string::npos);
   EXPECT_NE(md.find("## Sample scatter"), std::string::npos);
   EXPECT_NE(md.find("A single sample per D3"), std::string::npos);
-  fs::remove_all(root);
 }
 
 TEST(StudyReportExe, EmptyStudyFailsWithAMessage) {
-  const fs::path root = fresh_dir("report_empty");
+  const fdem::test::TempDir tmp("report_empty");
+  const fs::path root = tmp.path;
   const std::string cmd = fmt::format("'{}' '{}' --no-figures --markdown '{}' > '{}' 2>&1",
                                       FDEM_STUDY_REPORT_EXE, root.string(),
                                       (root / "study.md").string(), (root / "log").string());
   EXPECT_NE(std::system(cmd.c_str()), 0);
   EXPECT_NE(slurp(root / "log").find("no case folder"), std::string::npos);
   EXPECT_FALSE(fs::exists(root / "study.md"));
-  fs::remove_all(root);
 }
 #endif

@@ -7,6 +7,7 @@
 #include "postproc/study/case_record.h"
 #include "postproc/study/csv_columns.h"
 
+#include "temp_dir.h"    // tests/core
 #include "test_files.h"  // tests/core
 
 #include <fmt/format.h>
@@ -124,27 +125,19 @@ echo "$np$bind" >> "$FAKE_MPIRUN_LOG"
 FAKE_NP=$np exec "$@"
 )SH";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / fmt::format("fdem_{}_{}", name, getpid());
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 void write_exe(const fs::path& p, const char* text) {
   std::ofstream(p) << text;
   fs::permissions(p, fs::perms::owner_all);
 }
 
 struct RunnerFixture : ::testing::Test {
-  fs::path root;
+  fdem::test::TempDir tmp{"runner"};
+  fs::path root = tmp.path;
   void SetUp() override {
-    root = fresh_dir("runner");
     write_exe(root / "fake_gen", kFakeGen);
     write_exe(root / "fake_solver", kFakeSolver);
     write_exe(root / "fake_mpirun", kFakeMpirun);
   }
-  void TearDown() override { fs::remove_all(root); }
   // Runs the runner; `prefix` goes before it (environment settings). Returns the exit status.
   // Two grains a packing, unless a case list (--cases) sets them.
   int run(const std::string& args, const std::string& prefix = "") {

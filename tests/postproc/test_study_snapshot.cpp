@@ -2,6 +2,7 @@
 // centroid), and the gnuplot / VTK / ParaView texts made from them.
 #include "postproc/study/rotation_snapshot.h"
 
+#include "temp_dir.h"      // tests/core
 #include "test_packing.h"  // tests/plugin: packing folders written by the tests
 
 #include <gtest/gtest.h>
@@ -15,8 +16,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-
-#include <unistd.h>
 
 using namespace fdem;
 using namespace fdem::study;
@@ -83,8 +82,8 @@ TEST(StudySnapshot, TextsHaveOnePolygonPerGrain) {
 }
 
 TEST(StudySnapshot, DumpsOfAllAttemptsAreFoundInStepOrder) {
-  const fs::path c = fs::temp_directory_path() / ("fdem_snapshot_" + std::to_string(getpid()));
-  fs::remove_all(c);
+  const fdem::test::TempDir tmp("snapshot");
+  const fs::path c = tmp.path;
   fs::create_directories(c / "run" / "dumps");
   fs::create_directories(c / "resume2" / "dumps");
   for (const char* f : {"run/dumps/grains.100.csv", "run/dumps/grains.200.csv",
@@ -96,15 +95,14 @@ TEST(StudySnapshot, DumpsOfAllAttemptsAreFoundInStepOrder) {
   EXPECT_EQ(dumps[0].first, 100);
   EXPECT_EQ(dumps[2].first, 300);
   EXPECT_NE(dumps[1].second.find("resume2"), std::string::npos);  // the later attempt wins
-  fs::remove_all(c);
 }
 
 // The study's series from a case's dumps (CASE/run/dumps, as fix fdem/dump writes them):
 // the same files as fix fdem/vtk's (postproc/paraview/paraview_series.h), read back with
 // VTK's reader, the contacts from the contact dumps, time = the step.
 TEST(StudySnapshot, SeriesOfTheDumpsHasTheGrainsAndTheContactNetwork) {
-  const fs::path c = fs::temp_directory_path() / ("fdem_series_" + std::to_string(getpid()));
-  fs::remove_all(c);
+  const fdem::test::TempDir tmp("series");
+  const fs::path c = tmp.path;
   fdem::test::PlacedPolygon a{fdem::test::square_outline(0.5e-3), {{{0.0, 0.0}, 0.4e-3}}, 1e-3, 1e-3, 0.3};
   fdem::test::PlacedPolygon b = a;
   b.x = 2e-3;
@@ -149,5 +147,4 @@ TEST(StudySnapshot, SeriesOfTheDumpsHasTheGrainsAndTheContactNetwork) {
   ASSERT_EQ(write_paraview_series(c.string()), 2u);
   EXPECT_TRUE(fs::exists(c / "paraview" / "grains.pvd"));
   EXPECT_FALSE(fs::exists(c / "paraview" / "contacts.pvd"));
-  fs::remove_all(c);
 }
