@@ -281,8 +281,7 @@ TEST(SweepSummary, ChartDataSortedByCostAndFailuresListed) {
   }
   EXPECT_EQ(label, (std::vector<std::string>{"0.35", "0.2", "0.1", "0.05"}));
   EXPECT_TRUE(std::is_sorted(cost.begin(), cost.end()));
-  std::ifstream f(d.path / "c" / "failed.txt");
-  std::string all((std::istreambuf_iterator<char>(f)), {});
+  const std::string all = fdem::test::slurp(d.path / "c" / "failed.txt");
   EXPECT_NE(all.find("0.35: servo oscillation (d3 0.12)"), std::string::npos) << all;
 }
 
