@@ -38,6 +38,15 @@ std::vector<double> relative(std::vector<double> v) {
   return v;
 }
 
+// The values on a grid of 1e-9. A grain gives back its row's D_n to round-off (~1e-12):
+// without the grid, a value many rows share (a synthetic rows file's D8 = 0.01 in every
+// row) would face the grains' copies spread by round-off about it, and KS would see a
+// step of the whole sample where there is none.
+std::vector<double> tied_to_round_off(std::vector<double> v) {
+  for (double& x : v) x = std::round(x * 1e9) * 1e-9;
+  return v;
+}
+
 }  // namespace
 
 MatchRows read_match_rows(const std::string& path) {
@@ -126,7 +135,8 @@ std::vector<MatchTest> compare_with_rows(const MatchRows& rows, const PackedSamp
     r0.push_back(a.r0);
   }
   const auto test = [](std::string quantity, const std::vector<double>& a, const std::vector<double>& b) {
-    return MatchTest{std::move(quantity), two_sample_ks(a, b), mean_of(a), mean_of(b)};
+    return MatchTest{std::move(quantity), two_sample_ks(tied_to_round_off(a), tied_to_round_off(b)), mean_of(a),
+                     mean_of(b)};
   };
   std::vector<MatchTest> tests;
   for (int n = 2; n <= kMatchedModes; ++n) {

@@ -228,6 +228,24 @@ TEST(PackMatch, EveryGrainMeasuredAboutItsCentroidGivesBackItsSpectrum) {
   }
 }
 
+// A D_n every row shares (here D8 = 0.01) is one value on both sides: the grains' copies,
+// equal to round-off, do not make a KS step.
+TEST(PackMatch, AModeEveryRowSharesIsOneValueOnBothSides) {
+  TempDir t("pack_match_shared");
+  std::string out;
+  std::mt19937_64 rng(5);
+  std::vector<std::vector<double>> d;
+  for (int k = 0; k < 40; ++k) {
+    d.push_back(law_row(0.1, rng));
+    d.back().back() = 0.01;
+  }
+  write_text(t / "rows.csv", rows_csv(d));
+  ASSERT_EQ(run("pack --match " + (t / "rows.csv") + " --n 40 --seed 3 --out " + (t / "pk"), out, t), 0) << out;
+  const nlohmann::json meta = nlohmann::json::parse(slurp(t / "pk/packing.json"));
+  EXPECT_EQ(test_of(meta, "D8")["statistic"].get<double>(), 0.0) << test_of(meta, "D8").dump();
+  EXPECT_NEAR(test_of(meta, "D8")["mean_generated"].get<double>(), 0.01, 1e-9);
+}
+
 TEST(PackMatch, RefusesBadRowsNamingFileLineAndValue) {
   TempDir t("pack_match_refusals");
   std::string out;
