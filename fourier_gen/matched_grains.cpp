@@ -93,7 +93,6 @@ MatchRows read_match_rows(const std::string& path) {
     }
     rows.spectra.push_back(std::move(s));
     rows.r0.push_back(r0);
-    rows.lines.push_back(line);
   }
   if (rows.spectra.empty())
     throw CsvError(path, 0, fmt::format("no usable row: {} rows, {} of them merged = 1 (left out)", t.rows.size(),

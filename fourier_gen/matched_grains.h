@@ -21,7 +21,6 @@ struct MatchRows {
   // descriptor's centre, not shape; D_2..D_nmax as measured.
   std::vector<Spectrum> spectra;
   std::vector<double> r0;     // in the image's units: only r0 / mean r0 is used
-  std::vector<int> lines;     // the file line of each row
   int merged_left_out = 0;    // rows with merged = 1
   int n_max = 0;              // the highest D column
 };
