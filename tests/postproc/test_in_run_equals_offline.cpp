@@ -3,6 +3,7 @@
 // LIGGGHTS runs of a few seconds each: labelled "long".
 #include "test_packing.h"
 
+#include "../core/temp_dir.h"
 #include "core/csv_table.h"
 
 #include <gtest/gtest.h>
@@ -44,28 +45,21 @@ std::string mpirun(int np) {
          FDEM_DRIVER + "'";
 }
 
-fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("fdem_test_in_run_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-// A short biaxial run of the 64-grain dimer packing with dumps at every output row.
-// `name` keeps the folders of tests that CTest runs in parallel apart.
-fs::path biaxial_run(int np, const std::string& name) {
-  const fs::path dir = fresh(name + "_np" + std::to_string(np));
-  fdem::test::DimerLattice lattice;
-  lattice.nx = lattice.ny = 8;
-  lattice.seed = 3;
-  fdem::test::write_dimer_packing((dir / "pack").string(), lattice);
-  const std::string scripts = std::string(FDEM_SOURCE_DIR) + "/input_scripts";
-  run("cd '" + dir.string() + "' && " + mpirun(np) + " -in '" + scripts +
-      "/in.biaxial' -var scripts '" + scripts +
-      "' -var packing pack -var out out -var target_strain 0.003 -var output_every 200 "
-      "-var dump_every 200 -var thermo_every 100000 > log.txt 2>&1");
-  return dir;
-}
+// A short biaxial run of the 64-grain dimer packing with dumps at every output row, in a
+// folder of its own.
+struct BiaxialRun : fdem::test::TempDir {
+  explicit BiaxialRun(int np) : TempDir("in_run_np" + std::to_string(np)) {
+    fdem::test::DimerLattice lattice;
+    lattice.nx = lattice.ny = 8;
+    lattice.seed = 3;
+    fdem::test::write_dimer_packing((path / "pack").string(), lattice);
+    const std::string scripts = std::string(FDEM_SOURCE_DIR) + "/input_scripts";
+    run("cd '" + path.string() + "' && " + mpirun(np) + " -in '" + scripts +
+        "/in.biaxial' -var scripts '" + scripts +
+        "' -var packing pack -var out out -var target_strain 0.003 -var output_every 200 "
+        "-var dump_every 200 -var thermo_every 100000 > log.txt 2>&1");
+  }
+};
 
 const std::vector<std::string> kMicroColumns = {
     "coordination", "a_c", "theta_c", "a_n", "theta_n", "a_t", "theta_t", "sff_q_over_p",
@@ -98,12 +92,13 @@ void expect_in_run_equals_offline(const fs::path& dir) {
 
 }  // namespace
 
-TEST(InRunEqualsOffline, OneRank) { expect_in_run_equals_offline(biaxial_run(1, "in_run")); }
+TEST(InRunEqualsOffline, OneRank) { expect_in_run_equals_offline(BiaxialRun(1).path); }
 
-TEST(InRunEqualsOffline, TwoRanks) { expect_in_run_equals_offline(biaxial_run(2, "in_run")); }
+TEST(InRunEqualsOffline, TwoRanks) { expect_in_run_equals_offline(BiaxialRun(2).path); }
 
 TEST(InRunEqualsOffline, SameStateGivesSameContactNetworkOnOneAndTwoRanks) {
-  const fs::path base = biaxial_run(1, "same_state");
+  const BiaxialRun biaxial(1);
+  const fs::path base = biaxial.path;
   const fs::path restart = base / "out/consolidated.restart";
   ASSERT_TRUE(fs::exists(restart));
   const std::string scripts = std::string(FDEM_SOURCE_DIR) + "/input_scripts";
