@@ -17,7 +17,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <map>
 #include <regex>
 
@@ -28,6 +27,7 @@ namespace {
 using fdem::CsvTable;
 using fdem::test::read_output_csv;
 using fdem::test::run_driver;
+using fdem::test::slurp;
 using fdem::test::work_dir;
 
 const std::string kScripts = "input_scripts";
@@ -57,16 +57,10 @@ void expect_ok(const fdem::test::RunResult& r) {
   EXPECT_EQ(r.output.find("ERROR"), std::string::npos) << r.output;
 }
 
-// The whole file (empty if it cannot be read).
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 // Time step the main run printed, to resume from consolidated.restart with the same
 // step: read as the batch runner reads it (postproc/study/solver_log.h).
 std::string main_dt() {
-  const std::string log = file_text(main_dir() + "/log");
+  const std::string log = slurp(main_dir() + "/log");
   const auto dt = fdem::study::find_time_step(log, main_dir() + "/log");
   return dt ? dt->text : "";
 }
@@ -519,8 +513,7 @@ include ${scripts}/in.fdem_setup
   const auto check = [&](const std::string& pk, std::string& output) {
     const std::string log = pk + ".check.log";
     const int rc = std::system((std::string(FDEM_FOURIER_GEN) + " check " + pk + " > " + log + " 2>&1").c_str());
-    std::ifstream in(log);
-    output.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    output = slurp(log);
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   };
   std::string out;
@@ -841,7 +834,7 @@ TEST(PluginBench, BenchInputRunsEveryStageWithTheStudysServoGain) {
                                  {"steps", "20"}},
                                 1, out + ".log");
       expect_ok(r);
-      EXPECT_NE(file_text(out + ".log").find("Loop time"), std::string::npos) << stage << " styles " << styles;
+      EXPECT_NE(slurp(out + ".log").find("Loop time"), std::string::npos) << stage << " styles " << styles;
       if (stage == "shear" && styles == "1") {
         EXPECT_EQ(servo_gain_in_log(out + ".log", "bx"), "240");
       }
@@ -862,12 +855,12 @@ TEST(PluginContactLoop, LeanLoopGivesThePackagedLoopsBitsOnOneAndTwoRanks) {
       vars.push_back({"contact_loop", loop});
       const auto r = run_driver(kScripts + "/in.biaxial", vars, np, out + ".log");
       expect_ok(r);
-      EXPECT_NE(file_text(out + ".log").find("fdem: pair gran force loop " + loop), std::string::npos)
+      EXPECT_NE(slurp(out + ".log").find("fdem: pair gran force loop " + loop), std::string::npos)
           << loop << " on " << np << " ranks";
       dirs[loop] = out;
     }
     for (const char* csv : {"/consolidation.csv", "/shear.csv"}) {
-      const std::string a = file_text(dirs["packaged"] + csv), b = file_text(dirs["lean"] + csv);
+      const std::string a = slurp(dirs["packaged"] + csv), b = slurp(dirs["lean"] + csv);
       ASSERT_FALSE(a.empty()) << csv;
       EXPECT_TRUE(a == b) << csv << " differs between the loops on " << np << " ranks";
     }
@@ -889,7 +882,7 @@ TEST(PluginContactLoop, OtherModelsRunThePackagedLoop) {
   const auto r = run_driver(script, {{"scripts", kScripts}, {"resume", main_dir() + "/consolidated.restart"},
                                      {"dt", main_dt()}, {"out", out}}, 1, out + "/log");
   expect_ok(r);
-  const std::string log = file_text(out + "/log");
+  const std::string log = slurp(out + "/log");
   const auto lean = log.find("fdem: pair gran force loop lean");
   const auto packaged = log.find("fdem: pair gran force loop packaged");
   EXPECT_NE(packaged, std::string::npos) << log;

@@ -152,12 +152,7 @@ std::string full_script() {
 
 // input_scripts/in.biaxial_resume as it is, with the same dump and count before the shear.
 std::string resume_script() {
-  std::string s = [] {
-    std::ifstream in(std::string(FDEM_SOURCE_DIR) + "/input_scripts/in.biaxial_resume");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }();
+  std::string s = slurp(std::string(FDEM_SOURCE_DIR) + "/input_scripts/in.biaxial_resume");
   const std::string shear = "include ${scripts}/in.fdem_shear";
   const auto at = s.rfind(shear);
   EXPECT_NE(at, std::string::npos) << "in.biaxial_resume does not include in.fdem_shear";
@@ -388,11 +383,7 @@ TEST(PluginRestart, DamagedRestartIsRefusedNamingTheFile) {
   ASSERT_GE(steps.size(), 2u);
   const std::string good = out + "/shear." + std::to_string(steps[1]) + ".restart";
   const std::string dir = work_dir("damaged_files");
-  const auto bytes = [](const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
-  const std::string whole = bytes(good);
+  const std::string whole = slurp(good);
   ASSERT_GT(whole.size(), 10000u);
   const auto put = [&](const std::string& name, const std::string& content, bool with_seal,
                        const std::string& from = "") {
@@ -406,7 +397,7 @@ TEST(PluginRestart, DamagedRestartIsRefusedNamingTheFile) {
   std::mt19937 rng(26);
   for (int k = 0; k < 64; ++k) changed[whole.size() / 2 + k] = static_cast<char>(rng() & 0xff);
   ASSERT_NE(changed, whole);
-  const std::string consolidated = bytes(out + "/consolidated.restart");
+  const std::string consolidated = slurp(out + "/consolidated.restart");
   struct Case {
     std::string file, what;
     std::vector<int> ranks;
