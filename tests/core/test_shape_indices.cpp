@@ -11,6 +11,7 @@
 
 #include "core/convex_hull.h"
 #include "core/shape_indices.h"
+#include "test_shapes.h"
 
 using namespace fdem;
 
@@ -38,14 +39,7 @@ Polygon rounded_square(double side, double rho, int per_corner) {
 }
 
 // Five tips at radius 10, five valleys at radius 4.
-Polygon star() {
-  Polygon p;
-  for (int k = 0; k < 10; ++k) {
-    const double a = 2 * M_PI * k / 10, r = k % 2 == 0 ? 10.0 : 4.0;
-    p.emplace_back(r * std::cos(a), r * std::sin(a));
-  }
-  return p;
-}
+Polygon star() { return fdem::test::star(10.0, 4.0); }
 
 // The corner radius of the ellipse x = a cos t, y = b sin t as wadell_roundness defines
 // it, without the smoothing: its length over its turning angle where the curvature

@@ -20,6 +20,7 @@
 #include "fourier_gen/grain_files.h"
 #include "fourier_gen/image_contours.h"
 #include "packing_fixture.h"
+#include "../core/test_shapes.h"
 
 using namespace fdem;
 using fdem::test::slurp;
@@ -48,14 +49,7 @@ Polygon scaled(Polygon p, double s) {
 }
 
 // A five-pointed star of 10 vertices, tips at 10 mm, valleys at 4 mm.
-Polygon star() {
-  Polygon p;
-  for (int k = 0; k < 10; ++k) {
-    const double a = 2 * M_PI * k / 10, r = k % 2 == 0 ? 0.01 : 0.004;
-    p.emplace_back(r * std::cos(a), r * std::sin(a));
-  }
-  return p;
-}
+Polygon star() { return fdem::test::star(0.01, 0.004); }
 
 // Arms 10 mm long and 1 mm wide: star-shaped about the unit square at the corner only;
 // the centroid (2.87, 2.87) mm lies outside the grain.

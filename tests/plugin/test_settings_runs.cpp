@@ -46,6 +46,13 @@ std::string biaxial(const std::string& dir, const std::string& vars) {
   return "-in input_scripts/in.biaxial -var packing '" + dir + "/no_packing' -var out '" + dir + "/out' " + vars;
 }
 
+// A run refused before the packing is read, naming every one of `messages` in its log.
+void expect_refused_naming(const DriverRun& r, std::initializer_list<const char*> messages) {
+  EXPECT_NE(r.exit_code, 0);
+  for (const char* what : messages) EXPECT_NE(r.log.find(what), std::string::npos) << what << "\n" << r.log;
+  EXPECT_EQ(r.log.find("\nfdem/insert"), std::string::npos) << "ran past the check:\n" << r.log;
+}
+
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
@@ -57,16 +64,13 @@ TEST(PluginSettings, UnknownRepeatedAndPackingVarsAreRefusedBeforeAnythingRuns) 
   const DriverRun r = run(biaxial(dir, "-var target_strian 0.1 -var thickness 0.01 -var density 2600 "
                                  "-var dt_safety 0.2 -var dt_safety 0.3 -var resume x.restart"),
                     dir + "/log");
-  EXPECT_NE(r.exit_code, 0);
-  for (const char* what :
-       {"-var target_strian '0.1': the input script has no setting target_strian (the closest is target_strain)",
-        "-var thickness '0.01': the sample's thickness is the packing's",
-        "-var density '2600': the sample's grain density is the packing's",
-        "-var dt_safety given 2 times ('0.2', '0.3')",
-        // in.biaxial starts from a packing: resume is in.biaxial_resume's.
-        "-var resume 'x.restart': the input script has no setting resume"})
-    EXPECT_NE(r.log.find(what), std::string::npos) << what << "\n" << r.log;
-  EXPECT_EQ(r.log.find("\nfdem/insert"), std::string::npos) << "ran past the check:\n" << r.log;
+  expect_refused_naming(
+      r, {"-var target_strian '0.1': the input script has no setting target_strian (the closest is target_strain)",
+          "-var thickness '0.01': the sample's thickness is the packing's",
+          "-var density '2600': the sample's grain density is the packing's",
+          "-var dt_safety given 2 times ('0.2', '0.3')",
+          // in.biaxial starts from a packing: resume is in.biaxial_resume's.
+          "-var resume 'x.restart': the input script has no setting resume"});
   // in.biaxial_resume defines resume and packing (old restart files) itself.
   const DriverRun resumed = run("-in input_scripts/in.biaxial_resume -var resume '" + dir +
                               "/none.restart' -var packing '" + dir + "' -var out '" + dir +
@@ -87,15 +91,12 @@ TEST(PluginSettings, ContradictoryLoadingSettingsAreRefusedBeforeAnythingRuns) {
   const DriverRun r = run(biaxial(dir, "-var loading stress_path -var cyclic_amplitude 0 -var cyclic_cycles 0 "
                                  "-var cyclic_drainage partly"),
                           dir + "/log");
-  EXPECT_NE(r.exit_code, 0);
-  for (const char* what :
-       {"setting loading = 'stress_path' (loading path of the shear): not one of the choices; allowed: one of "
+  expect_refused_naming(
+      r, {"setting loading = 'stress_path' (loading path of the shear): not one of the choices; allowed: one of "
         "drained, undrained, cyclic",
         "setting cyclic_amplitude = '0' (axial strain amplitude of the cycles): out of range; allowed: in (0, 0.5]",
         "setting cyclic_cycles = '0' (number of strain cycles): out of range",
-        "setting cyclic_drainage = 'partly'"})
-    EXPECT_NE(r.log.find(what), std::string::npos) << what << "\n" << r.log;
-  EXPECT_EQ(r.log.find("\nfdem/insert"), std::string::npos) << "ran past the check:\n" << r.log;
+        "setting cyclic_drainage = 'partly'"});
 }
 
 TEST(PluginSettings, ErrorsReachTheLogWithoutAScreen) {
