@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
   app.add_option("--figures", figures_dir, "folder for the PNG figures")->required();
   app.add_option("--summary", summary, "per-case summary CSV to write")->required();
   app.add_option("--scripts", scripts, "folder of the gnuplot scripts")->capture_default_str();
+  std::string figure_data;
+  app.add_option("--figure-data", figure_data,
+                 "folder for the data the figures draw (default: figure_data/ beside the summary CSV)");
   app.add_flag("--no-figures", no_figures, "skip gnuplot (tables only)");
   app.add_option("--kn", kn, "contact stiffness (N/m) of the cases that do not set kn, for kappa")
       ->capture_default_str();
@@ -51,16 +54,18 @@ int main(int argc, char** argv) {
     if (finished == 0) throw std::runtime_error(fmt::format("{}: no finished case of {}", study_dir, list));
     const fs::path md_dir = fs::absolute(markdown).parent_path();
     const auto series = critical_state_series(spec, groups, kn, cs);
+    // The curves and points the figures draw are results: beside the summary, not in docs/.
+    if (figure_data.empty()) figure_data = (fs::absolute(summary).parent_path() / "figure_data").string();
     std::vector<FigureSpec> figures;
     if (!no_figures) {
       std::vector<CaseGroup> drawn;
       for (const auto& g : groups)
         if (!g.cases.empty()) drawn.push_back(g);
       std::vector<FigureSpec> specs;
-      for (FigureSpec f : ensemble_figures(drawn, figures_dir, "case"))
+      for (FigureSpec f : ensemble_figures(drawn, figures_dir, "case", figure_data))
         // q/p, ε_v and the anisotropies; the paper's other figures test its own claims.
         if (f.script == "fig3_stress_volume.gp" || f.script == "fig4_anisotropy.gp") specs.push_back(f);
-      for (const auto& list : {loading_path_figures(spec, groups, figures_dir), critical_state_figures(series, figures_dir)})
+      for (const auto& list : {loading_path_figures(spec, groups, figures_dir), critical_state_figures(series, figures_dir, figure_data)})
         specs.insert(specs.end(), list.begin(), list.end());
       for (FigureSpec f : specs) {
         render_figure(f, scripts);

@@ -104,8 +104,9 @@ std::vector<FigureSpec> study_figures(const std::vector<StudyCase>& cases,
 }
 
 std::vector<FigureSpec> ensemble_figures(const std::vector<CaseGroup>& groups,
-                                         const std::string& figures_dir, const std::string& grouped_by) {
-  const fs::path data_dir = fs::path(figures_dir) / "ensemble";
+                                         const std::string& figures_dir, const std::string& grouped_by,
+                                         const std::string& data_dir_given) {
+  const fs::path data_dir = data_dir_given.empty() ? fs::path(figures_dir) / "ensemble" : fs::path(data_dir_given);
   fs::create_directories(data_dir);
   struct Mean {
     const CaseGroup* group;

@@ -33,10 +33,11 @@ std::vector<FigureSpec> study_figures(const std::vector<StudyCase>& cases,
 // slow-rate groups too, Figs. 4, 7, 8 the default-rate groups; Fig. 5 the mean curves of
 // the default-rate group with D3 closest to 0.06.
 // `grouped_by` names what a group stands for in the captions ("D3"; "case" for a case
-// list's groups).
+// list's groups); `data_dir` is where the mean curves go ("": FIGURES/ensemble).
 std::vector<FigureSpec> ensemble_figures(const std::vector<CaseGroup>& groups,
                                          const std::string& figures_dir,
-                                         const std::string& grouped_by = "D3");
+                                         const std::string& grouped_by = "D3",
+                                         const std::string& data_dir = "");
 
 // The gnuplot -e variables of a figure (run_gnuplot adds `out`). Throws if a path or
 // title contains a space or a quote (gnuplot word lists cannot hold them).

@@ -66,21 +66,21 @@ std::vector<FigureSpec> loading_path_figures(const StudySpec& spec, const std::v
 }
 
 std::vector<FigureSpec> critical_state_figures(const std::vector<CriticalStateSeries>& series,
-                                               const std::string& figures_dir) {
+                                               const std::string& figures_dir, const std::string& data_dir) {
   if (series.empty()) return {};
   FigureSpec f{"critical_state_line.gp", (fs::path(figures_dir) / "critical_state_line.png").string(),
                "Critical state lines: void ratio against p (log scale) at the critical state; filled: "
                "reached, open: not reached (left out of the fit); lines: e = e_1MPa − λ ln(p / 1 MPa)",
                {}, {}, {}};
   std::vector<std::string> e1s, lambdas;
-  fs::create_directories(figures_dir);
+  fs::create_directories(data_dir);
   for (std::size_t k = 0; k < series.size(); ++k) {
     const auto& s = series[k];
     // A curve shorter than the window has no critical-state estimate to draw.
     if (std::none_of(s.points.begin(), s.points.end(),
                      [](const CriticalStatePoint& pt) { return pt.cs.rows > 0 && std::isfinite(pt.void_ratio); }))
       continue;
-    const std::string csv = (fs::path(figures_dir) / fmt::format("critical_state_{}.csv", k + 1)).string();
+    const std::string csv = (fs::path(data_dir) / fmt::format("critical_state_{}.csv", k + 1)).string();
     fdem::write_file_atomically(csv, [&](std::ostream& o) {
       o << "p,e,reached\n";
       for (const auto& pt : s.points)

@@ -16,10 +16,10 @@ namespace fdem::study {
 std::vector<FigureSpec> loading_path_figures(const StudySpec& spec, const std::vector<CaseGroup>& groups,
                                              const std::string& figures_dir);
 
-// critical_state_line.gp: one CSV of points per series (FIGURES/critical_state_<k>.csv,
+// critical_state_line.gp: one CSV of points per series (DATA/critical_state_<k>.csv,
 // columns p, e, reached) and its fitted line; a series without any estimate (curves
 // shorter than the window) is left out, and no figure is made without one.
 std::vector<FigureSpec> critical_state_figures(const std::vector<CriticalStateSeries>& series,
-                                               const std::string& figures_dir);
+                                               const std::string& figures_dir, const std::string& data_dir);
 
 }  // namespace fdem::study

@@ -66,8 +66,9 @@ TEST_F(GroupFigures, TheCriticalStateLineHasAPointPerCaseOfItsSeries) {
   const auto series = critical_state_series(spec, groups, 4e8, loose);
   ASSERT_EQ(series.size(), 1u);  // low and high; the undrained and cyclic entries are not drained
   EXPECT_EQ(series[0].label, "low, high");
-  const auto figs = critical_state_figures(series, (dir / "figures").string());
+  const auto figs = critical_state_figures(series, (dir / "figures").string(), (dir / "data").string());
   ASSERT_EQ(figs.size(), 1u);
+  EXPECT_EQ(figs[0].csvs[0], (dir / "data" / "critical_state_1.csv").string());
   const std::string csv = fdem::test::slurp(figs[0].csvs[0]);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header + 4 cases
   EXPECT_NE(csv.find(",1\n"), std::string::npos) << csv;
@@ -86,7 +87,7 @@ TEST_F(GroupFigures, SeriesOfCurvesShorterThanTheWindowMakeNoFigure) {
   long_window.window = 0.5;  // the curves end at 0.3
   const auto series = critical_state_series(spec, groups, 4e8, long_window);
   ASSERT_EQ(series.size(), 1u);
-  EXPECT_TRUE(critical_state_figures(series, (dir / "figures").string()).empty());
+  EXPECT_TRUE(critical_state_figures(series, (dir / "figures").string(), (dir / "data").string()).empty());
 }
 
 }  // namespace

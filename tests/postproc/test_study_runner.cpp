@@ -792,6 +792,9 @@ TEST_F(RunnerFixture, ACaseListRunsEveryCaseWithItsPackOptionsAndSettings) {
   EXPECT_NE(md.find("| a | 0.1 | `--sand toyoura --d2 0` | – | 1, 2 |"), std::string::npos) << md;
   EXPECT_NE(md.find("**b** against a:"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(root / "docs" / "figures" / "t" / "fig3_stress_volume.png"));
+  // The curves the figures draw are results, beside the summary, not in docs/.
+  EXPECT_TRUE(fs::exists(root / "results" / "figure_data" / "mean_a.csv"));
+  EXPECT_FALSE(fs::exists(root / "docs" / "figures" / "t" / "ensemble"));
   EXPECT_FALSE(fs::exists(root / "docs" / "study.md"));
 }
 
