@@ -75,6 +75,15 @@ int main(int argc, char** argv) {
     }
     for (const auto& out : {summary, markdown})
       if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
+    if (!figures.empty())
+      fdem::write_file_atomically((fs::path(figure_data) / "README.md").string(), [&](std::ostream& o) {
+        o << fmt::format("# The data of the figures of {}\n\n"
+                         "Written by `fdem_group_report` with the report, from the study folder's cases "
+                         "({}): mean_<case>.csv, the mean curves over the seeds with their standard "
+                         "errors (COLUMN, COLUMN_se), and critical_state_<k>.csv, the critical states of "
+                         "series k (p, e, reached). They are rewritten whenever the report is.\n",
+                         fs::path(markdown).filename().string(), list);
+      });
     fdem::write_file_atomically(summary, [&](std::ostream& o) { o << summary_csv(cases); });
     const std::string summary_rel = fs::relative(fs::absolute(summary), md_dir).generic_string();
     fdem::write_file_atomically(markdown, [&](std::ostream& o) {
