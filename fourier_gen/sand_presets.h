@@ -38,6 +38,8 @@ std::vector<SandPreset> read_sand_presets(const std::string& path);
 // ("us_silica_1" is "US Silica #1"). Throws std::invalid_argument naming `name` and
 // listing the known sands.
 const SandPreset& find_sand(const std::vector<SandPreset>& sands, const std::string& name);
+// The preset refers into `sands`: a temporary list would leave it dangling.
+const SandPreset& find_sand(std::vector<SandPreset>&& sands, const std::string& name) = delete;
 
 // The sand's spectrum up to n_max (>= 8): D_2..D_8 as measured, D_n = D_8 (n/8)^decay_high
 // above.

@@ -72,7 +72,8 @@ TEST(Sands, FittedDecayIsTheLeastSquaresSlopeOfTheLogs) {
   for (int n = 2; n <= 8; ++n) s.D[n - 2] = 0.09 * std::pow(n / 3.0, -1.7);
   EXPECT_NEAR(fitted_decay_low(s), -1.7, 1e-12);
   // Toyoura by hand: slope of ln D_n against ln(n/3), n = 3..7.
-  const SandPreset& toyoura = find_sand(read_sand_presets(sand_presets_file()), "Toyoura");
+  const std::vector<SandPreset> sands = read_sand_presets(sand_presets_file());
+  const SandPreset& toyoura = find_sand(sands, "Toyoura");
   double mx = 0, my = 0, sxy = 0, sxx = 0;
   for (int n = 3; n <= 7; ++n) mx += std::log(n / 3.0) / 5, my += std::log(toyoura.d(n)) / 5;
   for (int n = 3; n <= 7; ++n)
