@@ -634,7 +634,7 @@ restore_committed_cases || die "a committed case could not be restored (see abov
 [[ $REPORT_ONLY == 1 ]] && { make_report; exit 0; }
 [[ -f $INPUT ]] || die "$INPUT not found"
 [[ -x $LIGGGHTS ]] || die "$LIGGGHTS not found or not executable (build first: bash scripts/build.sh, or --build DIR)"
-echo "study $STUDY: ${#CASES[@]} cases${SEEDS:+ (seeds $SEED..$((SEED + ${SEEDS:-1} - 1)) per ${CASES_FILE:+case}${CASES_FILE:-D3})}, n=$N_GRAINS, eps_a=$TARGET, rate $RATE 1/s (I=$INERTIAL at d=$DIAMETER m, p=$PRESSURE Pa), $RANKS ranks x $JOBS jobs"
+echo "study $STUDY: ${#CASES[@]} cases${SEEDS:+ (seeds $SEED..$((SEED + ${SEEDS:-1} - 1)) per $([[ -n $CASES_FILE ]] && echo case || echo D3))}, n=$N_GRAINS, eps_a=$TARGET, rate $RATE 1/s (I=$INERTIAL at d=$DIAMETER m, p=$PRESSURE Pa), $RANKS ranks x $JOBS jobs"
 
 failed=0
 run_one() {  # case line [pid of the job that runs its reference case]
