@@ -1,5 +1,7 @@
 #include "postproc/study/critical_state_line.h"
 
+#include "postproc/study/report_numbers.h"
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -38,22 +40,17 @@ double stiffness_of(const StudyCase& c, double kn, double p) {
   try {
     const auto j = nlohmann::json::parse(in);
     const double d = j.at("generator").at("radius_min").get<double>() + j.at("generator").at("radius_max").get<double>();
-    return fdem::stiffness_number(kn, p, d, j.at("thickness").get<double>());
+    return stiffness_number(kn, p, d, j.at("thickness").get<double>());
   } catch (const nlohmann::json::exception&) {
     return NAN;
   }
 }
 
-std::string num(double v, const char* f = "{:.4g}") { return std::isfinite(v) ? fmt::format(fmt::runtime(f), v) : "n/a"; }
-
-std::string interval(double lo, double hi) {
-  return std::isfinite(lo) && std::isfinite(hi) ? fmt::format("[{:.4g}, {:.4g}]", lo, hi) : "no interval";
-}
 
 }  // namespace
 
 std::vector<CriticalStateSeries> critical_state_series(const StudySpec& spec, const std::vector<CaseGroup>& groups,
-                                                       double kn, const fdem::CriticalStateCriteria& criteria) {
+                                                       double kn, const CriticalStateCriteria& criteria) {
   std::map<std::string, std::vector<std::size_t>> by_sample;
   std::vector<std::string> order;
   for (std::size_t i = 0; i < spec.cases.size() && i < groups.size(); ++i) {
@@ -82,8 +79,8 @@ std::vector<CriticalStateSeries> critical_state_series(const StudySpec& spec, co
         pt.group = groups[i].label;
         const auto& t = c->shear;
         if (t.has("eps_a") && t.has("eps_v") && t.has("q_over_p") && t.has("p"))
-          pt.cs = fdem::estimate_critical_state(t.col("eps_a"), t.col("eps_v"), t.col("q_over_p"), t.col("p"), criteria);
-        pt.void_ratio = fdem::void_ratio(c->metrics.solid_fraction_initial, pt.cs.eps_v);
+          pt.cs = estimate_critical_state(t.col("eps_a"), t.col("eps_v"), t.col("q_over_p"), t.col("p"), criteria);
+        pt.void_ratio = void_ratio(c->metrics.solid_fraction_initial, pt.cs.eps_v);
         pt.stiffness_number = stiffness_of(*c, case_kn, pt.cs.p);
         if (pt.cs.reached && std::isfinite(pt.void_ratio)) {
           x.push_back(std::log(pt.cs.p / 1e6));
@@ -101,7 +98,7 @@ std::vector<CriticalStateSeries> critical_state_series(const StudySpec& spec, co
 }
 
 std::string critical_state_markdown(const std::vector<CriticalStateSeries>& series,
-                                    const fdem::CriticalStateCriteria& c) {
+                                    const CriticalStateCriteria& c) {
   if (series.empty()) return "";
   std::string md = fmt::format(
       "## The critical state\n\n"
@@ -110,20 +107,20 @@ std::string critical_state_markdown(const std::vector<CriticalStateSeries>& seri
       "critical p, q/p and void ratio e = (1 − φ)/φ are the means over that window. Over the cases of a sample "
       "that reached it: M = q/p with its 95 % t-interval, and the line e = e_1MPa − λ ln(p / 1 MPa) by least "
       "squares with λ's 95 % t-interval. κ = k_n/(p d t): grains are rigid against the pressure above {:.0f}.\n\n",
-      c.window, c.max_dilatancy, c.max_stress_ratio_rate, fdem::kRigidGrainStiffnessNumber);
+      c.window, c.max_dilatancy, c.max_stress_ratio_rate, kRigidGrainStiffnessNumber);
   for (const auto& s : series) {
-    md += fmt::format("**{}**: M = {} {} (n = {}); λ = {} {}, e_1MPa = {} (n = {}).\n\n", s.label, num(s.m.mean),
-                      interval(s.m.low, s.m.high), s.m.n, num(s.lambda()), interval(-s.line.high, -s.line.low),
-                      num(s.line.intercept), s.line.n);
+    md += fmt::format("**{}**: M = {} {} (n = {}); λ = {} {}, e_1MPa = {} (n = {}).\n\n", s.label, report_number(s.m.mean),
+                      report_interval(s.m.low, s.m.high), s.m.n, report_number(s.lambda()), report_interval(-s.line.high, -s.line.low),
+                      report_number(s.line.intercept), s.line.n);
     md += "| case | seed | p (MPa) | q/p | e | dε_v/dε_a | d(q/p)/dε_a | critical state | κ |\n"
           "|---|---|---|---|---|---|---|---|---|\n";
     std::vector<std::string> soft;
     for (const auto& pt : s.points) {
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", pt.group, pt.c->seed, num(pt.cs.p / 1e6),
-                        num(pt.cs.q_over_p), num(pt.void_ratio), num(pt.cs.dilatancy), num(pt.cs.stress_ratio_rate),
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", pt.group, pt.c->seed, report_number(pt.cs.p / 1e6),
+                        report_number(pt.cs.q_over_p), report_number(pt.void_ratio), report_number(pt.cs.dilatancy), report_number(pt.cs.stress_ratio_rate),
                         pt.cs.rows == 0 ? "curve too short" : pt.cs.reached ? "reached" : "not reached",
-                        num(pt.stiffness_number, "{:.0f}"));
-      if (pt.stiffness_number < fdem::kRigidGrainStiffnessNumber) soft.push_back(pt.c->name);
+                        std::isfinite(pt.stiffness_number) ? fmt::format("{:.0f}", pt.stiffness_number) : "n/a");
+      if (pt.stiffness_number < kRigidGrainStiffnessNumber) soft.push_back(pt.c->name);
     }
     if (!soft.empty()) {
       md += "\n**Warning:** κ below the rigid-grain regime in ";

@@ -2,7 +2,7 @@
 // The critical state line of a case-list study (docs/loading_paths.md "Critical state"):
 // the drained cases of one sample (the same D3, pack options and settings but the
 // pressure) at several pressures form a series; every case's critical state is detected
-// at the end of its curve (core/critical_state.h) and the series is fitted with
+// at the end of its curve (postproc/study/critical_state.h) and the series is fitted with
 //   M = q/p at the critical state, mean over the cases that reached it, with its 95 %
 //       t-interval, and
 //   e = e_1MPa − λ ln(p / 1 MPa), least squares over those cases, with λ's 95 %
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/critical_state.h"
+#include "postproc/study/critical_state.h"
 #include "postproc/study/case_groups.h"
 #include "postproc/study/ensemble_stats.h"
 #include "postproc/study/study_spec.h"
@@ -22,7 +22,7 @@ namespace fdem::study {
 struct CriticalStatePoint {
   const StudyCase* c = nullptr;
   std::string group;
-  fdem::CriticalStateEstimate cs;
+  CriticalStateEstimate cs;
   double void_ratio = 0;
   double stiffness_number = 0;  // NaN without the packing's grain size
 };
@@ -39,10 +39,10 @@ struct CriticalStateSeries {
 // (no `loading` setting, or drained) that differ from each other only in `pressure`, two
 // pressures at least. `kn`: the contact stiffness of cases that do not set `kn`.
 std::vector<CriticalStateSeries> critical_state_series(const StudySpec& spec, const std::vector<CaseGroup>& groups,
-                                                       double kn, const fdem::CriticalStateCriteria& criteria = {});
+                                                       double kn, const CriticalStateCriteria& criteria = {});
 
 // The report's section on them ("" for no series).
 std::string critical_state_markdown(const std::vector<CriticalStateSeries>& series,
-                                    const fdem::CriticalStateCriteria& criteria);
+                                    const CriticalStateCriteria& criteria);
 
 }  // namespace fdem::study

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   std::string study_dir, list, markdown, figures_dir, summary, scripts = FDEM_FIGURE_SCRIPTS_DIR;
   bool no_figures = false;
   double kn = 4e8;
-  fdem::CriticalStateCriteria cs;
+  CriticalStateCriteria cs;
   app.add_option("study_dir", study_dir, "study folder: one subfolder per case")->required()->check(CLI::ExistingDirectory);
   app.add_option("--cases", list, "the case list the study ran (input_scripts/studies/*.json)")->required();
   app.add_option("--markdown", markdown, "report to write")->required();

@@ -1,6 +1,7 @@
 #include "postproc/study/group_report.h"
 
 #include "postproc/study/ensemble_stats.h"
+#include "postproc/study/report_numbers.h"
 
 #include <fmt/format.h>
 
@@ -39,11 +40,6 @@ std::vector<double> values(const CaseGroup& g, const GroupMetric& m) {
   return v;
 }
 
-std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "n/a"; }
-
-std::string interval(double low, double high) {
-  return std::isfinite(low) && std::isfinite(high) ? fmt::format("[{:.4g}, {:.4g}]", low, high) : "no interval";
-}
 
 const char* difference_word(Verdict v) {
   switch (v) {
@@ -131,8 +127,8 @@ std::string group_report_markdown(const StudySpec& spec, const std::vector<CaseG
       for (const GroupMetric* m : cols) {
         const SampleStats st = sample_stats(values(g, *m));
         md += st.n == 0   ? " n/a |"
-              : st.n == 1 ? fmt::format(" {} |", number(st.mean))
-                          : fmt::format(" {} ± {} |", number(st.mean), number(st.half_width));
+              : st.n == 1 ? fmt::format(" {} |", report_number(st.mean))
+                          : fmt::format(" {} ± {} |", report_number(st.mean), report_number(st.half_width));
       }
       md += "\n";
     }
@@ -165,7 +161,7 @@ std::string group_report_markdown(const StudySpec& spec, const std::vector<CaseG
       for (const GroupMetric& m : group_metrics()) {
         const DifferenceInterval d = welch_difference(values(groups[i], m), values(base, m));
         const Verdict v = sign_verdict(d.low, d.high, +1);
-        md += fmt::format("| {} | {} | {} | {} |\n", m.name, number(d.difference), interval(d.low, d.high),
+        md += fmt::format("| {} | {} | {} | {} |\n", m.name, report_number(d.difference), report_interval(d.low, d.high),
                           std::isfinite(d.low) ? difference_word(v) : "n/a");
       }
       md += "\n";

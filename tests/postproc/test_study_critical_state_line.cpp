@@ -89,7 +89,7 @@ TEST(CriticalStateLine, TheDrainedEntriesAtSeveralPressuresGiveTheLineAndM) {
 TEST(CriticalStateLine, TheSectionNamesTheCriteriaAndWarnsForSoftGrains) {
   const Study s = three_pressures();
   const auto groups = group_by_entry(s.cases, s.spec);
-  fdem::CriticalStateCriteria criteria;
+  CriticalStateCriteria criteria;
   const std::string md = critical_state_markdown(critical_state_series(s.spec, groups, 4e8, criteria), criteria);
   EXPECT_NE(md.find("over the last Δε_a = 0.1 of its curve"), std::string::npos) << md;
   EXPECT_NE(md.find("|dε_v/dε_a| < 0.05 and |d(q/p)/dε_a| < 0.2"), std::string::npos) << md;

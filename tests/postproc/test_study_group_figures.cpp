@@ -60,7 +60,7 @@ TEST_F(GroupFigures, StressPathsDrawTheUndrainedAndCyclicSeedsAndTheLoopsTheFirs
 
 TEST_F(GroupFigures, TheCriticalStateLineHasAPointPerCaseOfItsSeries) {
   const auto groups = group_by_entry(cases, spec);
-  fdem::CriticalStateCriteria loose;  // the synthetic curves still soften a little at 0.3
+  CriticalStateCriteria loose;  // the synthetic curves still soften a little at 0.3
   loose.max_stress_ratio_rate = 1;
   loose.max_dilatancy = 5;  // and dilate: eps_v = a eps_a - b eps_a^2
   const auto series = critical_state_series(spec, groups, 4e8, loose);
@@ -83,7 +83,7 @@ namespace {
 
 TEST_F(GroupFigures, SeriesOfCurvesShorterThanTheWindowMakeNoFigure) {
   const auto groups = group_by_entry(cases, spec);
-  fdem::CriticalStateCriteria long_window;
+  CriticalStateCriteria long_window;
   long_window.window = 0.5;  // the curves end at 0.3
   const auto series = critical_state_series(spec, groups, 4e8, long_window);
   ASSERT_EQ(series.size(), 1u);

@@ -1,6 +1,6 @@
-// Critical state detection and the state numbers (core/critical_state.h) on curves with
+// Critical state detection and the state numbers (postproc/study/critical_state.h) on curves with
 // known slopes.
-#include "core/critical_state.h"
+#include "postproc/study/critical_state.h"
 
 #include <gtest/gtest.h>
 
@@ -27,7 +27,7 @@ Curve curve(double a, double b, double r0, double r1) {
 
 TEST(CriticalState, ASteadyEndIsReachedWithItsMeansAndSlopes) {
   const Curve c = curve(-0.01, 0, 0.3, 0.05);
-  const auto s = fdem::estimate_critical_state(c.eps_a, c.eps_v, c.qp, c.p);
+  const auto s = fdem::study::estimate_critical_state(c.eps_a, c.eps_v, c.qp, c.p);
   EXPECT_TRUE(s.reached);
   EXPECT_NEAR(s.eps_from, 0.3, 1e-12);
   EXPECT_EQ(s.rows, 101);
@@ -41,31 +41,31 @@ TEST(CriticalState, ASteadyEndIsReachedWithItsMeansAndSlopes) {
 TEST(CriticalState, StillDilatingOrStillSofteningIsNotReached) {
   // dε_v/dε_a = -0.2 + 2·0.1·ε: -0.13 at the window's middle, past 0.05.
   const Curve dilating = curve(-0.2, 0.1, 0.3, 0);
-  auto s = fdem::estimate_critical_state(dilating.eps_a, dilating.eps_v, dilating.qp, dilating.p);
+  auto s = fdem::study::estimate_critical_state(dilating.eps_a, dilating.eps_v, dilating.qp, dilating.p);
   EXPECT_FALSE(s.reached);
   EXPECT_NEAR(s.dilatancy, -0.2 + 2 * 0.1 * 0.35, 1e-9);
   const Curve softening = curve(0, 0, 0.6, -0.5);
-  EXPECT_FALSE(fdem::estimate_critical_state(softening.eps_a, softening.eps_v, softening.qp, softening.p).reached);
+  EXPECT_FALSE(fdem::study::estimate_critical_state(softening.eps_a, softening.eps_v, softening.qp, softening.p).reached);
   // Looser thresholds take it.
-  fdem::CriticalStateCriteria loose;
+  fdem::study::CriticalStateCriteria loose;
   loose.max_stress_ratio_rate = 0.6;
-  EXPECT_TRUE(fdem::estimate_critical_state(softening.eps_a, softening.eps_v, softening.qp, softening.p, loose).reached);
+  EXPECT_TRUE(fdem::study::estimate_critical_state(softening.eps_a, softening.eps_v, softening.qp, softening.p, loose).reached);
 }
 
 TEST(CriticalState, ACurveShorterThanTheWindowHasNoEstimate) {
   Curve c = curve(0, 0, 0.3, 0);
   c.eps_a.resize(50), c.eps_v.resize(50), c.qp.resize(50), c.p.resize(50);
-  const auto s = fdem::estimate_critical_state(c.eps_a, c.eps_v, c.qp, c.p);
+  const auto s = fdem::study::estimate_critical_state(c.eps_a, c.eps_v, c.qp, c.p);
   EXPECT_FALSE(s.reached);
   EXPECT_EQ(s.rows, 0);
 }
 
 TEST(CriticalState, VoidRatioAndStiffnessNumber) {
   // φ0 = 0.8 and no volume change: e = 0.25; dilated by 5 %: φ = 0.8/1.05.
-  EXPECT_DOUBLE_EQ(fdem::void_ratio(0.8, 0), 0.25);
-  EXPECT_NEAR(fdem::void_ratio(0.8, -0.05), (1 - 0.8 / 1.05) / (0.8 / 1.05), 1e-15);
+  EXPECT_DOUBLE_EQ(fdem::study::void_ratio(0.8, 0), 0.25);
+  EXPECT_NEAR(fdem::study::void_ratio(0.8, -0.05), (1 - 0.8 / 1.05) / (0.8 / 1.05), 1e-15);
   // The study's contacts: kn 4e8 N/m, p 1 MPa, d 13 mm, t 1 m.
-  EXPECT_NEAR(fdem::stiffness_number(4e8, 1e6, 0.013, 1), 30769.2, 0.1);
+  EXPECT_NEAR(fdem::study::stiffness_number(4e8, 1e6, 0.013, 1), 30769.2, 0.1);
 }
 
 }  // namespace

@@ -3,10 +3,10 @@
 // (docs/loading_paths.md "Critical state"): over the last `window` of axial strain the
 // least-squares slopes of ε_v and of q/p against ε_a (the dilatancy and the rate of the
 // stress ratio) must both be below their thresholds; the critical values are the means
-// over that window. LIGGGHTS-free.
+// over that window (curve_metrics.h's tail window, slope and mean).
 #include <vector>
 
-namespace fdem {
+namespace fdem::study {
 
 struct CriticalStateCriteria {
   double window = 0.1;                 // Δε_a at the end of the curve
@@ -39,4 +39,4 @@ double void_ratio(double solid_fraction_initial, double eps_v);
 double stiffness_number(double kn, double p, double diameter, double thickness);
 inline constexpr double kRigidGrainStiffnessNumber = 1000;
 
-}  // namespace fdem
+}  // namespace fdem::study
