@@ -5,6 +5,7 @@
 namespace fdem {
 
 double StressServo::update(double sigma, double elapsed) {
+  if (s_.loose_rate > 0.0 && sigma < kLoadBearingFraction * s_.target) return -s_.loose_rate;
   const double error = (sigma - s_.target) / s_.target;
   if (s_.integral_time > 0.0)
     integral_ = std::clamp(integral_ + s_.gain * error * elapsed / s_.integral_time,

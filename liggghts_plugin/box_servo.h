@@ -8,7 +8,15 @@ struct ServoSettings {
   double gain = 0.0;           // strain rate per unit relative stress error (1/s)
   double max_rate = 0.0;       // |strain rate| limit (1/s)
   double integral_time = 0.0;  // PI integral time (s); 0: proportional only
+  double loose_rate = 0.0;     // |strain rate| while the axis carries no load (1/s); 0: off
 };
+
+// An axis "carries load" once its stress reaches this fraction of the target. Below it
+// the grains of a loose packing barely touch, the servo's proportional rate sits at its
+// limit whatever the gain, and every step until contact is idle: loose_rate closes the
+// gaps at a rate the servo could not hold near the target (docs/fix_fdem_biaxial.md,
+// "Loose start").
+inline constexpr double kLoadBearingFraction = 0.01;
 
 // Proportional–integral servo on the logarithmic strain rate (dL/dt)/L of a periodic
 // axis, driving its compression-positive stress towards the target: too little stress
@@ -17,7 +25,9 @@ struct ServoSettings {
 class StressServo {
  public:
   explicit StressServo(const ServoSettings& s = {}) : s_(s) {}
-  // Rate for the stress `sigma` measured now, `elapsed` seconds after the last call.
+  // Rate for the stress `sigma` measured now, `elapsed` seconds after the last call:
+  // -loose_rate below the load-bearing fraction of the target (if loose_rate > 0, and
+  // without integrating), else the PI rate within ±max_rate.
   double update(double sigma, double elapsed);
   double integral() const { return integral_; }
   void set_integral(double value) { integral_ = value; }  // restart

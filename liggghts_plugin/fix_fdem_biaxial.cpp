@@ -44,12 +44,13 @@ static_assert(int{ComputeFdemStress::SXX} == int{ComputeFdemStressVirial::SXX} &
 
 // fix ID group fdem/biaxial stress CID x (stress S | erate R | undrained)
 //     y (stress S | erate R | undrained | cyclic R A N FILE)
-//     [every N] [gain G] [max_rate R] [integral_time T] [target_strain E]
+//     [every N] [gain G] [max_rate R] [loose_rate R] [integral_time T] [target_strain E]
 //     [markers_tolerance T] [allow_changed_settings 0|1]
 //     [settings NAME VALUE [NAME VALUE ...]]  (last)
 FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
     : Fix(lmp, narg, arg), centres_(lmp, kStyle) {
-  double gain = 10.0, max_rate = 0.1, integral_time = 0.0, markers_tolerance = 0.02;
+  double gain = 10.0, max_rate = 0.1, loose_rate = 0.0, integral_time = 0.0,
+         markers_tolerance = 0.02;
   bool have_axis[2] = {false, false};
   const auto fail = [&](const std::string& why) {
     error->all(FLERR, fmt::format("Illegal {} command: {}", kStyle, why).c_str());
@@ -112,6 +113,10 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
     } else if (key == "max_rate") {
       max_rate = force->numeric(FLERR, const_cast<char*>(value(1)));
       ++iarg;
+    } else if (key == "loose_rate") {
+      loose_rate = force->numeric(FLERR, const_cast<char*>(value(1)));
+      if (loose_rate < 0.0) fail(fmt::format("loose_rate {} must be >= 0", loose_rate));
+      ++iarg;
     } else if (key == "markers_tolerance") {
       markers_tolerance = force->numeric(FLERR, const_cast<char*>(value(1)));
       if (!(markers_tolerance > 0.0))
@@ -155,6 +160,7 @@ FixFdemBiaxial::FixFdemBiaxial(LAMMPS* lmp, int narg, char** arg)
   for (Axis& a : axis_) {
     a.settings.gain = gain;
     a.settings.max_rate = max_rate;
+    a.settings.loose_rate = loose_rate;
     a.settings.integral_time = integral_time;
     a.servo = fdem::StressServo(a.settings);
   }

@@ -66,6 +66,7 @@ const std::vector<SettingRule>& biaxial_setting_rules() {
       positive("servo_gain", "consolidation servo gain (1/s)"),
       non_negative("servo_gain_shear", "shear servo gain (1/s), 0 = 48/dt_safety"),
       positive("servo_max_rate", "consolidation servo rate limit (1/s)"),
+      non_negative("servo_loose_rate", "consolidation strain rate before the sample carries load (1/s), 0 = off"),
       positive("servo_max_rate_shear", "shear servo rate limit (1/s)"),
       non_negative("servo_integral_time", "PI integral time of the shear servo (s)"),
       count("stress_every", 1, "consolidation CSV and rotation interval (steps)"),

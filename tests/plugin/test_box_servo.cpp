@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace {
@@ -42,6 +44,41 @@ TEST(BoxServo, IntegralIsBoundedByMaximumRate) {
   fdem::StressServo s({1e6, 2.0, 0.5, 1e-3});
   for (int k = 0; k < 1000; ++k) s.update(0.0, 1e-3);
   EXPECT_DOUBLE_EQ(s.integral(), -0.5);
+}
+
+TEST(BoxServo, LooseRateHoldsOnlyBelowTheLoadBearingFraction) {
+  fdem::StressServo s({1e6, 2.0, 1.0, 1e-3, 50.0});
+  EXPECT_DOUBLE_EQ(s.update(0.0, 1e-3), -50.0);
+  EXPECT_DOUBLE_EQ(s.update(0.999 * fdem::kLoadBearingFraction * 1e6, 1e-3), -50.0);
+  EXPECT_DOUBLE_EQ(s.integral(), 0.0);  // no wind-up while loose
+  EXPECT_DOUBLE_EQ(s.update(1.001 * fdem::kLoadBearingFraction * 1e6, 1e-3), -1.0);
+  fdem::StressServo off({1e6, 2.0, 1.0, 0.0});
+  EXPECT_DOUBLE_EQ(off.update(0.0, 1e-3), -1.0);
+}
+
+// A loose sample: no stress until the axis has shrunk by `gap`, then a linear rise of
+// modulus E (relative to the target). Evaluations until the servo holds the target
+// within 0.5 %, and the largest stress on the way.
+struct LooseStart { int evaluations; double peak; };
+LooseStart consolidate_loose(double loose_rate) {
+  const double target = 1e6, E = 230.0, gap = 0.1, dt = 6.4e-6;
+  fdem::StressServo s({target, 50.0, 5.0, 0.0, loose_rate});
+  double strain = 0.0, sigma = 0.0, peak = 0.0;
+  for (int k = 0; k < 1000000; ++k) {
+    strain -= s.update(sigma, dt) * dt;
+    sigma = E * target * std::max(0.0, strain - gap);
+    peak = std::max(peak, sigma);
+    if (std::fabs(sigma / target - 1.0) < 0.005) return {k + 1, peak};
+  }
+  return {-1, peak};
+}
+
+TEST(BoxServo, LooseRateClosesTheGapsWithoutOvershootingTheTarget) {
+  const LooseStart servo = consolidate_loose(0.0), loose = consolidate_loose(50.0);
+  ASSERT_GT(servo.evaluations, 0);
+  ASSERT_GT(loose.evaluations, 0);
+  EXPECT_LT(loose.evaluations, servo.evaluations / 5);
+  EXPECT_LT(loose.peak, 1.005e6);
 }
 
 TEST(AffineMap, KeepsFractionalCoordinateAndDistancesScale) {

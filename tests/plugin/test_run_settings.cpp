@@ -29,7 +29,7 @@ std::vector<std::string> check(const Settings& s) {
 // The defaults of input_scripts/in.fdem_defaults.
 Settings defaults() {
   return {{"target_strain", "0.05"}, {"strain_rate", "0.5"}, {"pressure", "1e6"},
-          {"servo_gain", "2"}, {"servo_gain_shear", "0"}, {"servo_max_rate", "1.0"},
+          {"servo_gain", "2"}, {"servo_gain_shear", "0"}, {"servo_max_rate", "1.0"}, {"servo_loose_rate", "0"},
           {"servo_integral_time", "0.005"}, {"servo_max_rate_shear", "5.0"},
           {"stress_every", "100"}, {"servo_every", "2"}, {"kn", "4e8"}, {"kt_over_kn", "0.75"},
           {"gamma_n", "1e4"}, {"mu_consolidation", "0.0"}, {"mu_shear", "0.5"},
