@@ -50,8 +50,8 @@ struct DedupResult {
 };
 DedupResult drop_duplicate_seeds(std::vector<StudyCase> cases);
 
-// Ensemble mode: every default-rate D3 group has at least two finished seeds. Otherwise
-// the study is "a single sample per D3" and the claims are judged as before.
+// Ensemble: every default-rate D3 group has at least two finished seeds. The claims are
+// tested alike either way; the report's figures and its wording follow this.
 bool is_ensemble(const std::vector<CaseGroup>& groups);
 
 // "1–4", "1, 3, 5", "1" — the seeds of the default-rate groups (union).

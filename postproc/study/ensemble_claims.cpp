@@ -248,18 +248,16 @@ std::vector<ClaimPart> ensemble_claim_parts(int number, const Sample& s,
   return {};
 }
 
-std::vector<Claim> evaluate_ensemble_claims(const std::vector<StudyCase>& cases,
+std::vector<Claim> evaluate_paper_claims(const std::vector<StudyCase>& cases,
                                             const ClaimOptions& opt) {
-  // The statements are the single-sample evaluation's (one source for the wording).
-  const auto single = evaluate_single_sample_claims(cases, opt);
   const Sample all = default_rate_cases(cases), odd = default_rate_cases(cases, 1),
                even = default_rate_cases(cases, 0);
   const bool halves = !odd.empty() && !even.empty();
   std::vector<Claim> out;
-  for (const auto& sc : single) {
+  for (int number = 1; number <= 9; ++number) {
     Claim c;
-    c.number = sc.number;
-    c.statement = sc.statement;
+    c.number = number;
+    c.statement = claim_statement(number);
     c.reading = claim_reading(c.number, opt);
     c.test = claim_test(c.number, opt);
     const auto parts = ensemble_claim_parts(c.number, all, opt);

@@ -38,7 +38,7 @@ std::vector<ClaimPart> ensemble_claim_parts(int number,
                                             const ClaimOptions& opt = {});
 
 // Every claim on all finished default-rate cases, with the odd/even seed halves.
-std::vector<Claim> evaluate_ensemble_claims(const std::vector<StudyCase>& cases,
+std::vector<Claim> evaluate_paper_claims(const std::vector<StudyCase>& cases,
                                             const ClaimOptions& opt = {});
 
 }  // namespace fdem::study

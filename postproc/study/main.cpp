@@ -5,7 +5,7 @@
 #include "postproc/study/case_groups.h"
 #include "postproc/study/gnuplot_figures.h"
 #include "postproc/study/machine_info.h"
-#include "postproc/study/paper_claims.h"
+#include "postproc/study/ensemble_claims.h"
 #include "postproc/study/rotation_snapshot.h"
 #include "postproc/study/study_case.h"
 #include "postproc/study/study_markdown.h"
@@ -162,11 +162,10 @@ void write_report(const ReportArgs& a, const StudyReportInput& in) {
 // One line per claim with its verdict, then one line saying what was written.
 void print_outcome(const ReportArgs& a, const StudyReportInput& in) {
   for (const auto& c : in.claims)
-    fmt::print("claim {}: {}{} — {}\n", c.number, verdict_name(c.verdict),
-               c.single_sample ? fmt::format(", {}", kSingleSampleMark) : "", c.statement);
+    fmt::print("claim {}: {} — {}\n", c.number, verdict_name(c.verdict), c.statement);
   fmt::print("wrote {} ({} cases, {}), {}, {} figures\n", a.markdown, in.cases.size(),
              in.ensemble ? fmt::format("ensemble of seeds {}", seeds_description(in.groups))
-                         : std::string("single sample per D3"),
+                         : std::string("not an ensemble"),
              a.summary, in.figures.size());
 }
 

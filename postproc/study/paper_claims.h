@@ -1,13 +1,9 @@
 #pragma once
-// The nine claims of the study paper (docs/method.md "Reference", its Figures 3–8) checked
-// against a study, in one of two modes (case_groups.h, is_ensemble):
-//  - ensemble (every D3 has ≥ 2 finished seeds at the default rate): each claim is a
-//    statistical test on the per-case values of every seed (ensemble_claims.h), repeated
-//    on the odd and on the even seeds;
-//  - single sample per D3 (the study as it was first run): trends use the main D3 series
-//    (the lowest seed of each D3, default rate) and the sample scatter of each quantity
-//    is |value(other seed) − value(series case)| at the same D3 (largest if several);
-//    every verdict is marked "single sample (not resolved statistically)".
+// The nine claims of the study paper (docs/method.md "Reference", its Figures 3–8): their
+// statements, how each is read, the options of their tests, and the rate comparisons of
+// the report. Every claim is a statistical test on the per-case values of every seed
+// (ensemble_claims.h), repeated on the odd and on the even seeds; a study with one seed
+// per D3 gets the same tests, whose intervals cannot resolve a trend from one sample.
 #include "postproc/study/ensemble_stats.h"
 #include "postproc/study/study_case.h"
 #include "postproc/study/trend_check.h"
@@ -32,37 +28,17 @@ struct Claim {
   std::string evidence;  // the numbers that decide it
   std::string reading;   // how the statement is read: what must be true for it to hold
   std::string test;      // the test applied to those numbers
-  bool single_sample = false;  // one seed per D3: no statistical test behind the verdict
-  std::string halves;    // ensemble: verdicts on the odd and on the even seeds
+  std::string halves;    // verdicts on the odd and on the even seeds
 };
 
-// "single sample (not resolved statistically)": the mark of every single-sample verdict.
-extern const char* const kSingleSampleMark;
+// The statement of claim `number` (1–9), as the report prints it.
+std::string claim_statement(int number);
 
-// How claim `number` (1–9) is read, the same in both modes: the quantities and the
-// relation between them that must be true for it to hold.
+// How claim `number` (1–9) is read: the quantities and the relation between them that
+// must be true for it to hold.
 std::string claim_reading(int number, const ClaimOptions& opt = {});
 
 using MetricField = double CaseMetrics::*;
-
-// Sample scatter of one metric: the largest |value − value of the series case| over the
-// other default-rate cases at a D3 of the series (old studies: the seed-2 case against
-// its reference). NaN when no D3 has a second case.
-double sample_spread(const std::vector<StudyCase>& cases, MetricField field);
-
-// The main series as trend points of one metric (one case per D3: the lowest seed of
-// role main); only_irregular drops the disc case.
-std::vector<TrendPoint> main_series(const std::vector<StudyCase>& cases, MetricField field,
-                                    bool only_irregular = false);
-
-// The claims in the study's mode (ensemble if every default-rate D3 has two finished
-// seeds, else single sample).
-std::vector<Claim> evaluate_paper_claims(const std::vector<StudyCase>& cases,
-                                         const ClaimOptions& opt = {});
-
-// The single-sample evaluation (today's rule), every verdict marked single_sample.
-std::vector<Claim> evaluate_single_sample_claims(const std::vector<StudyCase>& cases,
-                                                 const ClaimOptions& opt = {});
 
 // Rate sensitivity: each rate case against its reference (same packing, default rate).
 struct RateComparison {

@@ -112,9 +112,7 @@ std::string consolidated_section(const std::vector<StudyCase>& cases) {
 std::string claims_list(const std::vector<Claim>& claims) {
   std::string s;
   for (const auto& c : claims) {
-    s += fmt::format("{}. **{}**{} — {}.  \n", c.number, verdict_name(c.verdict),
-                     c.single_sample ? fmt::format(", {}", kSingleSampleMark) : "",
-                     c.statement);
+    s += fmt::format("{}. **{}** — {}.  \n", c.number, verdict_name(c.verdict), c.statement);
     if (!c.reading.empty()) s += fmt::format("   Read as: {}.  \n", c.reading);
     if (!c.test.empty()) s += fmt::format("   Test: {}.  \n", c.test);
     s += fmt::format("   {}", c.evidence);
@@ -150,11 +148,11 @@ std::string ensemble_section(const StudyReportInput& in) {
         seeds_description(in.groups), default_cases, d3s, per_d3);
   else
     s += fmt::format(
-        "A single sample per D3 (finished seeds per D3: {}): the claims are judged by the "
-        "single-sample rule (difference against the seed-to-seed scatter) and every verdict "
-        "is marked {}. Run the study with `--seeds N` (N ≥ 2, see study_howto.md) for "
-        "statistical verdicts.\n\n",
-        per_d3.empty() ? "none" : per_d3, kSingleSampleMark);
+        "Not an ensemble (finished seeds per D3: {}): the claims below get the ensemble's "
+        "tests, but a D3 with one seed has no interval of its own and the halves have few "
+        "cases, so little can be resolved. Run the study with `--seeds N` (N ≥ 2, see "
+        "study_howto.md) for verdicts that rest on the scatter of the seeds.\n\n",
+        per_d3.empty() ? "none" : per_d3);
   std::string unfinished;
   for (const auto& c : in.cases)
     if (!c.done) unfinished += fmt::format("{}{}", unfinished.empty() ? "" : ", ", c.name);
@@ -215,19 +213,6 @@ std::string rate_ensemble_table(const std::vector<RateEnsemble>& rates) {
     }
     s += "\n";
   }
-  return s;
-}
-
-std::string scatter_table(const std::vector<StudyCase>& cases) {
-  bool any = false;
-  for (const auto& m : metric_columns())
-    any = any || std::isfinite(sample_spread(cases, m.field));
-  if (!any)
-    return "No second-seed case in this study: the scatter is unknown and every trend was "
-           "judged against a spread of 0.\n";
-  std::string s = "| metric | spread: abs(other seed − seed 1), largest |\n|---|---|\n";
-  for (const auto& m : metric_columns())
-    s += fmt::format("| {} | {} |\n", m.name, fmt_num(sample_spread(cases, m.field)));
   return s;
 }
 
@@ -363,32 +348,24 @@ std::string study_markdown(const StudyReportInput& in) {
   s += "## Consolidated samples\n\n" + consolidated_section(in.cases) + "\n";
   s += "## Ensemble\n\n" + ensemble_section(in);
   s += "## The paper's claims\n\n";
-  if (in.ensemble)
-    s += "Each claim is read as stated under it and tested on the per-case values of every "
-         "finished default-rate case (all seeds). Every test is a 95 % confidence interval: "
-         "of the least-squares slope of a metric against D3 (Student t, n − 2 degrees of "
-         "freedom), of a difference of means (Welch) or of a mean (Student t). An interval "
-         "**holds** if it lies wholly on the claimed side (excludes 0 with the claimed sign, "
-         "lies below the tolerance or inside the band), **does not hold** if it lies wholly "
-         "on the other side, and is **not resolved at this ensemble size** otherwise. One "
-         "rule makes every verdict from these: (1) a part tested per D3 holds if every D3 "
-         "holds, does not hold if one D3 does not hold, else is not resolved; (2) every part "
-         "is tested again on the odd and on the even seeds (two disjoint halves) and holds "
-         "(does not hold) only if it holds (does not hold) on all seeds and on both halves, "
-         "else it is not resolved: the halves can withhold a verdict they do not "
-         "replicate, never make one; (3) a claim holds if every part holds, does not hold "
-         "if a part does not hold, else is not resolved. The rule is monotone: replace any "
-         "of these intervals by one inside it (more seeds, the mean staying inside the old "
-         "interval) and no verdict moves from holds or does not hold to not resolved, nor "
-         "from one to the other ([study_howto.md](study_howto.md), \"The verdict "
-         "rule\").\n\n";
-  else
-    s += fmt::format(
-        "A single sample per D3: trends use the main series (the lowest seed of each D3, "
-        "default rate). A claim holds only where the difference it rests on exceeds the "
-        "sample scatter measured with a second seed. No statistical test: every verdict is "
-        "marked {}.\n\n",
-        kSingleSampleMark);
+  s += "Each claim is read as stated under it and tested on the per-case values of every "
+       "finished default-rate case (all seeds). Every test is a 95 % confidence interval: "
+       "of the least-squares slope of a metric against D3 (Student t, n − 2 degrees of "
+       "freedom), of a difference of means (Welch) or of a mean (Student t). An interval "
+       "**holds** if it lies wholly on the claimed side (excludes 0 with the claimed sign, "
+       "lies below the tolerance or inside the band), **does not hold** if it lies wholly "
+       "on the other side, and is **not resolved at this ensemble size** otherwise. One "
+       "rule makes every verdict from these: (1) a part tested per D3 holds if every D3 "
+       "holds, does not hold if one D3 does not hold, else is not resolved; (2) every part "
+       "is tested again on the odd and on the even seeds (two disjoint halves) and holds "
+       "(does not hold) only if it holds (does not hold) on all seeds and on both halves, "
+       "else it is not resolved: the halves can withhold a verdict they do not "
+       "replicate, never make one; (3) a claim holds if every part holds, does not hold "
+       "if a part does not hold, else is not resolved. The rule is monotone: replace any "
+       "of these intervals by one inside it (more seeds, the mean staying inside the old "
+       "interval) and no verdict moves from holds or does not hold to not resolved, nor "
+       "from one to the other ([study_howto.md](study_howto.md), \"The verdict "
+       "rule\").\n\n";
   s += claims_list(in.claims) + "\n";
   if (!in.rerun_claims.empty())
     s += "## The verdicts on a re-run\n\n" +
@@ -399,7 +376,6 @@ std::string study_markdown(const StudyReportInput& in) {
        "t_{0.975, n−1} · sd/√n), and the sample standard deviation sd; a group with one "
        "case shows its value (n = 1, no interval).\n\n";
   s += group_table(in.groups) + "\n";
-  if (!in.ensemble) s += "## Sample scatter\n\n" + scatter_table(in.cases) + "\n";
   s += "## Rate sensitivity\n\n" + rate_ensemble_table(in.rate_ensembles) +
        rate_table(in.rates) + "\n";
   s += "## Per-case results\n\n" + metrics_table(in.cases) + "\n";

@@ -1,7 +1,7 @@
 #pragma once
 // docs/study.md: the study's cases, the ensemble (groups by D3 and rate, n, mean, sd,
 // 95 % t-interval), the paper's claim checklist with how each claim is read, its test
-// and the deciding numbers, scatter and rate sensitivity, per-case metrics, figures,
+// and the deciding numbers, rate sensitivity, per-case metrics, figures,
 // wall times and machine.
 #include "postproc/study/case_groups.h"
 #include "postproc/study/case_metrics.h"

@@ -35,34 +35,6 @@ std::string fmt_num(double v) {
   return fmt::format("{:.3g}", v);
 }
 
-TrendCheck check_trend(std::vector<TrendPoint> points, int direction, double spread) {
-  points.erase(std::remove_if(points.begin(), points.end(),
-                              [](const TrendPoint& p) { return !std::isfinite(p.value); }),
-               points.end());
-  std::sort(points.begin(), points.end(),
-            [](const TrendPoint& a, const TrendPoint& b) { return a.d3 < b.d3; });
-  TrendCheck r;
-  r.spread = std::isfinite(spread) ? std::fabs(spread) : 0.0;
-  std::string values;
-  for (const auto& p : points)
-    values += fmt::format("{}D3={}: {}", values.empty() ? "" : ", ", p.d3, fmt_num(p.value));
-  if (points.size() < 2) {
-    r.detail = fmt::format("fewer than two cases with data ({})", values);
-    return r;
-  }
-  r.change = direction * (points.back().value - points.front().value);
-  r.worst_step = direction * (points[1].value - points[0].value);
-  for (std::size_t i = 1; i < points.size(); ++i)
-    r.worst_step = std::min(r.worst_step, direction * (points[i].value - points[i - 1].value));
-  const bool ok = r.change > r.spread && r.worst_step >= -r.spread;
-  r.verdict = ok ? Verdict::holds : Verdict::does_not_hold;
-  r.detail = fmt::format("{}; change {} {}, worst step {}, scatter {}{}", values,
-                         direction > 0 ? "(increase)" : "(decrease)", fmt_num(r.change),
-                         fmt_num(r.worst_step), fmt_num(r.spread),
-                         std::isfinite(spread) ? "" : " (not measured)");
-  return r;
-}
-
 SlopeCheck check_slope(const std::vector<TrendPoint>& points, int direction) {
   std::vector<double> x, y;
   // Mean per D3 (in D3 order) for the report.
@@ -100,12 +72,6 @@ SlopeCheck check_slope(const std::vector<TrendPoint>& points, int direction) {
                          "per D3: {}",
                          r.brief, direction > 0 ? "> 0" : "< 0", f.n, f.dof, means);
   return r;
-}
-
-Verdict check_exceeds(double a, double b, double spread) {
-  if (!std::isfinite(a) || !std::isfinite(b)) return Verdict::not_tested;
-  const double s = std::isfinite(spread) ? std::fabs(spread) : 0.0;
-  return a - b > s ? Verdict::holds : Verdict::does_not_hold;
 }
 
 }  // namespace fdem::study

@@ -1,8 +1,7 @@
 #pragma once
 // The statistical core of the claim checklist: does a quantity change with D3 in the
-// claimed direction? With one sample per D3 (check_trend) a claim "holds" only when the
-// difference it rests on exceeds the spread measured with a second seed; with an
-// ensemble (check_slope) the slope over all seeds must exclude 0 at 95 % confidence.
+// claimed direction? The slope over every seed (check_slope) must exclude 0 at 95 %
+// confidence.
 #include <string>
 #include <vector>
 
@@ -23,19 +22,6 @@ struct TrendPoint {
   double d3 = 0, value = 0;
 };
 
-struct TrendCheck {
-  Verdict verdict = Verdict::not_tested;
-  double change = 0;      // direction · (value at largest D3 − value at smallest D3)
-  double worst_step = 0;  // smallest direction · (consecutive difference), < 0 = reversal
-  double spread = 0;      // the scatter used (0 when it could not be measured)
-  std::string detail;     // the numbers, for the report
-};
-
-// direction = +1 (increases with D3) or −1 (decreases). Points with a NaN value are
-// ignored; fewer than two left = not tested. Holds iff change > spread and no
-// consecutive step goes the wrong way by more than spread.
-TrendCheck check_trend(std::vector<TrendPoint> points, int direction, double spread);
-
 // The ensemble's trend test: least-squares slope of the per-case values against D3
 // (every seed of every D3 a point), with its two-sided 95 % Student t-interval on n − 2
 // degrees of freedom. Holds if the interval excludes 0 with the claimed sign
@@ -49,9 +35,6 @@ struct SlopeCheck {
   std::string brief;                    // "slope 1.02 [0.95, 1.09]"
 };
 SlopeCheck check_slope(const std::vector<TrendPoint>& points, int direction);
-
-// a − b > spread (NaN anywhere except spread = not tested; NaN spread counts as 0).
-Verdict check_exceeds(double a, double b, double spread);
 
 // Short number formatting shared by the report (3 significant digits, "n/a" for NaN).
 std::string fmt_num(double v);

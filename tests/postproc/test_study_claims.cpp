@@ -1,6 +1,8 @@
-// The paper's claim checklist on synthetic studies: with the paper's trends built in
-// every claim holds; removing or reversing one trend makes exactly that claim fail.
-#include "postproc/study/paper_claims.h"
+// The paper's claim checklist on synthetic ensembles (6 seeds per D3): with the paper's
+// trends built in every claim holds (test_study_ensemble.cpp); reversing one trend makes
+// exactly that claim not hold, and removing one (or scatter larger than it) leaves exactly
+// that claim not resolved.
+#include "postproc/study/ensemble_claims.h"
 
 #include "test_study_synthetic.h"
 
@@ -18,23 +20,16 @@ Verdict verdict_of(const std::vector<Claim>& claims, int number) {
   return Verdict::not_tested;
 }
 
-std::vector<Claim> claims_for(const Law& law, bool with_scatter = true) {
-  return evaluate_paper_claims(synthetic::default_study(law, with_scatter));
+std::vector<Claim> claims_for(const Law& law) {
+  return evaluate_paper_claims(synthetic::ensemble_study(law, 6));
 }
 
 }  // namespace
 
-TEST(StudyClaims, AllNineHoldWhenTheTrendsArePresent) {
-  const auto claims = claims_for(Law{});
-  ASSERT_EQ(claims.size(), 9u);
-  for (const auto& c : claims)
-    EXPECT_EQ(c.verdict, Verdict::holds) << "claim " << c.number << ": " << c.evidence;
-}
-
 TEST(StudyClaims, EvidenceQuotesTheDecidingNumbers) {
   const auto claims = claims_for(Law{});
   EXPECT_NE(claims[0].evidence.find("D3=0.18"), std::string::npos) << claims[0].evidence;
-  EXPECT_NE(claims[0].evidence.find("scatter"), std::string::npos) << claims[0].evidence;
+  EXPECT_NE(claims[0].evidence.find("slope"), std::string::npos) << claims[0].evidence;
 }
 
 TEST(StudyClaims, ReversedPeakTrendFailsClaimOne) {
@@ -47,22 +42,22 @@ TEST(StudyClaims, ReversedPeakTrendFailsClaimOne) {
 
 TEST(StudyClaims, LargeScatterMakesSmallTrendsInconclusive) {
   Law law;
-  law.seed_noise = 0.5;  // the second seed differs by 50 %
-  EXPECT_EQ(verdict_of(claims_for(law), 1), Verdict::does_not_hold);
+  law.seed_noise = 0.5;  // seeds differ by up to 50 %
+  EXPECT_EQ(verdict_of(claims_for(law), 1), Verdict::not_resolved);
 }
 
 TEST(StudyClaims, ResidualTrendIsCheckedSeparately) {
   Law law;
   law.residual_slope = 0;
   const auto claims = claims_for(law);
-  EXPECT_EQ(verdict_of(claims, 4), Verdict::does_not_hold);
+  EXPECT_EQ(verdict_of(claims, 4), Verdict::not_resolved);
   EXPECT_EQ(verdict_of(claims, 1), Verdict::holds);
 }
 
-TEST(StudyClaims, NoShapeEffectOnStiffnessFailsClaimTwo) {
+TEST(StudyClaims, NoShapeEffectOnStiffnessLeavesClaimTwoUnresolved) {
   Law law;
   law.peak_slope = 0;  // same initial q slope for every D3
-  EXPECT_EQ(verdict_of(claims_for(law), 2), Verdict::does_not_hold);
+  EXPECT_EQ(verdict_of(claims_for(law), 2), Verdict::not_resolved);
 }
 
 TEST(StudyClaims, LessContractionFailsClaimThree) {
@@ -71,12 +66,12 @@ TEST(StudyClaims, LessContractionFailsClaimThree) {
   EXPECT_EQ(verdict_of(claims_for(law), 3), Verdict::does_not_hold);
 }
 
-TEST(StudyClaims, TangentialShareConstantFailsClaimsFiveAndSix) {
+TEST(StudyClaims, TangentialShareConstantFailsClaimSixAndLeavesFiveUnresolved) {
   Law law;
   law.at_share_slope = 0;  // a_t, a_c, a_n all scale with q/p: a_n rises, a_t no faster
   const auto claims = claims_for(law);
-  EXPECT_EQ(verdict_of(claims, 5), Verdict::does_not_hold);
-  EXPECT_EQ(verdict_of(claims, 6), Verdict::does_not_hold);
+  EXPECT_EQ(verdict_of(claims, 5), Verdict::not_resolved);  // a_t rises no faster than a_c
+  EXPECT_EQ(verdict_of(claims, 6), Verdict::does_not_hold);  // a_n rises
 }
 
 TEST(StudyClaims, StressForceFabricMisfitFailsClaimSeven) {
@@ -105,16 +100,6 @@ TEST(StudyClaims, MissingMicromechanicsColumnsAreNotTested) {
   const auto claims = claims_for(law);
   for (int n : {5, 6, 7, 8, 9}) EXPECT_EQ(verdict_of(claims, n), Verdict::not_tested) << n;
   EXPECT_EQ(verdict_of(claims, 1), Verdict::holds);
-}
-
-TEST(StudyClaims, SpreadComesFromTheSecondSeed) {
-  Law law;
-  law.seed_noise = 0.1;
-  const auto cases = synthetic::default_study(law);
-  const double s = sample_spread(cases, &CaseMetrics::peak_qp);
-  EXPECT_NEAR(s, 0.1 * (0.45 + 0.12), 1e-3);
-  EXPECT_TRUE(std::isnan(
-      sample_spread(synthetic::default_study(law, false), &CaseMetrics::peak_qp)));
 }
 
 TEST(StudyClaims, RateComparisonPairsTheSlowCaseWithItsReference) {

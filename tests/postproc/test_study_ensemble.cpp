@@ -149,7 +149,6 @@ TEST(StudyEnsembleClaims, AllNineHoldOnAnEnsembleWithThePaperTrends) {
   for (const auto& c : claims) {
     EXPECT_EQ(c.verdict, Verdict::holds) << "claim " << c.number << ": " << c.evidence
                                          << "\nhalves: " << c.halves;
-    EXPECT_FALSE(c.single_sample);
     EXPECT_FALSE(c.reading.empty());
     EXPECT_FALSE(c.test.empty());
     EXPECT_NE(c.halves.find("odd seeds"), std::string::npos) << c.halves;
@@ -211,23 +210,21 @@ TEST(StudyEnsembleClaims, StiffnessAgainstDiscsUsesWelchPerIrregularD3) {
   EXPECT_NE(c2.evidence.find("Welch"), std::string::npos);
 }
 
-TEST(StudyEnsembleClaims, SingleSeedKeepsTodaysVerdictsMarkedSingleSample) {
+// One seed per D3 gets the ensemble's tests, in the same words, and decides nothing: a
+// trend's interval needs the scatter of several seeds, the halves cases of both parities.
+TEST(StudyEnsembleClaims, ASingleSeedStudyGetsTheSameTestsAndDecidesNothing) {
   const auto cases = synthetic::default_study(Law{});
   ASSERT_FALSE(is_ensemble(group_cases(cases)));
   const auto claims = evaluate_paper_claims(cases);
-  const auto single = evaluate_single_sample_claims(cases);
-  ASSERT_EQ(claims.size(), single.size());
-  for (std::size_t i = 0; i < claims.size(); ++i) {
-    EXPECT_TRUE(claims[i].single_sample);
-    EXPECT_EQ(claims[i].verdict, single[i].verdict);
-    EXPECT_EQ(claims[i].verdict, Verdict::holds) << claims[i].number;
-    EXPECT_FALSE(claims[i].reading.empty());
-    EXPECT_TRUE(claims[i].halves.empty());
-  }
-  EXPECT_STREQ(kSingleSampleMark, "single sample (not resolved statistically)");
-  // The same statements in both modes.
   const auto ens = evaluate_paper_claims(synthetic::ensemble_study(Law{}, 2));
-  for (std::size_t i = 0; i < ens.size(); ++i) EXPECT_EQ(ens[i].statement, claims[i].statement);
+  ASSERT_EQ(claims.size(), ens.size());
+  for (std::size_t i = 0; i < claims.size(); ++i) {
+    EXPECT_EQ(claims[i].statement, ens[i].statement);
+    EXPECT_EQ(claims[i].test, ens[i].test);
+    EXPECT_TRUE(claims[i].verdict == Verdict::not_resolved || claims[i].verdict == Verdict::not_tested)
+        << claims[i].number << ": " << verdict_name(claims[i].verdict) << "\n" << claims[i].evidence;
+    EXPECT_FALSE(claims[i].halves.empty());
+  }
 }
 
 TEST(StudyEnsembleClaims, RateEnsemblePairsSlowAndDefaultBySeed) {

@@ -236,8 +236,7 @@ TEST(StudyReportExe, WritesMarkdownSummaryAndFiguresDeterministically) {
   const auto run = [&](const fs::path& docs) { return run_report(study, docs); };
   ASSERT_EQ(run(root / "docs"), 0) << slurp(root / "docs" / "log.txt");
   const std::string md = slurp(root / "docs" / "study.md");
-  for (int n = 1; n <= 9; ++n)
-    EXPECT_NE(md.find(fmt::format("{}. **holds**", n)), std::string::npos) << n << "\n" << md;
+  for (int n = 1; n <= 9; ++n) EXPECT_NE(md.find(fmt::format("\n{}. **", n)), std::string::npos) << n << "\n" << md;
   EXPECT_NE(md.find("](figures/fig3_stress_volume.png)"), std::string::npos);
   EXPECT_NE(md.find("nproc = "), std::string::npos);
   EXPECT_NE(md.find("d3_0.12_slow"), std::string::npos);
@@ -302,7 +301,7 @@ TEST(StudyReportExe, EnsembleReportHasMeansIntervalsTestsAndBandFigures) {
   EXPECT_EQ(summary.rows[0][summary.column("group_n")], "4");
 }
 
-TEST(StudyReportExe, SingleSeedStudyMarksEveryVerdictAndSaysNoInterval) {
+TEST(StudyReportExe, ASingleSeedStudyIsNoEnsembleAndDecidesNoClaim) {
   const fdem::test::TempDir tmp("report_single");
   const fs::path root = tmp.path;
   const fs::path study = write_default_study(root);
@@ -312,12 +311,16 @@ TEST(StudyReportExe, SingleSeedStudyMarksEveryVerdictAndSaysNoInterval) {
                                       (root / "summary.csv").string(), (root / "log").string());
   ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(root / "log");
   const std::string md = slurp(root / "study.md");
+  // One seed per D3 decides no claim: each is not resolved, or not tested where a test
+  // needs an interval of one D3 (claims 2 and 7).
   for (int n = 1; n <= 9; ++n)
-    EXPECT_NE(md.find(fmt::format("{}. **holds**, single sample (not resolved statistically) — ", n)),
-              std::string::npos) << n << "\n" << md;
+    EXPECT_NE(md.find(fmt::format("\n{}. **{}** — ", n, n == 2 || n == 7 ? "not tested" : "not resolved at this ensemble size")),
+              std::string::npos)
+        << n << "\n" << md;
   EXPECT_NE(md.find("n = 1, no interval"), std::string::npos);
-  EXPECT_NE(md.find("## Sample scatter"), std::string::npos);
-  EXPECT_NE(md.find("A single sample per D3"), std::string::npos);
+  EXPECT_NE(md.find("Not an ensemble (finished seeds per D3: D3=0: 1, "), std::string::npos) << md;
+  EXPECT_EQ(md.find("single sample (not resolved"), std::string::npos);
+  EXPECT_EQ(md.find("## Sample scatter"), std::string::npos);
 }
 
 TEST(StudyReportExe, EmptyStudyFailsWithAMessage) {

@@ -1,4 +1,5 @@
-// The trend test behind every claim: direction, reversals and the scatter threshold.
+// The trend test behind every claim: the slope over every seed against the claimed
+// direction, and how the verdicts of a claim's parts combine.
 #include "postproc/study/trend_check.h"
 
 #include <gtest/gtest.h>
@@ -7,50 +8,48 @@
 
 using namespace fdem::study;
 
-TEST(StudyTrendCheck, MonotonicIncreaseHolds) {
-  const auto t = check_trend({{0.12, 0.7}, {0, 0.5}, {0.06, 0.6}}, +1, 0.05);
-  EXPECT_EQ(t.verdict, Verdict::holds);
-  EXPECT_NEAR(t.change, 0.2, 1e-12);   // sorted by D3 before comparing
-  EXPECT_NEAR(t.worst_step, 0.1, 1e-12);
+namespace {
+
+// Three seeds per D3 around value = base + slope·D3, scattered by ±noise.
+std::vector<TrendPoint> seeded_line(double slope, double noise) {
+  std::vector<TrendPoint> pts;
+  for (double d3 : {0.0, 0.06, 0.12, 0.18})
+    for (double u : {-1.0, 0.0, 1.0}) pts.push_back({d3, 0.5 + slope * d3 + noise * u});
+  return pts;
 }
 
-TEST(StudyTrendCheck, DifferenceWithinScatterDoesNotHold) {
-  const auto t = check_trend({{0, 0.50}, {0.18, 0.53}}, +1, 0.05);
-  EXPECT_EQ(t.verdict, Verdict::does_not_hold);
+}  // namespace
+
+TEST(StudyTrendCheck, ASlopeResolvedWithTheClaimedSignHolds) {
+  const auto t = check_slope(seeded_line(1.0, 0.01), +1);
+  EXPECT_EQ(t.verdict, Verdict::holds) << t.detail;
+  EXPECT_NEAR(t.slope, 1.0, 1e-9);
+  EXPECT_EQ(t.n, 12);
+  EXPECT_EQ(t.dof, 10);
+  EXPECT_LT(t.low, 1.0);
+  EXPECT_GT(t.high, 1.0);
+  EXPECT_NE(t.detail.find("claimed > 0"), std::string::npos) << t.detail;
 }
 
-TEST(StudyTrendCheck, SignificantReversalDoesNotHold) {
-  // Overall rise 0.3 but a drop of 0.2 between 0.06 and 0.12, larger than the scatter.
-  const auto t = check_trend({{0, 0.5}, {0.06, 0.9}, {0.12, 0.7}, {0.18, 0.8}}, +1, 0.05);
-  EXPECT_EQ(t.verdict, Verdict::does_not_hold);
-  EXPECT_NEAR(t.worst_step, -0.2, 1e-12);
-  // The same wiggle inside the scatter is tolerated.
-  EXPECT_EQ(check_trend({{0, 0.5}, {0.06, 0.72}, {0.12, 0.7}, {0.18, 0.8}}, +1, 0.05).verdict,
-            Verdict::holds);
+TEST(StudyTrendCheck, ASlopeResolvedWithTheOtherSignDoesNotHold) {
+  EXPECT_EQ(check_slope(seeded_line(1.0, 0.01), -1).verdict, Verdict::does_not_hold);
+  EXPECT_EQ(check_slope(seeded_line(-1.0, 0.01), -1).verdict, Verdict::holds);
 }
 
-TEST(StudyTrendCheck, DecreasingDirection) {
-  EXPECT_EQ(check_trend({{0, 1.0}, {0.1, 0.5}}, -1, 0.1).verdict, Verdict::holds);
-  EXPECT_EQ(check_trend({{0, 0.5}, {0.1, 1.0}}, -1, 0.1).verdict, Verdict::does_not_hold);
+TEST(StudyTrendCheck, ASlopeWithinTheScatterIsNotResolved) {
+  EXPECT_EQ(check_slope(seeded_line(0.1, 0.2), +1).verdict, Verdict::not_resolved);
 }
 
-TEST(StudyTrendCheck, TooFewCasesIsNotTested) {
-  EXPECT_EQ(check_trend({{0, 1.0}}, +1, 0.1).verdict, Verdict::not_tested);
-  EXPECT_EQ(check_trend({{0, 1.0}, {0.1, NAN}}, +1, 0.1).verdict, Verdict::not_tested);
+TEST(StudyTrendCheck, TooFewCasesOrOneD3IsNotTested) {
+  EXPECT_EQ(check_slope({{0, 1.0}, {0.1, 1.1}}, +1).verdict, Verdict::not_tested);
+  EXPECT_EQ(check_slope({{0.1, 1.0}, {0.1, 1.1}, {0.1, 1.2}}, +1).verdict, Verdict::not_tested);
+  EXPECT_EQ(check_slope({{0, 1.0}, {0.1, NAN}, {0.2, NAN}}, +1).verdict, Verdict::not_tested);
 }
 
-TEST(StudyTrendCheck, UnmeasuredScatterCountsAsZeroAndIsSaid) {
-  const auto t = check_trend({{0, 0.50}, {0.18, 0.51}}, +1, NAN);
-  EXPECT_EQ(t.verdict, Verdict::holds);
-  EXPECT_NE(t.detail.find("not measured"), std::string::npos);
-}
-
-TEST(StudyTrendCheck, ExceedsAndCombine) {
-  EXPECT_EQ(check_exceeds(2.0, 1.0, 0.5), Verdict::holds);
-  EXPECT_EQ(check_exceeds(2.0, 1.8, 0.5), Verdict::does_not_hold);
-  EXPECT_EQ(check_exceeds(NAN, 1.0, 0.5), Verdict::not_tested);
+TEST(StudyTrendCheck, Combine) {
   EXPECT_EQ(combine({Verdict::holds, Verdict::holds}), Verdict::holds);
   EXPECT_EQ(combine({Verdict::holds, Verdict::not_tested}), Verdict::not_tested);
   EXPECT_EQ(combine({Verdict::not_tested, Verdict::does_not_hold}), Verdict::does_not_hold);
+  EXPECT_EQ(combine({Verdict::holds, Verdict::not_resolved}), Verdict::not_resolved);
   EXPECT_EQ(combine({}), Verdict::not_tested);
 }

@@ -332,7 +332,7 @@ TEST(StudyVerdictRule, SeedsWithTheSameMeanNeverWeakenAVerdict) {
       }
     for (std::size_t k = 0; k < four.size(); ++k) eight.push_back(four[k]);
 
-    const auto before = evaluate_ensemble_claims(four), after = evaluate_ensemble_claims(eight);
+    const auto before = evaluate_paper_claims(four), after = evaluate_paper_claims(eight);
     ASSERT_EQ(before.size(), 9u);
     ASSERT_EQ(after.size(), 9u);
     for (std::size_t c = 0; c < before.size(); ++c) {
