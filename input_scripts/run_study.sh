@@ -14,9 +14,6 @@
 # lists"): the grains, seeds, strain and cases come from FILE instead, each case with its
 # own D3, extra fourier_gen pack options and in.biaxial settings; input_scripts/studies/
 # paper.json is the paper's ensemble (the same list as --seeds 4).
-# A case of an earlier single-seed run in the same folder that is the very same case
-# (d3_<D3> for seed 1, d3_<D3>_seed<k>, d3_<R>_slow4; same D3, seed, grains, strain,
-# rate, finished) counts as done and is not run again; the report reads both namings.
 #
 # Layout of the study folder, one subfolder per case:
 #   NAME/packing/    fourier_gen pack output
@@ -63,7 +60,6 @@ RETRY_RANKS=1      # ranks of the one retry of a case whose solver failed (0: no
 JOBS=1
 SCATTER_D3=0.12
 RATE_D3=0.12
-RATE_FACTOR=0.25
 WITH_SCATTER=1
 WITH_RATE=1
 ONLY_CASE=""
@@ -236,35 +232,17 @@ rate_at() {  # pressure
 }
 [[ -n $RATE ]] || RATE=$(rate_at "$PRESSURE")
 
-d3_name() { awk -v x="$1" 'BEGIN { printf "d3_%.2f", x }'; }
-
-slow_name() { awk -v f="$RATE_FACTOR" 'BEGIN { printf "%g", 1 / f }'; }
-
 # One line per case: NAME D3 SEED ROLE REFERENCE RATE_FACTOR PACK VARS (PACK: extra pack
-# options joined by commas, VARS: NAME=VALUE settings joined by commas, "-" for none).
+# options joined by commas, VARS: NAME=VALUE settings joined by commas, "-" for none),
+# from the case list or the paper's list of the options (postproc/study/paper_case_list.h).
 case_list() {
-  if [[ -n $CASES_FILE ]]; then "$CASE_TOOL" expand-cases "$CASES_FILE"; else paper_case_list | sed 's/$/ - -/'; fi
-}
-paper_case_list() {
-  local d3 s
-  if [[ -n $SEEDS ]]; then
-    for ((s = SEED; s < SEED + SEEDS; s++)); do
-      for d3 in $D3_LIST; do echo "$(d3_name "$d3")_s$s $d3 $s main - 1"; done
-    done
-    if [[ $WITH_RATE == 1 ]]; then
-      for ((s = SEED; s < SEED + SEEDS; s++)); do
-        echo "$(d3_name "$RATE_D3")_slow$(slow_name)_s$s $RATE_D3 $s rate $(d3_name "$RATE_D3")_s$s $RATE_FACTOR"
-      done
-    fi
-    return 0
-  fi
-  for d3 in $D3_LIST; do echo "$(d3_name "$d3") $d3 $SEED main - 1"; done
-  if [[ $WITH_SCATTER == 1 ]]; then
-    echo "$(d3_name "$SCATTER_D3")_seed$((SEED + 1)) $SCATTER_D3 $((SEED + 1)) scatter $(d3_name "$SCATTER_D3") 1"
-  fi
-  if [[ $WITH_RATE == 1 ]]; then
-    echo "$(d3_name "$RATE_D3")_slow$(slow_name) $RATE_D3 $SEED rate $(d3_name "$RATE_D3") $RATE_FACTOR"
-  fi
+  [[ -x $CASE_TOOL ]] || die "$CASE_TOOL not found or not executable (build first: bash scripts/build.sh, or --build DIR)"
+  if [[ -n $CASES_FILE ]]; then "$CASE_TOOL" expand-cases "$CASES_FILE"; return; fi
+  local opts=(--d3 "$D3_LIST" --seed "$SEED" --scatter-d3 "$SCATTER_D3" --rate-d3 "$RATE_D3")
+  [[ -z $SEEDS ]] || opts+=(--seeds "$SEEDS")
+  [[ $WITH_SCATTER == 1 ]] || opts+=(--no-scatter)
+  [[ $WITH_RATE == 1 ]] || opts+=(--no-rate)
+  "$CASE_TOOL" paper-cases "${opts[@]}"
 }
 
 if [[ $LIST_ONLY == 1 ]]; then
@@ -448,16 +426,7 @@ run_case() {  # name d3 seed role reference rate_factor pack vars [folder of the
   # add up to the attempt's wall time.
   fdem_case stage-times solver-end "$dir" --run "$out" || return 1
   if [[ $rc -ne 0 ]]; then
-    # The first error, with the lines of a message of several (fdem/check_settings: one
-    # indented line per setting), from the log, else the screen, else mpirun's output (an
-    # error found on one rank, error->one, is in the log of rank 0 only).
-    local err="" f
-    for f in "$dir/liggghts.log.attempt$attempts" "$dir/screen.attempt$attempts" "$dir/mpirun.log.attempt$attempts"; do
-      [[ -z $err && -f $f ]] || continue
-      err=$(awk 'found && /^[ \t]/ { print; next } found { exit } /^ERROR/ { print; found = 1 }' "$f")
-    done
-    echo "[$name] solver failed (exit $rc), see $dir/screen.attempt$attempts, $dir/mpirun.log.attempt$attempts and $dir/liggghts.log.attempt$attempts${err:+:}" >&2
-    [[ -z $err ]] || printf '%s\n' "$err" | sed "s/^/[$name]   /" >&2
+    fdem_case solver-failed "$dir" --name "$name" --attempt "$attempts" --exit "$rc"
     return 1
   fi
   if [[ $mrc -ne 0 && $mrc -ne 143 ]]; then
@@ -484,20 +453,10 @@ run_case() {  # name d3 seed role reference rate_factor pack vars [folder of the
   fi
   write_case_json "$dir" "$name" "$d3" "$seed" "$role" "$ref" "$factor" done "$pack" "$vars" || return 1
   date -u +%FT%TZ | write_atomically "$dir/DONE"
-  publish_case "$dir" "$name"
+  # The small results (curves, parameters, timings) go to RESULTS/NAME/, to be committed
+  # as the case ends; the packing is reproducible from packing.json (same seed).
+  fdem_case publish "$dir" --to "$RESULTS/$name" || return 1
   echo "[$name] done: eps_a=$eps, $(fdem_case stage-times summary "$dir")"
-}
-
-# The small results of a finished case (curves, parameters, timings) go to
-# RESULTS/NAME/ so they can be committed as soon as the case ends; the packing
-# itself is reproducible from packing.json (same seed => same packing).
-publish_case() {  # dir name
-  local dst=$RESULTS/$2 tmp=$RESULTS/.$2.partial
-  rm -rf "$tmp"; mkdir -p "$tmp"
-  cp "$1/run/shear.csv" "$1/run/consolidation.csv" "$1/case.json" "$tmp/"
-  cp "$1/packing/packing.json" "$1/DONE" "$1/attempts.log" "$tmp/"
-  [[ ! -f $1/run/cycles.csv ]] || cp "$1/run/cycles.csv" "$tmp/"
-  rm -rf "$dst"; mv "$tmp" "$dst"
 }
 
 # A finished case that the study folder lacks but RESULTS holds (a fresh checkout,
@@ -508,14 +467,10 @@ publish_case() {  # dir name
 # packing regenerated from its seed, which must reproduce the committed packing.json. A
 # committed case of other parameters (grains, strain, rate) is not this study's: left alone.
 restore_case() {  # folder d3 seed rate_factor pack vars
-  local name=$1 src=$RESULTS/$1 dir=$STUDY/$1 tmp=$STUDY/.$1.restoring f
+  local name=$1 src=$RESULTS/$1 dir=$STUDY/$1 tmp=$STUDY/.$1.restoring
   [[ ! -e $dir && -f $src/case.json && -f $src/shear.csv ]] || return 0
-  rm -rf "$tmp"; mkdir -p "$tmp/run"
-  cp "$src/case.json" "$tmp/"
-  cp "$src/shear.csv" "$src/consolidation.csv" "$tmp/run/"
-  [[ ! -f $src/cycles.csv ]] || cp "$src/cycles.csv" "$tmp/run/"
-  for f in consolidated_micro.csv attempts.log DONE; do [[ -f $src/$f ]] && cp "$src/$f" "$tmp/"; done
-  [[ -f $tmp/DONE ]] || echo "restored from $src" > "$tmp/DONE"
+  rm -rf "$tmp"
+  fdem_case copy-committed "$src" --into "$tmp" || return 1
   local rc=0
   fdem_case same-case "$tmp" --d3 "$2" --seed "$3" --n-grains "$N_GRAINS" --target-strain "$TARGET" \
     --rate-factor "$4" --strain-rate "$(case_rate "$4" "$6")" --dt-safety "$DT_SAFETY" \
@@ -532,42 +487,12 @@ restore_case() {  # folder d3 seed rate_factor pack vars
   mv "$tmp" "$dir"
 }
 
-# Every folder a case of the list may have been committed under: its own name and, in an
-# ensemble, the single-seed study's name of the same case (reused_case).
 restore_committed_cases() {
-  local c name d3 seed role ref factor pack vars base
+  local c name d3 seed role ref factor pack vars
   for c in "${CASES[@]}"; do
     read -r name d3 seed role ref factor pack vars <<< "$c"
     restore_case "$name" "$d3" "$seed" "$factor" "$pack" "$vars" || return 1
-    [[ -n $SEEDS ]] || continue
-    base=${name%_s$seed}
-    restore_case "$base" "$d3" "$seed" "$factor" "$pack" "$vars" || return 1
-    [[ $role == rate ]] || restore_case "${base}_seed$seed" "$d3" "$seed" "$factor" "$pack" "$vars" || return 1
   done
-}
-
-# Ensembles: the old-style folder (single-seed studies) that holds the very same case as
-# NAME, if finished: d3_<D3> or d3_<D3>_slow4 (no seed in the name) or d3_<D3>_seed<k>,
-# with the same D3, seed, grains, target strain, rate factor and strain rate.
-reused_case() {  # name d3 seed role rate_factor pack vars
-  local name=$1 d3=$2 seed=$3 role=$4 factor=$5 pack=$6 vars=$7 base=${1%_s$3} old
-  local candidates=("$base")
-  [[ $role != rate ]] && candidates+=("${base}_seed$seed")
-  for old in "${candidates[@]}"; do
-    [[ $old != "$name" ]] || continue
-    if fdem_case same-case "$STUDY/$old" --d3 "$d3" --seed "$seed" --n-grains "$N_GRAINS" \
-        --target-strain "$TARGET" --rate-factor "$factor" --strain-rate "$(case_rate "$factor" "$vars")" \
-        --dt-safety "$DT_SAFETY" --pack "$(words_of "$pack")" --vars "$(words_of "$vars")"; then
-      echo "$old"; return 0
-    fi
-  done
-  return 1
-}
-
-# The folder name holding a case: NAME, or in an ensemble the reused old-style folder.
-case_folder() {  # name d3 seed role rate_factor pack vars
-  local old
-  if [[ -n $SEEDS && ! -e $STUDY/$1 ]] && old=$(reused_case "$@"); then echo "$old"; else echo "$1"; fi
 }
 
 # The rate case reuses its reference's packing (copied before it starts).
@@ -638,15 +563,10 @@ echo "study $STUDY: ${#CASES[@]} cases${SEEDS:+ (seeds $SEED..$((SEED + ${SEEDS:
 
 failed=0
 run_one() {  # case line [pid of the job that runs its reference case]
-  local name d3 seed role ref factor pack vars folder ref_folder=""
+  local name d3 seed role ref factor pack vars ref_folder=""
   read -r name d3 seed role ref factor pack vars <<< "$1"
-  folder=$(case_folder "$name" "$d3" "$seed" "$role" "$factor" "$pack" "$vars")
-  if [[ $folder != "$name" ]]; then
-    echo "[$name] finished earlier as $folder (same D3, seed, grains, strain and rate): skipped"
-    return 0
-  fi
   if [[ $role == rate ]]; then
-    ref_folder=$(case_folder "$ref" "$d3" "$seed" main 1 "$pack" "$vars")
+    ref_folder=$ref
     # With --jobs > 1 the reference may still be consolidating: wait for its consolidated
     # state (or its end).
     if [[ -n ${2:-} ]]; then

@@ -4,7 +4,7 @@
 # report's CLI; fdem_case: the runner's (input_scripts/run_study.sh).
 file(GLOB FDEM_STUDY_ALL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 set(FDEM_STUDY_LIB_SOURCES ${FDEM_STUDY_ALL})
-list(FILTER FDEM_STUDY_LIB_SOURCES EXCLUDE REGEX "/(main|fdem_case|fdem_group_report)\\.cpp$")
+list(FILTER FDEM_STUDY_LIB_SOURCES EXCLUDE REGEX "/(main|fdem_case|fdem_group_report|case_cli_[a-z_]+)\\.cpp$")
 
 add_library(fdem_study STATIC ${FDEM_STUDY_LIB_SOURCES})
 target_include_directories(fdem_study PUBLIC ${PROJECT_SOURCE_DIR})
@@ -21,6 +21,8 @@ target_link_libraries(fdem_study_report PRIVATE fdem_study CLI11::CLI11)
 add_executable(fdem_group_report fdem_group_report.cpp)
 target_link_libraries(fdem_group_report PRIVATE fdem_study CLI11::CLI11)
 
-add_executable(fdem_case fdem_case.cpp)
+# fdem_case: main's table of subcommands, each topic's in case_cli_<topic>.cpp.
+file(GLOB FDEM_CASE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/case_cli_*.cpp)
+add_executable(fdem_case fdem_case.cpp ${FDEM_CASE_CLI_SOURCES})
 target_link_libraries(fdem_case PRIVATE fdem_study CLI11::CLI11)
 target_compile_options(fdem_case PRIVATE -Wall -Wextra)

@@ -131,4 +131,17 @@ std::vector<std::string> new_fdem_messages(const std::string& path, std::uintmax
   return out;
 }
 
+std::vector<std::string> first_solver_error(const std::vector<std::string>& files) {
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) {
+      if (!lines.empty() && (line.empty() || (line[0] != ' ' && line[0] != '\t'))) break;
+      if (!lines.empty() || line.rfind("ERROR", 0) == 0) lines.push_back(line);
+    }
+    if (!lines.empty()) return lines;
+  }
+  return {};
+}
+
 }  // namespace fdem::study

@@ -1,7 +1,7 @@
 #pragma once
-// What the batch runner needs from a finished or interrupted solver run (fdem_case
-// time-step / newest-restart): the time step it printed and the restart file to resume
-// from.
+// What the batch runner needs from a finished, failed or interrupted solver run (fdem_case
+// time-step / newest-restart / solver-failed): the time step it printed, the restart file
+// to resume from, and the error it stopped with.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -47,5 +47,12 @@ std::string integrator_in_log(const std::string& log_text);
 // CASE/liggghts.log.attempt<k> that reports one; "" if none does or the case has no
 // attempt log yet.
 std::string case_integrator(const std::string& case_dir);
+
+// The first error of a failed solver run, with the indented lines that continue it
+// (fdem/check_settings: one line per setting), from the first of `files` that has a line
+// starting "ERROR" (the log, else the screen, else mpirun's output: an error found on one
+// rank, error->one, is in the log of rank 0 only). Empty if none has; a file that does
+// not exist has none.
+std::vector<std::string> first_solver_error(const std::vector<std::string>& files);
 
 }  // namespace fdem::study

@@ -554,33 +554,15 @@ TEST_F(RunnerFixture, RunsAnEnsembleWithItsRateCasesAndReportsIt) {
   EXPECT_TRUE(fs::exists(root / "study" / "d3_0.12_slow4_s2" / "DONE"));
 }
 
-TEST_F(RunnerFixture, EnsembleReusesTheSameCaseFinishedUnderItsOldName) {
-  // A single-seed study first (old names), then the ensemble in the same folder.
-  const std::string single = "--d3 0.12 --target-strain 0.01 --no-report";
-  ASSERT_EQ(run(single), 0) << slurp(root / "runner.log");
+// The single-seed list's names (d3_<D3>, d3_<D3>_seed2, d3_<D3>_slow4) are its own: an
+// ensemble in the same folder runs its cases under theirs.
+TEST_F(RunnerFixture, AnEnsembleRunsItsCasesUnderItsOwnNames) {
+  ASSERT_EQ(run("--d3 0.12 --target-strain 0.01 --no-report"), 0) << slurp(root / "runner.log");
   ASSERT_TRUE(fs::exists(root / "study" / "d3_0.12" / "DONE"));
-  ASSERT_TRUE(fs::exists(root / "study" / "d3_0.12_seed2" / "DONE"));
-  ASSERT_TRUE(fs::exists(root / "study" / "d3_0.12_slow4" / "DONE"));
-  ASSERT_EQ(run("--seeds 3 --d3 0.12 --target-strain 0.01"), 0) << slurp(root / "runner.log");
-  const std::string log = slurp(root / "runner.log");
-  for (const auto& [name, old] : {std::pair{"d3_0.12_s1", "d3_0.12"},
-                                  std::pair{"d3_0.12_s2", "d3_0.12_seed2"},
-                                  std::pair{"d3_0.12_slow4_s1", "d3_0.12_slow4"}}) {
-    EXPECT_NE(log.find(fmt::format("[{}] finished earlier as {}", name, old)),
-              std::string::npos)
-        << log;
-    EXPECT_FALSE(fs::exists(root / "study" / name)) << name;
-  }
-  for (const char* c : {"d3_0.12_s3", "d3_0.12_slow4_s2", "d3_0.12_slow4_s3"})
-    EXPECT_TRUE(fs::exists(root / "study" / c / "DONE")) << c;
-  // The report groups old and new names: seeds 1–3 at the default rate, 1–3 slower.
-  const std::string md = slurp(root / "docs" / "study.md");
-  EXPECT_NE(md.find("| seeds | 1 2 3 | 1 2 3 |"), std::string::npos) << md;
-  // A different target strain is a different case: nothing is reused.
-  fs::remove(root / "runner.log");
-  ASSERT_EQ(run("--seeds 1 --d3 0.12 --target-strain 0.02 --no-rate --no-report"), 0);
-  EXPECT_TRUE(fs::exists(root / "study" / "d3_0.12_s1" / "DONE"))
-      << slurp(root / "runner.log");
+  ASSERT_EQ(run("--seeds 2 --d3 0.12 --target-strain 0.01 --no-report"), 0) << slurp(root / "runner.log");
+  for (const char* c : {"d3_0.12_s1", "d3_0.12_s2", "d3_0.12_slow4_s1", "d3_0.12_slow4_s2"})
+    EXPECT_TRUE(fs::exists(root / "study" / c / "liggghts.log.attempt1")) << c;
+  EXPECT_EQ(slurp(root / "runner.log").find("finished earlier as"), std::string::npos);
 }
 
 TEST_F(RunnerFixture, CommittedCasesAreRestoredOnAFreshMachineNotRunAgain) {

@@ -1,0 +1,46 @@
+// fdem_case time-step, newest-restart, solver-failed: what a case's solver logs and
+// restart files say.
+#include "postproc/study/case_commands.h"
+#include "postproc/study/solver_log.h"
+
+#include <fmt/format.h>
+
+#include <memory>
+#include <string>
+
+namespace fdem::study::cli {
+
+void add_log_commands(CLI::App& app, int& /*status*/) {
+  struct Opts {
+    std::string log, case_dir, name;
+    int attempt = 1, exit_code = 0;
+  };
+  auto o = std::make_shared<Opts>();
+
+  auto* ts = app.add_subcommand("time-step", "the time step the run printed in its LIGGGHTS log");
+  ts->add_option("log", o->log, "LIGGGHTS log file")->required();
+  ts->callback([o] { fmt::print("{}\n", time_step_from_log(o->log).text); });
+
+  auto* nr = app.add_subcommand("newest-restart", "the restart file an interrupted case resumes from");
+  nr->add_option("case_dir", o->case_dir, "case folder")->required()->check(CLI::ExistingDirectory);
+  nr->callback([o] {
+    const std::string r = newest_restart(o->case_dir);
+    if (!r.empty()) fmt::print("{}\n", r);
+  });
+
+  // The runner's message for a failed attempt: where its outputs are, and the error.
+  auto* sf = app.add_subcommand("solver-failed", "say on stderr that an attempt's solver failed, with its first error");
+  sf->add_option("case_dir", o->case_dir, "case folder")->required();
+  sf->add_option("--name", o->name, "case name")->required();
+  sf->add_option("--attempt", o->attempt, "the attempt")->required()->check(CLI::PositiveNumber);
+  sf->add_option("--exit", o->exit_code, "the solver's exit status")->required();
+  sf->callback([o] {
+    const auto out = [&](const char* what) { return fmt::format("{}/{}.attempt{}", o->case_dir, what, o->attempt); };
+    const auto err = first_solver_error({out("liggghts.log"), out("screen"), out("mpirun.log")});
+    fmt::print(stderr, "[{}] solver failed (exit {}), see {}, {} and {}{}\n", o->name, o->exit_code, out("screen"),
+               out("mpirun.log"), out("liggghts.log"), err.empty() ? "" : ":");
+    for (const auto& line : err) fmt::print(stderr, "[{}]   {}\n", o->name, line);
+  });
+}
+
+}  // namespace fdem::study::cli
