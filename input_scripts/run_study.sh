@@ -261,19 +261,6 @@ write_atomically() { local tmp="$1.tmp$$"; cat > "$tmp"; mv -f "$tmp" "$1"; }
 # old case is the same run. This script only runs the programs.
 fdem_case() { "$CASE_TOOL" "$@"; }
 
-# What is wrong with restart file FILE against its seal FILE.sum (size and SHA-256, written
-# once FILE was complete: liggghts_plugin/restart_seal.h), in a few words; nothing if intact.
-restart_problem() {  # FILE
-  local f=$1 size sum have
-  [[ -f $f.sum ]] || { echo "it has no seal $f.sum"; return; }
-  size=$(sed -n 's/^size //p' "$f.sum")
-  sum=$(sed -n 's/^sha256 //p' "$f.sum")
-  have=$(stat -c %s "$f")
-  [[ $have == "$size" ]] || { echo "it is $have bytes, its seal records ${size:-none}"; return; }
-  [[ $(sha256sum < "$f" | cut -d' ' -f1) == "$sum" ]] ||
-    echo "its SHA-256 is not the one its seal records: its contents were changed"
-}
-
 # The words of a case line's PACK or VARS column ("-": none), space separated.
 words_of() { [[ $1 == - ]] || echo "${1//,/ }"; }
 # The value of setting $2 in a VARS column $1, if it has one.
@@ -353,28 +340,12 @@ run_case() {  # name d3 seed role reference rate_factor pack vars [folder of the
     fdem_case stage-times pack "$dir" --since "$t0" || return 1
   fi
 
-  local out=$dir/run input=$INPUT resume=() restart partial
-  # Restart files are written as FILE.tmp and renamed when complete (fix fdem/restart):
-  # a .tmp left behind is a run killed while writing it, never a file to resume from.
-  for partial in "$dir"/run/*.restart.tmp "$dir"/resume*/*.restart.tmp "$dir"/run/*.restart.sum.tmp \
-                 "$dir"/resume*/*.restart.sum.tmp; do
-    [[ -e $partial ]] || continue
-    echo "[$name] removing the incomplete restart file $partial (killed while writing it)"
-    rm -f "$partial"
-  done
-  # Only a restart file that is the file its run completed is resumed from: its seal
-  # FILE.sum records its size and SHA-256 (docs/fix_fdem_restart.md, "Integrity"). One
-  # that fails is set aside as FILE.rejected, said here and in attempts.log, and the
-  # previous file is taken.
-  local problem
-  while restart=$(fdem_case newest-restart "$dir") || return 1; [[ -n $restart ]]; do
-    problem=$(restart_problem "$restart")
-    [[ -n $problem ]] || break
-    mv "$restart" "$restart.rejected"
-    [[ -f $restart.sum ]] && mv "$restart.sum" "$restart.sum.rejected"
-    echo "[$name] $restart fails its integrity check ($problem): set aside as $restart.rejected, falling back to the previous restart file" >&2
-    echo "$(date -u +%FT%TZ) rejected $restart: $problem; set aside as $restart.rejected" >> "$dir/attempts.log"
-  done
+  local out=$dir/run input=$INPUT resume=() restart
+  # The newest restart file that is the one its run completed (its seal FILE.sum records
+  # its size and SHA-256; docs/fix_fdem_restart.md, "Integrity"); a FILE.tmp of a run
+  # killed while writing it is removed, a damaged file set aside (postproc/study/
+  # resume_point.h).
+  restart=$(fdem_case resume-point "$dir" --name "$name") || return 1
   if [[ -n $restart ]]; then
     out=$dir/resume$attempts
     rm -rf "$out"

@@ -1,10 +1,13 @@
-// fdem_case time-step, newest-restart, solver-failed: what a case's solver logs and
-// restart files say.
+// fdem_case time-step, resume-point, solver-failed: what a case's solver
+// logs and restart files say.
 #include "postproc/study/case_commands.h"
+#include "postproc/study/resume_point.h"
 #include "postproc/study/solver_log.h"
 
 #include <fmt/format.h>
 
+#include <ctime>
+#include <fstream>
 #include <memory>
 #include <string>
 
@@ -21,13 +24,6 @@ void add_log_commands(CLI::App& app, int& /*status*/) {
   ts->add_option("log", o->log, "LIGGGHTS log file")->required();
   ts->callback([o] { fmt::print("{}\n", time_step_from_log(o->log).text); });
 
-  auto* nr = app.add_subcommand("newest-restart", "the restart file an interrupted case resumes from");
-  nr->add_option("case_dir", o->case_dir, "case folder")->required()->check(CLI::ExistingDirectory);
-  nr->callback([o] {
-    const std::string r = newest_restart(o->case_dir);
-    if (!r.empty()) fmt::print("{}\n", r);
-  });
-
   // The runner's message for a failed attempt: where its outputs are, and the error.
   auto* sf = app.add_subcommand("solver-failed", "say on stderr that an attempt's solver failed, with its first error");
   sf->add_option("case_dir", o->case_dir, "case folder")->required();
@@ -40,6 +36,28 @@ void add_log_commands(CLI::App& app, int& /*status*/) {
     fmt::print(stderr, "[{}] solver failed (exit {}), see {}, {} and {}{}\n", o->name, o->exit_code, out("screen"),
                out("mpirun.log"), out("liggghts.log"), err.empty() ? "" : ":");
     for (const auto& line : err) fmt::print(stderr, "[{}]   {}\n", o->name, line);
+  });
+
+  // The restart to resume from, checked against its seal; what was removed or set aside
+  // said on stderr, a rejection also in CASE/attempts.log.
+  auto* rp = app.add_subcommand("resume-point", "the checked restart file an interrupted case resumes from "
+                                                "(resume_point.h; nothing if none)");
+  rp->add_option("case_dir", o->case_dir, "case folder")->required()->check(CLI::ExistingDirectory);
+  rp->add_option("--name", o->name, "case name")->required();
+  rp->callback([o] {
+    const ResumePoint r = find_resume_point(o->case_dir);
+    for (const auto& f : r.removed)
+      fmt::print(stderr, "[{}] removing the incomplete restart file {} (killed while writing it)\n", o->name, f);
+    for (const auto& x : r.rejected) {
+      fmt::print(stderr, "[{}] {} fails its integrity check ({}): set aside as {}.rejected, falling back to the "
+                         "previous restart file\n", o->name, x.file, x.problem, x.file);
+      char stamp[32];
+      const std::time_t now = std::time(nullptr);
+      std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+      std::ofstream(o->case_dir + "/attempts.log", std::ios::app)
+          << fmt::format("{} rejected {}: {}; set aside as {}.rejected\n", stamp, x.file, x.problem, x.file);
+    }
+    if (!r.restart.empty()) fmt::print("{}\n", r.restart);
   });
 }
 

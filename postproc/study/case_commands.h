@@ -11,7 +11,7 @@ namespace fdem::study::cli {
 void add_curve_commands(CLI::App& app, int& status);   // merge-csv, merge-attempts, check-target
 void add_record_commands(CLI::App& app, int& status);  // write-case-json, same-case, same-packing
 void add_timing_commands(CLI::App& app, int& status);  // stage-times, monitor, progress
-void add_log_commands(CLI::App& app, int& status);     // time-step, newest-restart, solver-failed
+void add_log_commands(CLI::App& app, int& status);     // time-step, resume-point, solver-failed
 void add_spec_commands(CLI::App& app, int& status);    // expand-cases, study-settings, paper-cases
 void add_results_commands(CLI::App& app, int& status);  // publish, copy-committed
 

@@ -14,7 +14,7 @@
 //   fdem_case progress RUN_DIR [--pid PID] [--target E] [--log LOG] [--every S] [--name N]
 //                                               progress of any in.biaxial job (scripts/progress.sh)
 //   fdem_case time-step LOG                     the time step the run printed
-//   fdem_case newest-restart CASE_DIR           the restart file to resume from
+//   fdem_case resume-point CASE_DIR --name N    the checked restart file to resume from
 //   fdem_case check-target CASE_DIR --target E  exit 0: eps_a reached 0.999 E
 //   fdem_case same-packing COMMITTED REGENERATED   exit 0: a regenerated packing.json is
 //                                               the committed one (else 1, what differs)

@@ -1,6 +1,6 @@
 #pragma once
 // What the batch runner needs from a finished, failed or interrupted solver run (fdem_case
-// time-step / newest-restart / solver-failed): the time step it printed, the restart file
+// time-step / resume-point / solver-failed): the time step it printed, the restart file
 // to resume from, and the error it stopped with.
 #include <cstdint>
 #include <optional>

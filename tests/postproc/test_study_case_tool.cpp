@@ -679,8 +679,10 @@ TEST(CaseTool, SubcommandsWriteFilesAndAnswerWithTheirStatus) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("no solver-start"), std::string::npos) << r.err;
 
-  // newest-restart prints nothing when there is none; same-case answers 1 for another run.
-  EXPECT_EQ(fdem_case(d, fmt::format("newest-restart '{}'", c.string())).out, "");
+  // resume-point prints nothing when there is no restart; same-case answers 1 for another run.
+  r = fdem_case(d, fmt::format("resume-point '{}' --name x", c.string()));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "");
   put(c / "DONE", "x\n");
   const std::string same = "same-case '{}' --d3 0.12 --seed {} --n-grains 2000 --target-strain 0.3 "
                            "--rate-factor 1 --strain-rate 1.00117";

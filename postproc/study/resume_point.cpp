@@ -1,0 +1,101 @@
+#include "postproc/study/resume_point.h"
+
+#include "postproc/study/solver_log.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace fdem::study {
+namespace fs = std::filesystem;
+namespace {
+
+// The first word of `sha256sum FILE`'s output (a child process: the checksum the seal's
+// format names, docs/fix_fdem_restart.md).
+std::string sha256sum(const std::string& file) {
+  int out[2];
+  if (pipe(out) != 0) throw std::runtime_error("sha256sum: no pipe");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addclose(&actions, out[0]);
+  std::string arg0 = "sha256sum", arg1 = file;
+  char* argv[] = {arg0.data(), arg1.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, "sha256sum", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(out[1]);
+  std::string text;
+  char buf[256];
+  for (ssize_t n; rc == 0 && (n = read(out[0], buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(n));
+  close(out[0]);
+  int status = 0;
+  if (rc != 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error(fmt::format("sha256sum {} failed", file));
+  return text.substr(0, text.find(' '));
+}
+
+// The value of the seal line "KEY VALUE" ("" if it has none).
+std::string seal_value(const std::string& seal, const std::string& key) {
+  std::ifstream in(seal);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(key + " ", 0) == 0) return line.substr(key.size() + 1);
+  return "";
+}
+
+}  // namespace
+
+std::string restart_problem(const std::string& file) {
+  const std::string seal = file + ".sum";
+  if (!fs::exists(seal)) return fmt::format("it has no seal {}", seal);
+  const std::string size = seal_value(seal, "size");
+  const std::string have = std::to_string(fs::file_size(file));
+  if (have != size) return fmt::format("it is {} bytes, its seal records {}", have, size.empty() ? "none" : size);
+  if (sha256sum(file) != seal_value(seal, "sha256"))
+    return "its SHA-256 is not the one its seal records: its contents were changed";
+  return "";
+}
+
+ResumePoint find_resume_point(const std::string& case_dir) {
+  ResumePoint r;
+  std::vector<fs::path> attempt_dirs;
+  for (const auto& e : fs::directory_iterator(case_dir)) {
+    const std::string n = e.path().filename().string();
+    if (e.is_directory() && (n == "run" || n.rfind("resume", 0) == 0)) attempt_dirs.push_back(e.path());
+  }
+  std::sort(attempt_dirs.begin(), attempt_dirs.end());
+  for (const auto& d : attempt_dirs) {
+    std::vector<fs::path> partial;
+    for (const auto& e : fs::directory_iterator(d)) {
+      const std::string n = e.path().filename().string();
+      const auto ends = [&](const std::string& tail) {
+        return n.size() > tail.size() && n.compare(n.size() - tail.size(), tail.size(), tail) == 0;
+      };
+      if (ends(".restart.tmp") || ends(".restart.sum.tmp")) partial.push_back(e.path());
+    }
+    std::sort(partial.begin(), partial.end());
+    for (const auto& p : partial) {
+      fs::remove(p);
+      r.removed.push_back(p.string());
+    }
+  }
+  while (!(r.restart = newest_restart(case_dir)).empty()) {
+    const std::string problem = restart_problem(r.restart);
+    if (problem.empty()) break;
+    fs::rename(r.restart, r.restart + ".rejected");
+    if (fs::exists(r.restart + ".sum")) fs::rename(r.restart + ".sum", r.restart + ".sum.rejected");
+    r.rejected.push_back({r.restart, problem});
+  }
+  return r;
+}
+
+}  // namespace fdem::study
