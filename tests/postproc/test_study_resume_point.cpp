@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace fdem::study;
@@ -32,15 +33,27 @@ void sealed(const fs::path& p, const std::string& text) {
   ASSERT_EQ(std::system(cmd.c_str()), 0);
 }
 
+// Files of a case folder: each sealed with the text `sealed_as` ("": never sealed), then
+// holding `now` (the same text: intact; another: damaged).
+struct CaseFile {
+  std::string path, sealed_as, now;
+};
+void lay_out(const fs::path& c, const std::vector<CaseFile>& files) {
+  for (const auto& f : files) {
+    if (!f.sealed_as.empty()) sealed(c / f.path, f.sealed_as);
+    put(c / f.path, f.now);
+  }
+}
+
 }  // namespace
 
 TEST(ResumePoint, AnIntactRestartIsResumedFromAndPartialFilesAreRemoved) {
   const fdem::test::TempDir tmp("resume_point");
   const fs::path c = tmp.path / "case";
-  sealed(c / "run" / "consolidated.restart", "0\n");
-  sealed(c / "run" / "shear.1200.restart", "20\n");
-  put(c / "run" / "shear.1230.restart.tmp", "partial");
-  put(c / "resume2" / "shear.1300.restart.sum.tmp", "partial");
+  lay_out(c, {{"run/consolidated.restart", "0\n", "0\n"},
+              {"run/shear.1200.restart", "20\n", "20\n"},
+              {"run/shear.1230.restart.tmp", "", "partial"},
+              {"resume2/shear.1300.restart.sum.tmp", "", "partial"}});
   const ResumePoint r = find_resume_point(c.string());
   EXPECT_EQ(r.restart, (c / "run" / "shear.1200.restart").string());
   EXPECT_EQ(r.removed.size(), 2u);
@@ -53,13 +66,11 @@ TEST(ResumePoint, AnIntactRestartIsResumedFromAndPartialFilesAreRemoved) {
 TEST(ResumePoint, DamagedAndUnsealedRestartsAreSetAsideForThePreviousOne) {
   const fdem::test::TempDir tmp("resume_point_bad");
   const fs::path c = tmp.path / "case";
-  sealed(c / "run" / "consolidated.restart", "0\n");
-  sealed(c / "run" / "shear.1100.restart", "10\n");
-  sealed(c / "run" / "shear.1150.restart", "15\n");
-  put(c / "run" / "shear.1150.restart", "16\n");  // same size, other bytes
-  sealed(c / "resume2" / "shear.1200.restart", "20\n");
-  put(c / "resume2" / "shear.1200.restart", "20 and more\n");  // longer than sealed
-  put(c / "resume2" / "shear.1250.restart", "25\n");            // no seal
+  lay_out(c, {{"run/consolidated.restart", "0\n", "0\n"},
+              {"run/shear.1100.restart", "10\n", "10\n"},
+              {"run/shear.1150.restart", "15\n", "16\n"},                // same size, other bytes
+              {"resume2/shear.1200.restart", "20\n", "20 and more\n"},   // longer than sealed
+              {"resume2/shear.1250.restart", "", "25\n"}});                // no seal
   const fs::path r1250 = c / "resume2" / "shear.1250.restart", r1200 = c / "resume2" / "shear.1200.restart",
                  r1150 = c / "run" / "shear.1150.restart";
   const ResumePoint r = find_resume_point(c.string());
