@@ -1,7 +1,8 @@
 # fdem_study: reduction of a study folder (one subfolder per case) to metrics, the
-# paper's claim checklist, figures and docs/study.md, and the batch runner's data
+# paper's claim checklist, figures and docs/study.md, the batch runner (run_options,
+# study_plan, case_attempt, case_restore, study_runner, child_process) and its data
 # handling (case_csv, case_record, case_timing, solver_log). fdem_study_report: the
-# report's CLI; fdem_case: the runner's (input_scripts/run_study.sh).
+# report's CLI; fdem_case: the runner's (input_scripts/run_study.sh execs it).
 file(GLOB FDEM_STUDY_ALL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 set(FDEM_STUDY_LIB_SOURCES ${FDEM_STUDY_ALL})
 list(FILTER FDEM_STUDY_LIB_SOURCES EXCLUDE REGEX "/(main|fdem_case|fdem_group_report|case_cli_[a-z_]+)\\.cpp$")

@@ -6,8 +6,6 @@
 
 #include <fmt/format.h>
 
-#include <ctime>
-#include <fstream>
 #include <memory>
 #include <string>
 
@@ -30,13 +28,7 @@ void add_log_commands(CLI::App& app, int& /*status*/) {
   sf->add_option("--name", o->name, "case name")->required();
   sf->add_option("--attempt", o->attempt, "the attempt")->required()->check(CLI::PositiveNumber);
   sf->add_option("--exit", o->exit_code, "the solver's exit status")->required();
-  sf->callback([o] {
-    const auto out = [&](const char* what) { return fmt::format("{}/{}.attempt{}", o->case_dir, what, o->attempt); };
-    const auto err = first_solver_error({out("liggghts.log"), out("screen"), out("mpirun.log")});
-    fmt::print(stderr, "[{}] solver failed (exit {}), see {}, {} and {}{}\n", o->name, o->exit_code, out("screen"),
-               out("mpirun.log"), out("liggghts.log"), err.empty() ? "" : ":");
-    for (const auto& line : err) fmt::print(stderr, "[{}]   {}\n", o->name, line);
-  });
+  sf->callback([o] { say_solver_failed(o->case_dir, o->name, o->attempt, o->exit_code); });
 
   // The restart to resume from, checked against its seal; what was removed or set aside
   // said on stderr, a rejection also in CASE/attempts.log.
@@ -45,19 +37,8 @@ void add_log_commands(CLI::App& app, int& /*status*/) {
   rp->add_option("case_dir", o->case_dir, "case folder")->required()->check(CLI::ExistingDirectory);
   rp->add_option("--name", o->name, "case name")->required();
   rp->callback([o] {
-    const ResumePoint r = find_resume_point(o->case_dir);
-    for (const auto& f : r.removed)
-      fmt::print(stderr, "[{}] removing the incomplete restart file {} (killed while writing it)\n", o->name, f);
-    for (const auto& x : r.rejected) {
-      fmt::print(stderr, "[{}] {} fails its integrity check ({}): set aside as {}.rejected, falling back to the "
-                         "previous restart file\n", o->name, x.file, x.problem, x.file);
-      char stamp[32];
-      const std::time_t now = std::time(nullptr);
-      std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-      std::ofstream(o->case_dir + "/attempts.log", std::ios::app)
-          << fmt::format("{} rejected {}: {}; set aside as {}.rejected\n", stamp, x.file, x.problem, x.file);
-    }
-    if (!r.restart.empty()) fmt::print("{}\n", r.restart);
+    if (const std::string restart = resume_point_said(o->case_dir, o->name); !restart.empty())
+      fmt::print("{}\n", restart);
   });
 }
 

@@ -3,57 +3,16 @@
 #include "postproc/study/case_commands.h"
 #include "postproc/study/case_record.h"
 #include "postproc/study/packing_identity.h"
-#include "postproc/study/solver_log.h"
 
 #include <fmt/format.h>
 
 #include <memory>
-#include <regex>
 #include <stdexcept>
 #include <string>
 
 namespace fdem::study::cli {
-namespace {
-
-int parse_count(const std::string& text, const std::string& what, int min) {
-  static const std::regex re("(0|[1-9][0-9]{0,8})");
-  if (!std::regex_match(text, re) || std::stoi(text) < min)
-    throw std::invalid_argument(fmt::format("{}: '{}' is not an integer >= {}", what, text, min));
-  return std::stoi(text);
-}
-
-// write-case-json's options: numbers are kept as given (validated as JSON numbers).
-struct RecordText {
-  std::string case_dir, name, d3, seed, role = "main", reference, n_grains, ranks, strain_rate, rate_factor,
-      target_strain, inertial_target, status, dt_safety, pack, vars;
-};
-
-CaseRecord parse_record(const RecordText& t) {
-  CaseRecord r;
-  r.name = t.name;
-  r.d3 = JsonNumber::parse(t.d3, "--d3");
-  r.seed = parse_count(t.seed, "--seed", 0);
-  r.role = t.role;
-  r.reference = t.reference == "-" ? "" : t.reference;
-  r.n_grains = parse_count(t.n_grains, "--n-grains", 1);
-  r.ranks = parse_count(t.ranks, "--ranks", 1);
-  r.strain_rate = JsonNumber::parse(t.strain_rate, "--strain-rate");
-  r.rate_factor = JsonNumber::parse(t.rate_factor, "--rate-factor");
-  r.target_strain = JsonNumber::parse(t.target_strain, "--target-strain");
-  r.inertial_target = JsonNumber::parse(t.inertial_target, "--inertial-target");
-  r.status = t.status;
-  r.timing = read_timing(t.case_dir);
-  r.integrator = case_integrator(t.case_dir);
-  if (!t.dt_safety.empty()) r.dt_safety = JsonNumber::parse(t.dt_safety, "--dt-safety");
-  r.pack = t.pack;
-  r.vars = t.vars;
-  return r;
-}
-
-}  // namespace
-
 void add_record_commands(CLI::App& app, int& status) {
-  auto t = std::make_shared<RecordText>();
+  auto t = std::make_shared<CaseRecordText>();
   auto* wcj = app.add_subcommand("write-case-json", "write CASE/case.json (timings from CASE/timing.env, the "
                                                    "integrator from the solver's attempt logs)");
   wcj->add_option("case_dir", t->case_dir, "case folder")->required()->check(CLI::ExistingDirectory);
@@ -72,7 +31,7 @@ void add_record_commands(CLI::App& app, int& status) {
   wcj->add_option("--dt-safety", t->dt_safety, "time step over the critical step the solver was given");
   wcj->add_option("--pack", t->pack, "extra fourier_gen pack options of a case-list case (space separated)");
   wcj->add_option("--vars", t->vars, "in.biaxial settings of a case-list case (NAME=VALUE, space separated)");
-  wcj->callback([t] { write_case_json(t->case_dir, parse_record(*t)); });
+  wcj->callback([t] { write_case_json(t->case_dir, case_record_from_text(*t)); });
 
   struct Same {
     std::string case_dir;

@@ -121,8 +121,7 @@ int stage_times(const std::string& action, const std::string& case_dir, std::opt
     count_steps(t, case_dir);
     write_timing(case_dir, t);
   } else {  // summary
-    fmt::print("consolidate {}s / {} steps, shear {}s / {} steps\n", t.consolidate_s.text(), t.consolidate_steps,
-               t.shear_s.text(), t.shear_steps);
+    fmt::print("{}\n", timing_summary(t));
   }
   return 0;
 }

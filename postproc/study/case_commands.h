@@ -14,5 +14,6 @@ void add_timing_commands(CLI::App& app, int& status);  // stage-times, monitor, 
 void add_log_commands(CLI::App& app, int& status);     // time-step, resume-point, solver-failed
 void add_spec_commands(CLI::App& app, int& status);    // expand-cases, study-settings, paper-cases
 void add_results_commands(CLI::App& app, int& status);  // publish, copy-committed
+void add_study_commands(CLI::App& app, int& status);    // run-study, run-case
 
 }  // namespace fdem::study::cli

@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/csv_table.h"
+#include "postproc/study/solver_log.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -330,6 +331,39 @@ bool is_same_finished_case(const std::string& case_dir, const CaseIdentity& want
   if (text("vars") != want.vars) return no(fmt::format("vars '{}' != '{}'", text("vars"), want.vars));
   if (why) why->clear();
   return true;
+}
+
+namespace {
+
+int parse_count(const std::string& text, const std::string& what, int min) {
+  static const std::regex re("(0|[1-9][0-9]{0,8})");
+  if (!std::regex_match(text, re) || std::stoi(text) < min)
+    throw std::invalid_argument(fmt::format("{}: '{}' is not an integer >= {}", what, text, min));
+  return std::stoi(text);
+}
+
+}  // namespace
+
+CaseRecord case_record_from_text(const CaseRecordText& t) {
+  CaseRecord r;
+  r.name = t.name;
+  r.d3 = JsonNumber::parse(t.d3, "--d3");
+  r.seed = parse_count(t.seed, "--seed", 0);
+  r.role = t.role;
+  r.reference = t.reference == "-" ? "" : t.reference;
+  r.n_grains = parse_count(t.n_grains, "--n-grains", 1);
+  r.ranks = parse_count(t.ranks, "--ranks", 1);
+  r.strain_rate = JsonNumber::parse(t.strain_rate, "--strain-rate");
+  r.rate_factor = JsonNumber::parse(t.rate_factor, "--rate-factor");
+  r.target_strain = JsonNumber::parse(t.target_strain, "--target-strain");
+  r.inertial_target = JsonNumber::parse(t.inertial_target, "--inertial-target");
+  r.status = t.status;
+  r.timing = read_timing(t.case_dir);
+  r.integrator = case_integrator(t.case_dir);
+  if (!t.dt_safety.empty()) r.dt_safety = JsonNumber::parse(t.dt_safety, "--dt-safety");
+  r.pack = t.pack;
+  r.vars = t.vars;
+  return r;
 }
 
 }  // namespace fdem::study

@@ -102,6 +102,17 @@ CaseRecord read_case_json(const std::string& path);
 // ranks < 1, attempts < 0.
 void write_case_json(const std::string& case_dir, const CaseRecord& r);
 
+// write-case-json's options, numbers as the text they were given in.
+struct CaseRecordText {
+  std::string case_dir, name, d3, seed, role = "main", reference, n_grains, ranks, strain_rate, rate_factor,
+      target_strain, inertial_target, status, dt_safety, pack, vars;
+};
+
+// The record of those options for case.json: timings from CASE/timing.env, the integrator
+// from the solver's attempt logs. Throws std::invalid_argument naming the option for a
+// number that is not one (a count that is not an integer >= its least value).
+CaseRecord case_record_from_text(const CaseRecordText& t);
+
 // What makes two cases the very same run.
 struct CaseIdentity {
   double d3 = 0;

@@ -139,4 +139,9 @@ std::string monitor_poll(MonitorState& s, const std::string& case_dir, const std
   return progress_line(p);
 }
 
+std::string timing_summary(const CaseTiming& t) {
+  return fmt::format("consolidate {}s / {} steps, shear {}s / {} steps", t.consolidate_s.text(), t.consolidate_steps,
+                     t.shear_s.text(), t.shear_steps);
+}
+
 }  // namespace fdem::study

@@ -21,6 +21,9 @@ Stage run_stage(const std::string& run_dir);
 void add_stage_time(CaseTiming& t, Stage stage, double s);
 void add_pack_time(CaseTiming& t, double s);
 
+// "consolidate Xs / N steps, shear Ys / M steps": the runner's line of a finished case.
+std::string timing_summary(const CaseTiming& t);
+
 // A new solver attempt starts at `now` (s since the epoch): remembers the two stage
 // times of that moment.
 void start_solver(CaseTiming& t, double now);

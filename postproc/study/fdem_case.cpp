@@ -1,7 +1,8 @@
-// fdem_case: the data handling of the batch runner (input_scripts/run_study.sh), one
-// subcommand per job, each a thin front end of a library function (case_csv.h,
-// case_record.h, case_timing.h, solver_log.h, study_spec.h), registered from the table
-// below (case_commands.h, case_cli_<topic>.cpp). Outputs are written atomically.
+// fdem_case: the batch runner (run-study, run-case: input_scripts/run_study.sh execs it)
+// and its data handling, one subcommand per job, each a thin front end of a library
+// function (study_runner.h, case_attempt.h, case_csv.h, case_record.h, case_timing.h,
+// solver_log.h, study_spec.h), registered from the table below (case_commands.h,
+// case_cli_<topic>.cpp). Outputs are written atomically.
 //
 //   fdem_case merge-csv --out FILE PART...      merge the CSVs of a run's attempts
 //   fdem_case merge-attempts CASE_DIR           CASE/run/shear.csv := the whole curve
@@ -24,6 +25,8 @@
 //   fdem_case solver-failed CASE_DIR --name N --attempt K --exit RC   the failure, on stderr
 //   fdem_case publish CASE_DIR --to RESULTS/NAME   a finished case to the results
 //   fdem_case copy-committed RESULTS/NAME --into DIR   and back into a case folder
+//   fdem_case run-study SOURCE_DIR OPTIONS...   the batch runner (run_study.sh's options)
+//   fdem_case run-case SOURCE_DIR --name N [--reference-job PID] OPTIONS...   one case of it
 //
 // Exit status: 0 done (or "yes"), 1 "no" or an error (message on stderr), 2 same-case
 // could not read the case; CLI11's codes for a bad command line.
@@ -37,13 +40,13 @@
 #include <exception>
 
 int main(int argc, char** argv) {
-  CLI::App app{"fdem_case: the batch runner's data handling (input_scripts/run_study.sh)"};
+  CLI::App app{"fdem_case: the batch runner (input_scripts/run_study.sh) and its data handling"};
   app.set_version_flag("--version", fdem::version_line("fdem_case"), "print the version and exit");
   app.require_subcommand(1);
   int status = 0;
   using namespace fdem::study::cli;
   for (auto add : {add_curve_commands, add_record_commands, add_timing_commands, add_log_commands,
-                   add_spec_commands, add_results_commands})
+                   add_spec_commands, add_results_commands, add_study_commands})
     add(app, status);
   try {
     app.parse(argc, argv);

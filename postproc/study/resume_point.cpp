@@ -1,5 +1,6 @@
 #include "postproc/study/resume_point.h"
 
+#include "postproc/study/runner_output.h"
 #include "postproc/study/solver_log.h"
 
 #include <fmt/format.h>
@@ -96,6 +97,19 @@ ResumePoint find_resume_point(const std::string& case_dir) {
     r.rejected.push_back({r.restart, problem});
   }
   return r;
+}
+
+std::string resume_point_said(const std::string& case_dir, const std::string& name) {
+  const ResumePoint r = find_resume_point(case_dir);
+  for (const auto& f : r.removed)
+    warn(fmt::format("[{}] removing the incomplete restart file {} (killed while writing it)", name, f));
+  for (const auto& x : r.rejected) {
+    warn(fmt::format("[{}] {} fails its integrity check ({}): set aside as {}.rejected, falling back to the "
+                     "previous restart file", name, x.file, x.problem, x.file));
+    std::ofstream(case_dir + "/attempts.log", std::ios::app)
+        << fmt::format("{} rejected {}: {}; set aside as {}.rejected\n", utc_stamp(), x.file, x.problem, x.file);
+  }
+  return r.restart;
 }
 
 }  // namespace fdem::study

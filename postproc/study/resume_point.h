@@ -28,4 +28,9 @@ struct ResumePoint {
 // newest restarts (newest_restart()) that fail restart_problem() until one passes.
 ResumePoint find_resume_point(const std::string& case_dir);
 
+// find_resume_point, saying in the runner's words on stderr what was removed or set
+// aside (a rejection also in CASE/attempts.log, lines prefixed "[name]"); the restart to
+// resume from ("" for none).
+std::string resume_point_said(const std::string& case_dir, const std::string& name);
+
 }  // namespace fdem::study

@@ -1,6 +1,7 @@
 #include "postproc/study/solver_log.h"
 
 #include "core/csv_table.h"
+#include "postproc/study/runner_output.h"
 
 #include <fmt/format.h>
 
@@ -142,6 +143,14 @@ std::vector<std::string> first_solver_error(const std::vector<std::string>& file
     if (!lines.empty()) return lines;
   }
   return {};
+}
+
+void say_solver_failed(const std::string& case_dir, const std::string& name, int attempt, int exit_code) {
+  const auto out = [&](const char* what) { return fmt::format("{}/{}.attempt{}", case_dir, what, attempt); };
+  const auto err = first_solver_error({out("liggghts.log"), out("screen"), out("mpirun.log")});
+  warn(fmt::format("[{}] solver failed (exit {}), see {}, {} and {}{}", name, exit_code, out("screen"),
+                   out("mpirun.log"), out("liggghts.log"), err.empty() ? "" : ":"));
+  for (const auto& line : err) warn(fmt::format("[{}]   {}", name, line));
 }
 
 }  // namespace fdem::study

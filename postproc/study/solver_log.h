@@ -55,4 +55,9 @@ std::string case_integrator(const std::string& case_dir);
 // not exist has none.
 std::vector<std::string> first_solver_error(const std::vector<std::string>& files);
 
+// The runner's message for a failed attempt K of case NAME, on stderr: where its outputs
+// are (CASE/screen.attemptK, mpirun.log.attemptK, liggghts.log.attemptK) and the first
+// error of them (first_solver_error), its lines prefixed "[NAME]   ".
+void say_solver_failed(const std::string& case_dir, const std::string& name, int attempt, int exit_code);
+
 }  // namespace fdem::study

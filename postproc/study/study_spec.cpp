@@ -212,4 +212,16 @@ std::string format_study_settings(const StudySpec& spec) {
                      spec.seed, spec.seeds ? std::to_string(*spec.seeds) : std::string(), spec.target_strain);
 }
 
+std::string pack_words(const CaseLine& c) {
+  std::string out;
+  for (const auto& w : c.pack) out += (out.empty() ? "" : " ") + w;
+  return out;
+}
+
+std::string vars_words(const CaseLine& c) {
+  std::string out;
+  for (const auto& [name, value] : c.vars) out += (out.empty() ? "" : " ") + name + "=" + value;
+  return out;
+}
+
 }  // namespace fdem::study

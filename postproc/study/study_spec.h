@@ -63,6 +63,11 @@ std::vector<CaseLine> expand_cases(const StudySpec& spec);
 // commas ("--sand,toyoura,--d2,0") and VARS NAME=VALUE joined by commas, "-" for none.
 std::string format_case_line(const CaseLine& c);
 
+// A case's pack options and its settings (NAME=VALUE) space separated, as case.json
+// records them ("" for none).
+std::string pack_words(const CaseLine& c);
+std::string vars_words(const CaseLine& c);
+
 // The shared settings as KEY=VALUE lines for the runner: N_GRAINS, SEED, SEEDS (empty
 // for a single seed), TARGET, STUDY_NAME.
 std::string format_study_settings(const StudySpec& spec);

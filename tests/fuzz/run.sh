@@ -26,8 +26,9 @@
 #
 # Restart files themselves are read by LIGGGHTS's read_restart (a binary format of its own,
 # no reader of the project's), which the seal check guards, and the project's records in
-# them are read inside a LIGGGHTS run only. The runner's case list and options are parsed
-# by run_study.sh itself (bash, tested in postproc/test_study_runner.cpp): no C++ reader.
+# them are read inside a LIGGGHTS run only. The runner's options are command-line words,
+# read by fdem_case run-study (run_options.h, tested in postproc/test_study_run_options.cpp
+# and test_study_runner.cpp), not a file.
 #
 # each under `timeout`. A failure is a crash (exit >= 128, e.g. SIGSEGV or an uncaught
 # exception's abort), a sanitizer report (ASan/UBSan/LSan, with a sanitized build), a

@@ -1,0 +1,122 @@
+#include "postproc/study/child_process.h"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <stdexcept>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace fdem::study {
+namespace {
+
+// The children running now, for the signal handler (a fixed table: the handler may not
+// allocate). 0 = a free slot.
+std::array<std::atomic<pid_t>, 1024> g_children{};
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_stop(int) {
+  g_stop = true;
+  for (auto& c : g_children)
+    if (const pid_t pid = c.load(); pid > 0) ::kill(pid, SIGTERM);
+}
+
+void remember(pid_t pid) {
+  for (auto& c : g_children) {
+    pid_t free_slot = 0;
+    if (c.compare_exchange_strong(free_slot, pid)) return;
+  }
+}
+
+void forget(pid_t pid) {
+  for (auto& c : g_children) {
+    pid_t mine = pid;
+    if (c.compare_exchange_strong(mine, 0)) return;
+  }
+}
+
+}  // namespace
+
+pid_t start_child(const ChildCommand& c) {
+  std::vector<std::string> args = c.argv;
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (!c.output.empty()) {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, c.output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  }
+  // The child gets the default dispositions, not this runner's handlers.
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t all;
+  sigemptyset(&all);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&all, sig);
+  posix_spawnattr_setsigdefault(&attr, &all);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, argv[0], &actions, &attr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  if (rc != 0) throw std::runtime_error(fmt::format("cannot start {}: {}", c.argv.front(), std::strerror(rc)));
+  remember(pid);
+  // A stop that came while it was starting: it is stopped too.
+  if (g_stop) ::kill(pid, SIGTERM);
+  return pid;
+}
+
+namespace {
+
+// waitpid(pid) through interruptions: the child's pid (-1 if there is none) and its
+// status as a shell's $?.
+pid_t reap(pid_t pid, int& status) {
+  int raw = 0;
+  pid_t got;
+  while ((got = waitpid(pid, &raw, 0)) < 0 && errno == EINTR) {
+  }
+  if (got < 0) {
+    status = 127;
+    return got;
+  }
+  forget(got);
+  status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  return got;
+}
+
+}  // namespace
+
+int wait_child(pid_t pid) {
+  int status = 0;
+  reap(pid, status);
+  return status;
+}
+
+pid_t wait_any_child(int& status) { return reap(-1, status); }
+
+int run_child(const ChildCommand& c) { return wait_child(start_child(c)); }
+
+void forward_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: a sleep or wait sees the stop
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
+}
+
+bool stop_requested() { return g_stop; }
+
+bool process_alive(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
+
+}  // namespace fdem::study
