@@ -15,5 +15,6 @@ void add_log_commands(CLI::App& app, int& status);     // time-step, resume-poin
 void add_spec_commands(CLI::App& app, int& status);    // expand-cases, study-settings, paper-cases
 void add_results_commands(CLI::App& app, int& status);  // publish, copy-committed
 void add_study_commands(CLI::App& app, int& status);    // run-study, run-case
+void add_sweep_commands(CLI::App& app, int& status);    // sweep-knob, sweep-case
 
 }  // namespace fdem::study::cli

@@ -12,6 +12,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -45,9 +46,8 @@ void forget(pid_t pid) {
   }
 }
 
-}  // namespace
-
-pid_t start_child(const ChildCommand& c) {
+// start_child with `stdout_fd` (>= 0) as the child's stdout, and `close_fd` closed in it.
+pid_t spawn(const ChildCommand& c, int stdout_fd, int close_fd) {
   std::vector<std::string> args = c.argv;
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -58,6 +58,9 @@ pid_t start_child(const ChildCommand& c) {
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, c.output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   }
+  if (stdout_fd >= 0) posix_spawn_file_actions_adddup2(&actions, stdout_fd, STDOUT_FILENO);
+  if (close_fd >= 0) posix_spawn_file_actions_addclose(&actions, close_fd);
+  if (!c.dir.empty()) posix_spawn_file_actions_addchdir_np(&actions, c.dir.c_str());
   // The child gets the default dispositions, not this runner's handlers.
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
@@ -77,14 +80,17 @@ pid_t start_child(const ChildCommand& c) {
   return pid;
 }
 
-namespace {
-
 // waitpid(pid) through interruptions: the child's pid (-1 if there is none) and its
 // status as a shell's $?.
-pid_t reap(pid_t pid, int& status) {
+pid_t reap(pid_t pid, int& status, ChildCpu* cpu = nullptr) {
   int raw = 0;
   pid_t got;
-  while ((got = waitpid(pid, &raw, 0)) < 0 && errno == EINTR) {
+  rusage use{};
+  while ((got = wait4(pid, &raw, 0, &use)) < 0 && errno == EINTR) {
+  }
+  if (got > 0 && cpu) {
+    cpu->user_s = static_cast<double>(use.ru_utime.tv_sec) + 1e-6 * static_cast<double>(use.ru_utime.tv_usec);
+    cpu->system_s = static_cast<double>(use.ru_stime.tv_sec) + 1e-6 * static_cast<double>(use.ru_stime.tv_usec);
   }
   if (got < 0) {
     status = 127;
@@ -105,7 +111,39 @@ int wait_child(pid_t pid) {
 
 pid_t wait_any_child(int& status) { return reap(-1, status); }
 
+pid_t start_child(const ChildCommand& c) { return spawn(c, -1, -1); }
+
 int run_child(const ChildCommand& c) { return wait_child(start_child(c)); }
+
+int run_child(const ChildCommand& c, ChildCpu& cpu) {
+  int status = 0;
+  reap(start_child(c), status, &cpu);
+  return status;
+}
+
+std::string child_stdout(const std::vector<std::string>& argv, int& status) {
+  int out[2];
+  if (pipe(out) != 0) throw std::runtime_error(fmt::format("{}: no pipe", argv.front()));
+  pid_t pid = 0;
+  try {
+    pid = spawn({argv, "", ""}, out[1], out[0]);
+  } catch (...) {
+    close(out[0]);
+    close(out[1]);
+    throw;
+  }
+  close(out[1]);
+  std::string text;
+  char buf[4096];
+  for (ssize_t n; (n = read(out[0], buf, sizeof buf)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+  }
+  close(out[0]);
+  status = wait_child(pid);
+  return text;
+}
 
 void forward_stop_signals() {
   struct sigaction sa {};

@@ -27,6 +27,9 @@
 //   fdem_case copy-committed RESULTS/NAME --into DIR   and back into a case folder
 //   fdem_case run-study SOURCE_DIR OPTIONS...   the batch runner (run_study.sh's options)
 //   fdem_case run-case SOURCE_DIR --name N [--reference-job PID] OPTIONS...   one case of it
+//   fdem_case sweep-knob KNOB values|default|reference   a knob of the speed×accuracy sweep
+//   fdem_case sweep-case --source S --build B --out O --csv-dir C --n N --target E KNOB VALUE D3 SEED
+//                                               one case of it (bench/speed_accuracy.sh)
 //
 // Exit status: 0 done (or "yes"), 1 "no" or an error (message on stderr), 2 same-case
 // could not read the case; CLI11's codes for a bad command line.
@@ -46,7 +49,7 @@ int main(int argc, char** argv) {
   int status = 0;
   using namespace fdem::study::cli;
   for (auto add : {add_curve_commands, add_record_commands, add_timing_commands, add_log_commands,
-                   add_spec_commands, add_results_commands, add_study_commands})
+                   add_spec_commands, add_results_commands, add_study_commands, add_sweep_commands})
     add(app, status);
   try {
     app.parse(argc, argv);

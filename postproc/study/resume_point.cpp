@@ -1,5 +1,6 @@
 #include "postproc/study/resume_point.h"
 
+#include "postproc/study/child_process.h"
 #include "postproc/study/runner_output.h"
 #include "postproc/study/solver_log.h"
 
@@ -10,12 +11,6 @@
 #include <fstream>
 #include <stdexcept>
 
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-extern char** environ;
-
 namespace fdem::study {
 namespace fs = std::filesystem;
 namespace {
@@ -23,25 +18,9 @@ namespace {
 // The first word of `sha256sum FILE`'s output (a child process: the checksum the seal's
 // format names, docs/fix_fdem_restart.md).
 std::string sha256sum(const std::string& file) {
-  int out[2];
-  if (pipe(out) != 0) throw std::runtime_error("sha256sum: no pipe");
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addclose(&actions, out[0]);
-  std::string arg0 = "sha256sum", arg1 = file;
-  char* argv[] = {arg0.data(), arg1.data(), nullptr};
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, "sha256sum", &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(out[1]);
-  std::string text;
-  char buf[256];
-  for (ssize_t n; rc == 0 && (n = read(out[0], buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(n));
-  close(out[0]);
   int status = 0;
-  if (rc != 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error(fmt::format("sha256sum {} failed", file));
+  const std::string text = child_stdout({"sha256sum", file}, status);
+  if (status != 0) throw std::runtime_error(fmt::format("sha256sum {} failed", file));
   return text.substr(0, text.find(' '));
 }
 
