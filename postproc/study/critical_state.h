@@ -9,7 +9,9 @@
 namespace fdem::study {
 
 struct CriticalStateCriteria {
-  double window = 0.1;                 // Δε_a at the end of the curve
+  // Δε_a at the end of the curve. The slope of q/p over 0.1 of strain scatters by ±0.3
+  // between seeds of 2000 discs, over 0.2 by ±0.15 (docs/loading_paths.md).
+  double window = 0.2;
   double max_dilatancy = 0.05;         // |dε_v/dε_a| below this
   double max_stress_ratio_rate = 0.2;  // |d(q/p)/dε_a| below this
 };

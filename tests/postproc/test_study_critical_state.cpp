@@ -29,21 +29,21 @@ TEST(CriticalState, ASteadyEndIsReachedWithItsMeansAndSlopes) {
   const Curve c = curve(-0.01, 0, 0.3, 0.05);
   const auto s = fdem::study::estimate_critical_state(c.eps_a, c.eps_v, c.qp, c.p);
   EXPECT_TRUE(s.reached);
-  EXPECT_NEAR(s.eps_from, 0.3, 1e-12);
-  EXPECT_EQ(s.rows, 101);
+  EXPECT_NEAR(s.eps_from, 0.2, 1e-12);
+  EXPECT_EQ(s.rows, 201);
   EXPECT_NEAR(s.dilatancy, -0.01, 1e-9);
   EXPECT_NEAR(s.stress_ratio_rate, 0.05, 1e-9);
-  EXPECT_NEAR(s.q_over_p, 0.3 + 0.05 * 0.35, 1e-9);
-  EXPECT_NEAR(s.eps_v, -0.01 * 0.35, 1e-9);
+  EXPECT_NEAR(s.q_over_p, 0.3 + 0.05 * 0.3, 1e-9);
+  EXPECT_NEAR(s.eps_v, -0.01 * 0.3, 1e-9);
   EXPECT_NEAR(s.p, 1e6, 1e-6);
 }
 
 TEST(CriticalState, StillDilatingOrStillSofteningIsNotReached) {
-  // dε_v/dε_a = -0.2 + 2·0.1·ε: -0.13 at the window's middle, past 0.05.
+  // dε_v/dε_a = -0.2 + 2·0.1·ε: -0.14 at the window's middle, past 0.05.
   const Curve dilating = curve(-0.2, 0.1, 0.3, 0);
   auto s = fdem::study::estimate_critical_state(dilating.eps_a, dilating.eps_v, dilating.qp, dilating.p);
   EXPECT_FALSE(s.reached);
-  EXPECT_NEAR(s.dilatancy, -0.2 + 2 * 0.1 * 0.35, 1e-9);
+  EXPECT_NEAR(s.dilatancy, -0.2 + 2 * 0.1 * 0.3, 1e-9);
   const Curve softening = curve(0, 0, 0.6, -0.5);
   EXPECT_FALSE(fdem::study::estimate_critical_state(softening.eps_a, softening.eps_v, softening.qp, softening.p).reached);
   // Looser thresholds take it.

@@ -19,7 +19,7 @@ namespace {
 
 constexpr double kLambda = 0.02, kE1 = 0.25, kM = 0.31;
 
-// A curve that is steady from ε_a = 0.2 to 0.4 at p, q/p = M and ε_v = 0, with the solid
+// A curve that is steady from ε_a = 0.15 to 0.4 at p, q/p = M and ε_v = 0, with the solid
 // fraction that gives e = e_1MPa − λ ln(p/1 MPa) + offset there.
 StudyCase steady_case(const std::string& name, int seed, double p, double offset) {
   StudyCase c;
@@ -31,8 +31,8 @@ StudyCase steady_case(const std::string& name, int seed, double p, double offset
   for (int i = 0; i <= 400; ++i) {
     const double e = 0.001 * i;
     c.shear.values[0].push_back(e);
-    c.shear.values[1].push_back(e < 0.2 ? 0.01 * std::sin(10 * e) : 0.0);
-    c.shear.values[2].push_back(e < 0.2 ? 0.5 * e : kM);
+    c.shear.values[1].push_back(e < 0.15 ? 0.01 * std::sin(10 * e) : 0.0);
+    c.shear.values[2].push_back(e < 0.15 ? 0.5 * e : kM);
     c.shear.values[3].push_back(p);
   }
   const double void_ratio = kE1 - kLambda * std::log(p / 1e6) + offset;
@@ -91,7 +91,7 @@ TEST(CriticalStateLine, TheSectionNamesTheCriteriaAndWarnsForSoftGrains) {
   const auto groups = group_by_entry(s.cases, s.spec);
   CriticalStateCriteria criteria;
   const std::string md = critical_state_markdown(critical_state_series(s.spec, groups, 4e8, criteria), criteria);
-  EXPECT_NE(md.find("over the last Δε_a = 0.1 of its curve"), std::string::npos) << md;
+  EXPECT_NE(md.find("over the last Δε_a = 0.2 of its curve"), std::string::npos) << md;
   EXPECT_NE(md.find("|dε_v/dε_a| < 0.05 and |d(q/p)/dε_a| < 0.2"), std::string::npos) << md;
   EXPECT_NE(md.find("**p0.3, p1, p3**: M = 0.31"), std::string::npos) << md;
   // No packing folders here: κ unknown, no warning.
