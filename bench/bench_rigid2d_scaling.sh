@@ -36,9 +36,10 @@ for n in $SIZES; do
     est=$(awk '/^Memory usage per processor/ {m = $(NF - 1)} END {printf "%.1f", m}' "$log")
     rate=$(awk '/^Loop time/ && $9 > 0 {r = $9 / $4} END {printf "%.0f", r}' "$log")
     # Each rank sends its 3 sums per body and receives every other rank's (MPI_Allgather
-    # in FixFdemRigid2d::sum_forces); the table is 20 doubles per body plus 3 per rank
-    # for the gathered sums (FixFdemRigid2d::memory_usage).
+    # in FixFdemRigid2d::sum_forces); the table is a PlanarBody record per body (112 bytes,
+    # sizeof in core/planar_rigid_body.h) plus 3 doubles per rank for the gathered sums
+    # (FixFdemRigid2d::memory_usage).
     printf '%7d %8d %6d %12s %13s %14d %13d %8s\n' "$n" "$spheres" "$p" "$peak" "$est" $((24 * n * (p - 1))) \
-      $(((20 + 3 * (1 + p)) * 8 * n)) "$rate"
+      $(((112 + 24 * (1 + p)) * n)) "$rate"
   done
 done

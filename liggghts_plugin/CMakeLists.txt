@@ -17,6 +17,9 @@ fdem_add_plugin_math()
 add_library(fdem_styles STATIC
   style_registration.cpp
   body_access.cpp
+  grain_integrators.cpp
+  grain_spheres.cpp
+  multisphere_bodies.cpp
   contact_gather.cpp
   sphere_body_centres.cpp
   style_timer.cpp

@@ -99,7 +99,8 @@ void ComputeFdemStress::compute_vector() {
   const Eigen::Matrix2d s_local = fdem::call_core(
       lmp, FLERR, fdem::FailingRanks::kAll, kStyle,
       [&] { return fdem::love_weber_stress(contacts, area, thickness_); });
-  const fdem::BodyView bodies(lmp, kStyle);
+  const fdem::BodyView view(lmp, kStyle);
+  const fdem::GrainBodies& bodies = *view;
   // sxx, syx, sxy, syy, n_contacts, sum |f_contact|, sum |F_body|, n_bodies
   double local[8] = {s_local(0, 0), s_local(1, 0), s_local(0, 1), s_local(1, 1),
                      static_cast<double>(contacts.size()), 0.0, 0.0,
@@ -107,7 +108,8 @@ void ComputeFdemStress::compute_vector() {
   for (const fdem::Contact& c : contacts) local[5] += c.force.norm();
   for (int b = 0; b < bodies.n(); ++b) {
     if (!bodies.owns(b)) continue;
-    local[6] += std::hypot(bodies.force(b)[0], bodies.force(b)[1]);
+    const Eigen::Vector2d f = bodies.net_force(b);
+    local[6] += std::hypot(f[0], f[1]);
     local[7] += 1.0;
   }
   double global[8];

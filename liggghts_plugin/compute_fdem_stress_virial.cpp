@@ -82,7 +82,8 @@ void ComputeFdemStressVirial::compute_vector() {
   const double* w = force->pair->virial;  // this rank's share: xx, yy, zz, xy, xz, yz
   double local[2] = {w[0], w[1]};
   const double len[2] = {domain->xprd, domain->yprd};
-  fdem::BodyView(lmp, kStyle).for_each_sphere_of_local_bodies([&](int i, const double* c) {
+  const fdem::BodyView bodies(lmp, kStyle);
+  fdem::for_each_sphere_of_local_bodies(*bodies, [&](int i, const double* c) {
     for (int d = 0; d < 2; ++d)
       local[d] -= f[i][d] * fdem::minimum_image(atom->x[i][d] - c[d], len[d]);
   });

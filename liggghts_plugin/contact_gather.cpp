@@ -39,8 +39,8 @@ class ContactCollector : public ComputePairGranLocal {
   ContactCollector(LAMMPS* lmp, int& iarg, int narg, char** arg)
       : ComputePairGranLocal(lmp, iarg, narg, arg) {}
 
-  void begin(const BodyView* bodies, const SphereBodyCentres* centres, ContactList* out) {
-    bodies_ = bodies;
+  void begin(const int* atom_body_ids, const SphereBodyCentres* centres, ContactList* out) {
+    body_ = atom_body_ids;
     centres_ = centres;
     out_ = out;
   }
@@ -50,7 +50,7 @@ class ContactCollector : public ComputePairGranLocal {
     const int nlocal = atom->nlocal;
     // newton off: a pair with a ghost j is computed by both owning ranks; keep one.
     if (j >= nlocal && atom->tag[i] <= atom->tag[j]) return;
-    const std::int64_t bi = bodies_->body_of_atom(i), bj = bodies_->body_of_atom(j);
+    const std::int64_t bi = body_[i], bj = body_[j];
     if (bi < 0 || bj < 0 || bi == bj) return;  // loose spheres or intra-body overlaps
     double** x = atom->x;
     const Eigen::Vector2d xi(x[i][0], x[i][1]), xj(x[j][0], x[j][1]);
@@ -82,7 +82,7 @@ class ContactCollector : public ComputePairGranLocal {
     return v;
   }
 
-  const BodyView* bodies_ = nullptr;
+  const int* body_ = nullptr;  // per atom: body id or −1 (GrainBodies::atom_body_ids)
   const SphereBodyCentres* centres_ = nullptr;
   ContactList* out_ = nullptr;
 };
@@ -161,7 +161,7 @@ ContactList ContactGather::local_contacts() {
   int dnum = 0;
   if (users) pair->unregister_compute_pair_local(users);
   pair->register_compute_pair_local(collector_, dnum);
-  collector_->begin(&bodies, centres_.get(), &out);
+  collector_->begin(bodies->atom_body_ids(), centres_.get(), &out);
   pair->compute_pgl(0, 0);
   pair->unregister_compute_pair_local(collector_);
   if (users) pair->register_compute_pair_local(users, dnum);

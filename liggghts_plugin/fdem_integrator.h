@@ -1,6 +1,6 @@
-// fdem/integrator: decides which integrator moves the grains, multisphere clumps or plain
-// spheres, and tells the input scripts through the string variable fdem_integrator
-// (docs/fdem_integrator.md). A LAMMPS command.
+// fdem/integrator: decides which integrator moves the grains (grain_integrators.h: plain
+// spheres as discs, planar rigid bodies, multisphere clumps), and tells the input scripts
+// through the string variable fdem_integrator (docs/fdem_integrator.md). A LAMMPS command.
 #ifdef COMMAND_CLASS
 
 CommandStyle(fdem/integrator, FdemIntegrator)
@@ -24,7 +24,7 @@ namespace LAMMPS_NS {
 
 class FdemIntegrator : protected Pointers {
  public:
-  // The variable the command sets: "multisphere" or "spheres".
+  // The variable the command sets: the chosen integrator's name ("discs", "rigid2d", ...).
   static constexpr const char* kVariable = "fdem_integrator";
 
   explicit FdemIntegrator(LAMMPS* lmp) : Pointers(lmp) {}

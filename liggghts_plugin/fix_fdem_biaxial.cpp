@@ -238,17 +238,12 @@ void FixFdemBiaxial::init() {
   if (modify->n_fixes_style("fdem/biaxial") > 1)
     error->all(FLERR, fmt::format("{}: only one fix fdem/biaxial may control the box",
                                   kStyle).c_str());
-  velocities_from_bodies_ = bodies.integrator() == fdem::Integrator::kRigid2d;
+  velocities_from_bodies_ = bodies->final_integrate_sets_sphere_velocities();
   // Ghost images across a periodic boundary must move with the box (the box-length rate
   // h_rate added to an image's velocity), set again every run.
   fdem::internals::remap_image_velocities(lmp, groupbit);
   set_box_velocity(false);
-  // Long shears on several ranks lose bodies to a fix multisphere bug without it.
-  if (bodies.integrator() == fdem::Integrator::kMultisphere && comm->nprocs > 1 &&
-      modify->n_fixes_style("fdem/corner_ghost_reset") == 0)
-    error->all(FLERR, fmt::format("{} on more than one MPI rank needs 'fix ID all "
-                                  "fdem/corner_ghost_reset' after fix multisphere "
-                                  "(docs/fix_fdem_corner_ghost_reset.md)", kStyle).c_str());
+  bodies->check_long_run(kStyle);
 }
 
 void FixFdemBiaxial::setup(int) {
@@ -348,9 +343,9 @@ void FixFdemBiaxial::measure_and_servo() {
 }
 
 bigint FixFdemBiaxial::atoms_outside_bodies() const {
-  const fdem::BodyView bodies(lmp, kStyle);
+  const int* body = fdem::BodyView(lmp, kStyle)->atom_body_ids();
   bigint loose_local = 0, loose = 0;
-  for (int i = 0; i < atom->nlocal; ++i) loose_local += bodies.body_of_atom(i) < 0;
+  for (int i = 0; i < atom->nlocal; ++i) loose_local += body[i] < 0;
   MPI_Allreduce(&loose_local, &loose, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   return loose;
 }
@@ -462,14 +457,14 @@ void FixFdemBiaxial::reneighbour_for_restart_file() {
 // Needs centres_ up to date. With move_dt > 0 each sphere is also moved by u·move_dt in
 // the same pass (the box move).
 void FixFdemBiaxial::streaming_velocities(double move_dt) {
-  const fdem::BodyView bodies(lmp, kStyle);
+  const int* body = fdem::BodyView(lmp, kStyle)->atom_body_ids();
   const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
   const double len[2] = {domain->xprd, domain->yprd};
   const double rate[2] = {axis_[0].rate, axis_[1].rate};
   double** x = atom->x;
   for (int i = 0; i < atom->nlocal; ++i) {
     stream_[i][0] = stream_[i][1] = 0.0;
-    if (bodies.body_of_atom(i) < 0) continue;
+    if (body[i] < 0) continue;
     const Eigen::Vector2d c = centres_.centre(i);
     for (int d = 0; d < 2; ++d) {
       const double k = fdem::periods_in(x[i][d] - c[d], len[d]);
@@ -557,7 +552,7 @@ void FixFdemBiaxial::change_box(const double len_new[2]) {
   streaming_velocities(update->dt);
 
   // Body centres keep their fractional coordinates (plain spheres have just moved so).
-  fdem::BodyView(lmp, kStyle).map_centres_affinely(lo, len, len_new);
+  fdem::BodyView(lmp, kStyle)->map_centres_affinely(lo, len, len_new);
   box_moved_ = true;
   domain->boxhi[0] = lo[0] + len_new[0];
   domain->boxhi[1] = lo[1] + len_new[1];

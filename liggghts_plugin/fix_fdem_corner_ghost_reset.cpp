@@ -47,7 +47,7 @@ FixFdemCornerGhostReset::FixFdemCornerGhostReset(LAMMPS* lmp, int narg, char** a
 int FixFdemCornerGhostReset::setmask() { return PRE_NEIGHBOR; }
 
 void FixFdemCornerGhostReset::init() {
-  if (fdem::BodyView(lmp, kStyle).integrator() != fdem::Integrator::kMultisphere)
+  if (std::strcmp(fdem::BodyView(lmp, kStyle)->fix().style, "multisphere") != 0)
     error->all(FLERR, fmt::format("{} works around a fix multisphere bug: plain spheres (fix "
                                   "fdem/nve/disc) do not need it, remove it", kStyle).c_str());
   fdem::require_after_integrator(lmp, this, kStyle);

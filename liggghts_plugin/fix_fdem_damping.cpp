@@ -63,13 +63,13 @@ void FixFdemDamping::init() {
 void FixFdemDamping::final_integrate() {
   const fdem::ScopedStyleTime timer(kStyle);
   if (alpha_ == 0.0) return;
-  const fdem::BodyView bodies(lmp, kStyle);
+  const fdem::BodyView view(lmp, kStyle);
+  fdem::GrainBodies& bodies = *view;
   const double dtf = 0.5 * update->dt * force->ftm2v;
   for (int b = 0; b < bodies.n(); ++b) {
-    const double* f = bodies.force(b);
-    const double* v = bodies.velocity(b);
-    bodies.add_after_final_kick(b, damping_force(alpha_, f[0], v[0]),
-                                damping_force(alpha_, f[1], v[1]),
+    const Eigen::Vector2d f = bodies.net_force(b), v = bodies.velocity(b);
+    bodies.add_after_final_kick(b, {damping_force(alpha_, f[0], v[0]),
+                                    damping_force(alpha_, f[1], v[1])},
                                 damping_force(alpha_, bodies.torque_z(b), bodies.omega_z(b)),
                                 dtf);
   }

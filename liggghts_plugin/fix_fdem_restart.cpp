@@ -161,12 +161,13 @@ void FixFdemRestart::write_with_atoms_in_the_box(const std::string& file) {
 // move has already changed and with the end-of-step velocities in the dashpots; storing
 // them makes the resumed run take the same first half kick as the uninterrupted one.
 void FixFdemRestart::write_restart(FILE* fp) {
-  const fdem::BodyView bodies(lmp, kStyle);
+  const fdem::BodyView view(lmp, kStyle);
+  const fdem::GrainBodies& bodies = *view;
   std::vector<double> mine;
   mine.reserve(kPerBody * bodies.n());
   for (int b = 0; b < bodies.n(); ++b)
     if (bodies.owns(b))
-      mine.insert(mine.end(), {double(bodies.id(b)), bodies.force(b)[0], bodies.force(b)[1],
+      mine.insert(mine.end(), {double(bodies.body_id(b)), bodies.net_force(b)[0], bodies.net_force(b)[1],
                                bodies.torque_z(b)});
   const std::vector<double> all = fdem::allgather_doubles(mine, world);
   if (comm->me != 0) return;
@@ -204,14 +205,15 @@ void FixFdemRestart::restore_forces() {
                                   restored_step_, update->ntimestep).c_str());
   // The setup has just recomputed the forces (and the integrator summed them into its
   // bodies); replace them with the stored ones of the interrupted run.
-  const fdem::BodyView bodies(lmp, kStyle);
+  const fdem::BodyView view(lmp, kStyle);
+  fdem::GrainBodies& bodies = *view;
   std::map<std::int64_t, int> local;
-  for (int b = 0; b < bodies.n(); ++b) local[bodies.id(b)] = b;
+  for (int b = 0; b < bodies.n(); ++b) local[bodies.body_id(b)] = b;
   bigint found_local = 0, found = 0;
   for (std::size_t k = 0; k < restored_.size(); k += kPerBody) {
     const auto it = local.find(static_cast<std::int64_t>(restored_[k]));
     if (it == local.end()) continue;
-    bodies.set_force(it->second, restored_[k + 1], restored_[k + 2], restored_[k + 3]);
+    bodies.set_force(it->second, {restored_[k + 1], restored_[k + 2]}, restored_[k + 3]);
     found_local += bodies.owns(it->second);
   }
   MPI_Allreduce(&found_local, &found, 1, MPI_LMP_BIGINT, MPI_SUM, world);

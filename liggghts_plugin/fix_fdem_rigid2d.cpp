@@ -1,10 +1,13 @@
 #include "liggghts_plugin/fix_fdem_rigid2d.h"
 
+#include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/box_servo.h"
+#include "liggghts_plugin/grain_spheres.h"
 #include "liggghts_plugin/liggghts_internals.h"
 #include "liggghts_plugin/style_timer.h"
 
+#include "core/packing_reader.h"
 #include "core/periodic.h"
-#include "core/planar_rigid_body.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -68,7 +71,6 @@ FixFdemRigid2d::~FixFdemRigid2d() {
   atom->delete_callback(id, 0);
   atom->delete_callback(id, 1);
   memory->destroy(displace_);
-  for (double** a : {x_, v_, f_, torque_, omega_}) memory->destroy(a);
   // body_ is atom->molecule: Atom destroys it.
 }
 
@@ -77,51 +79,54 @@ int FixFdemRigid2d::setmask() {
 }
 
 void FixFdemRigid2d::create_bodies(int n) {
-  for (double** a : {x_, v_, f_, torque_, omega_}) memory->destroy(a);
-  nbody_ = n;
-  for (double*** a : {&x_, &v_, &f_, &torque_, &omega_})
-    memory->create(*a, n > 0 ? n : 1, 3, "fdem/rigid2d:bodies");
-  for (int k = 0; k < n; ++k)
-    for (int d = 0; d < 3; ++d) x_[k][d] = v_[k][d] = f_[k][d] = torque_[k][d] = omega_[k][d] = 0.0;
-  for (std::vector<double>* a : {&theta_, &mass_, &inertia_, &cos_, &sin_}) a->assign(n, 0.0);
+  bodies_.assign(n, fdem::PlanarBody{});
   sums_.assign(3 * static_cast<std::size_t>(n), 0.0);
   set_owned_range();
 }
 
-void FixFdemRigid2d::set_body(int k, double x, double y, double theta, double mass,
-                              double inertia) {
-  x_[k][0] = x;
-  x_[k][1] = y;
-  theta_[k] = theta;
-  mass_[k] = mass;
-  inertia_[k] = inertia;
+void FixFdemRigid2d::begin_insertion(const fdem::Packing& pk, const std::string&) {
+  create_bodies(static_cast<int>(pk.grains.size()));
+  for (const fdem::PackingGrain& g : pk.grains) {
+    fdem::PlanarBody& b = bodies_[g.id];
+    b.x = {g.x, g.y};
+    b.theta = g.theta;
+    b.mass = g.mass;
+    b.inertia = g.inertia;
+  }
 }
 
-void FixFdemRigid2d::add_sphere(int i, int k, double dx, double dy) {
-  body_[i] = k + 1;
-  displace_[i][0] = dx;
-  displace_[i][1] = dy;
+// One grain owned by this rank: its spheres, each told its body and offset.
+void FixFdemRigid2d::insert_grain(const fdem::PackingGrain& g,
+                                  const std::vector<fdem::PackingCircle>& circles, bigint tag0,
+                                  int type, double density) {
+  const int first_local = atom->nlocal;
+  const std::vector<fdem::Vec2> d = fdem::create_grain_spheres(lmp, g, circles, tag0, type, density);
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    const int i = first_local + static_cast<int>(k);
+    body_[i] = g.id + 1;
+    displace_[i][0] = d[k].x();
+    displace_[i][1] = d[k].y();
+  }
 }
+
+void FixFdemRigid2d::end_insertion() { fdem::internals::keep_inserted_values(*this); }
 
 void FixFdemRigid2d::set_owned_range() {
   const int p = comm->nprocs, me = comm->me;
-  owned_begin_ = static_cast<int>(static_cast<long long>(nbody_) * me / p);
-  owned_end_ = static_cast<int>(static_cast<long long>(nbody_) * (me + 1) / p);
+  owned_begin_ = static_cast<int>(static_cast<long long>(n()) * me / p);
+  owned_end_ = static_cast<int>(static_cast<long long>(n()) * (me + 1) / p);
 }
 
 void FixFdemRigid2d::init() {
-  if (modify->n_fixes_style("multisphere") + modify->n_fixes_style("fdem/nve/disc") > 0 ||
-      modify->n_fixes_style("fdem/rigid2d") > 1)
-    error->all(FLERR, fmt::format("{}: the grains need exactly one integrator (found another "
-                                  "fdem/rigid2d, multisphere or fdem/nve/disc)", kStyle).c_str());
+  fdem::BodyView(lmp, kStyle);  // the one integrator of the grains
   if (force->newton_pair)
     error->all(FLERR, fmt::format("{} needs 'newton off': each rank sums the forces of its "
                                   "own spheres", kStyle).c_str());
-  for (int k = 0; k < nbody_; ++k)
-    if (!(mass_[k] > 0.0) || !(inertia_[k] > 0.0))
+  for (int k = 0; k < n(); ++k)
+    if (!(bodies_[k].mass > 0.0) || !(bodies_[k].inertia > 0.0))
       error->all(FLERR, fmt::format("{}: body {} has mass {} and inertia {} (insert the "
-                                    "packing with fdem/insert)", kStyle, k + 1, mass_[k],
-                                    inertia_[k]).c_str());
+                                    "packing with fdem/insert)", kStyle, k + 1, bodies_[k].mass,
+                                    bodies_[k].inertia).c_str());
   set_owned_range();
   dtv_ = update->dt;
   dtf_ = 0.5 * update->dt * force->ftm2v;
@@ -131,7 +136,7 @@ void FixFdemRigid2d::init() {
 // bodies' already (insertion, restart file), and the forces just computed used them.
 void FixFdemRigid2d::setup(int) {
   check_bodies_complete("at the start of the run");
-  update_rotations();
+  for (fdem::PlanarBody& b : bodies_) fdem::set_rotation(b);
   sum_forces();
 }
 
@@ -139,12 +144,12 @@ void FixFdemRigid2d::setup(int) {
 void FixFdemRigid2d::check_bodies_complete(const char* when) {
   bigint loose_local = 0, loose = 0;
   for (int i = 0; i < atom->nlocal; ++i)
-    if ((atom->mask[i] & groupbit) && (body_[i] < 1 || body_[i] > nbody_)) ++loose_local;
+    if ((atom->mask[i] & groupbit) && (body_[i] < 1 || body_[i] > n())) ++loose_local;
   MPI_Allreduce(&loose_local, &loose, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (loose > 0)
     error->all(FLERR, fmt::format("{}: {} spheres {} belong to none of the {} bodies (insert "
                                   "the packing with fdem/insert)", kStyle, loose, when,
-                                  nbody_).c_str());
+                                  n()).c_str());
 }
 
 // Ghost spheres need their body id before the neighbour lists are built, which exclude
@@ -160,19 +165,17 @@ void FixFdemRigid2d::pre_neighbor() {
 // of every body, and the spheres moved with their bodies.
 void FixFdemRigid2d::initial_integrate(int) {
   const fdem::ScopedStyleTime timer(kStyle);
-  half_kick_bodies();
   const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
   const double len[2] = {domain->xprd, domain->yprd};
-  for (int k = 0; k < nbody_; ++k) {
-    theta_[k] += dtv_ * omega_[k][2];
-    for (int d = 0; d < 2; ++d) {
-      x_[k][d] += dtv_ * v_[k][d];
-      // Centres stay in the box, whatever image their spheres are in.
-      if (x_[k][d] < lo[d] || x_[k][d] >= lo[d] + len[d])
-        x_[k][d] = lo[d] + fdem::wrap_periodic(x_[k][d] - lo[d], len[d]);
-    }
+  for (fdem::PlanarBody& b : bodies_) {
+    fdem::half_kick(b, dtf_);
+    fdem::drift(b, dtv_);
+    // Centres stay in the box, whatever image their spheres are in.
+    for (int d = 0; d < 2; ++d)
+      if (b.x[d] < lo[d] || b.x[d] >= lo[d] + len[d])
+        b.x[d] = lo[d] + fdem::wrap_periodic(b.x[d] - lo[d], len[d]);
+    fdem::set_rotation(b);
   }
-  update_rotations();
   set_spheres(true);
 }
 
@@ -181,48 +184,29 @@ void FixFdemRigid2d::initial_integrate(int) {
 void FixFdemRigid2d::final_integrate() {
   const fdem::ScopedStyleTime timer(kStyle);
   sum_forces();
-  half_kick_bodies();
+  for (fdem::PlanarBody& b : bodies_) fdem::half_kick(b, dtf_);
   set_spheres(false);
-}
-
-void FixFdemRigid2d::update_rotations() {
-  for (int k = 0; k < nbody_; ++k) {
-    cos_[k] = std::cos(theta_[k]);
-    sin_[k] = std::sin(theta_[k]);
-  }
-}
-
-void FixFdemRigid2d::half_kick_bodies() {
-  for (int k = 0; k < nbody_; ++k) {
-    const double dtfm = dtf_ / mass_[k];
-    v_[k][0] += dtfm * f_[k][0];
-    v_[k][1] += dtfm * f_[k][1];
-    omega_[k][2] += dtf_ * torque_[k][2] / inertia_[k];
-  }
 }
 
 // Each local sphere with its body's velocity at its offset, and with `move` also at its
 // body's new position, in the periodic image nearest its old one (LAMMPS wraps atoms
-// only when it rebuilds the neighbour lists). The body rows are contiguous
-// (memory->create): indexed directly.
+// only when it rebuilds the neighbour lists).
 void FixFdemRigid2d::set_spheres(bool move) {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const double len[2] = {domain->xprd, domain->yprd};
-  const double *xb = x_[0], *vb = v_[0], *wb = omega_[0];
   for (int i = 0; i < atom->nlocal; ++i) {
     const int k = body_[i] - 1;
     if (k < 0) continue;
-    const Eigen::Vector2d r =
-        fdem::rotate(cos_[k], sin_[k], {displace_[i][0], displace_[i][1]});
+    const fdem::PlanarBody& b = bodies_[k];
+    const Eigen::Vector2d r = fdem::to_world(b, {displace_[i][0], displace_[i][1]});
     if (move) {
-      x[i][0] = fdem::image_nearest(xb[3 * k] + r.x(), x[i][0], len[0]);
-      x[i][1] = fdem::image_nearest(xb[3 * k + 1] + r.y(), x[i][1], len[1]);
+      x[i][0] = fdem::image_nearest(b.x.x() + r.x(), x[i][0], len[0]);
+      x[i][1] = fdem::image_nearest(b.x.y() + r.y(), x[i][1], len[1]);
     }
-    const double w = wb[3 * k + 2];
-    const Eigen::Vector2d u = fdem::point_velocity({vb[3 * k], vb[3 * k + 1]}, w, r);
+    const Eigen::Vector2d u = fdem::point_velocity(b.v, b.omega, r);
     v[i][0] = u.x();
     v[i][1] = u.y();
-    omega[i][2] = w;
+    omega[i][2] = b.omega;
   }
 }
 
@@ -233,8 +217,7 @@ void FixFdemRigid2d::sum_forces() {
   for (int i = 0; i < atom->nlocal; ++i) {
     const int k = body_[i] - 1;
     if (k < 0) continue;
-    const Eigen::Vector2d r =
-        fdem::rotate(cos_[k], sin_[k], {displace_[i][0], displace_[i][1]});
+    const Eigen::Vector2d r = fdem::to_world(bodies_[k], {displace_[i][0], displace_[i][1]});
     double* s = &sums_[3 * static_cast<std::size_t>(k)];
     s[0] += f[i][0];
     s[1] += f[i][1];
@@ -252,11 +235,51 @@ void FixFdemRigid2d::sum_forces() {
       sums_[j] = sum;
     }
   }
-  for (int k = 0; k < nbody_; ++k) {
-    f_[k][0] = sums_[3 * k];
-    f_[k][1] = sums_[3 * k + 1];
-    torque_[k][2] = sums_[3 * k + 2];
+  for (int k = 0; k < n(); ++k) {
+    bodies_[k].force = {sums_[3 * k], sums_[3 * k + 1]};
+    bodies_[k].torque = sums_[3 * k + 2];
   }
+}
+
+// ---- the bodies as the other styles see them ----
+
+double FixFdemRigid2d::angle(int b) const { return std::remainder(bodies_[b].theta, 2.0 * M_PI); }
+
+void FixFdemRigid2d::add_after_final_kick(int b, const Eigen::Vector2d& f, double tz,
+                                          double dtf) {
+  fdem::add_after_closing_kick(bodies_[b], f, tz, dtf);
+}
+
+void FixFdemRigid2d::set_force(int b, const Eigen::Vector2d& f, double tz) {
+  bodies_[b].force = f;
+  bodies_[b].torque = tz;
+}
+
+// Every rank maps all bodies the same way, so the copies stay identical.
+void FixFdemRigid2d::map_centres_affinely(const double lo[2], const double len[2], const double len_new[2]) {
+  for (fdem::PlanarBody& b : bodies_)
+    for (int d = 0; d < 2; ++d) b.x[d] = fdem::affine_map(b.x[d], lo[d], len[d], lo[d], len_new[d]);
+}
+
+fdem::ReplicatedBodies FixFdemRigid2d::replicated() const {
+  return {body_, bodies_.data(), atom->nlocal};
+}
+
+void FixFdemRigid2d::visit_spheres_of_local_bodies(
+    const std::function<void(int, const double*)>& visit) const {
+  fdem::for_each_sphere_of_local_bodies(*this, visit);
+}
+
+// Ghosts know their body since the last neighbour build, and every rank every body.
+bool FixFdemRigid2d::label_centres(int nall, std::vector<double>& centre,
+                                   std::vector<char>& known, const char*) const {
+  for (int i = 0; i < nall; ++i) {
+    if (body_[i] < 1) continue;
+    centre[2 * i] = bodies_[body_[i] - 1].x.x();
+    centre[2 * i + 1] = bodies_[body_[i] - 1].x.y();
+    known[i] = 1;
+  }
+  return false;
 }
 
 // ---- per-atom data: body id (atom->molecule) and offset ----
@@ -322,22 +345,23 @@ void FixFdemRigid2d::unpack_comm(int n, int first, double* buf) {
 
 void FixFdemRigid2d::write_restart(FILE* fp) {
   if (comm->me != 0) return;
-  std::vector<double> data(2 + static_cast<std::size_t>(kBodyFields) * nbody_);
+  std::vector<double> data(2 + static_cast<std::size_t>(kBodyFields) * n());
   data[0] = kRestartLayout;
-  data[1] = nbody_;
-  for (int k = 0; k < nbody_; ++k) {
-    double* b = &data[2 + static_cast<std::size_t>(kBodyFields) * k];
-    b[X] = x_[k][0];
-    b[Y] = x_[k][1];
-    b[THETA] = theta_[k];
-    b[VX] = v_[k][0];
-    b[VY] = v_[k][1];
-    b[OMEGA] = omega_[k][2];
-    b[MASS] = mass_[k];
-    b[INERTIA] = inertia_[k];
-    b[FX] = f_[k][0];
-    b[FY] = f_[k][1];
-    b[TORQUE] = torque_[k][2];
+  data[1] = n();
+  for (int k = 0; k < n(); ++k) {
+    double* r = &data[2 + static_cast<std::size_t>(kBodyFields) * k];
+    const fdem::PlanarBody& b = bodies_[k];
+    r[X] = b.x.x();
+    r[Y] = b.x.y();
+    r[THETA] = b.theta;
+    r[VX] = b.v.x();
+    r[VY] = b.v.y();
+    r[OMEGA] = b.omega;
+    r[MASS] = b.mass;
+    r[INERTIA] = b.inertia;
+    r[FX] = b.force.x();
+    r[FY] = b.force.y();
+    r[TORQUE] = b.torque;
   }
   const int size = static_cast<int>(data.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
@@ -351,19 +375,23 @@ void FixFdemRigid2d::restart(char* buf) {
                                   "(written by another version of the plugin)", kStyle,
                                   id).c_str());
   create_bodies(static_cast<int>(data[1]));
-  for (int k = 0; k < nbody_; ++k) {
-    const double* b = &data[2 + static_cast<std::size_t>(kBodyFields) * k];
-    set_body(k, b[X], b[Y], b[THETA], b[MASS], b[INERTIA]);
-    v_[k][0] = b[VX];
-    v_[k][1] = b[VY];
-    omega_[k][2] = b[OMEGA];
-    f_[k][0] = b[FX];
-    f_[k][1] = b[FY];
-    torque_[k][2] = b[TORQUE];
+  for (int k = 0; k < n(); ++k) {
+    const double* r = &data[2 + static_cast<std::size_t>(kBodyFields) * k];
+    fdem::PlanarBody& b = bodies_[k];
+    b.x = {r[X], r[Y]};
+    b.theta = r[THETA];
+    b.v = {r[VX], r[VY]};
+    b.omega = r[OMEGA];
+    b.mass = r[MASS];
+    b.inertia = r[INERTIA];
+    b.force = {r[FX], r[FY]};
+    b.torque = r[TORQUE];
   }
 }
 
+// Per atom its body id and offset; per body its record, and its 3 force sums on this
+// rank and as gathered from every rank.
 double FixFdemRigid2d::memory_usage() {
   return atom->nmax * (sizeof(int) + 2 * sizeof(double)) +
-         nbody_ * (5 * 3 + 5 + 3 * (1 + comm->nprocs)) * sizeof(double);
+         n() * (sizeof(fdem::PlanarBody) + 3 * (1 + comm->nprocs) * sizeof(double));
 }

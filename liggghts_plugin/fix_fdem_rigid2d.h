@@ -4,11 +4,12 @@
 // multisphere spends a third of a step on 3D bodies, quaternions and its own body
 // communication.
 //
-// Every rank holds every body (a few thousand, 11 numbers each) and advances it
-// identically; the spheres are ordinary LIGGGHTS atoms, distributed over the ranks as
-// usual, each knowing its body and its offset in the body frame. Per step the body
+// Every rank holds every body (a few thousand PlanarBody records, core/planar_rigid_body.h,
+// advanced by core's steps) and advances it identically; the spheres are ordinary
+// LIGGGHTS atoms, distributed over the ranks as usual, each knowing its body and its
+// offset in the body frame. Per step the body
 // forces and torques are summed over the ranks once. Other styles change every copy of a
-// body alike (body_access.h), so the copies need no other communication.
+// body alike (grain_bodies.h), so the copies need no other communication.
 #ifdef FIX_CLASS
 
 FixStyle(fdem/rigid2d, FixFdemRigid2d)
@@ -18,13 +19,17 @@ FixStyle(fdem/rigid2d, FixFdemRigid2d)
 #ifndef FDEM_FIX_FDEM_RIGID2D_H
 #define FDEM_FIX_FDEM_RIGID2D_H
 
+#include "liggghts_plugin/grain_bodies.h"
+
+#include "core/planar_rigid_body.h"
+
 #include "fix.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class FixFdemRigid2d : public Fix {
+class FixFdemRigid2d : public Fix, public fdem::GrainBodies {
  public:
   FixFdemRigid2d(LAMMPS* lmp, int narg, char** arg);
   ~FixFdemRigid2d() override;
@@ -51,45 +56,47 @@ class FixFdemRigid2d : public Fix {
   void restart(char* buf) override;
   double memory_usage() override;
 
-  // The bodies, fdem/insert's interface: the run's `n` bodies (ids 1..n) on every rank,
-  // body k (0-based) set from the packing on every rank, and a local sphere i made part of
-  // body k at offset (dx, dy) in the body frame.
-  void create_bodies(int n);
-  void set_body(int k, double x, double y, double theta, double mass, double inertia);
-  void add_sphere(int i, int k, double dx, double dy);
-
-  // Body arrays, n × 3 (x, y, z components; z unused but for the torque and ω rows, whose
-  // z entry is the planar one): every rank holds every body. Rows of the body view.
-  int n_bodies() const { return nbody_; }
-  double** centres() const { return x_; }
-  double** velocities() const { return v_; }
-  double** forces() const { return f_; }
-  double** torques() const { return torque_; }
-  double** omegas() const { return omega_; }
-  double mass(int k) const { return mass_[k]; }
-  double inertia(int k) const { return inertia_[k]; }
-  double angle(int k) const { return theta_[k]; }
-  // Body id (1..n) of local or ghost atom i, −1 if it belongs to none.
-  int body_id(int i) const { return body_[i]; }
-  const int* body_ids() const { return body_; }
-
-  // Bodies this rank counts in per-body sums, first_owned() .. first_owned()+n_owned()−1
-  // (a contiguous block per rank, so that each body is counted by exactly one rank).
-  int first_owned() const { return owned_begin_; }
-  int n_owned() const { return owned_end_ - owned_begin_; }
+  // The bodies as the other styles see them (grain_bodies.h): every body of the run on
+  // every rank, body b (0-based) with id b + 1; this rank owns a contiguous block of them
+  // (so that each body is counted by exactly one rank in per-body sums).
+  Fix& fix() override { return *this; }
+  int n() const override { return static_cast<int>(bodies_.size()); }
+  bool owns(int b) const override { return b >= owned_begin_ && b < owned_end_; }
+  std::int64_t n_all() const override { return n(); }
+  std::int64_t body_id(int b) const override { return b + 1; }
+  double mass(int b) const override { return bodies_[b].mass; }
+  double inertia_z(int b) const override { return bodies_[b].inertia; }
+  double angle(int b) const override;
+  Eigen::Vector2d centre(int b) const override { return bodies_[b].x; }
+  Eigen::Vector2d velocity(int b) const override { return bodies_[b].v; }
+  double omega_z(int b) const override { return bodies_[b].omega; }
+  Eigen::Vector2d net_force(int b) const override { return bodies_[b].force; }
+  double torque_z(int b) const override { return bodies_[b].torque; }
+  void add_after_final_kick(int b, const Eigen::Vector2d& f, double tz, double dtf) override;
+  void set_force(int b, const Eigen::Vector2d& f, double tz) override;
+  const int* atom_body_ids() const override { return body_; }
+  void map_centres_affinely(const double lo[2], const double len[2], const double len_new[2]) override;
+  fdem::ReplicatedBodies replicated() const override;
+  void visit_spheres_of_local_bodies(
+      const std::function<void(int i, const double* centre)>& visit) const override;
+  bool label_centres(int nall, std::vector<double>& centre, std::vector<char>& known,
+                     const char* caller) const override;
+  bool final_integrate_sets_sphere_velocities() const override { return true; }
+  // Insertion: every body set from the packing on every rank, then each local sphere
+  // told its body and its offset in the body frame.
+  void begin_insertion(const fdem::Packing& pk, const std::string& dir) override;
+  void insert_grain(const fdem::PackingGrain& g, const std::vector<fdem::PackingCircle>& circles,
+                    bigint tag0, int type, double density) override;
+  void end_insertion() override;
 
  private:
+  void create_bodies(int n);
   void sum_forces();         // body forces and torques from the spheres, over all ranks
-  void half_kick_bodies();   // v, ω of every body by ½ dt
   void set_spheres(bool move);  // local spheres' v, ω (and with move x) from their bodies
-  void update_rotations();   // cos θ, sin θ of every body
   void set_owned_range();
   void check_bodies_complete(const char* when);
 
-  int nbody_ = 0;
-  double **x_ = nullptr, **v_ = nullptr, **f_ = nullptr, **torque_ = nullptr,
-         **omega_ = nullptr;
-  std::vector<double> theta_, mass_, inertia_, cos_, sin_;
+  std::vector<fdem::PlanarBody> bodies_;  // row k: body id k + 1
   std::vector<double> sums_;      // 3 per body: force x, y, torque (this rank's spheres)
   std::vector<double> gathered_;  // every rank's sums_, in rank order
   int owned_begin_ = 0, owned_end_ = 0;

@@ -97,7 +97,7 @@ void FixFdemVtk::init() {
                                     time_variable_).c_str());
   }
   // The packing must be the run's: as many grains as bodies, the sample's thickness.
-  const std::int64_t bodies = fdem::BodyView(lmp, kStyle).n_all();
+  const std::int64_t bodies = fdem::BodyView(lmp, kStyle)->n_all();
   if (bodies != static_cast<std::int64_t>(packing_->grains.size()))
     error->all(FLERR, fmt::format("{}: packing {} has {} grains, the run {} bodies: not the "
                                   "packing of this run", kStyle, packing_dir_,

@@ -58,6 +58,16 @@ double body_mass(FixMultisphere& fms, int body) { return fms.data().mass(body); 
 
 int body_index(FixMultisphere& fms, int tag) { return fms.data().map(tag); }
 
+namespace {
+// A derived class may name a protected member of its base: &Peek::body_ is a pointer to
+// FixMultisphere's member, usable on any FixMultisphere.
+struct MultisphereBodyMember : FixMultisphere {
+  static constexpr int* FixMultisphere::*kBody = &MultisphereBodyMember::body_;
+};
+}  // namespace
+
+const int* atom_body_tags(const FixMultisphere& fms) { return fms.*MultisphereBodyMember::kBody; }
+
 void set_new_atom_fix_values(LAMMPS* lmp, int i) {
   for (int f = 0; f < lmp->modify->nfix; ++f)
     if (lmp->modify->fix[f]->create_attribute) lmp->modify->fix[f]->set_arrays(i);

@@ -49,6 +49,11 @@ std::int64_t body_tag(LAMMPS_NS::FixMultisphere& fms, int body);  // 0 <= body <
 double body_mass(LAMMPS_NS::FixMultisphere& fms, int body);
 // Local index of the body with this tag, or −1 (Multisphere's map).
 int body_index(LAMMPS_NS::FixMultisphere& fms, int tag);
+// Fix multisphere's per-atom body tags (local and ghost atoms, −1 for none): the array
+// FixMultisphere::belongs_to(i) reads, protected in the class. Its public extract("body")
+// would hand it out too, but counts the atoms' largest tag over all ranks first (a
+// collective call), which the per-sphere passes of the styles cannot make.
+const int* atom_body_tags(const LAMMPS_NS::FixMultisphere& fms);
 
 // fdem/insert creates the spheres and bodies of a packing itself (fix
 // particletemplate/multisphere places random bodies). What a LIGGGHTS insertion does

@@ -92,9 +92,11 @@ const std::vector<SettingRule>& biaxial_setting_rules() {
       count("dump_every", 0, "micromechanics dump interval (steps), 0 = none"),
       count("vtk_every", 0, "ParaView series interval (steps), 0 = none"),
       // Each names an include file of input_scripts/ (in.fdem_integrator_<X> is included
-      // for what fdem/integrator chooses, auto among them); a name without its file was an
-      // error of LIGGGHTS's include, on the screen only, after the packing was read.
-      choice("integrator", {"auto", "rigid2d", "multisphere", "spheres"}, "integrator of the grains"),
+      // for what fdem/integrator chooses, auto among them; spheres is the old spelling of
+      // discs, which it chooses then); a name without its file was an error of LIGGGHTS's
+      // include, on the screen only, after the packing was read.
+      choice("integrator", {"auto", "discs", "rigid2d", "multisphere", "spheres"},
+             "integrator of the grains"),
       choice("contact_loop", {"lean", "packaged"}, "force loop of the contacts"),
       choice("neighbor_trigger", {"lammps", "affine"}, "when the neighbour lists are rebuilt"),
       // Include files too: in.fdem_loading_<loading>, in.fdem_lateral_<cyclic_drainage>.

@@ -1,15 +1,12 @@
 #include "liggghts_plugin/sphere_body_centres.h"
 
 #include "liggghts_plugin/body_access.h"
-#include "liggghts_plugin/fix_fdem_rigid2d.h"
-#include "liggghts_plugin/liggghts_internals.h"
 
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "fix.h"
-#include "fix_multisphere.h"
 
 #include <fmt/format.h>
 
@@ -17,16 +14,14 @@ namespace fdem {
 
 using namespace LAMMPS_NS;
 
-namespace {
-constexpr int kForward = 2;  // centre
-constexpr int kReverse = 3;  // known flag + centre
-}  // namespace
+constexpr int kForward = SphereBodyCentres::kForward;
+constexpr int kReverse = SphereBodyCentres::kReverse;
 
 // LAMMPS moves per-atom data between neighbour ranks only through a Fix's pack/unpack
 // hooks. This Fix is never added to Modify (like ContactGather's collector): it only lends
 // its hooks to comm->forward_comm_fix / reverse_comm_fix. Those use the buffers sized for
-// the registered fixes, which is safe because fix multisphere communicates more values
-// per atom (checked in update()).
+// the registered fixes: the integrator that asks for the communication checks that its fix
+// communicates as many values per atom (GrainBodies::label_centres).
 class SphereBodyCentreComm : public Fix {
  public:
   SphereBodyCentreComm(LAMMPS* lmp, SphereBodyCentres* owner)
@@ -84,50 +79,25 @@ SphereBodyCentres::~SphereBodyCentres() = default;
 
 void SphereBodyCentres::update(bool with_ghosts) {
   const BodyView view(lmp_, caller_);
-  double** x = lmp_->atom->x;
+  const GrainBodies& bodies = *view;
+  replicated_ = bodies.replicated();
+  // Every rank holds every body; ghosts know their body since the last neighbour build.
+  if (replicated_) return;
   const int nlocal = lmp_->atom->nlocal, nall = nlocal + lmp_->atom->nghost;
-  rigid_centres_ = nullptr;
-  rigid_body_ = nullptr;
-  if (const FixFdemRigid2d* rigid = view.rigid2d()) {
-    // Every rank holds every body; ghosts know their body since the last neighbour build.
-    rigid_centres_ = rigid->centres();
-    rigid_body_ = rigid->body_ids();
-    return;
-  }
   centre_.assign(2 * nall, 0.0);
   known_.assign(nall, 0);
-  FixMultisphere* fms = view.multisphere();
-  if (!fms) {
-    // A plain sphere is its own body, on every rank that holds a copy of it.
-    for (int i = 0; i < nall; ++i) {
-      centre_[2 * i] = x[i][0];
-      centre_[2 * i + 1] = x[i][1];
-      known_[i] = 1;
-    }
-    return;
-  }
-  if (!internals::multisphere_comm_fits(*fms, kForward, kReverse))
-    lmp_->error->all(FLERR, fmt::format("{}: fix multisphere communicates fewer values per "
-                                        "atom than expected (not LIGGGHTS 3.8.0?)",
-                                        caller_).c_str());
-  for (int i = 0; i < nall; ++i) {
-    const int tag = fms->belongs_to(i);
-    const int b = tag >= 0 ? internals::body_index(*fms, tag) : -1;
-    if (b < 0 || b >= view.n()) continue;
-    centre_[2 * i] = view.centre(b)[0];
-    centre_[2 * i + 1] = view.centre(b)[1];
-    known_[i] = 1;
-  }
+  if (!bodies.label_centres(nall, centre_, known_, caller_)) return;
   // On one rank every body is local, so every copy is labelled already.
   const bool one_rank = lmp_->comm->nprocs == 1;
   if (!one_rank) lmp_->comm->reverse_comm_fix(comm_.get());
+  const int* body = bodies.atom_body_ids();
+  double** x = lmp_->atom->x;
   for (int i = 0; i < nlocal; ++i) {
-    const int tag = fms->belongs_to(i);
-    if (tag >= 0 && !known_[i])
+    if (body[i] >= 0 && !known_[i])
       lmp_->error->one(FLERR, fmt::format("{}: sphere {} at ({:.9g}, {:.9g}) belongs to body {}, "
                                           "which no rank owns (a lost multisphere body); box "
                                           "x [{:.9g}, {:.9g}) y [{:.9g}, {:.9g})",
-                                          caller_, lmp_->atom->tag[i], x[i][0], x[i][1], tag,
+                                          caller_, lmp_->atom->tag[i], x[i][0], x[i][1], body[i],
                                           lmp_->domain->boxlo[0], lmp_->domain->boxhi[0],
                                           lmp_->domain->boxlo[1], lmp_->domain->boxhi[1])
                                   .c_str());

@@ -12,7 +12,9 @@
 // A plain sphere (fix fdem/nve/disc) is its own body: its centre is its position, on
 // every copy, without communication.
 // With fix fdem/rigid2d every rank holds every body: no communication either, and no copy
-// (centre() reads the body table).
+// (centre() reads the body table, GrainBodies::replicated()).
+#include "liggghts_plugin/grain_bodies.h"
+
 #include <Eigen/Core>
 
 #include <memory>
@@ -28,6 +30,10 @@ class SphereBodyCentreComm;  // internal: the communication hooks (sphere_body_c
 
 class SphereBodyCentres {
  public:
+  // Values per atom of its neighbour communication (centre; known flag + centre), which
+  // reuses the buffers of the integrator's fix (GrainBodies::label_centres checks they fit).
+  static constexpr int kForward = 2, kReverse = 3;
+
   // `caller` names the style in error messages.
   SphereBodyCentres(LAMMPS_NS::LAMMPS* lmp, const char* caller);
   ~SphereBodyCentres();
@@ -41,10 +47,9 @@ class SphereBodyCentres {
   void update(bool with_ghosts);
 
   Eigen::Vector2d centre(int i) const {
-    if (rigid_centres_) {
-      const int id = rigid_body_[i];
-      return id > 0 ? Eigen::Vector2d(rigid_centres_[id - 1][0], rigid_centres_[id - 1][1])
-                    : Eigen::Vector2d(0, 0);
+    if (replicated_) {
+      const int id = replicated_.atom_body_ids[i];
+      return id > 0 ? replicated_.bodies[id - 1].x : Eigen::Vector2d(0, 0);
     }
     return {centre_[2 * i], centre_[2 * i + 1]};
   }
@@ -56,9 +61,7 @@ class SphereBodyCentres {
   std::unique_ptr<SphereBodyCentreComm> comm_;
   std::vector<double> centre_;  // 2 per atom (local + ghost)
   std::vector<char> known_;     // 1 once centre_ holds the atom's value
-  // fdem/rigid2d: its body table and per-atom body ids, as of the last update()
-  double** rigid_centres_ = nullptr;
-  const int* rigid_body_ = nullptr;
+  ReplicatedBodies replicated_;  // as of the last update(), if the integrator has one
 };
 
 }  // namespace fdem

@@ -1,4 +1,5 @@
-// The planar rigid-body steps of fix fdem/rigid2d against motions with known answers.
+// The planar rigid-body steps of fix fdem/rigid2d and fix fdem/nve/disc against motions
+// with known answers, and against the arithmetic of the committed runs.
 #include "core/planar_rigid_body.h"
 
 #include <gtest/gtest.h>
@@ -86,6 +87,67 @@ TEST(PlanarRigidBody, SphereVelocityIsTheRateOfItsPosition) {
   const Eigen::Vector2d v = point_velocity(b.v, b.omega, rotate(std::cos(b.theta),
                                                                 std::sin(b.theta), d));
   EXPECT_NEAR((rate - v).norm(), 0.0, 1e-9);
+}
+
+// The steps are the arithmetic of the committed runs, operation for operation (fix
+// fdem/rigid2d and fix fdem/nve/disc run them): any reordering changes every run's bits.
+TEST(PlanarRigidBody, StepsAreTheCommittedRunsArithmeticBitForBit) {
+  PlanarBody b = grain();
+  b.force = {2e-3, -5e-3};
+  b.torque = 3e-7;
+  const double dtf = 0.5e-6, dt = 1e-6;
+  const double dtfm = dtf / b.mass;
+  const double vx = b.v.x() + dtfm * b.force.x(), vy = b.v.y() + dtfm * b.force.y();
+  const double w = b.omega + dtf * b.torque / b.inertia;
+  half_kick(b, dtf);
+  EXPECT_EQ(b.v.x(), vx);
+  EXPECT_EQ(b.v.y(), vy);
+  EXPECT_EQ(b.omega, w);
+  const double x = b.x.x() + dt * b.v.x(), y = b.x.y() + dt * b.v.y();
+  const double theta = b.theta + dt * b.omega;
+  drift(b, dt);
+  EXPECT_EQ(b.x.x(), x);
+  EXPECT_EQ(b.x.y(), y);
+  EXPECT_EQ(b.theta, theta);
+  // fix fdem/damping's force after the closing kick (GrainBodies::add_after_final_kick).
+  const Eigen::Vector2d f(1e-4, 2e-4);
+  const double t = -4e-8;
+  const double avx = b.v.x() + dtf * f.x() / b.mass, aw = b.omega + dtf * t / b.inertia;
+  const double fx = b.force.x() + f.x(), tz = b.torque + t;
+  add_after_closing_kick(b, f, t, dtf);
+  EXPECT_EQ(b.v.x(), avx);
+  EXPECT_EQ(b.omega, aw);
+  EXPECT_EQ(b.force.x(), fx);
+  EXPECT_EQ(b.torque, tz);
+}
+
+// A force added after the closing kick of a step is as if it had been part of the step's
+// force: half of it in this step's kick, half in the next step's opening kick.
+TEST(PlanarRigidBody, ForceAddedAfterTheClosingKickActsOnBothHalfKicks) {
+  const double dtf = 0.5e-4;
+  PlanarBody a = grain(), b = grain();
+  a.force = {2e-3, -5e-3};
+  a.torque = 3e-7;
+  b.force = a.force + Eigen::Vector2d(1e-3, 4e-3);
+  b.torque = a.torque - 1e-7;
+  half_kick(a, dtf);
+  add_after_closing_kick(a, {1e-3, 4e-3}, -1e-7, dtf);
+  half_kick(b, dtf);
+  EXPECT_NEAR((a.v - b.v).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(a.omega, b.omega, 1e-12);
+  EXPECT_NEAR((a.force - b.force).norm(), 0.0, 1e-18);
+  half_kick(a, dtf);
+  half_kick(b, dtf);
+  EXPECT_NEAR((a.v - b.v).norm(), 0.0, 1e-15);
+}
+
+TEST(PlanarRigidBody, SpheresAreRotatedByTheAngleOfTheLastSetRotation) {
+  PlanarBody b = grain();
+  b.theta = M_PI / 2;
+  EXPECT_EQ(to_world(b, {1.0, 0.0}), Eigen::Vector2d(1.0, 0.0));  // not set yet: R = 1
+  set_rotation(b);
+  EXPECT_NEAR((to_world(b, {1.0, 0.0}) - Eigen::Vector2d(0.0, 1.0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((to_world(b, {0.0, 2.0}) - Eigen::Vector2d(-2.0, 0.0)).norm(), 0.0, 1e-15);
 }
 
 TEST(PlanarRigidBody, TorqueOfAForceIsItsMomentArm) {

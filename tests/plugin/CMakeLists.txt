@@ -57,9 +57,9 @@ if(TARGET liggghts_fdem)
       PluginFailures.TimeStepAboveTheCriticalStepStops PluginFailures.OscillatingServoStops
       PluginFailures.ErrorOnOneRankIsPrintedBeforeTheAbort
       PluginFailures.ShearFasterThanQuasiStaticStops
-      DiscPath.SpheresAndMultisphereGiveTheSameSample DiscPath.SpheresStayInThePlane
-      DiscPath.SpheresOnOneAndTwoRanksAgree DiscPath.ResumedSphereShearContinuesTheCurve
-      DiscPath.SpheresRefuseAPackingOfClumps
+      DiscPath.DiscsAndMultisphereGiveTheSameSample DiscPath.DiscsStayInThePlane
+      DiscPath.DiscsOnOneAndTwoRanksAgree DiscPath.ResumedDiscShearContinuesTheCurve
+      DiscPath.DiscsRefuseAPackingOfClumps
       Rigid2d.DiffersFromMultisphereAsRealisationsDo Rigid2d.SpheresStayInThePlane
       Rigid2d.ResumedShearContinuesTheCurve
       PluginVtk.Rigid2dSeriesIsTheShearsStateOnOneAndTwoRanks

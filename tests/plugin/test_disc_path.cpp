@@ -22,8 +22,8 @@ const IntegratorRun& disc_run(const std::string& integrator, int nprocs) {
   return integrator_run("discs", kGrains, "0", integrator, nprocs);
 }
 
-TEST(DiscPath, SpheresAndMultisphereGiveTheSameSample) {
-  const IntegratorRun& s = disc_run("spheres", 1);
+TEST(DiscPath, DiscsAndMultisphereGiveTheSameSample) {
+  const IntegratorRun& s = disc_run("discs", 1);
   const IntegratorRun& m = disc_run("multisphere", 1);
   ASSERT_FALSE(HasFailure());
   // The same CSV files and the same sample at the start, whichever the integrator.
@@ -41,7 +41,7 @@ TEST(DiscPath, SpheresAndMultisphereGiveTheSameSample) {
   const double phi_s = consolidated_solid_fraction(s), phi_m = consolidated_solid_fraction(m);
   EXPECT_NEAR(phi_s / phi_m, 1.0, 1e-4);
   const CurveDifference d = compare_shear(s.shear, m.shear);
-  std::printf("[disc] spheres vs multisphere: phi/phi0 %.6f vs %.6f, q/p max |diff| %.4f, mean "
+  std::printf("[disc] discs vs multisphere: phi/phi0 %.6f vs %.6f, q/p max |diff| %.4f, mean "
               "%.4f, final q/p %.4f vs %.4f\n", phi_s, phi_m, d.max, d.mean,
               s.shear.rows.back()[s.shear.column("q_over_p")],
               m.shear.rows.back()[m.shear.column("q_over_p")]);
@@ -52,23 +52,23 @@ TEST(DiscPath, SpheresAndMultisphereGiveTheSameSample) {
 
 // Plain spheres stay in the plane exactly: created at z = 0 at rest, every contact
 // normal is in the plane, and fix fdem/nve/disc never writes z, v_z, ω_x, ω_y.
-TEST(DiscPath, SpheresStayInThePlane) {
-  const IntegratorRun& s = disc_run("spheres", 1);
+TEST(DiscPath, DiscsStayInThePlane) {
+  const IntegratorRun& s = disc_run("discs", 1);
   ASSERT_FALSE(HasFailure());
   expect_planar(s, kGrains);
 }
 
 // 1 and 2 ranks: round-off of the domain decomposition, then chaos. Same tolerances as
 // the comparison of the integrators, for the same reason.
-TEST(DiscPath, SpheresOnOneAndTwoRanksAgree) {
-  const IntegratorRun& a = disc_run("spheres", 1);
-  const IntegratorRun& b = disc_run("spheres", 2);
+TEST(DiscPath, DiscsOnOneAndTwoRanksAgree) {
+  const IntegratorRun& a = disc_run("discs", 1);
+  const IntegratorRun& b = disc_run("discs", 2);
   ASSERT_FALSE(HasFailure());
   expect_same_start(a, b);
   const double phi_a = consolidated_solid_fraction(a), phi_b = consolidated_solid_fraction(b);
   EXPECT_NEAR(phi_a / phi_b, 1.0, 1e-4);
   const CurveDifference d = compare_shear(a.shear, b.shear);
-  std::printf("[disc] spheres 1 vs 2 ranks: phi/phi0 %.6f vs %.6f, q/p max |diff| %.4f, mean "
+  std::printf("[disc] discs 1 vs 2 ranks: phi/phi0 %.6f vs %.6f, q/p max |diff| %.4f, mean "
               "%.4f\n", phi_a, phi_b, d.max, d.mean);
   EXPECT_LT(d.max, 0.02);
   EXPECT_LT(d.mean, 0.01);
@@ -80,25 +80,28 @@ TEST(DiscPath, SpheresOnOneAndTwoRanksAgree) {
 // fdem/biaxial the servo, the box rates and the streaming velocities, and the interrupted
 // run re-neighbours at the file's step as the resumed one does. Every column of every row
 // equal to the CSV's digits over the whole resumed shear (was 1e-10 after 4400 steps).
-TEST(DiscPath, ResumedSphereShearContinuesTheCurve) {
+TEST(DiscPath, ResumedDiscShearContinuesTheCurve) {
   constexpr long kExactSteps = 1000000;
-  const IntegratorRun& full = disc_run("spheres", 1);
+  const IntegratorRun& full = disc_run("discs", 1);
   ASSERT_FALSE(HasFailure());
-  const double worst = resumed_difference(full, kExactSteps, "spheres");
-  std::printf("[disc] resumed vs uninterrupted sphere shear: worst relative difference %.3g\n", worst);
+  const double worst = resumed_difference(full, kExactSteps, "discs");
+  std::printf("[disc] resumed vs uninterrupted disc shear: worst relative difference %.3g\n", worst);
   EXPECT_EQ(worst, 0.0);
 }
 
-// An explicit `spheres` on a packing of clumps names the grain, before anything runs.
-TEST(DiscPath, SpheresRefuseAPackingOfClumps) {
+// An explicit `discs` on a packing of clumps names the grain, before anything runs; so
+// does `spheres`, the old spelling of discs that scripts and case lists may still give.
+TEST(DiscPath, DiscsRefuseAPackingOfClumps) {
   const std::string pk = generated_packing("few_clumps", 20, "0.12");
-  const std::string out = work_dir("disc_refused");
-  const auto r = run_driver("input_scripts/in.biaxial",
-                            {{"packing", pk}, {"out", out}, {"integrator", "spheres"}}, 1,
-                            out + "/log");
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.output.find("integrator spheres needs one circle per grain, but grain"),
-            std::string::npos) << r.output;
+  for (const std::string integrator : {"discs", "spheres"}) {
+    const std::string out = work_dir("disc_refused_" + integrator);
+    const auto r = run_driver("input_scripts/in.biaxial",
+                              {{"packing", pk}, {"out", out}, {"integrator", integrator}}, 1,
+                              out + "/log");
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.output.find("integrator " + integrator + " needs one circle per grain, but grain"),
+              std::string::npos) << r.output;
+  }
 }
 
 }  // namespace

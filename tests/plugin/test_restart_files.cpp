@@ -299,7 +299,7 @@ void expect_resumes_are_the_same_run(const std::string& integrator, const std::s
     ASSERT_GE(steps.size(), 5u);
     expect_same_run_from(base, {steps[steps.size() / 2]}, integrator, nprocs,
                          steps_with_a_sphere_outside(base + "/outside.txt"), "0.004");
-    if (integrator == "spheres" || ::testing::Test::HasFailure()) continue;
+    if (integrator == "discs" || ::testing::Test::HasFailure()) continue;
 
     const std::string np = "_np" + std::to_string(nprocs);
     const std::set<long> outside = shear(out + "_no_files" + np, nprocs, 1000000000, "0.012");
@@ -334,7 +334,7 @@ TEST(PluginRestart, ResumedMultisphereShearIsTheSameRun) {
 }
 
 TEST(PluginRestart, ResumedDiscShearIsTheSameRun) {
-  expect_resumes_are_the_same_run("spheres", "0");
+  expect_resumes_are_the_same_run("discs", "0");
 }
 
 // ---- A resume is of the run its file records, from the file whole ----

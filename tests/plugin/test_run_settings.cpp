@@ -93,11 +93,13 @@ TEST(RunSettings, ChoicesAreNamedWithTheAllowedWords) {
   const auto errors = check(s);
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_NE(errors[0].find("setting integrator = 'rigid'"), std::string::npos) << errors[0];
-  EXPECT_NE(errors[0].find("one of auto, rigid2d, multisphere, spheres"), std::string::npos) << errors[0];
+  EXPECT_NE(errors[0].find("one of auto, discs, rigid2d, multisphere, spheres"), std::string::npos) << errors[0];
   EXPECT_NE(errors[1].find("setting contact_loop = 'foo'"), std::string::npos) << errors[1];
   EXPECT_NE(errors[1].find("one of lean, packaged"), std::string::npos) << errors[1];
   s["contact_loop"] = "packaged";
-  s["integrator"] = "spheres";
+  s["integrator"] = "discs";
+  EXPECT_TRUE(check(s).empty());
+  s["integrator"] = "spheres";  // the old spelling of discs
   EXPECT_TRUE(check(s).empty());
 }
 
@@ -150,7 +152,8 @@ TEST(RunSettings, RulesAreTheSettingsOfTheDefaultsAndChoicesAreTheIncludeFiles) 
     // include too: in.fdem_lateral_<X>.
     std::set<std::string> included =
         files(r.name == "cyclic_drainage" ? "in.fdem_lateral_" : "in.fdem_" + r.name + "_");
-    if (r.name == "integrator") included.insert("auto");
+    // fdem/integrator chooses among the files; spheres is the old spelling of discs.
+    if (r.name == "integrator") included.insert({"auto", "spheres"});
     EXPECT_EQ(std::set<std::string>(r.choices.begin(), r.choices.end()), included) << r.name;
   }
   EXPECT_GE(choices, 2);  // integrator, contact_loop, ...

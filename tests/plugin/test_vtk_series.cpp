@@ -197,7 +197,7 @@ TEST(PluginVtk, Rigid2dSeriesIsTheShearsStateOnOneAndTwoRanks) {
 }
 
 TEST(PluginVtk, DiscSeriesIsTheShearsStateOnOneAndTwoRanks) {
-  expect_series_of_any_run("spheres", "0");
+  expect_series_of_any_run("discs", "0");
 }
 
 // The contours are the packing folder's, which a restart file does not hold: a resumed
