@@ -275,12 +275,14 @@ void run_sweep_case(const SweepCase& c) {
   std::ofstream(dir + "/ROW") << row << "\n";
   {
     FileLock lock(c.out + "/.csv.lock");
+    fs::create_directories(c.csv_dir);
     const bool fresh = !fs::exists(csv);
     std::ofstream f(csv, std::ios::app);
     if (fresh)
       f << "knob,value,d3,seed,n_grains,ranks,steps,wall_s,peak_qp,post_peak_qp,max_contraction,final_eps_v,"
            "mb_plateau,peak_ac,status\n";
     f << row << "\n";
+    if (!f.flush()) throw std::runtime_error(fmt::format("{}: cannot be written", csv));
   }
   say(fmt::format("{} {}, {} s shear", tag, status, wall.empty() ? "?" : wall));
 }

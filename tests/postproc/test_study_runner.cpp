@@ -138,17 +138,20 @@ struct RunnerFixture : ::testing::Test {
     write_exe(root / "fake_solver", kFakeSolver);
     write_exe(root / "fake_mpirun", kFakeMpirun);
   }
-  // Runs the runner; `prefix` goes before it (environment settings). Returns the exit status.
-  // Two grains a packing, unless a case list (--cases) sets them.
-  int run(const std::string& args, const std::string& prefix = "") {
+  // The runner's command line; `prefix` goes before it (environment settings). Two grains
+  // a packing, unless a case list (--cases) sets them.
+  std::string command(const std::string& args, const std::string& prefix = "") const {
     const std::string grains = args.find("--cases") == std::string::npos ? "--n 2" : "";
-    const std::string cmd = fmt::format(
+    return fmt::format(
         "FDEM_NO_MPI=1 FDEM_FOURIER_GEN='{0}/fake_gen' FDEM_LIGGGHTS='{0}/fake_solver' "
         "FDEM_STUDY_REPORT='{1}' FDEM_GROUP_REPORT='{7}' FDEM_CASE='{5}' {2} bash '{3}' --study '{0}/study' "
         "--docs '{0}/docs' --results '{0}/results' {6} --poll 0.2 {4} >> '{0}/runner.log' 2>&1",
         root.string(), FDEM_STUDY_REPORT_EXE, prefix, kRunner, args, FDEM_CASE_EXE, grains,
         FDEM_GROUP_REPORT_EXE);
-    const int rc = std::system(cmd.c_str());
+  }
+  // Runs the runner (command()). Returns the exit status.
+  int run(const std::string& args, const std::string& prefix = "") {
+    const int rc = std::system(command(args, prefix).c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   }
 };
@@ -476,6 +479,26 @@ TEST_F(RunnerFixture, StageTimesCoverTheRunAndStopChangingWithIt) {
   EXPECT_EQ(rec.timing.consolidate_steps, 200);
   EXPECT_EQ(rec.timing.shear_steps, 1000);
   EXPECT_NE(slurp(root / "runner.log").find("[d3_0.06] shear       step"), std::string::npos);  // progress
+}
+
+// Ctrl-C or a kill of the runner stops the case's solver and progress monitor too, and
+// the runner exits 130: nothing of the case goes on running (or writing) after it.
+TEST_F(RunnerFixture, AStoppedRunnerStopsItsSolverAndMonitor) {
+  // 1001 rows of 0.02 s: the solver would run 20 s.
+  const std::string cmd = command("--case d3_0.06 --d3 0.06 --target-strain 1");
+  const std::string r = root.string();
+  ASSERT_EQ(std::system(fmt::format("({} & echo $! > '{}/pid'; wait $!; echo $? > '{}/rc') &", cmd, r, r).c_str()), 0);
+  const fs::path c = root / "study" / "d3_0.06";
+  for (int i = 0; i < 300 && !fs::exists(c / "run" / "shear.csv"); ++i) usleep(100 * 1000);
+  ASSERT_TRUE(fs::exists(c / "run" / "shear.csv")) << slurp(root / "runner.log");
+  EXPECT_GE(processes_with({"fake_solver", c.string()}), 1);
+  ASSERT_EQ(std::system(fmt::format("kill -TERM $(cat '{}/pid')", r).c_str()), 0);
+  for (int i = 0; i < 100 && !fs::exists(root / "rc"); ++i) usleep(100 * 1000);
+  ASSERT_TRUE(fs::exists(root / "rc")) << slurp(root / "runner.log");
+  EXPECT_EQ(trimmed(slurp(root / "rc")), "130") << slurp(root / "runner.log");
+  EXPECT_EQ(processes_with({"fake_solver", c.string()}), 0);
+  EXPECT_EQ(processes_with({"fdem_case", "monitor", c.string()}), 0);
+  EXPECT_FALSE(fs::exists(c / "DONE"));
 }
 
 // --- Ensembles (--seeds N) ------------------------------------------------------------
