@@ -61,18 +61,12 @@ pid_t spawn(const ChildCommand& c, int stdout_fd, int close_fd) {
   if (stdout_fd >= 0) posix_spawn_file_actions_adddup2(&actions, stdout_fd, STDOUT_FILENO);
   if (close_fd >= 0) posix_spawn_file_actions_addclose(&actions, close_fd);
   if (!c.dir.empty()) posix_spawn_file_actions_addchdir_np(&actions, c.dir.c_str());
-  // The child gets the default dispositions, not this runner's handlers.
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  sigset_t all;
-  sigemptyset(&all);
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&all, sig);
-  posix_spawnattr_setsigdefault(&attr, &all);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
+  // The child's dispositions are the runner's at its start (exec resets the handlers
+  // forward_stop_signals sets): a signal the runner was started ignoring (nohup's HUP)
+  // the child ignores too.
   pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, argv[0], &actions, &attr, argv.data(), environ);
+  const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
   if (rc != 0) throw std::runtime_error(fmt::format("cannot start {}: {}", c.argv.front(), std::strerror(rc)));
   remember(pid);
   // A stop that came while it was starting: it is stopped too.
@@ -150,7 +144,13 @@ void forward_stop_signals() {
   sa.sa_handler = on_stop;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = 0;  // no SA_RESTART: a sleep or wait sees the stop
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    // One the runner was started ignoring (nohup's HUP, a background job's INT) stays
+    // ignored, as a shell's trap leaves it.
+    struct sigaction was {};
+    if (sigaction(sig, nullptr, &was) == 0 && was.sa_handler == SIG_IGN) continue;
+    sigaction(sig, &sa, nullptr);
+  }
 }
 
 bool stop_requested() { return g_stop; }

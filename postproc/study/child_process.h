@@ -2,7 +2,8 @@
 // The programs the batch runner starts (fourier_gen, the solver under mpirun, the progress
 // monitor, the report), as child processes by posix_spawn. An interrupt (Ctrl-C, kill)
 // of the runner stops them: once forward_stop_signals() is called, SIGINT, SIGTERM and
-// SIGHUP send SIGTERM to every child still running and set stop_requested().
+// SIGHUP (each unless the runner was started ignoring it) send SIGTERM to every child
+// still running and set stop_requested().
 #include <string>
 #include <utility>
 #include <vector>
