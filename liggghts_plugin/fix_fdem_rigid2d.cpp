@@ -100,7 +100,8 @@ void FixFdemRigid2d::insert_grain(const fdem::PackingGrain& g,
                                   const std::vector<fdem::PackingCircle>& circles, bigint tag0,
                                   int type, double density) {
   const int first_local = atom->nlocal;
-  const std::vector<fdem::Vec2> d = fdem::create_grain_spheres(lmp, g, circles, tag0, type, density);
+  const std::vector<fdem::Vec2> d =
+      fdem::create_grain_spheres(lmp, g, circles, tag0, type, density);
   for (std::size_t k = 0; k < d.size(); ++k) {
     const int i = first_local + static_cast<int>(k);
     body_[i] = g.id + 1;
@@ -256,7 +257,8 @@ void FixFdemRigid2d::set_force(int b, const Eigen::Vector2d& f, double tz) {
 }
 
 // Every rank maps all bodies the same way, so the copies stay identical.
-void FixFdemRigid2d::map_centres_affinely(const double lo[2], const double len[2], const double len_new[2]) {
+void FixFdemRigid2d::map_centres_affinely(const double lo[2], const double len[2],
+                                          const double len_new[2]) {
   for (fdem::PlanarBody& b : bodies_)
     for (int d = 0; d < 2; ++d) b.x[d] = fdem::affine_map(b.x[d], lo[d], len[d], lo[d], len_new[d]);
 }

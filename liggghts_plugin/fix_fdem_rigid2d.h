@@ -75,7 +75,8 @@ class FixFdemRigid2d : public Fix, public fdem::GrainBodies {
   void add_after_final_kick(int b, const Eigen::Vector2d& f, double tz, double dtf) override;
   void set_force(int b, const Eigen::Vector2d& f, double tz) override;
   const int* atom_body_ids() const override { return body_; }
-  void map_centres_affinely(const double lo[2], const double len[2], const double len_new[2]) override;
+  void map_centres_affinely(const double lo[2], const double len[2],
+                            const double len_new[2]) override;
   fdem::ReplicatedBodies replicated() const override;
   void visit_spheres_of_local_bodies(
       const std::function<void(int i, const double* centre)>& visit) const override;

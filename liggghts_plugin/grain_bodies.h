@@ -79,7 +79,8 @@ class GrainBodies {
   // The box move (fix fdem/biaxial): every body centre this rank holds keeps its
   // fractional coordinates (old box lo, len → new len, origin fixed). The spheres have been
   // moved already (rigidly with their bodies' new centres).
-  virtual void map_centres_affinely(const double lo[2], const double len[2], const double len_new[2]) = 0;
+  virtual void map_centres_affinely(const double lo[2], const double len[2],
+                                    const double len_new[2]) = 0;
 
   // See for_each_sphere_of_local_bodies below.
   virtual ReplicatedBodies replicated() const { return {}; }

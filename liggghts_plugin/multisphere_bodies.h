@@ -40,7 +40,8 @@ class MultisphereBodies : public GrainBodies {
   void add_after_final_kick(int b, const Eigen::Vector2d& f, double tz, double dtf) override;
   void set_force(int b, const Eigen::Vector2d& f, double tz) override;
   const int* atom_body_ids() const override;
-  void map_centres_affinely(const double lo[2], const double len[2], const double len_new[2]) override;
+  void map_centres_affinely(const double lo[2], const double len[2],
+                            const double len_new[2]) override;
   void visit_spheres_of_local_bodies(
       const std::function<void(int i, const double* centre)>& visit) const override;
   bool label_centres(int nall, std::vector<double>& centre, std::vector<char>& known,
