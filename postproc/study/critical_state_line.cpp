@@ -69,6 +69,7 @@ std::vector<CriticalStateSeries> critical_state_series(const StudySpec& spec, co
     if (pressures.size() < 2) continue;
     CriticalStateSeries s;
     std::vector<double> x, e, m;
+    std::set<std::string> reached_pressures;
     for (std::size_t i : members) {
       s.label += (s.label.empty() ? "" : ", ") + groups[i].label;
       const std::string own_kn = setting(spec.cases[i], "kn");
@@ -86,12 +87,15 @@ std::vector<CriticalStateSeries> critical_state_series(const StudySpec& spec, co
           x.push_back(std::log(pt.cs.p / 1e6));
           e.push_back(pt.void_ratio);
           m.push_back(pt.cs.q_over_p);
+          reached_pressures.insert(setting(spec.cases[i], "pressure"));
         }
         s.points.push_back(pt);
       }
     }
     s.m = sample_stats(m);
-    s.line = fit_slope(x, e);
+    // The seeds of one pressure scatter in e with almost no spread in ln p: a slope through
+    // them alone is noise, so the line needs cases at two pressures.
+    s.line = reached_pressures.size() >= 2 ? fit_slope(x, e) : fit_slope({}, {});
     out.push_back(std::move(s));
   }
   return out;
@@ -112,6 +116,8 @@ std::string critical_state_markdown(const std::vector<CriticalStateSeries>& seri
     md += fmt::format("**{}**: M = {} {} (n = {}); λ = {} {}, e_1MPa = {} (n = {}).\n\n", s.label, report_number(s.m.mean),
                       report_interval(s.m.low, s.m.high), s.m.n, report_number(s.lambda()), report_interval(-s.line.high, -s.line.low),
                       report_number(s.line.intercept), s.line.n);
+    if (s.m.n > 0 && s.line.n == 0)
+      md += "No line: the cases that reached the critical state share one pressure.\n\n";
     md += "| case | seed | p (MPa) | q/p | e | dε_v/dε_a | d(q/p)/dε_a | critical state | κ |\n"
           "|---|---|---|---|---|---|---|---|---|\n";
     std::vector<std::string> soft;

@@ -86,6 +86,21 @@ TEST(CriticalStateLine, TheDrainedEntriesAtSeveralPressuresGiveTheLineAndM) {
   EXPECT_EQ(line.m.n, 6);
 }
 
+TEST(CriticalStateLine, CasesReachedAtOnePressureGiveMButNoLine) {
+  Study s = three_pressures();
+  for (auto& c : s.cases)  // dilating to the end at 0.3 and 3 MPa: not reached
+    if (c.name.rfind("p1_", 0) != 0)
+      for (std::size_t k = 0; k < c.shear.values[0].size(); ++k) c.shear.values[1][k] = -0.2 * c.shear.values[0][k];
+  const auto groups = group_by_entry(s.cases, s.spec);
+  CriticalStateCriteria criteria;
+  const auto series = critical_state_series(s.spec, groups, 4e8, criteria);
+  ASSERT_EQ(series.size(), 1u);
+  EXPECT_EQ(series[0].m.n, 2);
+  EXPECT_EQ(series[0].line.n, 0);
+  EXPECT_FALSE(std::isfinite(series[0].lambda()));
+  EXPECT_NE(critical_state_markdown(series, criteria).find("share one pressure"), std::string::npos);
+}
+
 TEST(CriticalStateLine, TheSectionNamesTheCriteriaAndWarnsForSoftGrains) {
   const Study s = three_pressures();
   const auto groups = group_by_entry(s.cases, s.spec);
