@@ -26,17 +26,20 @@ using namespace LAMMPS_NS;
 BodyView::BodyView(LAMMPS* lmp, const char* caller) {
   const GrainIntegrator* found = nullptr;
   int count = 0;
-  std::string counts;
   for (const GrainIntegrator& g : grain_integrators()) {
     const int n = lmp->modify->n_fixes_style(g.fix_style);
     if (n > 0) found = &g;
     count += n;
-    counts += fmt::format("{}{} fix {}", counts.empty() ? "" : ", ", n, g.fix_style);
   }
-  if (count != 1)
+  if (count != 1) {
+    std::string counts;
+    for (const GrainIntegrator& g : grain_integrators())
+      counts += fmt::format("{}{} fix {}", counts.empty() ? "" : ", ",
+                            lmp->modify->n_fixes_style(g.fix_style), g.fix_style);
     lmp->error->all(FLERR, fmt::format("{} requires exactly one integrator of the grains "
                                        "(fdem/integrator {}); found {}", caller,
                                        grain_integrator_names(), counts).c_str());
+  }
   Fix* fix = lmp->modify->find_fix_style(found->fix_style, 0);
   if (found->adapter) {
     adapter_ = found->adapter(lmp, *fix);

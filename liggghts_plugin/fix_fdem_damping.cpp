@@ -3,6 +3,8 @@
 
 #include "liggghts_plugin/body_access.h"
 
+#include "core/local_damping.h"
+
 #include "error.h"
 #include "force.h"
 #include "modify.h"
@@ -18,10 +20,6 @@ using namespace FixConst;
 
 namespace {
 constexpr const char* kStyle = "fix fdem/damping";
-
-double damping_force(double alpha, double f, double v) {
-  return v > 0.0 ? -alpha * std::fabs(f) : (v < 0.0 ? alpha * std::fabs(f) : 0.0);
-}
 
 double parse_alpha(LAMMPS* lmp, char* s) {
   const double a = lmp->force->numeric(FLERR, s);
@@ -66,11 +64,16 @@ void FixFdemDamping::final_integrate() {
   const fdem::BodyView view(lmp, kStyle);
   fdem::GrainBodies& bodies = *view;
   const double dtf = 0.5 * update->dt * force->ftm2v;
+  if (fdem::PlanarBody* records = bodies.planar_records()) {
+    for (int b = 0; b < bodies.n(); ++b) fdem::add_local_damping(records[b], alpha_, dtf);
+    return;
+  }
   for (int b = 0; b < bodies.n(); ++b) {
     const Eigen::Vector2d f = bodies.net_force(b), v = bodies.velocity(b);
-    bodies.add_after_final_kick(b, {damping_force(alpha_, f[0], v[0]),
-                                    damping_force(alpha_, f[1], v[1])},
-                                damping_force(alpha_, bodies.torque_z(b), bodies.omega_z(b)),
+    bodies.add_after_final_kick(b, {fdem::local_damping_force(alpha_, f[0], v[0]),
+                                    fdem::local_damping_force(alpha_, f[1], v[1])},
+                                fdem::local_damping_force(alpha_, bodies.torque_z(b),
+                                                          bodies.omega_z(b)),
                                 dtf);
   }
 }

@@ -77,6 +77,7 @@ class FixFdemRigid2d : public Fix, public fdem::GrainBodies {
   const int* atom_body_ids() const override { return body_; }
   void map_centres_affinely(const double lo[2], const double len[2],
                             const double len_new[2]) override;
+  fdem::PlanarBody* planar_records() override { return bodies_.data(); }
   fdem::ReplicatedBodies replicated() const override;
   void visit_spheres_of_local_bodies(
       const std::function<void(int i, const double* centre)>& visit) const override;

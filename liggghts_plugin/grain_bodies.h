@@ -82,6 +82,12 @@ class GrainBodies {
   virtual void map_centres_affinely(const double lo[2], const double len[2],
                                     const double len_new[2]) = 0;
 
+  // The n() bodies as PlanarBody records in body order that a style may change in place,
+  // for an integrator that keeps them so (fix fdem/rigid2d); nullptr for the others, where
+  // the calls above serve. A pass over every body each step (fix fdem/damping) then makes
+  // no virtual call per body.
+  virtual PlanarBody* planar_records() { return nullptr; }
+
   // See for_each_sphere_of_local_bodies below.
   virtual ReplicatedBodies replicated() const { return {}; }
   virtual void visit_spheres_of_local_bodies(
