@@ -23,13 +23,16 @@ std::string setting(const CaseTemplate& t, const std::string& name) {
   return "";
 }
 
-// What a series shares: the sample and every setting but the pressure.
+// What a series shares: the sample and every setting but the pressure and the servo's
+// controls (servo_*), which only say how the pressure is held: a case list may give one
+// pressure its own gain (the servo's loop gain scales with the modulus over p) and stay
+// on the line of the others.
 std::string sample_key(const CaseTemplate& t) {
   std::string key = t.d3 + "|" + t.role + "|" + t.rate_factor + "|";
   for (const auto& w : t.pack) key += w + " ";
   key += "|";
   for (const auto& [k, v] : t.vars)
-    if (k != "pressure") key += k + "=" + v + " ";
+    if (k != "pressure" && k.rfind("servo_", 0) != 0) key += k + "=" + v + " ";
   return key;
 }
 

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -40,6 +41,17 @@ std::vector<double> values(const CaseGroup& g, const GroupMetric& m) {
   return v;
 }
 
+
+// Whether a metric has one value in every seed of both groups, to round-off: one the
+// loading holds (ε_v of an undrained shear is 0 to 1e-16), for which an interval of
+// width 0 would call the round-off a difference.
+bool same_in_every_seed(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.empty() || b.empty()) return false;
+  const double x0 = a.front();
+  const double floor = 1e-12 * std::max(1.0, std::fabs(x0));
+  const auto near = [&](double x) { return std::fabs(x - x0) <= floor; };
+  return std::all_of(a.begin(), a.end(), near) && std::all_of(b.begin(), b.end(), near);
+}
 
 const char* difference_word(Verdict v) {
   switch (v) {
@@ -152,14 +164,20 @@ std::string group_report_markdown(const StudySpec& spec, const std::vector<CaseG
         "\n## Findings: {}\n\n"
         "The difference of the means (case − other) with Welch's 95 % interval (unequal variances). "
         "**higher** / **lower**: the interval excludes 0 on that side; **not resolved**: it contains 0 "
-        "(more seeds may resolve it); n/a: fewer than two seeds in a group.\n\n",
+        "(more seeds may resolve it); **the same in every seed**: one value, to round-off, in every seed of both "
+        "(a quantity the loading holds); n/a: fewer than two seeds in a group.\n\n",
         spec.compare.empty() ? "every case against " + groups.front().label : std::string("the compared cases"));
     for (const auto& [i, b] : pairs) {
       const CaseGroup& base = groups[b];
       md += fmt::format("**{}** against {}:\n\n| metric | difference | 95 % interval | verdict |\n|---|---|---|---|\n",
                         groups[i].label, base.label);
       for (const GroupMetric& m : group_metrics()) {
-        const DifferenceInterval d = welch_difference(values(groups[i], m), values(base, m));
+        const std::vector<double> a = values(groups[i], m), o = values(base, m);
+        if (same_in_every_seed(a, o)) {
+          md += fmt::format("| {} | 0 | – | the same in every seed |\n", m.name);
+          continue;
+        }
+        const DifferenceInterval d = welch_difference(a, o);
         const Verdict v = sign_verdict(d.low, d.high, +1);
         md += fmt::format("| {} | {} | {} | {} |\n", m.name, report_number(d.difference), report_interval(d.low, d.high),
                           std::isfinite(d.low) ? difference_word(v) : "n/a");

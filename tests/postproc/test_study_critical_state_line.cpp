@@ -86,6 +86,20 @@ TEST(CriticalStateLine, TheDrainedEntriesAtSeveralPressuresGiveTheLineAndM) {
   EXPECT_EQ(line.m.n, 6);
 }
 
+TEST(CriticalStateLine, AServoGainOfItsOwnKeepsAPressureOnTheLine) {
+  Study s = three_pressures();
+  s.spec.cases[0].vars.emplace_back("servo_gain_shear", "24");
+  const auto series = critical_state_series(s.spec, group_by_entry(s.cases, s.spec), 4e8);
+  ASSERT_EQ(series.size(), 1u);
+  EXPECT_EQ(series.front().label, "p0.3, p1, p3");
+  EXPECT_EQ(series.front().points.size(), 6u);
+  Study other = three_pressures();  // a physical setting still splits the series
+  other.spec.cases[0].vars.emplace_back("mu_shear", "0.3");
+  const auto split = critical_state_series(other.spec, group_by_entry(other.cases, other.spec), 4e8);
+  ASSERT_EQ(split.size(), 1u);
+  EXPECT_EQ(split.front().label, "p1, p3");
+}
+
 TEST(CriticalStateLine, CasesReachedAtOnePressureGiveMButNoLine) {
   Study s = three_pressures();
   for (auto& c : s.cases)  // dilating to the end at 0.3 and 3 MPa: not reached

@@ -68,6 +68,24 @@ TEST(GroupReport, ADifferenceTheSeedsResolveIsStatedWithItsIntervalAndSide) {
   EXPECT_NE(md_flat.substr(r, md_flat.find('\n', r) - r).find("| not resolved |"), std::string::npos) << md_flat;
 }
 
+TEST(GroupReport, AQuantityTheLoadingHoldsIsTheSameNotADifference) {
+  // Undrained shears: ε_v is 0 to round-off in every seed; its Welch interval has width 0
+  // and would call 1e-16 a difference.
+  Law law;
+  law.random_noise = true;
+  auto cases = cases_of(law, 3);
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    cases[k].metrics.max_contraction = k % 2 ? 2.220446049250313e-16 : 1.1102230246251565e-16;
+    cases[k].metrics.final_eps_v = 0.0;
+  }
+  const auto spec = two_entries(3);
+  const auto md = group_report_markdown(spec, group_by_entry(cases, spec), {}, "summary.csv");
+  EXPECT_NE(md.find("| max contraction | 0 | – | the same in every seed |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| final ε_v | 0 | – | the same in every seed |"), std::string::npos) << md;
+  const auto row = md.find("| peak q/p |", md.find("**angular_grains** against round"));
+  EXPECT_NE(md.substr(row, md.find('\n', row) - row).find("| higher |"), std::string::npos) << md;
+}
+
 TEST(GroupReport, TheListsOwnPairsAreCompared) {
   Law law;
   law.random_noise = true;
