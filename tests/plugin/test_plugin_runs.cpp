@@ -637,8 +637,10 @@ print "AFTER ${natoms}"
   for (int reset : {1, 0, 2}) {
     std::filesystem::remove_all(out);
     const char* integrator = reset == 2 ? "rigid2d" : "multisphere";
+    // LAMMPS's own trigger: the script's neigh_modify rebuilds every step, which is what
+    // misplaces the sphere; fix fdem/neighbor_trigger would decide the rebuilds itself.
     const auto r = run_driver(script, {{"packing", pk}, {"out", out}, {"dt", "1e-5"},
-                                       {"integrator", integrator},
+                                       {"integrator", integrator}, {"neighbor_trigger", "lammps"},
                                        {"reset", std::to_string(reset)}}, 2, out + ".log");
     expect_ok(r);
     std::smatch m;
