@@ -27,10 +27,6 @@ namespace fdem::study {
 namespace fs = std::filesystem;
 namespace {
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
 std::string joined(const std::vector<std::string>& words) {
   std::string out;
   for (const auto& w : words) out += (out.empty() ? "" : " ") + w;
@@ -198,7 +194,7 @@ class Attempt {
     // add up to the attempt's wall time.
     t = read_timing(dir_);
     if (!t.solver_start) throw std::runtime_error(fmt::format("{}/timing.env: no solver-start before solver-end", dir_));
-    settle_attempt(t, now_s() - *t.solver_start, run_stage(out_));
+    settle_attempt(t, now_s() - *t.solver_start, run_stage(out_), consolidation_end(t, out_));
     write_timing(dir_, t);
     if (rc != 0) {
       say_solver_failed(dir_, c_.name, attempt_, rc);

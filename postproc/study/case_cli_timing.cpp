@@ -24,10 +24,6 @@
 namespace fdem::study::cli {
 namespace {
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
 volatile std::sig_atomic_t g_stop = 0;
 extern "C" void on_stop_signal(int) { g_stop = 1; }
 
@@ -115,7 +111,7 @@ int stage_times(const std::string& action, const std::string& case_dir, std::opt
     if (run_dir.empty()) throw std::invalid_argument("stage-times solver-end: --run OUT_DIR is required");
     if (!t.solver_start)
       throw std::runtime_error(fmt::format("{}/timing.env: no solver-start before solver-end", case_dir));
-    settle_attempt(t, now_s() - *t.solver_start, run_stage(run_dir));
+    settle_attempt(t, now_s() - *t.solver_start, run_stage(run_dir), consolidation_end(t, run_dir));
     write_timing(case_dir, t);
   } else if (action == "count-steps") {
     count_steps(t, case_dir);

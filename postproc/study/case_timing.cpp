@@ -5,9 +5,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
+
+#include <sys/stat.h>
 
 namespace fdem::study {
 namespace fs = std::filesystem;
@@ -45,18 +49,34 @@ void add_stage_time(CaseTiming& t, Stage stage, double s) {
 
 void add_pack_time(CaseTiming& t, double s) { t.pack_s = JsonNumber::fixed3(t.pack_s.value() + s); }
 
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+std::optional<double> consolidation_end(const CaseTiming& t, const std::string& run_dir) {
+  struct stat st {};
+  if (!t.solver_start || ::stat((fs::path(run_dir) / "consolidated.restart").c_str(), &st) != 0)
+    return std::nullopt;
+  const double written = static_cast<double>(st.st_mtim.tv_sec) + 1e-9 * static_cast<double>(st.st_mtim.tv_nsec);
+  if (written < *t.solver_start) return std::nullopt;
+  return written;
+}
+
 void start_solver(CaseTiming& t, double now) {
   t.solver_start = now;
   t.solver_consolidate_s0 = t.consolidate_s;
   t.solver_shear_s0 = t.shear_s;
 }
 
-void settle_attempt(CaseTiming& t, double wall, Stage stage_at_end) {
+void settle_attempt(CaseTiming& t, double wall, Stage stage_at_end, std::optional<double> consolidated_at) {
   if (!t.solver_start) throw std::logic_error("settle_attempt: no solver attempt was started");
   const double c0 = t.solver_consolidate_s0.value(), s0 = t.solver_shear_s0.value();
-  if (stage_at_end == Stage::shear)
-    t.shear_s = JsonNumber::fixed3(s0 + wall - (t.consolidate_s.value() - c0));
-  else
+  if (stage_at_end == Stage::shear) {
+    const double dc = consolidated_at ? std::clamp(*consolidated_at - *t.solver_start, 0.0, wall)
+                                      : t.consolidate_s.value() - c0;
+    t.consolidate_s = JsonNumber::fixed3(c0 + dc);
+    t.shear_s = JsonNumber::fixed3(s0 + wall - dc);
+  } else
     t.consolidate_s = JsonNumber::fixed3(c0 + wall);
   t.solver_start.reset();
   t.solver_consolidate_s0 = t.solver_shear_s0 = JsonNumber();

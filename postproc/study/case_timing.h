@@ -24,16 +24,27 @@ void add_pack_time(CaseTiming& t, double s);
 // "consolidate Xs / N steps, shear Ys / M steps": the runner's line of a finished case.
 std::string timing_summary(const CaseTiming& t);
 
+// Seconds since the epoch (the system clock): the clock of every time in timing.env.
+double now_s();
+
 // A new solver attempt starts at `now` (s since the epoch): remembers the two stage
 // times of that moment.
 void start_solver(CaseTiming& t, double now);
 
-// The attempt that start_solver() began has ended after `wall` s, in `stage_at_end`. The
-// polls gave consolidation Δc of it; the rest is shear once the run reached it
-// (shear = shear at start + wall − Δc), else the whole attempt was consolidation
-// (consolidation = consolidation at start + wall). Clears the solver_* fields. Throws
-// std::logic_error if no attempt was started.
-void settle_attempt(CaseTiming& t, double wall, Stage stage_at_end);
+// When (s since the epoch) the consolidation of the attempt that start_solver() began
+// ended: the time run_dir/consolidated.restart was last written, if this attempt wrote it
+// (not before the attempt's start); nullopt otherwise (a resumed shear, or no file yet).
+std::optional<double> consolidation_end(const CaseTiming& t, const std::string& run_dir);
+
+// The attempt that start_solver() began has ended after `wall` s, in `stage_at_end`.
+// Once the run reached the shear, its consolidation took Δc: from the attempt's start to
+// `consolidated_at` (consolidation_end) when that is known, else what the polls gave it
+// (a consolidation shorter than a poll then counts as shear); shear = shear at start +
+// wall − Δc. An attempt that never reached the shear was all consolidation
+// (consolidation at start + wall). Clears the solver_* fields. Throws std::logic_error if
+// no attempt was started.
+void settle_attempt(CaseTiming& t, double wall, Stage stage_at_end,
+                    std::optional<double> consolidated_at = std::nullopt);
 
 // Steps per stage of a finished case (CASE/run): consolidation = last step of
 // consolidation.csv, shear = last − first step of shear.csv (0 for a missing or empty

@@ -15,6 +15,10 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -382,6 +386,36 @@ TEST(CaseTiming, AnAttemptIsSplitBetweenTheStagesAndAddsUpToItsWallTime) {
   EXPECT_EQ(t.shear_s.text(), "10.500");
   add_pack_time(t, 1.0004);
   EXPECT_EQ(t.pack_s.text(), "1.000");
+}
+
+TEST(CaseTiming, AConsolidationShorterThanAPollEndsWhenItsRestartFileWasWritten) {
+  // The polls saw only the shear; consolidated.restart, written 2.5 s into the attempt,
+  // says when the consolidation ended.
+  const fdem::test::TempDir tmp("case_consolidated_at");
+  const fs::path run = tmp.path / "run";
+  fs::create_directories(run);
+  CaseTiming t;
+  t.shear_s = JsonNumber::parse("1", "s");
+  const double start = std::floor(now_s()) - 100.0;
+  start_solver(t, start);
+  add_stage_time(t, Stage::shear, 6);
+  EXPECT_FALSE(consolidation_end(t, run.string()));  // no file yet
+  put(run / "consolidated.restart", "x");
+  const auto set_written = [&](double when) {
+    const auto sec = static_cast<time_t>(std::floor(when));
+    const long nsec = std::lround((when - std::floor(when)) * 1e9);
+    const struct timespec times[2] = {{sec, nsec}, {sec, nsec}};
+    ASSERT_EQ(::utimensat(AT_FDCWD, (run / "consolidated.restart").c_str(), times, 0), 0);
+  };
+  set_written(start - 50.0);  // an earlier attempt's file: not this attempt's consolidation
+  EXPECT_FALSE(consolidation_end(t, run.string()));
+  set_written(start + 2.5);
+  const auto end = consolidation_end(t, run.string());
+  ASSERT_TRUE(end);
+  EXPECT_NEAR(*end - start, 2.5, 1e-6);
+  settle_attempt(t, 7.5, Stage::shear, end);
+  EXPECT_EQ(t.consolidate_s.text(), "2.500");
+  EXPECT_EQ(t.shear_s.text(), "6.000");  // 1 + 7.5 − 2.5
 }
 
 TEST(CaseTiming, StepsStageAndTargetFromTheRunsCsvs) {
