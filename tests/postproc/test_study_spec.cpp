@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <fstream>
 
 using namespace fdem::study;
@@ -92,10 +94,13 @@ TEST_F(StudySpecTest, WhatTheRunnerCannotRunIsRefusedNamingTheEntryKeyAndValue) 
 }
 
 TEST_F(StudySpecTest, TheCommittedCaseListsAreValid) {
-  for (const char* name : {"paper.json", "sands.json"}) {
-    const std::string p = std::string(FDEM_SOURCE_DIR) + "/input_scripts/studies/" + name;
-    EXPECT_NO_THROW(read_study_spec(p)) << p;
+  int lists = 0;
+  for (const auto& f : std::filesystem::directory_iterator(std::string(FDEM_SOURCE_DIR) + "/input_scripts/studies")) {
+    if (f.path().extension() != ".json") continue;
+    ++lists;
+    EXPECT_NO_THROW(read_study_spec(f.path().string())) << f.path();
   }
+  EXPECT_GE(lists, 4);
   EXPECT_EQ(expand_cases(read_study_spec(std::string(FDEM_SOURCE_DIR) + "/input_scripts/studies/paper.json")).size(),
             24u);
 }
