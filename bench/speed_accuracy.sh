@@ -13,7 +13,9 @@
 #
 # The knob integrator (not in the default list) is the integrator of the clumps, named by
 # the dimension of its bodies: 2 = fix fdem/rigid2d (planar, the default), 3 = fix
-# multisphere (3D bodies, the reference), at 2000 grains, run with --d3 0.12.
+# multisphere (3D bodies, the reference), at 2000 grains, run with --d3 0.12. The knob
+# ranks (not in the default list either) runs one 8000-grain case on 1, 4 and 8 MPI ranks
+# (oversubscribed on a smaller machine: a correctness run), with --d3 0.12.
 #
 # Usage: bench/speed_accuracy.sh [--quick] [--knobs "dt_safety rate ..."] [--seeds "1 2 3"]
 #                           [--d3 "0.12 0"] [--n 400] [--jobs 2] [--build DIR]

@@ -1,5 +1,6 @@
 #include "postproc/study/sweep_case.h"
 
+#include "postproc/study/case_attempt.h"
 #include "postproc/study/child_process.h"
 #include "postproc/study/run_options.h"
 #include "postproc/study/runner_output.h"
@@ -18,6 +19,7 @@
 #include <regex>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -82,6 +84,7 @@ const SweepKnob& sweep_knob(const std::string& name) {
       {"damping_shear", {"0", "0.02", "0.05", "0.1", "0.2"}, "0"},
       {"skin", {"1e-3", "2.5e-4", "5e-4", "2e-3", "4e-3"}, "1e-3"},  // neighbour skin (m)
       {"integrator", {"2", "3"}, "3"},  // body dimension: rigid2d, multisphere
+      {"ranks", {"1", "4", "8"}, "1"},    // MPI ranks of one case
   };
   for (const auto& k : knobs)
     if (k.name == name) return k;
@@ -117,6 +120,12 @@ SweepSettings sweep_settings(const std::string& knob, const std::string& value, 
   if (knob == "integrator") {
     s.n_grains = "2000";
     s.vars.emplace_back("integrator", value == "3" ? "multisphere" : "rigid2d");
+  }
+  // Scale-out is LIGGGHTS's domain decomposition: its results must be those of 1 rank
+  // within the realisations' scatter, at a size where a cell has room for 8 subdomains.
+  if (knob == "ranks") {
+    s.n_grains = "8000";
+    s.ranks = std::stoi(value);
   }
   return s;
 }
@@ -214,10 +223,20 @@ void run_sweep_case(const SweepCase& c) {
   // machine below.
   std::optional<double> share;
   if (status == "ok") {
-    ChildCommand solver{{"timeout", "7200", c.build + "/liggghts_plugin/liggghts_fdem", "-in", "input_scripts/in.biaxial",
-                         "-var", "packing", pk, "-var", "out", dir + "/run", "-var", "target_strain", c.target, "-var",
-                         "restart_every", "100000000"},
-                        "/dev/null", c.source_dir};
+    ChildCommand solver{{"timeout", "7200"}, "/dev/null", c.source_dir};
+    if (s.ranks > 1) {
+      MpiLaunch m;
+      if (const char* mpirun = std::getenv("FDEM_MPIRUN"); mpirun && *mpirun) m.mpirun = mpirun;
+      m.ranks = s.ranks;
+      m.jobs = 2;  // not bound to one core
+      m.cpus = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      m.as_root = getuid() == 0;
+      const auto mpi = mpirun_prefix(m);
+      solver.argv.insert(solver.argv.end(), mpi.begin(), mpi.end());
+    }
+    solver.argv.insert(solver.argv.end(), {c.build + "/liggghts_plugin/liggghts_fdem", "-in", "input_scripts/in.biaxial",
+                                           "-var", "packing", pk, "-var", "out", dir + "/run", "-var", "target_strain",
+                                           c.target, "-var", "restart_every", "100000000"});
     for (const auto& [name, value] : s.vars) solver.argv.insert(solver.argv.end(), {"-var", name, value});
     solver.argv.insert(solver.argv.end(), {"-log", dir + "/log", "-screen", dir + "/screen"});
     ChildCpu cpu;
@@ -229,7 +248,9 @@ void run_sweep_case(const SweepCase& c) {
     // Read back as written, the three decimals of bash's `time`.
     double r = 0, u = 0, y = 0;
     std::istringstream(times) >> r >> u >> y;
-    if (r > 0) share = std::stod(awk_print(std::min(1.0, (u + y) / r)));
+    // Several ranks: the loop time as it is (more ranks than cores share them: a
+    // correctness run, whose cost is not the decomposition's).
+    if (r > 0 && s.ranks == 1) share = std::stod(awk_print(std::min(1.0, (u + y) / r)));
     // What failed: the first LIGGGHTS error, named by its kind. An error found on one
     // rank (error->one, e.g. a neighbour-list overflow) is printed to the screen only.
     if (rc != 0) {
@@ -270,8 +291,9 @@ void run_sweep_case(const SweepCase& c) {
     wall = awk_print(std::strtod(loop->seconds.c_str(), nullptr) * share.value_or(1.0));
     steps = loop->steps;
   }
-  const std::string row = fmt::format("{},{},{},{},{},1,{},{},{},{}", c.knob, c.value, c.d3, c.seed, s.n_grains,
-                                      steps.empty() ? "0" : steps, wall.empty() ? "nan" : wall, metrics, status);
+  const std::string row = fmt::format("{},{},{},{},{},{},{},{},{},{}", c.knob, c.value, c.d3, c.seed, s.n_grains,
+                                      s.ranks, steps.empty() ? "0" : steps, wall.empty() ? "nan" : wall, metrics,
+                                      status);
   std::ofstream(dir + "/ROW") << row << "\n";
   {
     FileLock lock(c.out + "/.csv.lock");

@@ -1,6 +1,7 @@
 #pragma once
 // One case of the speed×accuracy sweep (bench/speed_accuracy.sh, docs/speed_accuracy.md):
-// a modelling knob at one value on one sample, sheared on 1 rank; its row of
+// a modelling knob at one value on one sample, sheared on 1 rank (the knob ranks: on
+// that many, under mpirun); its row of
 // results/speed_accuracy/KNOB.csv (steps, the shear's wall time on an otherwise idle
 // machine, the results by fdem_metrics, and a status: ok, or what failed, by kind).
 #include <optional>
@@ -19,7 +20,8 @@ struct SweepKnob {
 };
 
 // The knobs: circles (ODEC d_min × r0), dt_safety, rate (inertial number), n_grains,
-// servo_gain, damping_shear, skin, integrator (2 = rigid2d, 3 = multisphere). Throws
+// servo_gain, damping_shear, skin, integrator (2 = rigid2d, 3 = multisphere), ranks
+// (MPI ranks of an 8000-grain case: LIGGGHTS's domain decomposition against 1 rank). Throws
 // std::invalid_argument "unknown knob 'X'".
 const SweepKnob& sweep_knob(const std::string& name);
 
@@ -27,6 +29,7 @@ const SweepKnob& sweep_knob(const std::string& name);
 // settings (the study's strain rate of I = 6.7e-4 unless the knob sets it).
 struct SweepSettings {
   std::string n_grains, d_min = "0.015";
+  int ranks = 1;
   std::vector<std::pair<std::string, std::string>> vars;
 };
 SweepSettings sweep_settings(const std::string& knob, const std::string& value, const std::string& n_grains);

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -29,6 +30,10 @@ TEST(StudySweepCase, EachKnobSetsItsSetting) {
   EXPECT_EQ(integrator.n_grains, "2000");
   EXPECT_EQ(integrator.vars.back(), (std::pair<std::string, std::string>{"integrator", "multisphere"}));
   EXPECT_EQ(sweep_settings("integrator", "2", "400").vars.back().second, "rigid2d");
+  const SweepSettings ranks = sweep_settings("ranks", "4", "400");
+  EXPECT_EQ(ranks.n_grains, "8000");
+  EXPECT_EQ(ranks.ranks, 4);
+  EXPECT_EQ(sweep_settings("dt_safety", "0.5", "400").ranks, 1);
   EXPECT_THROW(sweep_settings("colour", "1", "400"), std::invalid_argument);
   EXPECT_EQ(sweep_knob("dt_safety").values.front(), "0.2");  // the default first
   EXPECT_EQ(sweep_knob("dt_safety").reference, "0.05");
@@ -140,6 +145,28 @@ TEST_F(SweepFixture, ACaseAppendsItsRowOnceAndSharesItsPacking) {
   std::ifstream pwd(tmp / "out/dt_safety/0.2/d3_0.12_seed1/run/pwd");
   std::getline(pwd, line);
   EXPECT_EQ(std::filesystem::canonical(line), std::filesystem::canonical(FDEM_SOURCE_DIR));
+}
+
+TEST_F(SweepFixture, TheRanksKnobRunsTheSolverUnderMpirunOnThatMany) {
+  // A stand-in mpirun (FDEM_MPIRUN) records its words and runs the solver it was given.
+  const std::string words = tmp / "mpirun.words";
+  write(tmp / "bin/mpirun", "#!/usr/bin/env bash\necho \"$*\" > '" + words +
+                                "'\nwhile [[ $# -gt 0 && $1 != */liggghts_fdem ]]; do shift; done\nexec \"$@\"\n");
+  ::setenv("FDEM_MPIRUN", (tmp / "bin/mpirun").c_str(), 1);
+  run_sweep_case(sweep("ranks", "1"));
+  EXPECT_FALSE(std::filesystem::exists(words));  // 1 rank: the solver alone
+  run_sweep_case(sweep("ranks", "4"));
+  ::unsetenv("FDEM_MPIRUN");
+  const auto r = rows("ranks");
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(without_wall(r[1]), "ranks,1,0.12,1,8000,1,5000,W,0.5,0.4,0.01,-0.02,0.3,0.2,ok");
+  EXPECT_EQ(without_wall(r[2]), "ranks,4,0.12,1,8000,4,5000,W,0.5,0.4,0.01,-0.02,0.3,0.2,ok");
+  std::ifstream in(words);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("-np 4 ", 0), 0u) << line;
+  if (std::thread::hardware_concurrency() < 4)  // more ranks than cores
+    EXPECT_NE(line.find("--oversubscribe"), std::string::npos) << line;
 }
 
 TEST_F(SweepFixture, ARefusedPackingIsARowAndACommittedRowIsNotRunAgain) {
