@@ -51,15 +51,9 @@ const IntegratorRun& integrator_run(const std::string& packing, int n, const std
   std::filesystem::remove_all(r.out);
   const std::string script = r.out + ".in";
   write_text(script, kScript);
-  // A slow consolidation (servo gain 2 /s, limit 1 /s, no loose start, checks every 2000
-  // steps): the integrators' round-off then grows into different samples only in the
-  // shear, and their consolidated samples can be compared (the defaults' faster one lets
-  // 120 grains part by 2.7e-3 in solid fraction).
   const auto res = run_driver(script,
                               {{"packing", packings[packing]}, {"out", r.out},
-                               {"integrator", integrator}, {"servo_gain", "2"},
-                               {"servo_max_rate", "1"}, {"servo_loose_rate", "0"},
-                               {"consolidation_block", "2000"},
+                               {"integrator", integrator},
                                {"target_strain", kIntegratorRunShearStrain},
                                {"output_every", std::to_string(kIntegratorRunOutputEvery)},
                                {"thermo_every", "5000"}, {"restart_every", "1000"}},
