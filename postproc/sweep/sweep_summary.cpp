@@ -112,9 +112,12 @@ std::string error_with_verdict(const char* name, const study::SampleStats& e, do
   const ErrorVerdict v = error_verdict(e, margin);
   std::string why = verdict_name(v);
   if (v == ErrorVerdict::not_resolved) {
-    const auto n = seeds_needed(e, margin);
-    why += n ? fmt::format(": {} seeds would show it equivalent", *n)
-             : std::string(": its mean is outside the margin, no number of seeds shows it equivalent");
+    if (e.n < 2)
+      why += ": one paired seed, no interval";
+    else if (const auto n = seeds_needed(e, margin))
+      why += fmt::format(": {} seeds would show it equivalent", *n);
+    else
+      why += ": its mean is outside the margin, no number of seeds shows it equivalent";
   }
   return fmt::format("{} {:+.4f} ± {:.4f} ({})", name, e.mean, e.half_width, why);
 }

@@ -202,6 +202,18 @@ TEST(SweepSummary, TableNamesTheMarginTheKneeAndTheSpeedUp) {
   EXPECT_NE(slight_decision.reason.find("cheaper by less than 1.2×"), std::string::npos) << slight_decision.reason;
 }
 
+TEST(SweepSummary, OnePairedSeedIsNamedAsSuchNotAsAMeanOutsideTheMargin) {
+  const fdem::test::TempDir d("sweep_one_seed");
+  std::string csv = kHeader;
+  csv += row("dt_safety", "0.05", 0.12, 1, 400, 90, 0.60, 0.40);
+  csv += row("dt_safety", "0.2", 0.12, 1, 400, 22.5, 0.601, 0.40);
+  const auto points = summarize_sweep(read_sweep_csv(write(d / "a.csv", csv)), 0.05, 0.15);
+  const Knee knee = find_knee(points, kMargin);
+  const std::string md = sweep_markdown({"dt_safety", "0.05", "0.2"}, points, kMargin, &knee);
+  EXPECT_NE(md.find("peak +0.0010 ± nan (not resolved: one paired seed, no interval)"), std::string::npos) << md;
+  EXPECT_EQ(md.find("its mean is outside the margin"), std::string::npos) << md;
+}
+
 // The verdict is the interval's, never the point estimate's: the rule that let a mean
 // inside a tolerance pass whatever its scatter is gone.
 TEST(SweepSummary, ErrorVerdictIsByTheIntervalAgainstTheMargin) {
