@@ -14,6 +14,8 @@ mkdir -p "$W/run"
   for s in 100 200 300; do
     echo "$s,0.001,0,0,9e5,9e5,0,9.1e5,0,0.09,0.01,400" >> "$W/run/consolidation.csv.part"; sleep 0.4
   done
+  # The stage ends once the monitor has reported it (a loaded machine may poll late).
+  for _ in $(seq 300); do grep -q ' consolidate ' "$W/out.txt" 2> /dev/null && break; sleep 0.1; done
   mv "$W/run/consolidation.csv.part" "$W/run/consolidation.csv"
   echo "fdem: consolidated: p = 1e6 Pa" >> "$W/run.log"
   echo "step,time,eps_a,eps_v,sxx,syy,sxy,p,q,q_over_p" > "$W/run/shear.csv.part"
