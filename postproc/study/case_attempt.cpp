@@ -152,15 +152,8 @@ class Attempt {
     std::ofstream(dir_ + "/attempts.log", std::ios::app)
         << fmt::format("{} attempt {} {}\n", utc_stamp(), attempt_, joined(resume));
 
-    MpiLaunch m;
-    const char* no_mpi = std::getenv("FDEM_NO_MPI");
-    m.no_mpi = no_mpi && std::string(no_mpi) == "1";
-    m.mpirun = p_.mpirun;
-    m.ranks = ranks_;
-    m.jobs = std::stoi(o_.jobs);
-    m.cpus = cpus();
-    m.as_root = getuid() == 0;
-    ChildCommand solver{mpirun_prefix(m), attempt_file("mpirun.log")};
+    ChildCommand solver{mpirun_prefix(mpi_launch_here(p_.mpirun, ranks_, std::stoi(o_.jobs))),
+                        attempt_file("mpirun.log")};
     for (const std::string& w :
          {p_.liggghts, std::string("-in"), input, std::string("-var"), std::string("scripts"),
           p_.source_dir + "/input_scripts", std::string("-var"), std::string("packing"), dir_ + "/packing",
@@ -297,6 +290,18 @@ std::vector<std::string> mpirun_prefix(const MpiLaunch& m) {
   if (m.ranks > m.cpus) w.push_back("--oversubscribe");
   if (m.jobs > 1) w.insert(w.end(), {"--bind-to", "none"});
   return w;
+}
+
+MpiLaunch mpi_launch_here(const std::string& mpirun, int ranks, int jobs) {
+  MpiLaunch m;
+  const char* no_mpi = std::getenv("FDEM_NO_MPI");
+  m.no_mpi = no_mpi && std::string(no_mpi) == "1";
+  m.mpirun = mpirun;
+  m.ranks = ranks;
+  m.jobs = jobs;
+  m.cpus = cpus();
+  m.as_root = getuid() == 0;
+  return m;
 }
 
 bool retry_on_fewer_ranks(int ranks, int retry_ranks) { return retry_ranks > 0 && retry_ranks < ranks; }

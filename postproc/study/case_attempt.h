@@ -29,6 +29,10 @@ struct MpiLaunch {
 // bench/bench_job_binding.sh).
 std::vector<std::string> mpirun_prefix(const MpiLaunch& m);
 
+// `ranks` ranks of `jobs` at once on this machine: its CPUs (the affinity mask), as root
+// or not, and FDEM_NO_MPI=1 for the solver without mpirun.
+MpiLaunch mpi_launch_here(const std::string& mpirun, int ranks, int jobs);
+
 // Whether a case whose solver failed on `ranks` ranks is tried again on `retry_ranks`
 // (fewer, and not 0): a multisphere body can be lost in LIGGGHTS's body exchange between
 // ranks (docs/known_issues.md).

@@ -19,7 +19,6 @@
 #include <regex>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -225,12 +224,12 @@ void run_sweep_case(const SweepCase& c) {
   if (status == "ok") {
     ChildCommand solver{{"timeout", "7200"}, "/dev/null", c.source_dir};
     if (s.ranks > 1) {
-      MpiLaunch m;
-      if (const char* mpirun = std::getenv("FDEM_MPIRUN"); mpirun && *mpirun) m.mpirun = mpirun;
-      m.ranks = s.ranks;
-      m.jobs = 2;  // not bound to one core
-      m.cpus = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-      m.as_root = getuid() == 0;
+      const char* mpirun = std::getenv("FDEM_MPIRUN");
+      // jobs 2: the ranks are not bound to one core.
+      const MpiLaunch m = mpi_launch_here(mpirun && *mpirun ? mpirun : "mpirun", s.ranks, 2);
+      if (m.no_mpi)
+        throw std::invalid_argument(fmt::format("sweep case {} {}: FDEM_NO_MPI=1 cannot run {} ranks", c.knob,
+                                                c.value, s.ranks));
       const auto mpi = mpirun_prefix(m);
       solver.argv.insert(solver.argv.end(), mpi.begin(), mpi.end());
     }
