@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <map>
 #include <stdexcept>
 #include <tuple>
 #include <vector>
@@ -16,23 +15,45 @@
 namespace fdem::sweep {
 namespace {
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
 struct Step {
-  double size = std::numeric_limits<double>::infinity();
-  double from = 0, to = 0;
+  double size = kNaN;  // NaN: no resolved difference
+  double to = 0;
 };
 
-// The smallest resolved step of one metric between adjacent D3 values.
-Step smallest_resolved_step(const std::map<double, std::vector<double>>& by_d3) {
-  Step best;
-  for (auto next = by_d3.begin(), here = next++; next != by_d3.end(); ++here, ++next) {
-    const auto d = study::welch_difference(next->second, here->second);
-    if (std::isnan(d.low) || (d.low <= 0 && d.high >= 0)) continue;
-    if (std::abs(d.difference) < best.size) best = {std::abs(d.difference), here->first, next->first};
+// Per D3, the smallest resolved difference of one metric to another D3 value.
+std::map<double, Step> smallest_resolved_steps(const std::map<double, std::vector<double>>& by_d3) {
+  std::map<double, Step> steps;
+  for (const auto& [d3, values] : by_d3) {
+    Step& best = steps[d3];
+    for (const auto& [other, other_values] : by_d3) {
+      if (other == d3) continue;
+      const auto d = study::welch_difference(other_values, values);
+      if (std::isnan(d.low) || (d.low <= 0 && d.high >= 0)) continue;
+      if (std::isnan(best.size) || std::abs(d.difference) < best.size) best = {std::abs(d.difference), other};
+    }
   }
-  return best;
+  return steps;
+}
+
+std::string step_text(const Step& s) {
+  return std::isnan(s.size) ? "none resolved" : fmt::format("{:.4f} (→ {:g})", s.size, s.to);
 }
 
 }  // namespace
+
+MetricMargins Margin::at(double d3) const {
+  for (const auto& [d, m] : by_d3) {
+    if (std::abs(d - d3) > 1e-9) continue;
+    if (std::isnan(m.peak) || std::isnan(m.post_peak))
+      throw std::runtime_error(fmt::format("no margin at D3 = {:g}: the study resolves no difference of its {} from "
+                                           "another D3 ({})",
+                                           d3, std::isnan(m.peak) ? "peak q/p" : "post-peak q/p", source));
+    return m;
+  }
+  throw std::runtime_error(fmt::format("no margin at D3 = {:g}: the study has no cases at that D3 ({})", d3, source));
+}
 
 Margin margin_from_study(const std::string& summary_csv, double fraction, const std::string& role) {
   const CsvTextTable t = read_csv_text(summary_csv);
@@ -53,20 +74,27 @@ Margin margin_from_study(const std::string& summary_csv, double fraction, const 
     if (!std::isnan(q)) post[d3].push_back(q);
     ++cases;
   }
-  const Step sp = smallest_resolved_step(peak), sq = smallest_resolved_step(post);
-  for (const auto& [step, name] : {std::pair{sp, "peak_qp"}, std::pair{sq, "residual_qp"}})
-    if (std::isinf(step.size))
-      throw std::runtime_error(fmt::format("{}: no step of {} between adjacent D3 values is resolved over the {} "
+  const auto sp = smallest_resolved_steps(peak), sq = smallest_resolved_steps(post);
+  for (const auto& [steps, name] : {std::pair{&sp, "peak_qp"}, std::pair{&sq, "residual_qp"}}) {
+    bool any = false;
+    for (const auto& [d3, s] : *steps) any = any || !std::isnan(s.size);
+    if (!any)
+      throw std::runtime_error(fmt::format("{}: no difference of {} between two D3 values is resolved over the {} "
                                            "cases of role '{}': no margin can be taken from it",
                                            summary_csv, name, cases, role));
+  }
   Margin m;
-  m.peak = fraction * sp.size;
-  m.post_peak = fraction * sq.size;
+  std::string per_d3;
+  for (const auto& [d3, s] : sp) {
+    const Step q = sq.count(d3) ? sq.at(d3) : Step{};
+    m.by_d3[d3] = {fraction * s.size, fraction * q.size};
+    per_d3 += fmt::format("{}D3 {:g}: peak {}, post-peak {}", per_d3.empty() ? "" : "; ", d3, step_text(s),
+                          step_text(q));
+  }
   m.source = fmt::format(
-      "{:g} × the smallest step between adjacent D3 values that the study resolves (Welch 95 % interval "
-      "excluding 0): peak q/p {:.4f} (D3 {:g} → {:g}), post-peak q/p {:.4f} (D3 {:g} → {:g}); {} cases of {}",
-      fraction, sp.size, sp.from, sp.to, sq.size, sq.from, sq.to, cases,
-      std::filesystem::path(summary_csv).filename().string());
+      "{:g} × the smallest difference between that D3 and another that the study resolves (Welch 95 % interval "
+      "excluding 0), {}; {} cases of {}",
+      fraction, per_d3, cases, std::filesystem::path(summary_csv).filename().string());
   return m;
 }
 

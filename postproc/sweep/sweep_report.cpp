@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 namespace fdem::sweep {
 namespace {
@@ -68,10 +69,19 @@ std::string sweep_markdown(const SweepLabels& labels, const std::vector<SweepPoi
   out += "\nErrors: mean [95 % t-interval] of the difference to the reference";
   out += labels.paired ? " case of the same seed (same packing).\n"
              : " (difference of seed means: the values do not share packings).\n";
-  if (margin.peak > 0)
-    out += fmt::format("Margin: ±{:.4f} peak, ±{:.4f} post-peak q/p ({}). A value qualifies when, at every D3, "
-                       "both intervals lie inside it.\n",
-                       margin.peak, margin.post_peak, margin.source);
+  if (!margin.empty()) {
+    std::string per_d3;
+    std::set<double> shown;
+    for (const auto& p : points) {
+      if (!shown.insert(p.d3).second) continue;
+      const MetricMargins m = margin.at(p.d3);
+      per_d3 += fmt::format("{}D3 {:g}: ±{:.4f} peak, ±{:.4f} post-peak q/p", per_d3.empty() ? "" : "; ", p.d3,
+                            m.peak, m.post_peak);
+    }
+    out += fmt::format("Margin: {} ({}). A value qualifies when, at every D3, both intervals lie inside its "
+                       "margins.\n",
+                       per_d3, margin.source);
+  }
   if (!knee) return out;
   if (!knee->value_text) {
     out += "\n**Knee: none qualifies**, not even the reference (why: below).\n";

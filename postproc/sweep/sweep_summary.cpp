@@ -146,12 +146,12 @@ Knee find_knee(const std::vector<SweepPoint>& points, const Margin& margin) {
         c.why_not = fmt::format("{} of {} seeds failed at D3 = {}", p.n_cases - p.n_ok, p.n_cases, p.d3);
       else if (ep.n == 0)
         c.why_not = fmt::format("D3 = {}: no seed to compare with the reference", p.d3);
-      else if (error_verdict(ep, margin.peak) != ErrorVerdict::equivalent ||
-               error_verdict(er, margin.post_peak) != ErrorVerdict::equivalent)
+      else if (const MetricMargins m = margin.at(p.d3);
+               error_verdict(ep, m.peak) != ErrorVerdict::equivalent ||
+               error_verdict(er, m.post_peak) != ErrorVerdict::equivalent)
         c.why_not = fmt::format("D3 = {}: error {}, {} against ±{:.4f}, ±{:.4f}", p.d3,
-                                error_with_verdict("peak", ep, margin.peak),
-                                error_with_verdict("post-peak", er, margin.post_peak), margin.peak,
-                                margin.post_peak);
+                                error_with_verdict("peak", ep, m.peak),
+                                error_with_verdict("post-peak", er, m.post_peak), m.peak, m.post_peak);
       if (!c.why_not.empty()) break;
       c.cost += p.cost_per_strain;
     }
@@ -179,8 +179,9 @@ DefaultDecision decide_default(const std::vector<SweepPoint>& points, const Marg
     default_cost += p.cost_per_strain;
     if (!p.all_ok()) failed = true;
     if (p.error.at("peak_qp").n == 0) continue;
-    for (const auto v : {error_verdict(p.error.at("peak_qp"), margin.peak),
-                         error_verdict(p.error.at("post_peak_qp"), margin.post_peak)}) {
+    const MetricMargins m = margin.at(p.d3);
+    for (const auto v : {error_verdict(p.error.at("peak_qp"), m.peak),
+                         error_verdict(p.error.at("post_peak_qp"), m.post_peak)}) {
       beyond = beyond || v == ErrorVerdict::beyond;
       unresolved = unresolved || v == ErrorVerdict::not_resolved;
     }

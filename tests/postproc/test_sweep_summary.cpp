@@ -116,35 +116,73 @@ std::string study_summary(double peak_sd_scale = 1.0) {
   return s;
 }
 
-TEST(SweepSummary, MarginIsAFractionOfTheSmallestResolvedD3Step) {
+TEST(SweepSummary, MarginAtEachD3IsAFractionOfItsSmallestResolvedDifference) {
   const fdem::test::TempDir d("sweep_margin");
   const std::string path = write(d / "summary.csv", study_summary());
-  // Peak steps 0.02, 0.08, 0.01, each with Welch's interval ± t(6 dof) · 0.0129 · sqrt(2/4)
-  // = ± 0.0223: 0.02 and 0.01 are not resolved, 0.08 is. Residual steps 0, 0.06, 0.04
-  // (± 0.0045): 0.04 is the smallest resolved.
+  // Welch's interval of a difference of two D3 values: ± t(6 dof) · 0.0129 · sqrt(2/4) =
+  // ± 0.0223 for peak q/p, ± 0.0045 for residual. Peak differences resolved: 0–0.06 (0.10),
+  // 0–0.12 (0.11), 0.02–0.06 (0.08), 0.02–0.12 (0.09); not 0–0.02 (0.02) nor 0.06–0.12
+  // (0.01). Residual: all but 0–0.02 (0); the smallest, 0.06–0.12, is 0.04.
   const Margin m = margin_from_study(path);
-  EXPECT_NEAR(m.peak, 0.5 * 0.08, 1e-12);
-  EXPECT_NEAR(m.post_peak, 0.5 * 0.04, 1e-12);
-  EXPECT_NE(m.source.find("peak q/p 0.0800 (D3 0.02 → 0.06), post-peak q/p 0.0400 (D3 0.06 → 0.12); 16 cases"),
+  ASSERT_EQ(m.by_d3.size(), 4u);
+  EXPECT_NEAR(m.at(0).peak, 0.5 * 0.10, 1e-12);
+  EXPECT_NEAR(m.at(0.02).peak, 0.5 * 0.08, 1e-12);
+  EXPECT_NEAR(m.at(0.06).peak, 0.5 * 0.08, 1e-12);
+  EXPECT_NEAR(m.at(0.12).peak, 0.5 * 0.09, 1e-12);  // its neighbour 0.06 is not resolved
+  EXPECT_NEAR(m.at(0).post_peak, 0.5 * 0.06, 1e-12);
+  EXPECT_NEAR(m.at(0.06).post_peak, 0.5 * 0.04, 1e-12);
+  EXPECT_NEAR(m.at(0.12).post_peak, 0.5 * 0.04, 1e-12);
+  EXPECT_NE(m.source.find("D3 0: peak 0.1000 (→ 0.06), post-peak 0.0600 (→ 0.06); D3 0.02: peak 0.0800 (→ 0.06)"),
             std::string::npos) << m.source;
-  EXPECT_NEAR(margin_from_study(path, 0.25).peak, 0.02, 1e-12);
-  // Seeds ten times tighter resolve every peak step: the smallest, 0.01, sets it.
-  EXPECT_NEAR(margin_from_study(write(d / "tight.csv", study_summary(0.1))).peak, 0.005, 1e-12);
+  EXPECT_NE(m.source.find("; 16 cases of summary.csv"), std::string::npos) << m.source;
+  EXPECT_NEAR(margin_from_study(path, 0.25).at(0).peak, 0.025, 1e-12);
+  // Seeds ten times tighter resolve every peak difference: the nearest D3 sets each margin.
+  const Margin tight = margin_from_study(write(d / "tight.csv", study_summary(0.1)));
+  EXPECT_NEAR(tight.at(0).peak, 0.01, 1e-12);
+  EXPECT_NEAR(tight.at(0.06).peak, 0.005, 1e-12);
+  EXPECT_NEAR(tight.at(0.12).peak, 0.005, 1e-12);
   // Scatter that resolves nothing gives no margin, and says so.
   try {
     margin_from_study(write(d / "wide.csv", study_summary(20)));
-    FAIL() << "a margin from steps that are not resolved";
+    FAIL() << "a margin from differences that are not resolved";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("wide.csv: no step of peak_qp between adjacent D3 values is resolved"),
+    EXPECT_NE(std::string(e.what()).find("wide.csv: no difference of peak_qp between two D3 values is resolved"),
               std::string::npos) << e.what();
   }
   EXPECT_THROW(margin_from_study(write(d / "nocol.csv", "role,d3,peak_qp\nmain,0,0.5\n")), std::runtime_error);
 }
 
+TEST(SweepSummary, NoMarginAtAD3TheStudyLacksOrResolvesFromNoOther) {
+  const fdem::test::TempDir d("sweep_margin_none");
+  // D3 0 and 0.1 are resolved from each other; D3 0.2 scatters by ±0.3 and from neither.
+  std::string s = "name,role,d3,seed,peak_qp,residual_qp\n";
+  const double spread[4] = {-1, -0.3, 0.3, 1};
+  for (int seed = 0; seed < 4; ++seed) {
+    s += fmt::format("a{},main,0,{},{},{}\n", seed, seed + 1, 0.5 + 0.001 * spread[seed], 0.3 + 0.001 * spread[seed]);
+    s += fmt::format("b{},main,0.1,{},{},{}\n", seed, seed + 1, 0.6 + 0.001 * spread[seed], 0.4 + 0.001 * spread[seed]);
+    s += fmt::format("c{},main,0.2,{},{},{}\n", seed, seed + 1, 0.55 + 0.3 * spread[seed], 0.35 + 0.3 * spread[seed]);
+  }
+  const Margin m = margin_from_study(write(d / "partial.csv", s));
+  EXPECT_NEAR(m.at(0.1).peak, 0.05, 1e-12);
+  EXPECT_NEAR(m.at(0.1 + 1e-12).post_peak, 0.05, 1e-12);
+  for (const double d3 : {0.2, 0.3}) {
+    try {
+      m.at(d3);
+      FAIL() << "a margin at D3 " << d3;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(fmt::format("no margin at D3 = {:g}: the study {}", d3,
+                                                       d3 == 0.2 ? "resolves no difference of its peak q/p"
+                                                                 : "has no cases at that D3")),
+                std::string::npos) << e.what();
+    }
+  }
+}
+
 // dt_sweep's errors at 0.2: peak err02 − 0.001, err02, err02 + 0.001 (mean err02, 95 %
 // half-width t(2 dof) · 0.001/√3 = 0.0025), post-peak +0.002 on every seed; at 0.1:
 // +0.001 and −0.001 on every seed (half-width 0).
-const Margin kMargin{0.008, 0.01, "test"};
+Margin margins(MetricMargins clumps, MetricMargins discs) { return {{{0.12, clumps}, {0.0, discs}}, "test"}; }
+const Margin kMargin = margins({0.008, 0.01}, {0.008, 0.01});
 
 TEST(SweepSummary, KneeIsTheCheapestValueShownEquivalent) {
   const fdem::test::TempDir d("sweep_knee");
@@ -170,6 +208,22 @@ TEST(SweepSummary, KneeIsTheCheapestValueShownEquivalent) {
   EXPECT_NE(knee.rejected[0].find("peak +0.0300 ± 0.0025 (beyond)"), std::string::npos) << knee.rejected[0];
 }
 
+TEST(SweepSummary, EachD3IsJudgedAgainstItsOwnMargin) {
+  const fdem::test::TempDir d("sweep_knee_per_d3");
+  // 0.2's peak error is 0.004 ± 0.0025 at both D3: inside ±0.008, outside ±0.005.
+  const auto points = summarize_sweep(read_sweep_csv(write(d / "a.csv", dt_sweep(0.004))), 0.05, 0.15);
+  Knee knee = find_knee(points, margins({0.008, 0.01}, {0.005, 0.01}));
+  ASSERT_TRUE(knee.value_text);
+  EXPECT_EQ(*knee.value_text, "0.1");
+  EXPECT_NE(knee.rejected[0].find("0.2: D3 = 0: error peak +0.0040 ± 0.0025 (not resolved"), std::string::npos)
+      << knee.rejected[0];
+  EXPECT_NE(knee.rejected[0].find("against ±0.0050, ±0.0100"), std::string::npos) << knee.rejected[0];
+  knee = find_knee(points, margins({0.005, 0.01}, {0.008, 0.01}));
+  EXPECT_NE(knee.rejected[0].find("0.2: D3 = 0.12: error peak"), std::string::npos) << knee.rejected[0];
+  // A sweep at a D3 the margin does not cover cannot be judged.
+  EXPECT_THROW(find_knee(points, Margin{{{0.12, {0.008, 0.01}}}, "test"}), std::runtime_error);
+}
+
 TEST(SweepSummary, TableNamesTheMarginTheKneeAndTheSpeedUp) {
   const fdem::test::TempDir d("sweep_table");
   const auto points = summarize_sweep(read_sweep_csv(write(d / "a.csv", dt_sweep(0.004))), 0.05, 0.15);
@@ -178,7 +232,9 @@ TEST(SweepSummary, TableNamesTheMarginTheKneeAndTheSpeedUp) {
   EXPECT_NE(stays.find("| 0.12 | 0.2 (default) | 3 of 3 | 0.504 ± 0.021 |"), std::string::npos) << stays;
   EXPECT_NE(stays.find("| +0.0040 [+0.0015, +0.0065] |"), std::string::npos) << stays;
   EXPECT_NE(stays.find("servo oscillation (2 of 3)"), std::string::npos) << stays;
-  EXPECT_NE(stays.find("Margin: ±0.0080 peak, ±0.0100 post-peak q/p (test)."), std::string::npos) << stays;
+  EXPECT_NE(stays.find("Margin: D3 0.12: ±0.0080 peak, ±0.0100 post-peak q/p; D3 0: ±0.0080 peak, ±0.0100 "
+                       "post-peak q/p (test)."),
+            std::string::npos) << stays;
   EXPECT_NE(stays.find("**Knee: 0.2** (300 s per unit strain over the D3 values; the reference costs 4.0× that)"),
             std::string::npos)
       << stays;
