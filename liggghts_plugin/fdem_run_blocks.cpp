@@ -12,6 +12,7 @@
 #include <mpi.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <optional>
@@ -20,7 +21,7 @@ using namespace LAMMPS_NS;
 
 namespace {
 
-constexpr const char* kUsage = "expected 'fdem/run_blocks N max M until NAME log FILE'";
+constexpr const char* kUsage = "expected 'fdem/run_blocks N max M until NAME [steady VAR RATE] log FILE'";
 
 std::optional<long> positive_count(const char* text) {
   char* end = nullptr;
@@ -68,10 +69,11 @@ void FdemRunBlocks::say(const std::string& line) {
   if (logfile) std::fputs(line.c_str(), logfile);
 }
 
-// fdem/run_blocks N max M until NAME log FILE
+// fdem/run_blocks N max M until NAME [steady VAR RATE] log FILE
 void FdemRunBlocks::command(int narg, char** arg) {
-  if (narg != 7 || std::strcmp(arg[1], "max") != 0 || std::strcmp(arg[3], "until") != 0 ||
-      std::strcmp(arg[5], "log") != 0)
+  const bool has_steady = narg == 10 && std::strcmp(arg[5], "steady") == 0;
+  if ((narg != 7 && !has_steady) || std::strcmp(arg[1], "max") != 0 || std::strcmp(arg[3], "until") != 0 ||
+      std::strcmp(arg[narg - 2], "log") != 0)
     error->all(FLERR, fmt::format("Illegal fdem/run_blocks command: {}", kUsage).c_str());
   const auto steps = positive_count(arg[0]);
   if (!steps) error->all(FLERR, fmt::format("fdem/run_blocks: N = '{}' must be a whole number >= 1", arg[0]).c_str());
@@ -82,7 +84,21 @@ void FdemRunBlocks::command(int narg, char** arg) {
   const int ivar = input->variable->find(arg[4]);
   if (ivar < 0 || !input->variable->equalstyle(ivar))
     error->all(FLERR, fmt::format("fdem/run_blocks: until '{}' is not an equal-style variable", name).c_str());
-  const std::string side_path = arg[6];
+  // steady: NAME alone does not end the blocks while VAR still changes faster than RATE
+  // per unit of simulated time over the last block (0: no such condition).
+  int steady_var = -1;
+  double max_rate = 0;
+  if (has_steady) {
+    steady_var = input->variable->find(arg[6]);
+    if (steady_var < 0 || !input->variable->equalstyle(steady_var))
+      error->all(FLERR, fmt::format("fdem/run_blocks: steady '{}' is not an equal-style variable", arg[6]).c_str());
+    char* end = nullptr;
+    max_rate = std::strtod(arg[7], &end);
+    if (*arg[7] == '\0' || *end != '\0' || !(max_rate >= 0) || !std::isfinite(max_rate))
+      error->all(FLERR, fmt::format("fdem/run_blocks: steady RATE = '{}' must be a number >= 0", arg[7]).c_str());
+    if (max_rate == 0) steady_var = -1;
+  }
+  const std::string side_path = arg[narg - 1];
 
   FILE* side = nullptr;
   int opened = 1, open_error = 0;
@@ -96,10 +112,13 @@ void FdemRunBlocks::command(int narg, char** arg) {
     error->all(FLERR, fmt::format("fdem/run_blocks: cannot write the log file '{}': {}", side_path,
                                   std::strerror(open_error)).c_str());
 
-  say(fmt::format("fdem/run_blocks: blocks of {} steps until v_{} is non-zero, at most {}; LIGGGHTS's "
-                  "output of the blocks in {}\n", *steps, name, *max_blocks, side_path));
+  const std::string steady_text =
+      steady_var < 0 ? "" : fmt::format(" and v_{} changes by less than {:g} per unit time", arg[6], max_rate);
+  say(fmt::format("fdem/run_blocks: blocks of {} steps until v_{} is non-zero{}, at most {}; LIGGGHTS's "
+                  "output of the blocks in {}\n", *steps, name, steady_text, *max_blocks, side_path));
   const std::string run = fmt::format("run {} post no", *steps);
   bool header_shown = false;
+  double previous = 0;
   for (long block = 1; block <= *max_blocks; ++block) {
     std::string header, row;
     {
@@ -115,16 +134,27 @@ void FdemRunBlocks::command(int narg, char** arg) {
       header_shown = true;
     }
     say(fmt::format("{:>8} {}\n", block, row));
-    // Every rank evaluates it: the computes it reads reduce over all ranks.
-    if (input->variable->compute_equal(ivar) != 0.0) {
-      say(fmt::format("fdem/run_blocks: v_{} is non-zero after {} blocks (step {})\n", name, block,
-                      static_cast<long long>(update->ntimestep)));
+    // Every rank evaluates them: the computes they read reduce over all ranks.
+    bool steady = true;
+    std::string rate_text;
+    if (steady_var >= 0) {
+      const double value = input->variable->compute_equal(steady_var);
+      // The first block has nothing to compare with: it is never steady.
+      const double rate = std::abs(value - previous) / (static_cast<double>(*steps) * update->dt);
+      steady = block > 1 && rate < max_rate;
+      rate_text = fmt::format(", v_{} changing by {:.3g} per unit time", arg[6], rate);
+      previous = value;
+    }
+    if (input->variable->compute_equal(ivar) != 0.0 && steady) {
+      say(fmt::format("fdem/run_blocks: v_{} is non-zero after {} blocks (step {}){}\n", name, block,
+                      static_cast<long long>(update->ntimestep), rate_text));
       if (side) std::fclose(side);
       return;
     }
   }
   if (side) std::fclose(side);
-  error->all(FLERR, fmt::format("fdem/run_blocks: did not converge: v_{} is still 0 after {} blocks of {} "
+  error->all(FLERR, fmt::format("fdem/run_blocks: did not converge: v_{} is still 0{} after {} blocks of {} "
                                 "steps (LIGGGHTS's output of the blocks in {})",
-                                name, *max_blocks, *steps, side_path).c_str());
+                                name, steady_var < 0 ? "" : fmt::format(" or v_{} not steady", arg[6]),
+                                *max_blocks, *steps, side_path).c_str());
 }

@@ -1,5 +1,6 @@
-// fdem/run_blocks N max M until NAME log FILE: runs blocks of N steps (`run N post no`)
-// until the equal-style variable NAME is non-zero after a block, at most M blocks, with
+// fdem/run_blocks N max M until NAME [steady VAR RATE] log FILE: runs blocks of N steps
+// (`run N post no`) until the equal-style variable NAME is non-zero after a block (and,
+// with steady, VAR changed by less than RATE per unit time over it), at most M blocks, with
 // LIGGGHTS's output of the blocks in FILE and one line per block in the main log
 // (docs/fdem_run_blocks.md).
 #ifdef COMMAND_CLASS

@@ -80,6 +80,7 @@ const std::vector<SettingRule>& biaxial_setting_rules() {
       interval("damping_shear", 0.0, 1.0, false, true, "global damping of the shear"),
       interval("tol_stress", 0.0, 1.0, true, true, "consolidation stress tolerance"),
       interval("tol_unbalanced", 0.0, 1.0, true, true, "consolidation unbalanced-force tolerance"),
+      non_negative("tol_creep", "consolidation volume-strain rate bound (1/s), 0 = none"),
       count("consolidation_block", 1, "steps between consolidation checks"),
       count("consolidation_max_blocks", 1, "most consolidation blocks"),
       non_negative("dt", "time step (s), 0 = dt_safety times the critical step"),

@@ -114,4 +114,14 @@ if(TARGET liggghts_fdem)
     FDEM_FIXED_TIME_LIB="$<TARGET_FILE:fdem_fixed_time>")
   add_dependencies(test_settings_runs liggghts_fdem fdem_fixed_time)
   gtest_discover_tests(test_settings_runs PROPERTIES LABELS plugin RUN_SERIAL TRUE TIMEOUT 120)
+
+  # fdem/run_blocks's steady condition, on an empty box.
+  add_executable(test_run_blocks test_run_blocks.cpp run_helpers.cpp)
+  target_link_libraries(test_run_blocks PRIVATE fdem_core GTest::gtest_main)
+  target_compile_definitions(test_run_blocks PRIVATE
+    FDEM_DRIVER="$<TARGET_FILE:liggghts_fdem>"
+    FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FDEM_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/plugin_runs")
+  add_dependencies(test_run_blocks liggghts_fdem)
+  gtest_discover_tests(test_run_blocks PROPERTIES LABELS plugin TIMEOUT 120)
 endif()
