@@ -4,11 +4,12 @@
 //
 //   fdem_sweep KNOB.csv --reference V --default V [--strain 0.15]
 //              (--margin-from results/study_2000/study_summary.csv [--margin-fraction 0.5] | --no-knee)
-//              [--unpaired] [--chart-data DIR]
+//              [--unpaired] [--cost wall|steps] [--chart-data DIR]
 //
 // A value is the knee when its paired errors are shown equivalent to the reference's
-// within the margin: a fraction of the smallest D3 step the study resolves
-// (postproc/sweep/equivalence_margin.h; docs/speed_accuracy.md, "The decision rule").
+// within the margin at every D3: a fraction of the smallest difference of that D3 to
+// another that the study resolves (postproc/sweep/equivalence_margin.h;
+// docs/speed_accuracy.md, "The decision rule").
 #include "postproc/sweep/sweep_report.h"
 
 #include "fdem_version.h"
@@ -34,22 +35,28 @@ int main(int argc, char** argv) {
   app.add_option("--default", labels.default_text, "the current default value")->required();
   app.add_option("--strain", strain, "axial strain the cases were sheared to")->check(CLI::PositiveNumber);
   auto* from = app.add_option("--margin-from", margin_from,
-                               "the study summary (results/study_2000/study_summary.csv) whose smallest resolved D3 step "
-                               "sets the margin")
+                               "the study summary (results/study_2000/study_summary.csv) whose resolved D3 differences "
+                               "set the margin per D3")
                    ->check(CLI::ExistingFile);
-  app.add_option("--margin-fraction", margin_fraction, "the margin as this fraction of that step")
+  app.add_option("--margin-fraction", margin_fraction, "the margin as this fraction of each D3's smallest resolved difference")
       ->check(CLI::Range(0.0, 1.0).description("in (0, 1]"));
   app.add_flag("--unpaired", unpaired, "the values do not share packings (n_grains)");
+  std::string cost = "wall";
+  app.add_option("--cost", cost,
+                 "the cost: the shear's wall seconds (wall), or its steps (steps: for a knob that changes only "
+                 "the steps, when the cases ran at different times or on different machines)")
+      ->check(CLI::IsMember({"wall", "steps"}));
   auto* none = app.add_flag("--no-knee", no_knee, "do not look for a knee (a knob that is not a default)");
   from->excludes(none);
   app.add_option("--chart-data", chart_dir, "write the chart's data files into this folder");
   CLI11_PARSE(app, argc, argv);
   try {
     labels.paired = !unpaired;
+    labels.cost = cost == "steps" ? CostMeasure::steps : CostMeasure::wall_seconds;
     const auto cases = read_sweep_csv(csv);
     if (cases.empty()) throw std::runtime_error(fmt::format("{}: no finished case", csv));
     labels.knob = cases.front().knob;
-    const auto points = summarize_sweep(cases, std::stod(labels.reference_text), strain, labels.paired);
+    const auto points = summarize_sweep(cases, std::stod(labels.reference_text), strain, labels.paired, labels.cost);
     if (!no_knee && margin_from.empty())
       throw std::runtime_error("a knee needs a margin: give --margin-from SUMMARY.csv, or --no-knee");
     if (!(margin_fraction > 0)) throw std::runtime_error("--margin-fraction must be above 0");

@@ -51,9 +51,9 @@ std::string sweep_markdown(const SweepLabels& labels, const std::vector<SweepPoi
   const double reference = std::stod(labels.reference_text), def = std::stod(labels.default_text);
   std::string out = fmt::format(
       "| D3 | {} | seeds ok | peak q/p | post-peak q/p | error peak | error post-peak | max contraction | "
-      "final ε_v | M_b plateau | peak a_c | shear s per unit strain | status |\n"
+      "final ε_v | M_b plateau | peak a_c | shear {} per unit strain | status |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
-      labels.knob);
+      labels.knob, cost_unit(labels.cost));
   for (const auto& p : points) {
     std::string name = p.value_text;
     if (same_value(p.value, def)) name += " (default)";
@@ -87,8 +87,9 @@ std::string sweep_markdown(const SweepLabels& labels, const std::vector<SweepPoi
     out += "\n**Knee: none qualifies**, not even the reference (why: below).\n";
   } else {
     const double def_cost = summed_cost(points, def), ref_cost = summed_cost(points, reference);
-    out += fmt::format("\n**Knee: {}** ({:.0f} s per unit strain over the D3 values; the reference costs {:.1f}× that).\n",
-                       *knee->value_text, knee->cost, ref_cost / knee->cost);
+    out += fmt::format("\n**Knee: {}** ({:.0f} {} per unit strain over the D3 values; the reference costs {:.1f}× "
+                       "that).\n",
+                       *knee->value_text, knee->cost, cost_unit(labels.cost), ref_cost / knee->cost);
     const DefaultDecision d = decide_default(points, margin, *knee, def);
     if (!d.moves)
       out += fmt::format("**Default: {} stays** ({}).\n", labels.default_text, d.reason);

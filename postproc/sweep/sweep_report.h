@@ -13,6 +13,7 @@ struct SweepLabels {
   std::string knob;
   std::string reference_text, default_text;
   bool paired = true;  // as given to summarize_sweep
+  CostMeasure cost = CostMeasure::wall_seconds;  // likewise
 };
 
 // The table: per D3 and value, seeds ok, seed mean ± sd of peak and post-peak q/p, their

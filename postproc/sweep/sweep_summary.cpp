@@ -21,8 +21,10 @@ const SweepCase* find_case(const std::vector<SweepCase>& cases, double value, do
 
 }  // namespace
 
+const char* cost_unit(CostMeasure measure) { return measure == CostMeasure::steps ? "steps" : "s"; }
+
 std::vector<SweepPoint> summarize_sweep(const std::vector<SweepCase>& cases, double reference, double strain,
-                                        bool paired) {
+                                        bool paired, CostMeasure measure) {
   if (std::none_of(cases.begin(), cases.end(), [&](const SweepCase& c) { return same_value(c.value, reference); }))
     throw std::invalid_argument(fmt::format("sweep: no case at the reference value {}", reference));
   std::vector<SweepPoint> points;
@@ -46,7 +48,7 @@ std::vector<SweepPoint> summarize_sweep(const std::vector<SweepCase>& cases, dou
     std::map<std::string, std::vector<double>> values, errors;
     for (const auto& c : cases) {
       if (!same_value(c.value, p.value) || !same_value(c.d3, p.d3) || !c.ok()) continue;
-      cost.push_back(c.wall_s / strain);
+      cost.push_back((measure == CostMeasure::steps ? static_cast<double>(c.steps) : c.wall_s) / strain);
       const SweepCase* ref = find_case(cases, reference, c.d3, c.seed);
       for (const auto& m : sweep_metrics()) {
         values[m].push_back(c.metric.at(m));

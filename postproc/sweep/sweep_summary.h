@@ -26,18 +26,25 @@ struct SweepPoint {
   // packing's own scatter, which at 400 grains is larger than most knobs' effects.
   // (Unpaired knobs: see summarize_sweep.)
   std::map<std::string, study::SampleStats> error;
-  double cost_per_strain = 0;  // mean shear wall seconds per unit axial strain (NaN: none ok)
+  double cost_per_strain = 0;  // mean shear cost (CostMeasure) per unit axial strain (NaN: none ok)
   std::map<std::string, int> failures;  // status → number of seeds
   bool all_ok() const { return n_cases > 0 && n_ok == n_cases; }
 };
 
+// What a value costs: the shear's wall seconds on an idle machine, or its steps, the
+// measure for a knob that changes only the number of steps (dt_safety, rate) when the
+// cases ran at different times or on different machines, whose wall times drift apart
+// by more than the knob's effect.
+enum class CostMeasure { wall_seconds, steps };
+const char* cost_unit(CostMeasure measure);  // "s" or "steps"
+
 // Points ordered by D3 (descending: clumps first), then by value ascending. `strain`: the
-// axial strain the cases were sheared to. `paired` false for a knob whose values do not
+// axial strain the cases were sheared to; the cost is `measure` per unit strain. `paired` false for a knob whose values do not
 // share packings (n_grains: seed k of 400 and of 8000 grains are different samples): the
 // error is then the difference of the seed means, its se sqrt(se² + se_ref²). Throws
 // std::invalid_argument if the reference value has no case.
 std::vector<SweepPoint> summarize_sweep(const std::vector<SweepCase>& cases, double reference, double strain,
-                                        bool paired = true);
+                                        bool paired = true, CostMeasure measure = CostMeasure::wall_seconds);
 
 // How an error compares with the margin (equivalence_margin.h), by its 95 % t-interval
 // over the paired seeds: equivalent (the interval lies inside ±margin: the setting is

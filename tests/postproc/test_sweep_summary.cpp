@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include <unistd.h>
 
@@ -256,6 +257,40 @@ TEST(SweepSummary, TableNamesTheMarginTheKneeAndTheSpeedUp) {
   const DefaultDecision slight_decision = decide_default(points, kMargin, slight, 0.1);
   EXPECT_FALSE(slight_decision.moves);
   EXPECT_NE(slight_decision.reason.find("cheaper by less than 1.2×"), std::string::npos) << slight_decision.reason;
+}
+
+TEST(SweepSummary, TheCostIsTheWallTimeOrTheSteps) {
+  const fdem::test::TempDir d("sweep_cost");
+  // dt_safety 0.3 takes 2/3 of 0.2's steps, but its cases ran on a busier machine and
+  // took longer: by wall time 0.2 is the knee, by steps 0.3.
+  std::string csv = kHeader;
+  for (int seed = 1; seed <= 3; ++seed) {
+    const double peak = 0.60 + 0.01 * seed;
+    for (const auto& [value, steps, wall, err] :
+         {std::tuple{"0.2", 3000, 100.0, 0.0}, std::tuple{"0.3", 2000, 120.0, 0.001 * (seed - 2)}}) {
+      std::ostringstream o;
+      o << "dt_safety," << value << ",0.12," << seed << ",2000,1," << steps << "," << wall << "," << peak + err
+        << ",0.4,0.002,-0.05,0.1,0.3,ok\n";
+      csv += o.str();
+    }
+  }
+  const auto cases = read_sweep_csv(write(d / "a.csv", csv));
+  const Margin m{{{0.12, {0.008, 0.01}}}, "test"};
+  const auto by_wall = summarize_sweep(cases, 0.2, 0.3);
+  EXPECT_NEAR(point(by_wall, 0.3, 0.12).cost_per_strain, 400, 1e-9);
+  EXPECT_EQ(*find_knee(by_wall, m).value_text, "0.2");
+  const auto by_steps = summarize_sweep(cases, 0.2, 0.3, true, CostMeasure::steps);
+  EXPECT_NEAR(point(by_steps, 0.3, 0.12).cost_per_strain, 2000 / 0.3, 1e-9);
+  const Knee knee = find_knee(by_steps, m);
+  EXPECT_EQ(*knee.value_text, "0.3");
+  SweepLabels labels{"dt_safety", "0.2", "0.2"};
+  labels.cost = CostMeasure::steps;
+  const std::string md = sweep_markdown(labels, by_steps, m, &knee);
+  EXPECT_NE(md.find("| shear steps per unit strain | status |"), std::string::npos) << md;
+  EXPECT_NE(md.find("**Knee: 0.3** (6667 steps per unit strain"), std::string::npos) << md;
+  EXPECT_NE(md.find("**Default: 0.2 → 0.3** (the knee is cheaper and shown equivalent; the shear becomes 1.50× "
+                    "faster)"),
+            std::string::npos) << md;
 }
 
 TEST(SweepSummary, OnePairedSeedIsNamedAsSuchNotAsAMeanOutsideTheMargin) {
