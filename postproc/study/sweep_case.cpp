@@ -76,7 +76,7 @@ bool same_field(const std::string& a, const std::string& b) {
 const SweepKnob& sweep_knob(const std::string& name) {
   static const std::vector<SweepKnob> knobs = {
       {"circles", {"0.015", "0.005", "0.04", "0.08", "0.15", "0.3"}, "0.005"},  // ODEC d_min (x r0): larger = fewer circles
-      {"dt_safety", {"0.2", "0.05", "0.1", "0.3", "0.35", "0.5", "0.7", "1.0"}, "0.05"},  // time step / critical step
+      {"dt_safety", {"0.3", "0.05", "0.1", "0.2", "0.35", "0.5", "0.7", "1.0"}, "0.05"},  // time step / critical step
       {"rate", {"6.7e-4", "3e-5", "1e-4", "3e-4", "2e-3", "1e-2"}, "3e-5"},  // inertial number I
       {"n_grains", {"400", "250", "1000", "2000", "4000", "8000"}, "8000"},
       {"servo_gain", {"240", "60", "120", "480", "960", "1920"}, "240"},  // shear servo gain (1/s), servo_every 2

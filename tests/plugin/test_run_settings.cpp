@@ -35,7 +35,7 @@ Settings defaults() {
           {"gamma_n", "1e4"}, {"mu_consolidation", "0.0"}, {"mu_shear", "0.5"},
           {"damping_consolidation", "0.7"}, {"damping_shear", "0.0"}, {"tol_stress", "0.005"},
           {"tol_unbalanced", "0.01"}, {"tol_creep", "0"}, {"consolidation_block", "2000"},
-          {"consolidation_max_blocks", "500"}, {"dt", "0"}, {"dt_safety", "0.2"},
+          {"consolidation_max_blocks", "500"}, {"dt", "0"}, {"dt_safety", "0.3"},
           {"skin", "1e-3"}, {"dtcrit_min_contacts", "6"}, {"output_every", "1000"}, {"thermo_every", "1000"},
           {"restart_every", "20000"}, {"dump_every", "0"}, {"vtk_every", "0"}};
 }

@@ -73,7 +73,7 @@ TEST(StudyRunOptions, AVarIsASettingOfTheDefaultsGivenOnceThatTheRunnerDoesNotSe
   EXPECT_EQ(refusal({"--var", "kn", "1", "--var", "kn", "2"}), "--var kn given twice ('1', '2')");
   const StudyPlan p = plan_study(parse_run_options({"--var", "dt_safety", "0.35"}), kSource);
   EXPECT_EQ(p.dt_safety, "0.35");
-  EXPECT_EQ(plan_study(parse_run_options({}), kSource).dt_safety, "0.2");  // in.fdem_defaults'
+  EXPECT_EQ(plan_study(parse_run_options({}), kSource).dt_safety, "0.3");  // in.fdem_defaults'
 }
 
 TEST(StudyRunOptions, TheRateIsThatOfTheInertialNumberAtEachCasesPressure) {

@@ -661,7 +661,7 @@ TEST_F(RunnerFixture, ACommittedCaseOfOtherParametersIsLeftAloneAndTheCaseRuns) 
 TEST_F(RunnerFixture, ACommittedCaseOfAnotherTimeStepFactorIsNotRestored) {
   ASSERT_EQ(run("--seeds 1 --d3 0.12 --target-strain 0.01 --no-rate --no-report"), 0);
   const std::string committed = slurp(root / "results" / "d3_0.12_s1" / "case.json");
-  EXPECT_NE(committed.find("\"dt_safety\": 0.2, "), std::string::npos) << committed;  // in.fdem_defaults'
+  EXPECT_NE(committed.find("\"dt_safety\": 0.3, "), std::string::npos) << committed;  // in.fdem_defaults'
   fs::remove_all(root / "study");
   fs::remove(root / "runner.log");
   ASSERT_EQ(run("--seeds 1 --d3 0.12 --target-strain 0.01 --no-rate --no-report --var dt_safety 0.35"), 0);

@@ -35,7 +35,7 @@ TEST(StudySweepCase, EachKnobSetsItsSetting) {
   EXPECT_EQ(ranks.ranks, 4);
   EXPECT_EQ(sweep_settings("dt_safety", "0.5", "400").ranks, 1);
   EXPECT_THROW(sweep_settings("colour", "1", "400"), std::invalid_argument);
-  EXPECT_EQ(sweep_knob("dt_safety").values.front(), "0.2");  // the default first
+  EXPECT_EQ(sweep_knob("dt_safety").values.front(), "0.3");  // the default first
   EXPECT_EQ(sweep_knob("dt_safety").reference, "0.05");
 }
 
