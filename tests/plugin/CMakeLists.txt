@@ -123,5 +123,5 @@ if(TARGET liggghts_fdem)
     FDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FDEM_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/plugin_runs")
   add_dependencies(test_run_blocks liggghts_fdem)
-  gtest_discover_tests(test_run_blocks PROPERTIES LABELS plugin TIMEOUT 120)
+  gtest_discover_tests(test_run_blocks PROPERTIES LABELS plugin RUN_SERIAL TRUE TIMEOUT 120)
 endif()

@@ -811,7 +811,7 @@ TEST(PluginSettings, ShearServoGainFollowsTheTimeStepFactor) {
   const auto gain_in_log = [](const std::string& log) { return servo_gain_in_log(log, "shear"); };
   for (const auto& [vars, gain] :
        std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>>{
-           {{}, "240"},
+           {{}, "160"},  // the default dt_safety, 0.3
            {{{"dt_safety", "0.4"}}, "120"},
            {{{"dt_safety", "0.4"}, {"servo_gain_shear", "300"}}, "300"}}) {
     const std::string out = work_dir("servo_gain_follows_dt");
@@ -838,7 +838,7 @@ TEST(PluginBench, BenchInputRunsEveryStageWithTheStudysServoGain) {
       expect_ok(r);
       EXPECT_NE(slurp(out + ".log").find("Loop time"), std::string::npos) << stage << " styles " << styles;
       if (stage == "shear" && styles == "1") {
-        EXPECT_EQ(servo_gain_in_log(out + ".log", "bx"), "240");
+        EXPECT_EQ(servo_gain_in_log(out + ".log", "bx"), "160");  // 48/dt_safety at the default 0.3
       }
     }
 }

@@ -61,8 +61,12 @@ TEST(PluginRestart, EveryShearRestartReadsBack) {
   const std::string out = work_dir("restart_files");
   std::filesystem::remove_all(out);
   write_text(out + ".in", kShearScript);
+  // LAMMPS's trigger, which rebuilds (and wraps) on every atom's whole displacement: with
+  // it this run writes files while a sphere is outside the box; with the affine trigger
+  // none of its files falls on such a step, and the test would show nothing.
   const auto r = run_driver(out + ".in",
                             {{"packing", packing}, {"out", out}, {"target_strain", "0.006"},
+                             {"neighbor_trigger", "lammps"},
                              {"strain_rate", "1.0"}, {"restart_every", std::to_string(kRestartEvery)},
                              {"thermo_every", "5000"}},
                             1, out + ".log");

@@ -29,12 +29,12 @@ std::vector<std::string> check(const Settings& s) {
 // The defaults of input_scripts/in.fdem_defaults.
 Settings defaults() {
   return {{"target_strain", "0.05"}, {"strain_rate", "0.5"}, {"pressure", "1e6"},
-          {"servo_gain", "2"}, {"servo_gain_shear", "0"}, {"servo_max_rate", "1.0"}, {"servo_loose_rate", "0"},
+          {"servo_gain", "20"}, {"servo_gain_shear", "0"}, {"servo_max_rate", "3.0"}, {"servo_loose_rate", "100"},
           {"servo_integral_time", "0.005"}, {"servo_max_rate_shear", "5.0"},
           {"stress_every", "100"}, {"servo_every", "2"}, {"kn", "4e8"}, {"kt_over_kn", "0.75"},
           {"gamma_n", "1e4"}, {"mu_consolidation", "0.0"}, {"mu_shear", "0.5"},
           {"damping_consolidation", "0.7"}, {"damping_shear", "0.0"}, {"tol_stress", "0.005"},
-          {"tol_unbalanced", "0.01"}, {"tol_creep", "0"}, {"consolidation_block", "2000"},
+          {"tol_unbalanced", "0.01"}, {"tol_creep", "5e-3"}, {"consolidation_block", "1000"},
           {"consolidation_max_blocks", "500"}, {"dt", "0"}, {"dt_safety", "0.3"},
           {"skin", "1e-3"}, {"dtcrit_min_contacts", "6"}, {"output_every", "1000"}, {"thermo_every", "1000"},
           {"restart_every", "20000"}, {"dump_every", "0"}, {"vtk_every", "0"}};

@@ -56,8 +56,8 @@ struct BiaxialRun : fdem::test::TempDir {
     const std::string scripts = std::string(FDEM_SOURCE_DIR) + "/input_scripts";
     run("cd '" + path.string() + "' && " + mpirun(np) + " -in '" + scripts +
         "/in.biaxial' -var scripts '" + scripts +
-        "' -var packing pack -var out out -var target_strain 0.003 -var output_every 200 "
-        "-var dump_every 200 -var thermo_every 100000 > log.txt 2>&1");
+        "' -var packing pack -var out out -var target_strain 0.003 -var output_every 100 "
+        "-var dump_every 100 -var thermo_every 100000 > log.txt 2>&1");
   }
 };
 

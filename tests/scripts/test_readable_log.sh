@@ -15,9 +15,10 @@ fail() { echo "test_readable_log: $*" >&2; exit 1; }
 MPI=(mpirun -np 2)
 [[ $(id -u) -eq 0 ]] && MPI+=(--allow-run-as-root)
 "$FOURIER_GEN" pack --n 60 --d3 0.12 --seed 1 --out "$W/packing" > /dev/null
+# tol_creep 0: the former loop of `run` commands below has no steadiness condition.
 run() {  # SCRIPTS_DIR OUT
   "${MPI[@]}" "$LIGGGHTS_FDEM" -in "$1/in.biaxial" -var packing "$W/packing" -var out "$2" \
-    -var target_strain 0.001 -log "$2.log" > "$2.screen" 2>&1 || { tail -20 "$2.screen"; fail "$1/in.biaxial failed"; }
+    -var target_strain 0.001 -var tol_creep 0 -log "$2.log" > "$2.screen" 2>&1 || { tail -20 "$2.screen"; fail "$1/in.biaxial failed"; }
 }
 run "$FDEM_SOURCE_DIR/input_scripts" "$W/new"
 log=$W/new.log
@@ -40,7 +41,7 @@ if "${MPI[@]}" "$LIGGGHTS_FDEM" -in "$FDEM_SOURCE_DIR/input_scripts/in.biaxial" 
     -var out "$W/short" -var consolidation_max_blocks 2 -log "$W/short.log" > "$W/short.screen" 2>&1; then
   fail "a consolidation stopped after 2 blocks ended with exit 0"
 fi
-grep -q "^ERROR: fdem/run_blocks: did not converge: v_converged is still 0 after 2 blocks .*$W/short/consolidation.log" \
+grep -q "^ERROR: fdem/run_blocks: did not converge: v_converged is still 0 or v_eps_v_consolidation not steady after 2 blocks .*$W/short/consolidation.log" \
   "$W/short.log" || fail "no 'did not converge' error in the main log: $(tail -3 "$W/short.log")"
 
 # The former log's form: c_/f_ columns, echo, full post-run output.

@@ -2,9 +2,9 @@
 # The shear servo keeps its loop gain at any confining pressure: the sample's modulus
 # over the pressure, E/p, grows as the pressure falls, so a fixed gain that is stable at
 # 1 MPa oscillates at 0.3 MPa (100 discs: fix fdem/biaxial stopped the run 34 steps into
-# the shear). The default gain is 48/dt_safety x pressure/1 MPa (in.fdem_defaults): 72 /s
-# at 0.3 MPa, where the shear runs; 240 /s at 1 MPa, as before; and the former fixed gain
-# at 0.3 MPa still oscillates, so the test can tell the two apart.
+# the shear). The default gain is 48/dt_safety x pressure/1 MPa (in.fdem_defaults; at the
+# default dt_safety 0.3): 48 /s at 0.3 MPa, where the shear runs; 160 /s at 1 MPa; and the
+# 1 MPa gain held fixed at 0.3 MPa oscillates, so the test can tell the two apart.
 # Environment: FOURIER_GEN, LIGGGHTS_FDEM, FDEM_SOURCE_DIR.
 set -euo pipefail
 W=$(mktemp -d "${TMPDIR:-/tmp}/fdem_servo_p.XXXXXX")
@@ -18,10 +18,10 @@ run() {  # NAME PRESSURE [extra -var pairs]
 }
 gain_of() { grep '^fix shear all fdem/biaxial ' "$W/$1.log" | grep -o ' gain [0-9][0-9.e+-]*' | tail -1 | awk '{print $2}'; }
 run low 3e5 || fail "the shear at 0.3 MPa failed: $(grep -m1 ERROR "$W/low.log")"
-[[ $(gain_of low) == 72 ]] || fail "gain at 0.3 MPa: '$(gain_of low)', want 72"
+[[ $(gain_of low) == 48 ]] || fail "gain at 0.3 MPa: '$(gain_of low)', want 48"
 run one 1e6 || fail "the shear at 1 MPa failed: $(grep -m1 ERROR "$W/one.log")"
-[[ $(gain_of one) == 240 ]] || fail "gain at 1 MPa: '$(gain_of one)', want 240"
-if run fixed 3e5 -var servo_gain_shear 240; then fail "the fixed gain 240 at 0.3 MPa did not oscillate"; fi
+[[ $(gain_of one) == 160 ]] || fail "gain at 1 MPa: '$(gain_of one)', want 160"
+if run fixed 3e5 -var servo_gain_shear 160; then fail "the fixed gain 160 at 0.3 MPa did not oscillate"; fi
 grep -q "ERROR: fix fdem/biaxial: the servo of sigma_xx oscillates" "$W/fixed.log" ||
   fail "the fixed gain at 0.3 MPa failed otherwise: $(grep -m1 ERROR "$W/fixed.log")"
-echo "test_servo_pressure: ok (0.3 MPa: gain 72 runs, 240 oscillates; 1 MPa: 240)"
+echo "test_servo_pressure: ok (0.3 MPa: gain 48 runs, 160 oscillates; 1 MPa: 160)"
