@@ -103,8 +103,9 @@ const char* verdict_name(ErrorVerdict v) {
 std::optional<int> seeds_needed(const study::SampleStats& e, double margin) {
   if (e.n < 2 || std::isnan(e.sd) || std::abs(e.mean) >= margin) return std::nullopt;
   const double room = margin - std::abs(e.mean);
-  for (int n = 2;; ++n)
+  for (int n = 2; n <= kMostSeedsCounted; ++n)
     if (study::student_t_quantile(0.975, n - 1) * e.sd / std::sqrt(static_cast<double>(n)) < room) return n;
+  return kMostSeedsCounted + 1;
 }
 
 namespace {
@@ -116,7 +117,9 @@ std::string error_with_verdict(const char* name, const study::SampleStats& e, do
   if (v == ErrorVerdict::not_resolved) {
     if (e.n < 2)
       why += ": one paired seed, no interval";
-    else if (const auto n = seeds_needed(e, margin))
+    else if (const auto n = seeds_needed(e, margin); n && *n > kMostSeedsCounted)
+      why += fmt::format(": more than {} seeds would be needed to show it equivalent", kMostSeedsCounted);
+    else if (n)
       why += fmt::format(": {} seeds would show it equivalent", *n);
     else
       why += ": its mean is outside the margin, no number of seeds shows it equivalent";

@@ -57,8 +57,11 @@ ErrorVerdict error_verdict(const study::SampleStats& error, double margin);
 const char* verdict_name(ErrorVerdict v);
 
 // The seeds (paired) at which an error of this mean and sd would be shown equivalent,
-// i.e. the smallest n with |mean| + t_{0.975, n−1} · sd/√n < margin; nullopt if |mean| ≥
-// margin (no number of seeds shows it) or the error has fewer than 2 seeds (no sd).
+// i.e. the smallest n with |mean| + t_{0.975, n−1} · sd/√n < margin, counted up to
+// kMostSeedsCounted (kMostSeedsCounted + 1: more than that, i.e. never in practice);
+// nullopt if |mean| ≥ margin (no number of seeds shows it) or the error has fewer than 2
+// seeds (no sd).
+constexpr int kMostSeedsCounted = 1000;
 std::optional<int> seeds_needed(const study::SampleStats& error, double margin);
 
 struct Knee {

@@ -333,6 +333,9 @@ TEST(SweepSummary, SeedsNeededIsTheFirstCountWhoseIntervalFits) {
   EXPECT_EQ(seeds_needed(e, 0.0075), std::optional<int>(16));
   e.mean = -0.002;
   EXPECT_EQ(seeds_needed(e, 0.0075), std::optional<int>(16));
+  // Room 0.0005 for sd 0.01: about 1600 seeds, past the count.
+  e.mean = 0.007;
+  EXPECT_EQ(seeds_needed(e, 0.0075), std::optional<int>(kMostSeedsCounted + 1));
   e.mean = 0.008;
   EXPECT_FALSE(seeds_needed(e, 0.0075));
   e.n = 1;
