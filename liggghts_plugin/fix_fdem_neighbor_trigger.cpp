@@ -39,15 +39,6 @@ FixFdemNeighborTrigger::FixFdemNeighborTrigger(LAMMPS* lmp, int narg, char** arg
                                   "fdem/neighbor_trigger' (no arguments)", kStyle).c_str());
   force_reneighbor = 1;
   next_reneighbor = -1;
-  every_ = neighbor->every;
-  delay_ = neighbor->delay;
-  dist_check_ = neighbor->dist_check;
-}
-
-FixFdemNeighborTrigger::~FixFdemNeighborTrigger() {
-  neighbor->every = every_;
-  neighbor->delay = delay_;
-  neighbor->dist_check = dist_check_;
 }
 
 int FixFdemNeighborTrigger::setmask() { return PRE_NEIGHBOR | POST_INTEGRATE; }
@@ -58,9 +49,27 @@ void FixFdemNeighborTrigger::init() {
   // The integrator places the spheres before the lists are built: the positions of the
   // build are read after it.
   fdem::require_after_integrator(lmp, this, kStyle);
+  // init() can come twice before a run ends (write_restart calls it too): the settings
+  // set aside are the user's, from the first.
+  if (!overriding_) {
+    every_ = neighbor->every;
+    delay_ = neighbor->delay;
+    dist_check_ = neighbor->dist_check;
+    overriding_ = true;
+  }
   neighbor->dist_check = 0;
   neighbor->delay = 0;
   neighbor->every = std::numeric_limits<int>::max();
+}
+
+// Each run ends with LAMMPS's settings back, so that a run after `unfix` checks the
+// distance again; the next run's init() takes them over anew.
+void FixFdemNeighborTrigger::post_run() {
+  if (!overriding_) return;
+  neighbor->every = every_;
+  neighbor->delay = delay_;
+  neighbor->dist_check = dist_check_;
+  overriding_ = false;
 }
 
 void FixFdemNeighborTrigger::setup_pre_neighbor() { pre_neighbor(); }

@@ -19,9 +19,9 @@ namespace LAMMPS_NS {
 class FixFdemNeighborTrigger : public Fix {
  public:
   FixFdemNeighborTrigger(LAMMPS* lmp, int narg, char** arg);
-  ~FixFdemNeighborTrigger() override;
   int setmask() override;
   void init() override;
+  void post_run() override;
   void setup_pre_neighbor() override;
   void pre_neighbor() override;
   void post_integrate() override;
@@ -31,7 +31,10 @@ class FixFdemNeighborTrigger : public Fix {
   // change rank or order only when the lists are rebuilt).
   std::vector<double> x_build_;
   double lo_build_[3] = {0, 0, 0}, len_build_[3] = {1, 1, 1};
-  // LAMMPS's own rebuild settings (neigh_modify), given back when the fix is removed.
+  // LAMMPS's own rebuild settings (neigh_modify), set aside from the first init() of a
+  // run to its end (post_run). Not in the destructor: at the end of the process, or at
+  // `clear`, LIGGGHTS deletes Neighbor before the fixes.
+  bool overriding_ = false;
   int every_ = 1, delay_ = 0, dist_check_ = 1;
 };
 

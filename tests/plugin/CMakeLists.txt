@@ -48,6 +48,7 @@ if(TARGET liggghts_fdem)
       PluginRestart.ResumedMultisphereShearIsTheSameRun PluginRestart.ResumedDiscShearIsTheSameRun
       PluginRestart.DamagedRestartIsRefusedNamingTheFile
       PluginRestart.AResumeOfAnotherRunIsRefusedNamingTheSetting PluginNeighborTrigger.NoContactIsEverMissed
+      PluginNeighborTrigger.AfterUnfixLammpsChecksTheDistanceAgain
       PluginSettings.BadSettingRefusedBeforeTheFirstStep
       PluginSettings.ShearServoGainFollowsTheTimeStepFactor
       PluginBench.BenchInputRunsEveryStageWithTheStudysServoGain

@@ -118,3 +118,32 @@ TEST(PluginNeighborTrigger, NoContactIsEverMissed) {
 }
 
 }  // namespace
+
+// Each run ends with LAMMPS's own rebuild settings back (post_run): after `unfix`, a run
+// rebuilds on LAMMPS's distance check again. Had the settings stayed the trigger's (no
+// distance check, every step skipped), the second run would build its lists only once.
+TEST(PluginNeighborTrigger, AfterUnfixLammpsChecksTheDistanceAgain) {
+  const std::string packing = generated_packing("neighbor_trigger", 60, "0.12");
+  const std::string out = work_dir("neighbor_trigger_unfix");
+  std::filesystem::remove_all(out);
+  write_text(out + ".in", R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+include ${scripts}/in.fdem_setup
+compute sv all fdem/stress/virial
+fix squeeze all fdem/biaxial stress sv x erate -10 y erate -15 every 100000
+thermo_style custom step
+run 500
+unfix neighbor_trigger
+run 500
+)");
+  const auto r = run_driver(out + ".in",
+                            {{"packing", packing}, {"out", out}, {"neighbor_trigger", "affine"}, {"skin", "2e-5"}},
+                            1, out + ".log");
+  ASSERT_EQ(r.exit_code, 0) << r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0);
+  const std::regex count(R"(Neighbor list builds = (\d+))");
+  std::vector<long> builds;
+  for (std::sregex_iterator it(r.output.begin(), r.output.end(), count), end; it != end; ++it)
+    builds.push_back(std::stol((*it)[1]));
+  ASSERT_GE(builds.size(), 2u) << r.output;
+  EXPECT_GT(builds.back(), 5) << "the run after unfix did not check the distance";
+}
