@@ -221,6 +221,11 @@ TEST(SweepSummary, EachD3IsJudgedAgainstItsOwnMargin) {
   EXPECT_NE(knee.rejected[0].find("against ±0.0050, ±0.0100"), std::string::npos) << knee.rejected[0];
   knee = find_knee(points, margins({0.005, 0.01}, {0.008, 0.01}));
   EXPECT_NE(knee.rejected[0].find("0.2: D3 = 0.12: error peak"), std::string::npos) << knee.rejected[0];
+  // A margin a hair above the mean (room 1e-5 for a paired sd of 0.001) is beyond any
+  // number of seeds one would run, and the table says so instead of a count.
+  knee = find_knee(points, margins({0.00401, 0.01}, {0.008, 0.01}));
+  EXPECT_NE(knee.rejected[0].find("peak +0.0040 ± 0.0025 (not resolved: more than 1000 seeds would be needed"),
+            std::string::npos) << knee.rejected[0];
   // A sweep at a D3 the margin does not cover cannot be judged.
   EXPECT_THROW(find_knee(points, Margin{{{0.12, {0.008, 0.01}}}, "test"}), std::runtime_error);
 }
