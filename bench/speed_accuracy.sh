@@ -24,6 +24,7 @@
 # take the default as the reference, the finest value not being run).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
+source "$ROOT/bench/margin_studies.bash"
 BUILD=$ROOT/build
 KNOBS="circles dt_safety rate n_grains servo_gain damping_shear skin"
 SEEDS="1 2 3"
@@ -84,10 +85,10 @@ for knob in $KNOBS; do
   bash "$ROOT/bench/speed_accuracy_chart.sh" "$csv" "$ref" "$def" "$FIG_DIR/speed_accuracy_$knob.png" "$TARGET" \
     "$BUILD" || true
   # A value is the knee when its paired errors are shown equivalent within the margin:
-  # half the smallest D3 step the committed study resolves (docs/speed_accuracy.md, "The
+  # half the smallest D3 step the committed ensembles resolve (docs/speed_accuracy.md, "The
   # decision rule"). n_grains is not a default (the study's size is the paper's) and its
   # values share no packings: seed means are compared, no knee is sought.
-  size_opts=(--margin-from "$ROOT/results/study_2000/study_summary.csv")
+  size_opts=(--margin-from "${MARGIN_STUDIES[@]}")
   [[ $knob == n_grains ]] && size_opts=(--unpaired --no-knee)
   if "$SWEEP" "$csv" --reference "$ref" --default "$def" --strain "$TARGET" "${size_opts[@]}" \
       > "$TABLE_DIR/$knob.md.tmp"; then

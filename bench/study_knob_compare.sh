@@ -3,7 +3,7 @@
 # cases (input_scripts/run_study.sh, e.g. the committed ensemble results/study_2000 and a
 # rerun with --var KNOB VALUE), paired by D3 and seed, through postproc/sweep/fdem_sweep.
 # The margin at each D3 is half the smallest difference of that D3 to another that the
-# committed study resolves; only the D3 values both folders hold are compared. Writes
+# committed ensembles resolve (bench/margin_studies.bash); only the D3 values both folders hold are compared. Writes
 # OUT.csv (sweep rows, bench/study_sweep_rows.sh) and the table with the verdict, OUT.md
 # or TABLE if set (the committed ones are docs/speed_accuracy/*.md), and prints the table.
 # Usage: [TABLE=FILE.md] [COST=steps] bench/study_knob_compare.sh KNOB REF_VALUE REF_DIR VALUE DIR OUT [BUILD]
@@ -23,6 +23,7 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 KNOB=$1 REF_VALUE=$2 REF_DIR=$3 VALUE=$4 DIR=$5 OUT=$6 BUILD=${7:-$ROOT/build}
 TABLE=${TABLE:-$OUT.md}
 ROWS=$ROOT/bench/study_sweep_rows.sh
+source "$ROOT/bench/margin_studies.bash"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 bash "$ROWS" "$DIR" "$KNOB" "$VALUE" "$BUILD" "${VALUE_ROLE:-main}" > "$tmp/value.csv"
@@ -37,6 +38,6 @@ done | awk -F, 'NR == FNR { if (FNR > 1) d3[$3] = 1; next } FNR == 1 || ($3 in d
 first=$(ls "$DIR"/*/case.json | head -1)
 strain=$(grep -o '"target_strain": [^,]*' "$first" | sed 's/.*: //')
 "$BUILD/postproc/sweep/fdem_sweep" "$OUT.csv" --reference "$REF_VALUE" --default "$REF_VALUE" \
-  --strain "$strain" --margin-from "$ROOT/results/study_2000/study_summary.csv" --cost "${COST:-wall}" > "$TABLE.tmp"
+  --strain "$strain" --margin-from "${MARGIN_STUDIES[@]}" --cost "${COST:-wall}" > "$TABLE.tmp"
 mv "$TABLE.tmp" "$TABLE"
 cat "$TABLE"

@@ -37,6 +37,12 @@ std::map<double, Step> smallest_resolved_steps(const std::map<double, std::vecto
   return steps;
 }
 
+// "study_2000/study_summary.csv": the ensembles' summaries share their file name.
+std::string folder_and_name(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path().filename() / p.filename()).string();
+}
+
 std::string step_text(const Step& s) {
   return std::isnan(s.size) ? "none resolved" : fmt::format("{:.4f} (→ {:g})", s.size, s.to);
 }
@@ -94,8 +100,26 @@ Margin margin_from_study(const std::string& summary_csv, double fraction, const 
   m.source = fmt::format(
       "{:g} × the smallest difference between that D3 and another that the study resolves (Welch 95 % interval "
       "excluding 0), {}; {} cases of {}",
-      fraction, per_d3, cases, std::filesystem::path(summary_csv).filename().string());
+      fraction, per_d3, cases, folder_and_name(summary_csv));
   return m;
+}
+
+Margin margin_from_studies(const std::vector<std::string>& summary_csvs, double fraction, const std::string& role) {
+  if (summary_csvs.empty()) throw std::invalid_argument("margin_from_studies: no study summary given");
+  Margin smallest;
+  for (const auto& csv : summary_csvs) {
+    const Margin m = margin_from_study(csv, fraction, role);
+    for (const auto& [d3, mm] : m.by_d3) {
+      auto [it, first] = smallest.by_d3.try_emplace(d3, mm);
+      if (first) continue;
+      // fmin takes the number over a NaN: a D3 unresolved in one study keeps another's margin.
+      it->second.peak = std::fmin(it->second.peak, mm.peak);
+      it->second.post_peak = std::fmin(it->second.post_peak, mm.post_peak);
+    }
+    smallest.source += (smallest.source.empty() ? "" : "; and ") + m.source;
+  }
+  if (summary_csvs.size() > 1) smallest.source = "the smallest at each D3 of the studies' margins: " + smallest.source;
+  return smallest;
 }
 
 }  // namespace fdem::sweep

@@ -8,8 +8,15 @@
 // comparison of two shapes can turn around. A D3 whose results are noisy (crystallised
 // discs) is resolved only from distant shapes and so gets a wider margin than one whose
 // neighbours are resolved.
+//
+// Four seeds resolve a step of the order of the seed scatter in one ensemble and not in the
+// next, so a margin read from one ensemble moves when the ensemble is run again. Given
+// several ensembles of the study at settings shown equivalent, the margin at each D3 is the
+// smallest any of them sets: a move judged against it protects every comparison that any
+// of them resolves, and running the study again can only tighten it.
 #include <map>
 #include <string>
+#include <vector>
 
 namespace fdem::sweep {
 
@@ -36,5 +43,11 @@ struct Margin {
 // this study).
 Margin margin_from_study(const std::string& summary_csv, double fraction = 0.5,
                          const std::string& role = "main");
+
+// The smallest margin of those of `summary_csvs` (each as margin_from_study), per D3 and
+// metric; a D3 one of them resolves from no other takes the others' margins. Throws
+// std::invalid_argument if the list is empty, and what margin_from_study throws.
+Margin margin_from_studies(const std::vector<std::string>& summary_csvs, double fraction = 0.5,
+                           const std::string& role = "main");
 
 }  // namespace fdem::sweep

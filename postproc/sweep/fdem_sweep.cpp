@@ -3,12 +3,13 @@
 // chart (bench/speed_accuracy_chart.sh).
 //
 //   fdem_sweep KNOB.csv --reference V --default V [--strain 0.15]
-//              (--margin-from results/study_2000/study_summary.csv [--margin-fraction 0.5] | --no-knee)
+//              (--margin-from SUMMARY.csv [SUMMARY.csv ...] [--margin-fraction 0.5] | --no-knee)
 //              [--unpaired] [--cost wall|steps] [--chart-data DIR]
 //
 // A value is the knee when its paired errors are shown equivalent to the reference's
 // within the margin at every D3: a fraction of the smallest difference of that D3 to
-// another that the study resolves (postproc/sweep/equivalence_margin.h;
+// another that the study resolves, the smallest over the summaries given
+// (postproc/sweep/equivalence_margin.h;
 // docs/speed_accuracy.md, "The decision rule").
 #include "postproc/sweep/sweep_report.h"
 
@@ -20,13 +21,15 @@
 #include <iostream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 using namespace fdem::sweep;
 
 int main(int argc, char** argv) {
   CLI::App app{"One knob's speed-accuracy sweep as a table, its knee and its chart data"};
   app.set_version_flag("--version", fdem::version_line("fdem_sweep"), "print the version and exit");
-  std::string csv, chart_dir, margin_from;
+  std::string csv, chart_dir;
+  std::vector<std::string> margin_from;
   SweepLabels labels;
   double strain = 0.15, margin_fraction = 0.5;
   bool unpaired = false, no_knee = false;
@@ -35,8 +38,9 @@ int main(int argc, char** argv) {
   app.add_option("--default", labels.default_text, "the current default value")->required();
   app.add_option("--strain", strain, "axial strain the cases were sheared to")->check(CLI::PositiveNumber);
   auto* from = app.add_option("--margin-from", margin_from,
-                               "the study summary (results/study_2000/study_summary.csv) whose resolved D3 differences "
-                               "set the margin per D3")
+                               "the study summaries (results/study_2000*/study_summary.csv), ensembles of the study at "
+                               "equivalent settings, whose resolved D3 differences set the margin per D3 (the smallest "
+                               "over them)")
                    ->check(CLI::ExistingFile);
   app.add_option("--margin-fraction", margin_fraction, "the margin as this fraction of each D3's smallest resolved difference")
       ->check(CLI::Range(0.0, 1.0).description("in (0, 1]"));
@@ -60,7 +64,7 @@ int main(int argc, char** argv) {
     if (!no_knee && margin_from.empty())
       throw std::runtime_error("a knee needs a margin: give --margin-from SUMMARY.csv, or --no-knee");
     if (!(margin_fraction > 0)) throw std::runtime_error("--margin-fraction must be above 0");
-    const Margin margin = no_knee ? Margin{} : margin_from_study(margin_from, margin_fraction);
+    const Margin margin = no_knee ? Margin{} : margin_from_studies(margin_from, margin_fraction);
     Knee knee;
     if (!no_knee) knee = find_knee(points, margin);
     std::cout << sweep_markdown(labels, points, margin, no_knee ? nullptr : &knee);

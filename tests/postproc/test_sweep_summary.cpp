@@ -135,7 +135,8 @@ TEST(SweepSummary, MarginAtEachD3IsAFractionOfItsSmallestResolvedDifference) {
   EXPECT_NEAR(m.at(0.12).post_peak, 0.5 * 0.04, 1e-12);
   EXPECT_NE(m.source.find("D3 0: peak 0.1000 (→ 0.06), post-peak 0.0600 (→ 0.06); D3 0.02: peak 0.0800 (→ 0.06)"),
             std::string::npos) << m.source;
-  EXPECT_NE(m.source.find("; 16 cases of summary.csv"), std::string::npos) << m.source;
+  EXPECT_NE(m.source.find("; 16 cases of " + (d.path.filename() / "summary.csv").string()), std::string::npos)
+      << m.source;
   EXPECT_NEAR(margin_from_study(path, 0.25).at(0).peak, 0.025, 1e-12);
   // Seeds ten times tighter resolve every peak difference: the nearest D3 sets each margin.
   const Margin tight = margin_from_study(write(d / "tight.csv", study_summary(0.1)));
@@ -151,6 +152,34 @@ TEST(SweepSummary, MarginAtEachD3IsAFractionOfItsSmallestResolvedDifference) {
               std::string::npos) << e.what();
   }
   EXPECT_THROW(margin_from_study(write(d / "nocol.csv", "role,d3,peak_qp\nmain,0,0.5\n")), std::runtime_error);
+}
+
+TEST(SweepSummary, MarginOverSeveralStudiesIsTheSmallestAtEachD3) {
+  const fdem::test::TempDir d("sweep_margin_studies");
+  // The first study leaves 0.06-0.12 unresolved (D3 0.12's peak margin 0.045, from 0.02);
+  // the tighter one resolves it (0.005). Post-peak margins are the same in both.
+  const std::string loose = write(d / "loose.csv", study_summary()), tight = write(d / "tight.csv", study_summary(0.1));
+  const Margin m = margin_from_studies({loose, tight});
+  EXPECT_NEAR(m.at(0.12).peak, 0.005, 1e-12);
+  EXPECT_NEAR(m.at(0.02).peak, 0.01, 1e-12);
+  EXPECT_NEAR(m.at(0.12).post_peak, 0.02, 1e-12);
+  EXPECT_EQ(margin_from_studies({tight, loose}).at(0).peak, m.at(0).peak);  // the order does not matter
+  EXPECT_NE(m.source.find("the smallest at each D3 of the studies' margins"), std::string::npos) << m.source;
+  EXPECT_NE(m.source.find("/loose.csv; and "), std::string::npos) << m.source;
+  EXPECT_NE(m.source.find("/tight.csv"), std::string::npos) << m.source;
+  // One study alone gives its own margin and source.
+  EXPECT_EQ(margin_from_studies({loose}).source, margin_from_study(loose).source);
+  // A D3 one study resolves from no other keeps the other's margin.
+  std::string s = "name,role,d3,seed,peak_qp,residual_qp\n";
+  const double spread[4] = {-1, -0.3, 0.3, 1};
+  for (int seed = 0; seed < 4; ++seed)
+    for (const auto& [d3, peak, post] : {std::tuple{0.0, 0.50, 0.30}, std::tuple{0.06, 0.60, 0.36}})
+      s += fmt::format("c,main,{},{},{},{}\n", d3, seed + 1, peak + 0.001 * spread[seed], post + 0.001 * spread[seed]);
+  for (int seed = 0; seed < 4; ++seed)
+    s += fmt::format("c,main,0.12,{},{},{}\n", seed + 1, 0.61 + 0.3 * spread[seed], 0.4 + 0.3 * spread[seed]);
+  const Margin with_noisy = margin_from_studies({write(d / "noisy.csv", s), loose});
+  EXPECT_NEAR(with_noisy.at(0.12).peak, 0.045, 1e-12);
+  EXPECT_THROW(margin_from_studies({}), std::invalid_argument);
 }
 
 TEST(SweepSummary, NoMarginAtAD3TheStudyLacksOrResolvesFromNoOther) {
