@@ -152,7 +152,7 @@ class Attempt {
     std::ofstream(dir_ + "/attempts.log", std::ios::app)
         << fmt::format("{} attempt {} {}\n", utc_stamp(), attempt_, joined(resume));
 
-    ChildCommand solver{mpirun_prefix(mpi_launch_here(p_.mpirun, ranks_, std::stoi(o_.jobs))),
+    ChildCommand solver{mpirun_prefix(mpi_launch_here(p_.mpirun, ranks_)),
                         attempt_file("mpirun.log")};
     for (const std::string& w :
          {p_.liggghts, std::string("-in"), input, std::string("-var"), std::string("scripts"),
@@ -288,17 +288,16 @@ std::vector<std::string> mpirun_prefix(const MpiLaunch& m) {
   std::vector<std::string> w = {m.mpirun, "-np", std::to_string(m.ranks)};
   if (m.as_root) w.push_back("--allow-run-as-root");
   if (m.ranks > m.cpus) w.push_back("--oversubscribe");
-  if (m.jobs > 1) w.insert(w.end(), {"--bind-to", "none"});
+  w.insert(w.end(), {"--bind-to", "none"});
   return w;
 }
 
-MpiLaunch mpi_launch_here(const std::string& mpirun, int ranks, int jobs) {
+MpiLaunch mpi_launch_here(const std::string& mpirun, int ranks) {
   MpiLaunch m;
   const char* no_mpi = std::getenv("FDEM_NO_MPI");
   m.no_mpi = no_mpi && std::string(no_mpi) == "1";
   m.mpirun = mpirun;
   m.ranks = ranks;
-  m.jobs = jobs;
   m.cpus = cpus();
   m.as_root = getuid() == 0;
   return m;

@@ -19,19 +19,21 @@ namespace fdem::study {
 struct MpiLaunch {
   bool no_mpi = false;
   std::string mpirun = "mpirun";
-  int ranks = 1, jobs = 1, cpus = 1;
+  int ranks = 1, cpus = 1;
   bool as_root = false;
 };
 
 // The words before the solver: as root --allow-run-as-root, more ranks than CPUs
-// --oversubscribe, and with several jobs --bind-to none (OpenMPI binds rank 0 of every
-// mpirun to core 0: two 1-rank cases at once would share one core while the other idles;
-// bench/bench_job_binding.sh).
+// --oversubscribe, and always --bind-to none. OpenMPI binds the ranks of every mpirun from
+// core 0 on, as if it had the machine to itself: two cases started by separate runners
+// (array tasks on one node, two terminals, --jobs 2) would share core 0 while the other
+// cores idle, each at half speed (bench/bench_job_binding.sh). A case cannot know what else
+// runs beside it, and the kernel spreads unbound ranks over idle cores by itself.
 std::vector<std::string> mpirun_prefix(const MpiLaunch& m);
 
-// `ranks` ranks of `jobs` at once on this machine: its CPUs (the affinity mask), as root
-// or not, and FDEM_NO_MPI=1 for the solver without mpirun.
-MpiLaunch mpi_launch_here(const std::string& mpirun, int ranks, int jobs);
+// `ranks` ranks on this machine: its CPUs (the affinity mask), as root or not, and
+// FDEM_NO_MPI=1 for the solver without mpirun.
+MpiLaunch mpi_launch_here(const std::string& mpirun, int ranks);
 
 // Whether a case whose solver failed on `ranks` ranks is tried again on `retry_ranks`
 // (fewer, and not 0): a multisphere body can be lost in LIGGGHTS's body exchange between

@@ -225,8 +225,7 @@ void run_sweep_case(const SweepCase& c) {
     ChildCommand solver{{"timeout", "7200"}, "/dev/null", c.source_dir};
     if (s.ranks > 1) {
       const char* mpirun = std::getenv("FDEM_MPIRUN");
-      // jobs 2: the ranks are not bound to one core.
-      const MpiLaunch m = mpi_launch_here(mpirun && *mpirun ? mpirun : "mpirun", s.ranks, 2);
+      const MpiLaunch m = mpi_launch_here(mpirun && *mpirun ? mpirun : "mpirun", s.ranks);
       if (m.no_mpi)
         throw std::invalid_argument(fmt::format("sweep case {} {}: FDEM_NO_MPI=1 cannot run {} ranks", c.knob,
                                                 c.value, s.ranks));

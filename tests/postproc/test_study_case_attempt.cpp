@@ -16,13 +16,13 @@ TEST(StudyCaseAttempt, MpirunWordsFollowRanksCpusJobsAndUser) {
   m.mpirun = "mpirun";
   m.ranks = 2;
   m.cpus = 2;
-  EXPECT_EQ(mpirun_prefix(m), (Words{"mpirun", "-np", "2"}));
+  // Never bound: OpenMPI would put rank 0 of every mpirun on core 0.
+  EXPECT_EQ(mpirun_prefix(m), (Words{"mpirun", "-np", "2", "--bind-to", "none"}));
   m.ranks = 4;
   m.as_root = true;
-  EXPECT_EQ(mpirun_prefix(m), (Words{"mpirun", "-np", "4", "--allow-run-as-root", "--oversubscribe"}));
-  // Two 1-rank cases at once: OpenMPI would bind both to core 0.
+  EXPECT_EQ(mpirun_prefix(m),
+            (Words{"mpirun", "-np", "4", "--allow-run-as-root", "--oversubscribe", "--bind-to", "none"}));
   m = MpiLaunch{};
-  m.jobs = 2;
   m.cpus = 2;
   EXPECT_EQ(mpirun_prefix(m), (Words{"mpirun", "-np", "1", "--bind-to", "none"}));
   m.no_mpi = true;  // FDEM_NO_MPI=1

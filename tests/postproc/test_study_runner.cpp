@@ -343,7 +343,7 @@ TEST_F(RunnerFixture, AFailedCaseIsRetriedOnFewerRanksFromItsNewestRestart) {
   EXPECT_NE(log.find("[d3_0.06] solver failed (exit 3)"), std::string::npos) << log;
   EXPECT_NE(log.find("[d3_0.06] retrying from its newest restart on 1 rank(s)"), std::string::npos) << log;
   EXPECT_NE(log.find("resuming from " + (c / "run" / "shear.1200.restart").string()), std::string::npos) << log;
-  EXPECT_EQ(slurp(root / "np.log"), "2\n1\n");  // mpirun -np 2, then -np 1
+  EXPECT_EQ(slurp(root / "np.log"), "2 bind none\n1 bind none\n");  // mpirun -np 2, then -np 1
   EXPECT_TRUE(fs::exists(c / "DONE"));
   expect_whole_curve(c / "run" / "shear.csv");
   const std::string json = slurp(c / "case.json");
@@ -351,20 +351,20 @@ TEST_F(RunnerFixture, AFailedCaseIsRetriedOnFewerRanksFromItsNewestRestart) {
   EXPECT_NE(json.find("\"attempts\": 2"), std::string::npos) << json;
 }
 
-// Two 1-rank cases at once must not be bound to the same core, which OpenMPI's default
-// (rank 0 of each mpirun on core 0) does.
-TEST_F(RunnerFixture, CasesRunTogetherAreNotBoundToOneCore) {
+// Cases run at once, by one runner or by two, must not be bound to the same core, which
+// OpenMPI's default (rank 0 of each mpirun on core 0) does.
+TEST_F(RunnerFixture, CasesAreNeverBoundToOneCore) {
   const std::string mpi = fmt::format("FDEM_NO_MPI=0 FDEM_MPIRUN='{0}/fake_mpirun' FAKE_MPIRUN_LOG='{0}/np.log'",
                                       root.string());
   ASSERT_EQ(run("--d3 '0 0.06' --no-scatter --no-rate --target-strain 0.01 --ranks 1 --jobs 2 --no-report", mpi), 0)
       << slurp(root / "runner.log");
   EXPECT_EQ(slurp(root / "np.log"), "1 bind none\n1 bind none\n");
-  // One case at a time keeps mpirun's own binding (another D3: the finished cases are
-  // restored from the results folder, not run again).
+  // One case of a runner, as an array task runs it beside others (another D3: the
+  // finished cases are restored from the results folder, not run again).
   fs::remove(root / "np.log");
-  ASSERT_EQ(run("--d3 0.12 --no-scatter --no-rate --target-strain 0.01 --ranks 1 --jobs 1 --no-report", mpi), 0)
+  ASSERT_EQ(run("--d3 '0.12 0.18' --no-scatter --no-rate --target-strain 0.01 --ranks 1 --case d3_0.12", mpi), 0)
       << slurp(root / "runner.log");
-  EXPECT_EQ(slurp(root / "np.log"), "1\n") << slurp(root / "runner.log");
+  EXPECT_EQ(slurp(root / "np.log"), "1 bind none\n") << slurp(root / "runner.log");
 }
 
 TEST_F(RunnerFixture, WithoutRetryRanksAFailedCaseStaysFailed) {
@@ -372,7 +372,7 @@ TEST_F(RunnerFixture, WithoutRetryRanksAFailedCaseStaysFailed) {
                                       "FAKE_FAIL_AT=23",
                                       root.string());
   EXPECT_EQ(run("--case d3_0.06 --d3 0.06 --target-strain 0.05 --ranks 2 --retry-ranks 0", mpi), 1);
-  EXPECT_EQ(slurp(root / "np.log"), "2\n");
+  EXPECT_EQ(slurp(root / "np.log"), "2 bind none\n");
   EXPECT_FALSE(fs::exists(root / "study" / "d3_0.06" / "DONE"));
   EXPECT_FALSE(fs::exists(root / "study" / "d3_0.06" / "resume2"));
   EXPECT_EQ(slurp(root / "runner.log").find("retrying"), std::string::npos);
