@@ -24,7 +24,6 @@
 # take the default as the reference, the finest value not being run).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-source "$ROOT/bench/margin_studies.bash"
 BUILD=$ROOT/build
 KNOBS="circles dt_safety rate n_grains servo_gain damping_shear skin"
 SEEDS="1 2 3"
@@ -46,6 +45,7 @@ while [[ $# -gt 0 ]]; do
     *) echo "speed_accuracy.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
+source "$ROOT/bench/margin_studies.bash"
 OUT=$ROOT/out/speed_accuracy
 CSV_DIR=$ROOT/results/speed_accuracy
 TABLE_DIR=$ROOT/docs/speed_accuracy
