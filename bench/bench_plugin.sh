@@ -27,6 +27,10 @@
 # consolidated sample instead: consolidation and shear with the project's styles, lean and
 # packaged interleaved, on 1 and 2 ranks; ratio = packaged loop time / lean loop time of
 # the same repeat (median, range). With DISC=1 on the disc packing.
+# SORTS="1000 0 100": the shear stage on 1 rank with each spatial sort interval of
+# LIGGGHTS (`atom_modify sort EVERY 0`: every EVERY steps, at a re-neighbouring, the
+# spheres are reordered by bins of half the neighbour cutoff; 0 = never; 1000 is
+# LIGGGHTS's default), interleaved; ratio = each one's loop time / the first's.
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -65,7 +69,8 @@ run_case() {
   local tag="np$1_$2_styles$3_$4" driver=${5:-$DRIVER}
   FDEM_STYLE_TIMES=1 "${MPI[@]}" -np "$1" "$driver" -in bench/in.bench_plugin \
     -var resume "${RESUME:-$WORK/consolidated.restart}" -var out "$WORK" -var dt "$DT" -var stage "$2" \
-    -var styles "$3" -var steps "$STEPS" ${LOOP:+-var contact_loop "$LOOP"} -log "$WORK/$tag.log" \
+    -var styles "$3" -var steps "$STEPS" ${LOOP:+-var contact_loop "$LOOP"} ${SORT:+-var sort_every "$SORT"} \
+    -log "$WORK/$tag.log" \
     -screen none > "$WORK/$tag.out"
   local loop pair styles
   loop=$(grep 'Loop time' "$WORK/$tag.log" | tail -1 | awk '{print $4}')
@@ -88,6 +93,19 @@ compare_row() {
   awk -v st="$STEPS" -v s="$s" -v m="$m" -v ps="$ps" -v pm="$pm" -v r="$r" -v g="$range" -v np="$2" \
     -v stage="$1" 'BEGIN { printf "%-14s %5d %12.0f %12.0f %6.1f %6.1f %7.3f %13s\n", stage, np, st / s, st / m, ps, pm, r, g }'
 }
+
+if [[ -n ${SORTS:-} ]]; then
+  read -r -a sorts <<< "$SORTS"
+  printf '%-14s %5s %12s %12s %6s %6s %7s %13s\n' "sort every" ranks first-st/s this-st/s pair% pair% \
+    ratio ratio-range
+  for k in $(seq "$REPEAT"); do
+    for s in "${sorts[@]}"; do SORT=$s run_case 1 shear 1 "sort$s-$k" >> "$WORK/sort$s.txt"; done
+  done
+  for s in "${sorts[@]:1}"; do compare_row "$s" 1 "$WORK/sort${sorts[0]}.txt" "$WORK/sort$s.txt"; done
+  echo "ratio = loop time with that sort interval / with ${sorts[0]}, same repeat (> 1: ${sorts[0]} faster);"
+  echo "pair% = the pair style's share of the loop time (${sorts[0]}, then that interval)"
+  exit 0
+fi
 
 if [[ $LOOPS -eq 1 ]]; then
   printf '%-14s %5s %12s %12s %6s %6s %7s %13s\n' stage ranks lean-st/s packaged-st/s pair% pair% \
