@@ -27,10 +27,12 @@
 # consolidated sample instead: consolidation and shear with the project's styles, lean and
 # packaged interleaved, on 1 and 2 ranks; ratio = packaged loop time / lean loop time of
 # the same repeat (median, range). With DISC=1 on the disc packing.
-# SORTS="1000 0 100": the shear stage on 1 rank with each spatial sort interval of
-# LIGGGHTS (`atom_modify sort EVERY 0`: every EVERY steps, at a re-neighbouring, the
-# spheres are reordered by bins of half the neighbour cutoff; 0 = never; 1000 is
-# LIGGGHTS's default), interleaved; ratio = each one's loop time / the first's.
+# VARY="NAME V1 V2 ...": the shear stage on 1 rank with each value of one input variable
+# (-var NAME V), interleaved; ratio = each one's loop time / the first's. E.g.
+# VARY="sort_every 1000 0 100", LIGGGHTS's spatial sort of the spheres (`atom_modify
+# sort EVERY 0`: at a re-neighbouring every EVERY steps, by bins of half the neighbour
+# cutoff; 0 = never; 1000 is LIGGGHTS's default), or VARY="skin 1e-3 2e-3" (the
+# neighbour-list skin, m: the same contacts, fewer rebuilds against longer lists).
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -69,7 +71,7 @@ run_case() {
   local tag="np$1_$2_styles$3_$4" driver=${5:-$DRIVER}
   FDEM_STYLE_TIMES=1 "${MPI[@]}" -np "$1" "$driver" -in bench/in.bench_plugin \
     -var resume "${RESUME:-$WORK/consolidated.restart}" -var out "$WORK" -var dt "$DT" -var stage "$2" \
-    -var styles "$3" -var steps "$STEPS" ${LOOP:+-var contact_loop "$LOOP"} ${SORT:+-var sort_every "$SORT"} \
+    -var styles "$3" -var steps "$STEPS" ${LOOP:+-var contact_loop "$LOOP"} ${VALUE:+-var "${VARY%% *}" "$VALUE"} \
     -log "$WORK/$tag.log" \
     -screen none > "$WORK/$tag.out"
   local loop pair styles
@@ -94,16 +96,17 @@ compare_row() {
     -v stage="$1" 'BEGIN { printf "%-14s %5d %12.0f %12.0f %6.1f %6.1f %7.3f %13s\n", stage, np, st / s, st / m, ps, pm, r, g }'
 }
 
-if [[ -n ${SORTS:-} ]]; then
-  read -r -a sorts <<< "$SORTS"
-  printf '%-14s %5s %12s %12s %6s %6s %7s %13s\n' "sort every" ranks first-st/s this-st/s pair% pair% \
-    ratio ratio-range
+if [[ -n ${VARY:-} ]]; then
+  read -r name values <<< "$VARY"
+  read -r -a values <<< "$values"
+  (( ${#values[@]} >= 2 )) || { echo "VARY needs a variable and two values, got '$VARY'" >&2; exit 2; }
+  printf '%-14s %5s %12s %12s %6s %6s %7s %13s\n' "$name" ranks first-st/s this-st/s pair% pair% ratio ratio-range
   for k in $(seq "$REPEAT"); do
-    for s in "${sorts[@]}"; do SORT=$s run_case 1 shear 1 "sort$s-$k" >> "$WORK/sort$s.txt"; done
+    for v in "${values[@]}"; do VALUE=$v run_case 1 shear 1 "$name$v-$k" >> "$WORK/$name$v.txt"; done
   done
-  for s in "${sorts[@]:1}"; do compare_row "$s" 1 "$WORK/sort${sorts[0]}.txt" "$WORK/sort$s.txt"; done
-  echo "ratio = loop time with that sort interval / with ${sorts[0]}, same repeat (> 1: ${sorts[0]} faster);"
-  echo "pair% = the pair style's share of the loop time (${sorts[0]}, then that interval)"
+  for v in "${values[@]:1}"; do compare_row "$v" 1 "$WORK/$name${values[0]}.txt" "$WORK/$name$v.txt"; done
+  echo "ratio = loop time at that $name / at ${values[0]}, same repeat (> 1: ${values[0]} faster);"
+  echo "pair% = the pair style's share of the loop time (${values[0]}, then that value)"
   exit 0
 fi
 
