@@ -3,9 +3,10 @@
 # cases (input_scripts/run_study.sh, e.g. the committed ensemble results/study_2000 and a
 # rerun with --var KNOB VALUE), paired by D3 and seed, through postproc/sweep/fdem_sweep.
 # The margin at each D3 is half the smallest difference of that D3 to another that the
-# committed ensembles resolve (bench/margin_studies.bash); only the D3 values both folders hold are compared. Writes
-# OUT.csv (sweep rows, bench/study_sweep_rows.sh) and the table with the verdict, OUT.md
-# or TABLE if set (the committed ones are docs/speed_accuracy/*.md), and prints the table.
+# committed ensembles resolve (bench/margin_studies.bash); only the D3 values both
+# folders hold are compared. Writes OUT.csv (sweep rows, bench/study_sweep_rows.sh) and
+# the table with the verdict, OUT.md or TABLE if set (the committed ones are
+# docs/speed_accuracy/*.md), and prints the table.
 # Usage: [TABLE=FILE.md] [COST=steps] bench/study_knob_compare.sh KNOB REF_VALUE REF_DIR VALUE DIR OUT [BUILD]
 #   REF_DIR: one folder, or several joined by ':' (the reference's seeds in more than one).
 #   e.g. TABLE=docs/speed_accuracy/dt_safety_2000.md COST=steps bench/study_knob_compare.sh dt_safety 0.2 \
@@ -19,7 +20,7 @@
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-[[ $# -ge 6 ]] || { sed -n 2,18p "$0" >&2; exit 2; }
+[[ $# -ge 6 ]] || { sed -n 2,19p "$0" >&2; exit 2; }
 KNOB=$1 REF_VALUE=$2 REF_DIR=$3 VALUE=$4 DIR=$5 OUT=$6 BUILD=${7:-$ROOT/build}
 TABLE=${TABLE:-$OUT.md}
 ROWS=$ROOT/bench/study_sweep_rows.sh
