@@ -33,6 +33,10 @@
 # sort EVERY 0`: at a re-neighbouring every EVERY steps, by bins of half the neighbour
 # cutoff; 0 = never; 1000 is LIGGGHTS's default), or VARY="skin 1e-3 2e-3" (the
 # neighbour-list skin, m: the same contacts, fewer rebuilds against longer lists).
+# PRESHEAR=STEPS: every shear stage starts from the consolidated sample sheared for STEPS
+# steps first (2 ranks, project styles), in the flow regime where the grains rearrange
+# and the lists are rebuilt every few tens of steps, not from the quiet start of the
+# shear. STAGES="shear" and RANKS="1" restrict the default and AGAINST= runs.
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -63,14 +67,24 @@ read -r -a PAIR_OF <<< "$COMPARE"
 DT=$(grep -m1 '^BENCH dt' "$WORK/prepare.log" | awk '{print $3}')
 NSPHERES=$(($(wc -l < "$WORK/packing/circles.csv") - 1))
 echo "packing: $NGRAINS grains (D3 = $D3), $NSPHERES spheres; dt = $DT s; $STEPS steps per case, median of $REPEAT runs"
+SHEAR_FROM=$WORK/consolidated.restart
+if [[ -n ${PRESHEAR:-} ]]; then
+  "${MPI[@]}" -np 2 "$DRIVER" -in bench/in.bench_plugin -var resume "$SHEAR_FROM" -var out "$WORK" \
+    -var dt "$DT" -var stage shear -var styles 1 -var steps "$PRESHEAR" \
+    -var save_state 1 -var state_file "$WORK/presheared.restart" -log "$WORK/preshear.log" -screen none > /dev/null
+  SHEAR_FROM=$WORK/presheared.restart
+  echo "shear stages from the sample sheared for $PRESHEAR steps"
+fi
 
 median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : 0.5 * (a[NR / 2] + a[NR / 2 + 1])}'; }
 # run_case NP STAGE STYLES K -> prints "loop_time pair_time style_time" of run K, from
-# the restart file RESUME (default: the consolidated sample)
+# the restart file RESUME (default: the consolidated sample, or for the shear the
+# presheared one with PRESHEAR=)
 run_case() {
-  local tag="np$1_$2_styles$3_$4" driver=${5:-$DRIVER}
+  local tag="np$1_$2_styles$3_$4" driver=${5:-$DRIVER} from=$WORK/consolidated.restart
+  [[ $2 == shear ]] && from=$SHEAR_FROM
   FDEM_STYLE_TIMES=1 "${MPI[@]}" -np "$1" "$driver" -in bench/in.bench_plugin \
-    -var resume "${RESUME:-$WORK/consolidated.restart}" -var out "$WORK" -var dt "$DT" -var stage "$2" \
+    -var resume "${RESUME:-$from}" -var out "$WORK" -var dt "$DT" -var stage "$2" \
     -var styles "$3" -var steps "$STEPS" ${LOOP:+-var contact_loop "$LOOP"} ${VALUE:+-var "${VARY%% *}" "$VALUE"} \
     -log "$WORK/$tag.log" \
     -screen none > "$WORK/$tag.out"
@@ -159,8 +173,8 @@ AGAINST=${AGAINST:-}
 printf '%-14s %5s %9s %15s %14s %7s %16s' stage ranks steps/s sphere-steps/s baseline-st/s pair% project-styles%
 [[ -n $AGAINST ]] && printf ' %12s %7s %13s' against-st/s ratio ratio-range
 echo
-for np in 1 2; do
-  for stage in consolidation shear; do
+for np in ${RANKS:-1 2}; do
+  for stage in ${STAGES:-consolidation shear}; do
     : > "$WORK/base.txt"; : > "$WORK/with.txt"; : > "$WORK/against.txt"
     for k in $(seq "$REPEAT"); do
       run_case "$np" "$stage" 0 "$k" >> "$WORK/base.txt"
@@ -187,5 +201,5 @@ done
 echo "project-styles% = wall time inside the fdem styles (largest rank) / loop time: it"
 echo "includes their MPI waits. The run with the styles also deforms the box, which the"
 echo "baseline does not (more neighbour-list builds)."
-echo "per-style seconds of the 2-rank shear run 1 (largest rank, mean over ranks):"
-sed -n 's/^fdem style time /  /p' "$WORK/np2_shear_styles1_1.out"
+echo "per-style seconds of the shear run 1 on the most ranks (largest rank, mean over ranks):"
+sed -n 's/^fdem style time /  /p' "$(ls "$WORK"/np*_shear_styles1_1.out | tail -1)"

@@ -139,13 +139,34 @@ void PairGranFdem::lean_force_loop(int eflag, int vflag) {
     double* const hist_i = first_hist[i];
     const int* const jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    // The next sphere's contact history, requested now: its pairs are few and sparse in
+    // the history pages, too short a stream for the hardware prefetcher, and its load
+    // would otherwise wait on memory once the sample no longer fits the cache.
+    if (ii + 1 < inum) {
+      const double* const next = first_hist[ilist[ii + 1]];
+      __builtin_prefetch(next, 1);
+      __builtin_prefetch(next + 8, 1);
+    }
+    // First pass: the touching neighbours, without a branch. Most listed pairs are skin
+    // pairs, and which of them touch is unpredictable: one branch per pair would
+    // mispredict at about every third. The touching ones keep their list order.
+    if (touching_.size() < static_cast<std::size_t>(jnum)) touching_.resize(jnum);
+    int* const touching = touching_.data();
+    int ntouch = 0;
     for (int jj = 0; jj < jnum; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double* const xj = x + 3 * j;
+      const double dx = xi - xj[0], dy = yi - xj[1], dz = zi - xj[2];
+      touching[ntouch] = jj;
+      ntouch += fdem::spheres_touch(dx * dx + dy * dy + dz * dz, radi + radius[j]);
+    }
+    for (int t = 0; t < ntouch; ++t) {
+      const int jj = touching[t];
       const int j = jlist[jj] & NEIGHMASK;
       const double* const xj = x + 3 * j;
       const double del[3] = {xi - xj[0], yi - xj[1], zi - xj[2]};
       const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
       const double radj = radius[j];
-      if (!fdem::spheres_touch(rsq, radi + radj)) continue;
 
       const double mi = rmass[i], mj = rmass[j];
       double meff = mi * mj / (mi + mj);

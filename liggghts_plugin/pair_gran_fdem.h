@@ -47,6 +47,7 @@ class PairGranFdem : public PairGranProxy {
   bool packaged_chosen_ = false;  // pair_modify fdem_loop packaged
   bool insert_stream_ = false;   // a fix insert/stream/predefined copies history per pair
   std::string announced_loop_;   // the loop the log last named
+  std::vector<int> touching_;    // lean loop: positions of one sphere's touching neighbours
 
   // Per type pair (1-based, as LIGGGHTS's property matrices): k_n, k_t (N/m, divided by
   // force->nktv2p as the packaged model does), the
