@@ -148,8 +148,8 @@ void PairGranFdem::lean_force_loop(int eflag, int vflag) {
       __builtin_prefetch(next + 8, 1);
     }
     // First pass: the touching neighbours, without a branch. Most listed pairs are skin
-    // pairs, and which of them touch is unpredictable: one branch per pair would
-    // mispredict at about every third. The touching ones keep their list order.
+    // pairs, and which of them touch is unpredictable: a branch per pair mispredicts
+    // often. The touching ones keep their list order.
     if (touching_.size() < static_cast<std::size_t>(jnum)) touching_.resize(jnum);
     int* const touching = touching_.data();
     int ntouch = 0;
