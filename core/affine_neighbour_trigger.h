@@ -23,10 +23,13 @@
 namespace fdem {
 
 // The displacement of a point from the affine image of its position at the last build:
-// x_now − (lo_now + s ⊙ (x_build − lo_build)).
-Eigen::Vector3d non_affine_displacement(const Eigen::Vector3d& x_now, const Eigen::Vector3d& x_build,
-                                        const Eigen::Vector3d& lo_now, const Eigen::Vector3d& lo_build,
-                                        const Eigen::Vector3d& stretch);
+// x_now − (lo_now + s ⊙ (x_build − lo_build)). Inline: the trigger evaluates it for every
+// atom at every step.
+inline Eigen::Vector3d non_affine_displacement(const Eigen::Vector3d& x_now, const Eigen::Vector3d& x_build,
+                                               const Eigen::Vector3d& lo_now, const Eigen::Vector3d& lo_build,
+                                               const Eigen::Vector3d& stretch) {
+  return x_now - (lo_now + stretch.cwiseProduct(x_build - lo_build));
+}
 
 // The largest non-affine displacement no atom may exceed (may be ≤ 0: rebuild now), for
 // a list of the given skin whose largest pair cutoff (contact distance + skin) is

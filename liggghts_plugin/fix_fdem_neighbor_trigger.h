@@ -31,6 +31,11 @@ class FixFdemNeighborTrigger : public Fix {
   // change rank or order only when the lists are rebuilt).
   std::vector<double> x_build_;
   double lo_build_[3] = {0, 0, 0}, len_build_[3] = {1, 1, 1};
+  // `stencil planar`: each build's stencils are cut to the atoms' z layer when they have
+  // one (pre_neighbor); the last build's were.
+  bool planar_stencil_ = true;
+  bool stencils_cut_ = false;
+  bool announced_ = false;
   // LAMMPS's own rebuild settings (neigh_modify), set aside from the first init() of a
   // run to its end (post_run). Not in the destructor: at the end of the process, or at
   // `clear`, LIGGGHTS deletes Neighbor before the fixes.

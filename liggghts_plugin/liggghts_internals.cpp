@@ -1,5 +1,7 @@
 #include "liggghts_plugin/liggghts_internals.h"
 
+#include "core/planar_stencil.h"
+
 #include "atom.h"
 #include "atom_vec.h"
 #include "domain.h"
@@ -9,6 +11,8 @@
 #include "lammps.h"
 #include "modify.h"
 #include "multisphere.h"
+#include "neigh_list.h"
+#include "neighbor.h"
 #include "update.h"
 #include "version.h"
 
@@ -135,5 +139,28 @@ void refresh_contact_history(LAMMPS* lmp) {
 bool multisphere_comm_fits(const FixMultisphere& fms, int forward, int reverse) {
   return fms.comm_forward >= forward && fms.comm_reverse >= reverse;
 }
+
+namespace {
+struct NeighborBinMembers : Neighbor {
+  static constexpr int Neighbor::*kMbinx = &NeighborBinMembers::mbinx;
+  static constexpr int Neighbor::*kMbiny = &NeighborBinMembers::mbiny;
+  static constexpr int* Neighbor::*kBlist = &NeighborBinMembers::blist;
+};
+}  // namespace
+
+void keep_in_plane_stencils(LAMMPS* lmp) {
+  Neighbor& nb = *lmp->neighbor;
+  const int* blist = nb.*NeighborBinMembers::kBlist;
+  for (int b = 0; b < nb.n_blist(); ++b) {
+    NeighList& list = *nb.lists[blist[b]];
+    // A list of ghosts' neighbours walks stencilxyz alongside: left whole.
+    if (list.stencil && !list.ghostflag)
+      list.nstencil = fdem::keep_in_plane_offsets(list.stencil, list.nstencil,
+                                                  nb.*NeighborBinMembers::kMbinx,
+                                                  nb.*NeighborBinMembers::kMbiny);
+  }
+}
+
+void restore_full_stencils(LAMMPS* lmp) { lmp->neighbor->setup_bins(); }
 
 }  // namespace fdem::internals

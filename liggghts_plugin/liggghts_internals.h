@@ -141,4 +141,13 @@ void refresh_contact_history(LAMMPS_NS::LAMMPS* lmp);
 // doubles per atom (a style that reuses its communication must fit in them).
 bool multisphere_comm_fits(const LAMMPS_NS::FixMultisphere& fms, int forward, int reverse);
 
+// The stencils of the lists Neighbor builds at every re-neighbouring, cut to their
+// in-plane bins (core/planar_stencil.h): for a rank whose atoms, local and ghost, all have
+// one z, called after the bins are set up (Neighbor::setup_bins makes the stencils anew)
+// and before the build, i.e. in a fix's pre_neighbor. The bin grid's extents and the
+// lists to build are protected members of Neighbor. restore_full_stencils makes them anew
+// (Neighbor::setup_bins for the present box, as the run's set-up did).
+void keep_in_plane_stencils(LAMMPS_NS::LAMMPS* lmp);
+void restore_full_stencils(LAMMPS_NS::LAMMPS* lmp);
+
 }  // namespace fdem::internals

@@ -100,6 +100,7 @@ const std::vector<SettingRule>& biaxial_setting_rules() {
              "integrator of the grains"),
       choice("contact_loop", {"lean", "packaged"}, "force loop of the contacts"),
       choice("neighbor_trigger", {"lammps", "affine"}, "when the neighbour lists are rebuilt"),
+      choice("neighbor_stencil", {"planar", "full"}, "bins a neighbour-list build walks"),
       // Include files too: in.fdem_loading_<loading>, in.fdem_lateral_<cyclic_drainage>.
       choice("loading", {"drained", "undrained", "cyclic"}, "loading path of the shear"),
       choice("cyclic_drainage", {"drained", "undrained"}, "lateral axis of the cyclic loading"),

@@ -49,6 +49,7 @@ if(TARGET liggghts_fdem)
       PluginRestart.DamagedRestartIsRefusedNamingTheFile
       PluginRestart.AResumeOfAnotherRunIsRefusedNamingTheSetting PluginNeighborTrigger.NoContactIsEverMissed
       PluginNeighborTrigger.AfterUnfixLammpsChecksTheDistanceAgain
+      PluginNeighborTrigger.PlanarStencilGivesTheFullStencilsBitsOnOneAndTwoRanks
       PluginSettings.BadSettingRefusedBeforeTheFirstStep
       PluginSettings.ShearServoGainFollowsTheTimeStepFactor
       PluginBench.BenchInputRunsEveryStageWithTheStudysServoGain

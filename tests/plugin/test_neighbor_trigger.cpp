@@ -147,3 +147,35 @@ run 500
   ASSERT_GE(builds.size(), 2u) << r.output;
   EXPECT_GT(builds.back(), 5) << "the run after unfix did not check the distance";
 }
+
+// `stencil planar` walks only the bins of the atoms' one z layer: the bins it leaves out
+// are empty, so every list, force and position is the full stencil's to the bit, through
+// hundreds of rebuilds and on 1 and 2 ranks (each rank cuts its own stencils).
+TEST(PluginNeighborTrigger, PlanarStencilGivesTheFullStencilsBitsOnOneAndTwoRanks) {
+  const std::string packing = generated_packing("neighbor_trigger", 60, "0.12");
+  const std::regex count(R"(Neighbor list builds = (\d+))");
+  const std::string announcement = "fdem: neighbour-list builds walk the atoms' one z layer";
+  for (const int np : {1, 2}) {
+    std::map<std::string, std::string> dumps, logs;
+    for (const std::string stencil : {"full", "planar"}) {
+      const std::string out = work_dir("neighbor_stencil_" + stencil + std::to_string(np));
+      std::filesystem::remove_all(out);
+      write_text(out + ".in", kScript);
+      const auto r = run_driver(out + ".in",
+                                {{"packing", packing}, {"out", out}, {"neighbor_trigger", "affine"},
+                                 {"neighbor_stencil", stencil}, {"skin", "2e-5"}, {"steps", "600"}},
+                                np, out + ".log");
+      ASSERT_EQ(r.exit_code, 0) << r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0);
+      dumps[stencil] = slurp(out + "/spheres.dump") + slurp(out + "/contacts.dump");
+      logs[stencil] = r.output;
+    }
+    EXPECT_NE(logs["planar"].find(announcement), std::string::npos) << np << " ranks";
+    EXPECT_EQ(logs["full"].find(announcement), std::string::npos) << np << " ranks";
+    ASSERT_GT(dumps["full"].size(), 100000u);
+    EXPECT_TRUE(dumps["full"] == dumps["planar"]) << "positions or contacts differ on " << np << " ranks";
+    long builds = -1;
+    for (std::sregex_iterator it(logs["planar"].begin(), logs["planar"].end(), count), end; it != end; ++it)
+      builds = std::stol((*it)[1]);
+    EXPECT_GT(builds, 30) << "too few rebuilds to compare";
+  }
+}
