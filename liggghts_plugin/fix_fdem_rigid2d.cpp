@@ -195,11 +195,17 @@ void FixFdemRigid2d::final_integrate() {
 void FixFdemRigid2d::set_spheres(bool move) {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const double len[2] = {domain->xprd, domain->yprd};
-  for (int i = 0; i < atom->nlocal; ++i) {
-    const int k = body_[i] - 1;
+  // The fix's arrays in locals: the stores to the atoms' arrays could alias the members,
+  // which the loop would otherwise load again for every sphere.
+  const int* const body = body_;
+  double** const displace = displace_;
+  const fdem::PlanarBody* const bodies = bodies_.data();
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; ++i) {
+    const int k = body[i] - 1;
     if (k < 0) continue;
-    const fdem::PlanarBody& b = bodies_[k];
-    const Eigen::Vector2d r = fdem::to_world(b, {displace_[i][0], displace_[i][1]});
+    const fdem::PlanarBody& b = bodies[k];
+    const Eigen::Vector2d r = fdem::to_world(b, {displace[i][0], displace[i][1]});
     if (move) {
       x[i][0] = fdem::image_nearest(b.x.x() + r.x(), x[i][0], len[0]);
       x[i][1] = fdem::image_nearest(b.x.y() + r.y(), x[i][1], len[1]);
@@ -215,11 +221,17 @@ void FixFdemRigid2d::set_spheres(bool move) {
 void FixFdemRigid2d::sum_forces() {
   std::fill(sums_.begin(), sums_.end(), 0.0);
   double **f = atom->f, **torque = atom->torque;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    const int k = body_[i] - 1;
+  // In locals, as in set_spheres: the stores to the sums could alias the members.
+  const int* const body = body_;
+  double** const displace = displace_;
+  const fdem::PlanarBody* const bodies = bodies_.data();
+  double* const sums = sums_.data();
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; ++i) {
+    const int k = body[i] - 1;
     if (k < 0) continue;
-    const Eigen::Vector2d r = fdem::to_world(bodies_[k], {displace_[i][0], displace_[i][1]});
-    double* s = &sums_[3 * static_cast<std::size_t>(k)];
+    const Eigen::Vector2d r = fdem::to_world(bodies[k], {displace[i][0], displace[i][1]});
+    double* s = &sums[3 * static_cast<std::size_t>(k)];
     s[0] += f[i][0];
     s[1] += f[i][1];
     s[2] += fdem::torque_about_centre(r, {f[i][0], f[i][1]}) + torque[i][2];
