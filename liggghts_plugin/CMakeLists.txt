@@ -34,6 +34,7 @@ add_library(fdem_styles STATIC
   fix_fdem_biaxial.cpp
   fix_fdem_corner_ghost_reset.cpp
   fix_fdem_neighbor_trigger.cpp
+  fdem_neighbor.cpp
   fix_fdem_damping.cpp
   fix_fdem_nve_disc.cpp
   fix_fdem_rigid2d.cpp

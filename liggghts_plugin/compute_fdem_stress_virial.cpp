@@ -78,14 +78,17 @@ void ComputeFdemStressVirial::compute_vector() {
                                   "only on steps it was scheduled for (fix fdem/biaxial, "
                                   "thermo, fix fdem/csv do that)", kStyle,
                                   invoked_vector).c_str());
-  double** f = atom->f;
   const double* w = force->pair->virial;  // this rank's share: xx, yy, zz, xy, xz, yz
   double local[2] = {w[0], w[1]};
   const double len[2] = {domain->xprd, domain->yprd};
   const fdem::BodyView bodies(lmp, kStyle);
+  // Contiguous rows (memory->create), read once: one load per value instead of a row
+  // pointer and the value.
+  const double* const f = atom->nlocal > 0 ? atom->f[0] : nullptr;
+  const double* const x = atom->nlocal > 0 ? atom->x[0] : nullptr;
   fdem::for_each_sphere_of_local_bodies(*bodies, [&](int i, const double* c) {
-    for (int d = 0; d < 2; ++d)
-      local[d] -= f[i][d] * fdem::minimum_image(atom->x[i][d] - c[d], len[d]);
+    const std::size_t row = 3 * static_cast<std::size_t>(i);
+    for (int d = 0; d < 2; ++d) local[d] -= f[row + d] * fdem::minimum_image(x[row + d] - c[d], len[d]);
   });
   double global[2];
   MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);

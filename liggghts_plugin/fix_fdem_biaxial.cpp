@@ -461,16 +461,20 @@ void FixFdemBiaxial::streaming_velocities(double move_dt) {
   const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
   const double len[2] = {domain->xprd, domain->yprd};
   const double rate[2] = {axis_[0].rate, axis_[1].rate};
-  double** x = atom->x;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    stream_[i][0] = stream_[i][1] = 0.0;
+  const int n = atom->nlocal;
+  // Contiguous rows (memory->create), as in post_integrate.
+  double* const x = n > 0 ? atom->x[0] : nullptr;
+  double* const stream = n > 0 ? stream_[0] : nullptr;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+    double* const s = stream + kStreamValues * i;
+    s[0] = s[1] = 0.0;
     if (body[i] < 0) continue;
-    const Eigen::Vector2d c = centres_.centre(i);
+    const Eigen::Vector2d c = centres_.centre(static_cast<int>(i));
     for (int d = 0; d < 2; ++d) {
-      const double k = fdem::periods_in(x[i][d] - c[d], len[d]);
+      const double k = fdem::periods_in(x[3 * i + d] - c[d], len[d]);
       const double u = rate[d] * (c[d] + k * len[d] - lo[d]);
-      stream_[i][d] = u;
-      x[i][d] += u * move_dt;
+      s[d] = u;
+      x[3 * i + d] += u * move_dt;
     }
   }
   box_rate_[0] = rate[0] * len[0];
@@ -491,12 +495,20 @@ void FixFdemBiaxial::post_integrate() {
     error->one(FLERR, fmt::format("{}: streaming velocities of step {} missing at step {} "
                                   "({} values for {} local atoms)", kStyle, stream_step_,
                                   update->ntimestep, stream_nlocal_, atom->nlocal).c_str());
-  double **v = atom->v, **x = atom->x;
-  for (int i = 0; i < atom->nlocal; ++i)
-    for (int d = 0; d < 2; ++d) {
-      v[i][d] += stream_[i][d];
-      stream_[i][2 + d] = x[i][d];
-    }
+  const int n = atom->nlocal;
+  if (n > 0) {
+    // Contiguous rows (memory->create): one load per value instead of a row pointer and
+    // the value. The positions are kept only for remove_streaming_velocities, which an
+    // integrator that sets the sphere velocities from the bodies does not need.
+    double* const v = atom->v[0];
+    const double* const x = atom->x[0];
+    double* const stream = stream_[0];
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
+      for (int d = 0; d < 2; ++d) v[3 * i + d] += stream[kStreamValues * i + d];
+    if (!velocities_from_bodies_)
+      for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
+        for (int d = 0; d < 2; ++d) stream[kStreamValues * i + 2 + d] = x[3 * i + d];
+  }
   set_box_velocity(true);
 }
 

@@ -1,6 +1,7 @@
 #include "liggghts_plugin/fix_fdem_neighbor_trigger.h"
 
 #include "liggghts_plugin/body_access.h"
+#include "liggghts_plugin/fdem_neighbor.h"
 #include "liggghts_plugin/liggghts_internals.h"
 #include "liggghts_plugin/style_timer.h"
 
@@ -20,6 +21,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <string>
 #include <limits>
 
 using namespace LAMMPS_NS;
@@ -37,8 +39,10 @@ constexpr const char* kStyle = "fix fdem/neighbor_trigger";
 // step an atom's non-affine displacement since the last build reaches the trigger
 // distance of core/affine_neighbour_trigger.h, which keeps every contact in the lists.
 // Before each build it also cuts the bins the build visits to the atoms' one z layer
-// when they have one (core/planar_stencil.h): the same lists, without the walk over the
-// empty layers above and below a quasi-2D sample.
+// when they have one (core/planar_stencil.h), and has the lists built from bins in rows
+// (FdemNeighbor): the same lists, without the walk over the empty layers above and below
+// a quasi-2D sample, and without LAMMPS's linked bins. `stencil full` leaves both to
+// LIGGGHTS.
 FixFdemNeighborTrigger::FixFdemNeighborTrigger(LAMMPS* lmp, int narg, char** arg)
     : Fix(lmp, narg, arg) {
   const bool keyword = narg == 5 && std::strcmp(arg[3], "stencil") == 0;
@@ -69,6 +73,7 @@ void FixFdemNeighborTrigger::init() {
   neighbor->dist_check = 0;
   neighbor->delay = 0;
   neighbor->every = std::numeric_limits<int>::max();
+  if (auto* rows = dynamic_cast<FdemNeighbor*>(neighbor)) rows->use_liggghts_build(!planar_stencil_);
 }
 
 // Each run ends with LAMMPS's settings back, so that a run after `unfix` checks the
@@ -78,16 +83,20 @@ void FixFdemNeighborTrigger::post_run() {
   neighbor->every = every_;
   neighbor->delay = delay_;
   neighbor->dist_check = dist_check_;
+  if (auto* rows = dynamic_cast<FdemNeighbor*>(neighbor)) rows->use_liggghts_build(false);
   overriding_ = false;
 }
 
-// The set-up's build names the bins the builds of the run walk (rank 0's).
+// The set-up's build names how the builds of the run find the pairs (rank 0's).
 void FixFdemNeighborTrigger::setup_pre_neighbor() {
   pre_neighbor();
   if (comm->me == 0 && stencils_cut_ && !announced_) {
-    const char* line = "fdem: neighbour-list builds walk the atoms' one z layer of bins (stencil planar)\n";
-    if (screen) std::fputs(line, screen);
-    if (logfile) std::fputs(line, logfile);
+    const auto* rows = dynamic_cast<FdemNeighbor*>(neighbor);
+    const std::string line = fmt::format(
+        "fdem: neighbour-list builds walk the atoms' one z layer of bins{} (stencil planar)\n",
+        rows && rows->builds_in_rows() ? ", kept in rows" : "");
+    if (screen) std::fputs(line.c_str(), screen);
+    if (logfile) std::fputs(line.c_str(), logfile);
     announced_ = true;
   }
 }

@@ -193,48 +193,56 @@ void FixFdemRigid2d::final_integrate() {
 // body's new position, in the periodic image nearest its old one (LAMMPS wraps atoms
 // only when it rebuilds the neighbour lists).
 void FixFdemRigid2d::set_spheres(bool move) {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  const double len[2] = {domain->xprd, domain->yprd};
+  if (atom->nlocal == 0) return;  // a rank without atoms may have no per-atom arrays yet
   // The fix's arrays in locals: the stores to the atoms' arrays could alias the members,
-  // which the loop would otherwise load again for every sphere.
+  // which the loop would otherwise load again for every sphere. The per-atom rows are
+  // contiguous (memory->create): one load per value instead of a row pointer and the value.
+  double* const x = atom->x[0];
+  double* const v = atom->v[0];
+  double* const omega = atom->omega[0];
+  const double len[2] = {domain->xprd, domain->yprd};
   const int* const body = body_;
-  double** const displace = displace_;
+  const double* const displace = displace_[0];
   const fdem::PlanarBody* const bodies = bodies_.data();
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; ++i) {
     const int k = body[i] - 1;
     if (k < 0) continue;
     const fdem::PlanarBody& b = bodies[k];
-    const Eigen::Vector2d r = fdem::to_world(b, {displace[i][0], displace[i][1]});
+    const Eigen::Vector2d r = fdem::to_world(b, {displace[2 * i], displace[2 * i + 1]});
+    double* const xi = x + 3 * static_cast<std::size_t>(i);
     if (move) {
-      x[i][0] = fdem::image_nearest(b.x.x() + r.x(), x[i][0], len[0]);
-      x[i][1] = fdem::image_nearest(b.x.y() + r.y(), x[i][1], len[1]);
+      xi[0] = fdem::image_nearest(b.x.x() + r.x(), xi[0], len[0]);
+      xi[1] = fdem::image_nearest(b.x.y() + r.y(), xi[1], len[1]);
     }
     const Eigen::Vector2d u = fdem::point_velocity(b.v, b.omega, r);
-    v[i][0] = u.x();
-    v[i][1] = u.y();
-    omega[i][2] = b.omega;
+    v[3 * static_cast<std::size_t>(i)] = u.x();
+    v[3 * static_cast<std::size_t>(i) + 1] = u.y();
+    omega[3 * static_cast<std::size_t>(i) + 2] = b.omega;
   }
 }
 
 // F = Σ f_i, T = Σ (R·d_i × f_i + τ_i) over the body's spheres, wherever they are.
 void FixFdemRigid2d::sum_forces() {
   std::fill(sums_.begin(), sums_.end(), 0.0);
-  double **f = atom->f, **torque = atom->torque;
-  // In locals, as in set_spheres: the stores to the sums could alias the members.
+  // In locals and contiguous rows, as in set_spheres: the stores to the sums could alias
+  // the members.
+  const int nlocal = atom->nlocal;
+  const double* const f = nlocal > 0 ? atom->f[0] : nullptr;
+  const double* const torque = nlocal > 0 ? atom->torque[0] : nullptr;
   const int* const body = body_;
-  double** const displace = displace_;
+  const double* const displace = nlocal > 0 ? displace_[0] : nullptr;
   const fdem::PlanarBody* const bodies = bodies_.data();
   double* const sums = sums_.data();
-  const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; ++i) {
     const int k = body[i] - 1;
     if (k < 0) continue;
-    const Eigen::Vector2d r = fdem::to_world(bodies[k], {displace[i][0], displace[i][1]});
+    const Eigen::Vector2d r = fdem::to_world(bodies[k], {displace[2 * i], displace[2 * i + 1]});
+    const double* const fi = f + 3 * static_cast<std::size_t>(i);
     double* s = &sums[3 * static_cast<std::size_t>(k)];
-    s[0] += f[i][0];
-    s[1] += f[i][1];
-    s[2] += fdem::torque_about_centre(r, {f[i][0], f[i][1]}) + torque[i][2];
+    s[0] += fi[0];
+    s[1] += fi[1];
+    s[2] += fdem::torque_about_centre(r, {fi[0], fi[1]}) + torque[3 * static_cast<std::size_t>(i) + 2];
   }
   if (comm->nprocs > 1) {
     // Every rank adds the ranks' shares in rank order: every copy gets the same bits, in

@@ -21,6 +21,7 @@
 #include "liggghts_plugin/compute_fdem_stress_virial.h"
 #include "liggghts_plugin/fdem_check_settings.h"
 #include "liggghts_plugin/fdem_insert.h"
+#include "liggghts_plugin/fdem_neighbor.h"
 #include "liggghts_plugin/fdem_integrator.h"
 #include "liggghts_plugin/fdem_restart_file.h"
 #include "liggghts_plugin/fdem_run_blocks.h"
@@ -115,6 +116,8 @@ std::vector<std::pair<std::string, std::string>>& registered_styles() {
 namespace fdem {
 
 void register_fdem_styles(LAMMPS_NS::LAMMPS* lmp) {
+  // The project's neighbour-list builds (before any input sets the neighbour settings).
+  use_fdem_neighbor(lmp);
   auto& fixes = *(lmp->modify->*MemberPointer<FixMapTag>::value);
   auto& computes = *(lmp->modify->*MemberPointer<ComputeMapTag>::value);
   auto& commands = *(lmp->input->*MemberPointer<CommandMapTag>::value);

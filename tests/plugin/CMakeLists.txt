@@ -49,7 +49,7 @@ if(TARGET liggghts_fdem)
       PluginRestart.DamagedRestartIsRefusedNamingTheFile
       PluginRestart.AResumeOfAnotherRunIsRefusedNamingTheSetting PluginNeighborTrigger.NoContactIsEverMissed
       PluginNeighborTrigger.AfterUnfixLammpsChecksTheDistanceAgain
-      PluginNeighborTrigger.PlanarStencilGivesTheFullStencilsBitsOnOneAndTwoRanks
+      PluginNeighborTrigger.PlanarBuildGivesLiggghtsOwnBitsOnOneAndTwoRanks
       PluginSettings.BadSettingRefusedBeforeTheFirstStep
       PluginSettings.ShearServoGainFollowsTheTimeStepFactor
       PluginBench.BenchInputRunsEveryStageWithTheStudysServoGain

@@ -148,13 +148,16 @@ run 500
   EXPECT_GT(builds.back(), 5) << "the run after unfix did not check the distance";
 }
 
-// `stencil planar` walks only the bins of the atoms' one z layer: the bins it leaves out
-// are empty, so every list, force and position is the full stencil's to the bit, through
-// hundreds of rebuilds and on 1 and 2 ranks (each rank cuts its own stencils).
-TEST(PluginNeighborTrigger, PlanarStencilGivesTheFullStencilsBitsOnOneAndTwoRanks) {
+// `stencil planar` walks only the bins of the atoms' one z layer, kept in rows by the
+// project's build (FdemNeighbor); `stencil full` is LIGGGHTS's own build over its 3D
+// stencil. The bins left out are empty and the rows hold the linked bins' atoms in their
+// order, so every list, force and position is LIGGGHTS's to the bit, through hundreds of
+// rebuilds, with contact histories handed over, and on 1 and 2 ranks (ghosts in the
+// lists; each rank cuts its own stencils).
+TEST(PluginNeighborTrigger, PlanarBuildGivesLiggghtsOwnBitsOnOneAndTwoRanks) {
   const std::string packing = generated_packing("neighbor_trigger", 60, "0.12");
   const std::regex count(R"(Neighbor list builds = (\d+))");
-  const std::string announcement = "fdem: neighbour-list builds walk the atoms' one z layer";
+  const std::string announcement = "fdem: neighbour-list builds walk the atoms' one z layer of bins, kept in rows";
   for (const int np : {1, 2}) {
     std::map<std::string, std::string> dumps, logs;
     for (const std::string stencil : {"full", "planar"}) {
