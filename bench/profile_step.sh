@@ -9,7 +9,10 @@
 # rigid-body integration cost nothing: 1 / (1 - integrator share). With several ranks the
 # shares are the mean over the ranks (time a rank waits in MPI counts as comm).
 # INTEGRATOR=rigid2d|multisphere|spheres: the integrator (default: the input scripts'
-# auto, i.e. rigid2d for clumps).
+# auto, i.e. rigid2d for clumps). PRESHEAR=STEPS: the profiled steps start from the
+# consolidated sample sheared for STEPS steps first (2 ranks, as bench_plugin.sh
+# PRESHEAR=), in the flow where the lists are rebuilt every few tens of steps, not from
+# the quiet start of the shear.
 # Usage: bench/profile_step.sh [BUILD_DIR] [GRAIN_COUNTS] [RANK_COUNTS] [STEPS] [D3]
 #   e.g. bench/profile_step.sh build "200 2000" "1 2" 1500 0.12   (needs perf)
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
@@ -35,10 +38,10 @@ classify() {
     /^#/ || NF < 3 { next }
     { pct = $1; sub(/%/, "", pct); name = $0
       g = "other"
-      if (name ~ /PairStyles::|ContactModels::|Pair::ev_tally/) g = "pair"
+      if (name ~ /PairStyles::|ContactModels::|Pair::ev_tally|PairGranFdem::/) g = "pair"
       else if (name ~ /Multisphere|MathExtra::|Fix::v_tally|FixFdemRigid2d|FixFdemNveDisc/) g = "integrator"
+      else if (name ~ /Neighbor::|near_atoms_above|sort_into_bin_rows/) g = "neighbour"
       else if (name ~ /Fdem|fdem::|nearbyint/) g = "project"
-      else if (name ~ /Neighbor::/) g = "neighbour"
       else if (name ~ /Comm|pack_comm|unpack_comm|pack_reverse|unpack_reverse|libopen-pal|libopen-rte|libmpi|mca_|ompi_|opal_|MPI/) g = "comm"
       share[g] += pct }
     END { print share["pair"] + 0, share["integrator"] + 0, share["project"] + 0,
@@ -61,11 +64,18 @@ for n in $GRAINS; do
     -var out "$WORK/prep$n" ${INTEGRATOR:+-var integrator "$INTEGRATOR"} -log "$WORK/prepare$n.log" \
     -screen none > /dev/null
   dt=$(grep -m1 '^BENCH dt' "$WORK/prepare$n.log" | awk '{print $3}')
+  from=$WORK/prep$n/consolidated.restart
+  if [[ -n ${PRESHEAR:-} ]]; then
+    "${MPI[@]}" -np 2 "$DRIVER" -in bench/in.bench_plugin -var resume "$from" -var out "$WORK/prep$n" \
+      -var dt "$dt" -var stage shear -var styles 1 -var steps "$PRESHEAR" -var save_state 1 \
+      -var state_file "$WORK/prep$n/presheared.restart" -log "$WORK/preshear$n.log" -screen none > /dev/null
+    from=$WORK/prep$n/presheared.restart
+  fi
   for np in $RANKS; do
     data="$WORK/perf_${n}_$np"
     # One perf per rank; OMPI_COMM_WORLD_RANK names its file.
     "${MPI[@]}" -np "$np" bash -c 'exec perf record -q -o "$0.$OMPI_COMM_WORLD_RANK" -- "$@"' \
-      "$data" "$DRIVER" -in bench/in.bench_plugin -var resume "$WORK/prep$n/consolidated.restart" \
+      "$data" "$DRIVER" -in bench/in.bench_plugin -var resume "$from" \
       -var out "$WORK/prep$n" -var dt "$dt" -var stage shear -var styles 1 -var steps "$STEPS" \
       -log "$WORK/run_${n}_$np.log" -screen none > /dev/null 2>&1
     printf '%6d %5d ' "$n" "$np"
