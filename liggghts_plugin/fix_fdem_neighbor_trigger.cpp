@@ -87,18 +87,19 @@ void FixFdemNeighborTrigger::post_run() {
   overriding_ = false;
 }
 
-// The set-up's build names how the builds of the run find the pairs (rank 0's).
+// The set-up's build names how the builds of the run find the pairs (rank 0's), when
+// that differs from the last run's.
 void FixFdemNeighborTrigger::setup_pre_neighbor() {
   pre_neighbor();
-  if (comm->me == 0 && stencils_cut_ && !announced_) {
-    const auto* rows = dynamic_cast<FdemNeighbor*>(neighbor);
-    const std::string line = fmt::format(
-        "fdem: neighbour-list builds walk the atoms' one z layer of bins{} (stencil planar)\n",
-        rows && rows->builds_in_rows() ? ", kept in rows" : "");
-    if (screen) std::fputs(line.c_str(), screen);
-    if (logfile) std::fputs(line.c_str(), logfile);
-    announced_ = true;
-  }
+  if (comm->me != 0 || !stencils_cut_) return;
+  const auto* rows = dynamic_cast<FdemNeighbor*>(neighbor);
+  const std::string line = fmt::format(
+      "fdem: neighbour-list builds walk the atoms' one z layer of bins{} (stencil planar)\n",
+      rows && rows->builds_in_rows() ? ", kept in rows" : "");
+  if (line == announced_) return;
+  if (screen) std::fputs(line.c_str(), screen);
+  if (logfile) std::fputs(line.c_str(), logfile);
+  announced_ = line;
 }
 
 void FixFdemNeighborTrigger::pre_neighbor() {

@@ -12,6 +12,7 @@ FixStyle(fdem/neighbor_trigger, FixFdemNeighborTrigger)
 
 #include "fix.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -35,7 +36,7 @@ class FixFdemNeighborTrigger : public Fix {
   // one (pre_neighbor); the last build's were.
   bool planar_stencil_ = true;
   bool stencils_cut_ = false;
-  bool announced_ = false;
+  std::string announced_;  // the log's last line on how the builds walk the bins
   // LAMMPS's own rebuild settings (neigh_modify), set aside from the first init() of a
   // run to its end (post_run). Not in the destructor: at the end of the process, or at
   // `clear`, LIGGGHTS deletes Neighbor before the fixes.

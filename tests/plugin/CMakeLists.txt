@@ -50,6 +50,7 @@ if(TARGET liggghts_fdem)
       PluginRestart.AResumeOfAnotherRunIsRefusedNamingTheSetting PluginNeighborTrigger.NoContactIsEverMissed
       PluginNeighborTrigger.AfterUnfixLammpsChecksTheDistanceAgain
       PluginNeighborTrigger.PlanarBuildGivesLiggghtsOwnBitsOnOneAndTwoRanks
+      PluginNeighborTrigger.ListsTheRowsCannotBuildAreLeftToLiggghts
       PluginSettings.BadSettingRefusedBeforeTheFirstStep
       PluginSettings.ShearServoGainFollowsTheTimeStepFactor
       PluginBench.BenchInputRunsEveryStageWithTheStudysServoGain

@@ -119,6 +119,42 @@ TEST(PluginNeighborTrigger, NoContactIsEverMissed) {
 
 }  // namespace
 
+// The project's build keeps one exclusion key per atom; a second exclusion (here of
+// the pairs of two spheres of one grain, which the body excludes anyway) leaves the
+// builds to LIGGGHTS's own function, with the same lists: the same bits as without it,
+// and the log no longer says the bins are kept in rows.
+TEST(PluginNeighborTrigger, ListsTheRowsCannotBuildAreLeftToLiggghts) {
+  const std::string packing = generated_packing("neighbor_trigger", 60, "0.12");
+  std::map<std::string, std::string> dumps, logs;
+  for (const std::string exclusion : {"none", "group"}) {
+    const std::string out = work_dir("neighbor_rows_fallback_" + exclusion);
+    std::filesystem::remove_all(out);
+    std::string script = kScript;
+    if (exclusion == "group")
+      script.insert(script.find("run ${steps}"), "group first id 1\ngroup second id 2\n"
+                                                   "neigh_modify exclude group first second\n");
+    write_text(out + ".in", script);
+    const auto r = run_driver(out + ".in",
+                              {{"packing", packing}, {"out", out}, {"neighbor_trigger", "affine"},
+                               {"skin", "2e-5"}, {"steps", "300"}},
+                              1, out + ".log");
+    ASSERT_EQ(r.exit_code, 0) << r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0);
+    dumps[exclusion] = slurp(out + "/spheres.dump") + slurp(out + "/contacts.dump");
+    logs[exclusion] = r.output;
+  }
+  // The log names the walk at each run whose walk differs from the run before: the
+  // shear's is the last line.
+  const auto last_walk = [](const std::string& log) {
+    const std::size_t at = log.rfind("fdem: neighbour-list builds walk");
+    return at == std::string::npos ? std::string() : log.substr(at, log.find('\n', at) - at);
+  };
+  EXPECT_NE(last_walk(logs["none"]).find("kept in rows"), std::string::npos) << last_walk(logs["none"]);
+  EXPECT_NE(last_walk(logs["group"]).find("one z layer of bins (stencil planar)"), std::string::npos)
+      << last_walk(logs["group"]);
+  ASSERT_GT(dumps["none"].size(), 50000u);
+  EXPECT_TRUE(dumps["none"] == dumps["group"]) << "positions or contacts differ";
+}
+
 // Each run ends with LAMMPS's own rebuild settings back (post_run): after `unfix`, a run
 // rebuilds on LAMMPS's distance check again. Had the settings stayed the trigger's (no
 // distance check, every step skipped), the second run would build its lists only once.
