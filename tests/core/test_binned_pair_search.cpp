@@ -66,27 +66,35 @@ std::vector<std::pair<int, bool>> linked_walk(const Scene& sc, int i, const fdem
   return found;
 }
 
-void expect_linked_walks(const Scene& sc, const fdem::PairReach& reach, const char* what) {
+// near_atoms_above for every atom of the scene: its pairs and overlap flags.
+std::vector<std::vector<std::pair<int, bool>>> row_walks(const Scene& sc, const fdem::PairReach& reach) {
   fdem::BinRows rows;
   fdem::sort_into_bin_rows(sc.n(), sc.mx * sc.my * sc.mz, sc.bin_of.data(), sc.x3.data(), sc.radius.data(),
                            sc.key.data(), rows);
   std::vector<int> neighbours(sc.n() + 1);
   std::vector<unsigned char> touching(sc.n() + 1);
-  long pairs = 0, touches = 0;
+  std::vector<std::vector<std::pair<int, bool>>> walks(sc.n());
   for (int i = 0; i < sc.n(); ++i) {
     const int n = fdem::near_atoms_above(rows, i, &sc.x3[3 * i], sc.radius[i], sc.key[i], sc.bin_of[i],
                                          sc.stencil.data(), static_cast<int>(sc.stencil.size()), reach,
                                          neighbours.data(), touching.data());
-    std::vector<std::pair<int, bool>> got;
-    for (int m = 0; m < n; ++m) got.emplace_back(neighbours[m], touching[m] != 0);
+    for (int m = 0; m < n; ++m) walks[i].emplace_back(neighbours[m], touching[m] != 0);
+  }
+  return walks;
+}
+
+// Every atom's walk over the rows against its linked walk; returns how many pairs were
+// found and how many of them overlap.
+std::pair<long, long> expect_linked_walks(const Scene& sc, const fdem::PairReach& reach, const char* what) {
+  const auto walks = row_walks(sc, reach);
+  long pairs = 0, touches = 0;
+  for (int i = 0; i < sc.n(); ++i) {
     const auto expected = linked_walk(sc, i, reach);
-    ASSERT_EQ(got, expected) << what << ": atom " << i;
-    pairs += n;
+    EXPECT_EQ(walks[i], expected) << what << ": atom " << i;
+    pairs += static_cast<long>(expected.size());
     for (const auto& p : expected) touches += p.second;
   }
-  // The scene must exercise the tests it compares: pairs in reach, overlaps, exclusions.
-  EXPECT_GT(pairs, 5 * sc.n()) << what;
-  EXPECT_GT(touches, sc.n() / 2) << what;
+  return {pairs, touches};
 }
 
 TEST(BinnedPairSearch, RowsKeepEachBinsAtomsInAscendingOrder) {
@@ -112,9 +120,18 @@ TEST(BinnedPairSearch, RowsKeepEachBinsAtomsInAscendingOrder) {
 // between the z layers), with a contact-distance factor other than 1.
 TEST(BinnedPairSearch, FindsTheLinkedBinWalksPairsInItsOrder) {
   for (const unsigned seed : {1u, 2u, 3u}) {
-    expect_linked_walks(make_scene(seed, 900, 2, 0, true), {0.3, 1.0}, "planar");
-    expect_linked_walks(make_scene(seed, 1500, 2, 1, false), {0.25, 1.0}, "3D");
-    expect_linked_walks(make_scene(seed, 900, 2, 0, true), {0.2, 1.1}, "factor 1.1");
+    const Scene planar = make_scene(seed, 900, 2, 0, true), solid = make_scene(seed, 1500, 2, 1, false);
+    const struct {
+      const Scene& scene;
+      fdem::PairReach reach;
+      const char* what;
+    } cases[] = {{planar, {0.3, 1.0}, "planar"}, {solid, {0.25, 1.0}, "3D"}, {planar, {0.2, 1.1}, "factor 1.1"}};
+    for (const auto& c : cases) {
+      const auto [pairs, touches] = expect_linked_walks(c.scene, c.reach, c.what);
+      // The scene must exercise what is compared: pairs in reach, overlaps, exclusions.
+      EXPECT_GT(pairs, 5 * c.scene.n()) << c.what;
+      EXPECT_GT(touches, c.scene.n() / 2) << c.what;
+    }
   }
 }
 
@@ -125,20 +142,9 @@ TEST(BinnedPairSearch, WalksAStencilWithGapsInItsOrder) {
   std::vector<int> sparse;
   for (std::size_t k = 0; k < sc.stencil.size(); k += 2) sparse.push_back(sc.stencil[k]);
   sc.stencil = sparse;
-  fdem::BinRows rows;
-  fdem::sort_into_bin_rows(sc.n(), sc.mx * sc.my, sc.bin_of.data(), sc.x3.data(), sc.radius.data(),
-                           sc.key.data(), rows);
-  std::vector<int> neighbours(sc.n() + 1);
-  std::vector<unsigned char> touching(sc.n() + 1);
-  const fdem::PairReach reach{0.3, 1.0};
-  for (int i = 0; i < sc.n(); ++i) {
-    const int n = fdem::near_atoms_above(rows, i, &sc.x3[3 * i], sc.radius[i], sc.key[i], sc.bin_of[i],
-                                         sc.stencil.data(), static_cast<int>(sc.stencil.size()), reach,
-                                         neighbours.data(), touching.data());
-    std::vector<std::pair<int, bool>> got;
-    for (int m = 0; m < n; ++m) got.emplace_back(neighbours[m], touching[m] != 0);
-    ASSERT_EQ(got, linked_walk(sc, i, reach)) << "atom " << i;
-  }
+  const auto [pairs, touches] = expect_linked_walks(sc, {0.3, 1.0}, "gaps");
+  EXPECT_GT(pairs, sc.n());
+  EXPECT_GT(touches, 0);
 }
 
 }  // namespace
