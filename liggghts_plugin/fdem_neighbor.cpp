@@ -8,9 +8,13 @@
 #include "neigh_list.h"
 
 #include <algorithm>
-#include <cstring>
 
 namespace LAMMPS_NS {
+
+namespace {
+// LIGGGHTS's own words for a list page too small, so that the advice is the same.
+constexpr const char* kOverflow = "Neighbor list overflow, boost neigh_modify one";
+}  // namespace
 
 FdemNeighbor::FdemNeighbor(LAMMPS* lmp) : Neighbor(lmp) {}
 
@@ -83,13 +87,13 @@ void FdemNeighbor::granular_rows_no_newton(NeighList* list) {
   for (int i = 0; i < nlocal; ++i) {
     const int n = fdem::near_atoms_above(rows_, i, x[i], radius[i], key_[i], bin_of_[i], list->stencil,
                                          list->nstencil, reach, neighbours_.data(), touching_.data());
-    if (n > list->oneatom) error->one(FLERR, "Neighbor list overflow, boost neigh_modify one");
+    if (n > list->oneatom) error->one(FLERR, kOverflow);
     int* neighptr = ipage->vget();
     std::copy(neighbours_.begin(), neighbours_.begin() + n, neighptr);
     if (hlist) {
       int* flag = hlist->ipage->vget();
       double* hist = hlist->dpage->vget();
-      if (!flag || !hist) error->one(FLERR, "Neighbor list overflow, boost neigh_modify one");
+      if (!flag || !hist) error->one(FLERR, kOverflow);
       const int npartner = history->n_partner(i);
       for (int m = 0; m < n; ++m) {
         int p = npartner;
@@ -112,7 +116,7 @@ void FdemNeighbor::granular_rows_no_newton(NeighList* list) {
     firstneigh[i] = neighptr;
     numneigh[i] = n;
     ipage->vgot(n);
-    if (ipage->status()) error->one(FLERR, "Neighbor list overflow, boost neigh_modify one");
+    if (ipage->status()) error->one(FLERR, kOverflow);
   }
   list->inum = inum;
 }
