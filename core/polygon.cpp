@@ -108,12 +108,8 @@ bool polygon_contains(const Polygon& poly, const Vec2& x) {
 
 PolygonDistance polygon_distance(const Polygon& poly, const Vec2& x) {
   double d2 = INFINITY;
-  for (std::size_t j = 0, k = poly.size() - 1; j < poly.size(); k = j++) {
-    const Vec2 a = poly[k], e = poly[j] - a;
-    const double len2 = e.squaredNorm();
-    const double u = len2 > 0 ? std::clamp((x - a).dot(e) / len2, 0.0, 1.0) : 0.0;
-    d2 = std::min(d2, (a + u * e - x).squaredNorm());
-  }
+  for (std::size_t j = 0, k = poly.size() - 1; j < poly.size(); k = j++)
+    d2 = std::min(d2, squared_segment_distance(poly[k], poly[j], x));
   return {std::sqrt(d2), polygon_contains(poly, x)};
 }
 

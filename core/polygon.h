@@ -1,6 +1,7 @@
 #pragma once
 // Exact properties of a simple polygon (closed implicitly: last vertex joins the first).
 #include <Eigen/Core>
+#include <algorithm>
 #include <vector>
 
 namespace fdem {
@@ -48,5 +49,15 @@ struct PolygonDistance {
   double signed_inside() const { return inside ? distance : -distance; }  // < 0 outside
 };
 PolygonDistance polygon_distance(const Polygon& poly, const Vec2& x);
+
+// The squared distance from x to the segment from a to b (a point if a = b): the nearest
+// point's parameter is clamped to the segment. polygon_distance takes its minimum over
+// the edges.
+inline double squared_segment_distance(const Vec2& a, const Vec2& b, const Vec2& x) {
+  const Vec2 e = b - a;
+  const double len2 = e.squaredNorm();
+  const double u = len2 > 0 ? std::clamp((x - a).dot(e) / len2, 0.0, 1.0) : 0.0;
+  return (a + u * e - x).squaredNorm();
+}
 
 }  // namespace fdem

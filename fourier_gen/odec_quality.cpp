@@ -44,7 +44,13 @@ double overlap_length(const std::vector<Interval>& u, const std::vector<Interval
 struct Arc {
   Vec2 c;
   double r, a0, a1;  // counter-clockwise from a0 to a1, a1 > a0
+  Vec2 e0, e1;       // its ends, at a0 and a1
 };
+
+Arc arc_of(const Circle& c, double a0, double a1) {
+  return {c.c, c.r, a0, a1, c.c + c.r * Vec2(std::cos(a0), std::sin(a0)),
+          c.c + c.r * Vec2(std::cos(a1), std::sin(a1))};
+}
 
 double wrap_angle(double a) {  // into [0, 2π)
   a = std::fmod(a, 2.0 * M_PI);
@@ -82,10 +88,10 @@ std::vector<Arc> union_boundary(const std::vector<Circle>& cs) {
     std::sort(cov.begin(), cov.end(), [](const Interval& x, const Interval& y) { return x.a < y.a; });
     double at = 0.0;
     for (const Interval& iv : cov) {
-      if (iv.a > at) arcs.push_back({cs[i].c, cs[i].r, at, iv.a});
+      if (iv.a > at) arcs.push_back(arc_of(cs[i], at, iv.a));
       at = std::max(at, iv.b);
     }
-    if (at < 2 * M_PI) arcs.push_back({cs[i].c, cs[i].r, at, 2 * M_PI});
+    if (at < 2 * M_PI) arcs.push_back(arc_of(cs[i], at, 2 * M_PI));
   }
   return arcs;
 }
@@ -97,10 +103,13 @@ double distance_to_arc(const Vec2& x, const Arc& arc) {
     const double t = wrap_angle(std::atan2(d.y(), d.x()));
     if (t >= arc.a0 && t <= arc.a1) return std::abs(rho - arc.r);
   }
-  const Vec2 e0 = arc.c + arc.r * Vec2(std::cos(arc.a0), std::sin(arc.a0));
-  const Vec2 e1 = arc.c + arc.r * Vec2(std::cos(arc.a1), std::sin(arc.a1));
-  return std::min((x - e0).norm(), (x - e1).norm());
+  return std::min((x - arc.e0).norm(), (x - arc.e1).norm());
 }
+
+// A point's distance to an arc is at least its distance to the arc's circle, |ρ − r|, up
+// to the round-off of the arc's ends (a few ulps of r): an arc whose circle is farther
+// than this slack beyond a distance already found cannot be nearer.
+constexpr double kCircleBoundSlack = 1e-12;
 
 // Edge crossings of the contour with the scanlines y_l = ylo + (l + ½)·dy, bucketed by
 // line in CSR layout (line l's x values are xs[first[l] .. first[l+1])), so that each
@@ -190,21 +199,47 @@ AreaFractions scanline_areas(const Polygon& contour, const std::vector<Circle>& 
 }
 
 // Largest distance from the contour, sampled about `step` apart along each edge, to the
-// union boundary (the distance of each sample to the arcs is exact).
+// union boundary (the distance of each sample to the arcs is exact). The supremum is the
+// one of every sample's distance to every arc; what cannot change it is skipped: a sample
+// stops once it is nearer than the supremum so far, and an arc whose circle is no nearer
+// than the nearest arc so far is passed over (kCircleBoundSlack). Each sample starts with
+// the arc nearest the sample before, which is usually its own nearest.
 double contour_to_arcs(const Polygon& contour, const std::vector<Arc>& arcs, double step) {
   const std::size_t m = contour.size();
   double sup = 0.0;
+  std::size_t hint = 0;
   for (std::size_t j = 0; j < m; ++j) {
     const Vec2 a = contour[j], e = contour[(j + 1) % m] - a;
     const int ns = std::max(1, static_cast<int>(std::ceil(e.norm() / step)));
     for (int s = 0; s < ns; ++s) {
       const Vec2 x = a + (static_cast<double>(s) / ns) * e;
-      double d = INFINITY;
-      for (const Arc& arc : arcs) d = std::min(d, distance_to_arc(x, arc));
+      const std::size_t first = hint;
+      double d = distance_to_arc(x, arcs[first]);
+      for (std::size_t k = 0; k < arcs.size() && d > sup; ++k) {
+        const Arc& arc = arcs[k];
+        if (k == first || std::abs((x - arc.c).norm() - arc.r) - kCircleBoundSlack * arc.r >= d) continue;
+        const double dk = distance_to_arc(x, arc);
+        if (dk < d) d = dk, hint = k;
+      }
       sup = std::max(sup, d);
     }
   }
   return sup;
+}
+
+// The squared distance from x to the contour polyline (polygon_distance's), or, as soon
+// as an edge is within sqrt(stop2) of x, that edge's: the caller then only needs to know
+// the distance is no larger. Starts at edge `hint` and leaves there the nearest edge seen.
+double squared_distance_to_contour(const Polygon& contour, const Vec2& x, double stop2, std::size_t& hint) {
+  const std::size_t m = contour.size();
+  double d2 = INFINITY;
+  const std::size_t start = hint;
+  for (std::size_t n = 0; n < m && d2 > stop2; ++n) {
+    const std::size_t j = (start + n) % m;
+    const double dj = squared_segment_distance(contour[(j + m - 1) % m], contour[j], x);
+    if (dj < d2) d2 = dj, hint = j;
+  }
+  return d2;
 }
 
 struct BoundaryDistances {
@@ -218,13 +253,19 @@ BoundaryDistances boundary_distances(const Polygon& contour, const std::vector<C
   const std::vector<Arc> arcs = union_boundary(circles);
   const double h_contour = contour_to_arcs(contour, arcs, step);
   // Arcs to the contour polyline: the same samples give the protrusion, the distance of
-  // the samples that lie outside.
+  // the samples that lie outside. A sample inside the contour only counts when farther
+  // than h_union so far, so its search stops at an edge within h_union (sqrt(h·h) is h in
+  // IEEE arithmetic); one outside is measured in full. The same suprema as
+  // polygon_distance on every sample.
   double h_union = 0.0, protrusion = 0.0;
+  std::size_t hint = 0;
   for (const Arc& arc : arcs) {
     const int ns = std::max(1, static_cast<int>(std::ceil(arc.r * (arc.a1 - arc.a0) / step)));
     for (int s = 0; s <= ns; ++s) {
       const double t = arc.a0 + (arc.a1 - arc.a0) * s / ns;
-      const auto [d, inside] = polygon_distance(contour, arc.c + arc.r * Vec2(std::cos(t), std::sin(t)));
+      const Vec2 y = arc.c + arc.r * Vec2(std::cos(t), std::sin(t));
+      const bool inside = polygon_contains(contour, y);
+      const double d = std::sqrt(squared_distance_to_contour(contour, y, inside ? h_union * h_union : -1.0, hint));
       h_union = std::max(h_union, d);
       if (!inside) protrusion = std::max(protrusion, d);
     }
