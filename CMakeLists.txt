@@ -56,6 +56,7 @@ if(FDEM_BUILD_PLUGIN)
   add_subdirectory(liggghts_plugin)
 endif()
 add_subdirectory(postproc)
+add_subdirectory(bench)
 
 install(TARGETS fourier_gen fdem_reduce fdem_metrics fdem_case fdem_sweep fdem_study_report fdem_group_report
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -66,6 +66,27 @@ TEST(Odec, QualityOfKnownConfigurations) {
   EXPECT_NEAR(q.hausdorff, 0.5, 5e-3);
 }
 
+// Four circles of radius 1/2 at (±1/2, ±1/2) in the square [−1, 1]²: tangent to its
+// edges, they leave a hole at the centre whose deepest points, (±(1 − 1/√2)/2, …) on each
+// circle's side facing the centre, lie 1/2 + 1/(2√2) from the nearest edge (the Hausdorff
+// distance: no contour point is farther than √2/2 − 1/2 from the circles). Many arcs, so
+// the suprema's pruning is exercised; shifting one circle 0.2 beyond an edge makes that
+// its protrusion.
+TEST(Odec, HausdorffAndProtrusionOfFourCirclesInASquare) {
+  const Polygon square = {Vec2(-1, -1), Vec2(1, -1), Vec2(1, 1), Vec2(-1, 1)};
+  std::vector<Circle> cs = {{Vec2(0.5, 0.5), 0.5}, {Vec2(-0.5, 0.5), 0.5}, {Vec2(-0.5, -0.5), 0.5},
+                            {Vec2(0.5, -0.5), 0.5}};
+  OdecQuality q = odec_quality(square, 1.0, cs);
+  // Sampling 5e-3 apart underestimates a supremum by at most half that.
+  EXPECT_NEAR(q.hausdorff, 0.5 + 0.5 / std::sqrt(2.0), 2.5e-3);
+  EXPECT_LE(q.hausdorff, 0.5 + 0.5 / std::sqrt(2.0) + 1e-12);
+  EXPECT_LT(q.max_protrusion, 1e-9);
+  cs[0].c = Vec2(0.7, 0.5);
+  q = odec_quality(square, 1.0, cs);
+  EXPECT_NEAR(q.max_protrusion, 0.2, 1e-4);
+  EXPECT_LE(q.max_protrusion, 0.2 + 1e-12);
+}
+
 TEST(Odec, CoverageMeetsPmaxAndCirclesStayInside) {
   const OdecParams def;
   for (double p_max : {0.0, 0.05, 0.2}) {

@@ -1,0 +1,2 @@
+# Measurement tools of the bench/ scripts (not installed).
+add_executable(fdem_memory_latency memory_latency.cpp)
