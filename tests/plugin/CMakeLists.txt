@@ -51,6 +51,7 @@ if(TARGET liggghts_fdem)
       PluginNeighborTrigger.AfterUnfixLammpsChecksTheDistanceAgain
       PluginNeighborTrigger.PlanarBuildGivesLiggghtsOwnBitsOnOneAndTwoRanks
       PluginNeighborTrigger.ListsTheRowsCannotBuildAreLeftToLiggghts
+      PluginNeighborTrigger.AnAtomOutOfThePlaneGetsTheFullStencil
       PluginSettings.BadSettingRefusedBeforeTheFirstStep
       PluginSettings.ShearServoGainFollowsTheTimeStepFactor
       PluginBench.BenchInputRunsEveryStageWithTheStudysServoGain

@@ -14,7 +14,9 @@
 #include "core/periodic.h"
 
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -182,6 +184,60 @@ run 500
     builds.push_back(std::stol((*it)[1]));
   ASSERT_GE(builds.size(), 2u) << r.output;
   EXPECT_GT(builds.back(), 5) << "the run after unfix did not check the distance";
+}
+
+// The planar stencil holds only while every atom has one z: each build checks. Between
+// two runs the largest disc is set onto the second largest, lifted out of the plane by
+// 0.9 of their radii's sum: a bin layer of the lists or more away (bins of half the
+// cutoff, about one largest radius), yet overlapping it in 3D. The run after that must
+// walk LIGGGHTS's whole stencil: the same positions and contacts as `stencil full`, the
+// lifted pair among the contacts. With the stencil cut, the two discs would sit in bins
+// that no build compares.
+TEST(PluginNeighborTrigger, AnAtomOutOfThePlaneGetsTheFullStencil) {
+  const std::string packing = generated_packing("neighbor_trigger_discs", 60, "0");
+  const auto circles = fdem::read_packing(packing, {false}).circles;
+  // Atom tag k + 1 is grain k's one circle (fdem/insert).
+  std::vector<std::pair<double, int>> by_radius;
+  for (std::size_t g = 0; g < circles.size(); ++g) by_radius.push_back({circles[g].at(0).r, int(g) + 1});
+  std::sort(by_radius.rbegin(), by_radius.rend());
+  const int lifted = by_radius[0].second, below = by_radius[1].second;
+  const double lift = 0.9 * (by_radius[0].first + by_radius[1].first);
+  std::map<std::string, std::string> dumps;
+  for (const std::string stencil : {"full", "planar"}) {
+    const std::string out = work_dir("neighbor_out_of_plane_" + stencil);
+    std::filesystem::remove_all(out);
+    write_text(out + ".in", R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+include ${scripts}/in.fdem_setup
+compute touching all pair/gran/local id
+thermo_style custom step
+run 20
+variable bx equal x[${below}]
+variable by equal y[${below}]
+variable bz equal z[${below}]+${lift}
+set atom ${lifted} x ${bx} y ${by} z ${bz}
+dump s all custom 1 ${out}/spheres.dump id x y z
+dump_modify s sort id format "%d %.17g %.17g %.17g"
+dump c all local 1 ${out}/contacts.dump c_touching[1] c_touching[2]
+dump_modify c format "%.0f %.0f"
+run 5
+)");
+    const auto r = run_driver(out + ".in",
+                              {{"packing", packing}, {"out", out}, {"neighbor_trigger", "affine"},
+                               {"neighbor_stencil", stencil}, {"lifted", std::to_string(lifted)},
+                               {"below", std::to_string(below)}, {"lift", fmt::format("{:.17g}", lift)}},
+                              1, out + ".log");
+    ASSERT_EQ(r.exit_code, 0) << r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0);
+    dumps[stencil] = slurp(out + "/spheres.dump") + slurp(out + "/contacts.dump");
+    if (stencil == "full") {
+      bool lifted_pair = false;
+      for (const auto& snapshot : read_dump(out + "/contacts.dump"))
+        for (const auto& c : snapshot.rows)
+          lifted_pair = lifted_pair || (std::set<int>{int(c[0]), int(c[1])} == std::set<int>{lifted, below});
+      ASSERT_TRUE(lifted_pair) << "discs " << lifted << " and " << below << " do not touch out of the plane";
+    }
+  }
+  EXPECT_TRUE(dumps["full"] == dumps["planar"]) << "positions or contacts differ";
 }
 
 // `stencil planar` walks only the bins of the atoms' one z layer, kept in rows by the
