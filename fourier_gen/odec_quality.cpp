@@ -205,6 +205,7 @@ AreaFractions scanline_areas(const Polygon& contour, const std::vector<Circle>& 
 // than the nearest arc so far is passed over (kCircleBoundSlack). Each sample starts with
 // the arc nearest the sample before, which is usually its own nearest.
 double contour_to_arcs(const Polygon& contour, const std::vector<Arc>& arcs, double step) {
+  if (arcs.empty()) return INFINITY;  // no boundary to be near (a union always has one)
   const std::size_t m = contour.size();
   double sup = 0.0;
   std::size_t hint = 0;
