@@ -49,6 +49,17 @@ thermo_style custom step
 run ${steps}
 )";
 
+// The end of a run's screen output, for a failure message.
+std::string output_tail(const RunResult& r) {
+  return r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0);
+}
+
+// What two runs that must agree to the bit are compared by: every sphere's position and
+// every contact at every dumped step (the spheres.dump and contacts.dump of the scripts).
+std::string positions_and_contacts(const std::string& out) {
+  return slurp(out + "/spheres.dump") + slurp(out + "/contacts.dump");
+}
+
 std::map<long, std::pair<double, double>> read_boxes(const std::string& path) {
   std::map<long, std::pair<double, double>> boxes;
   for (const auto& [step, values] : read_printed_rows(path))
@@ -70,7 +81,7 @@ TEST(PluginNeighborTrigger, NoContactIsEverMissed) {
                             {{"packing", packing}, {"out", out}, {"neighbor_trigger", "affine"},
                              {"skin", "2e-5"}, {"steps", "3000"}},
                             2, out + ".log");
-  ASSERT_EQ(r.exit_code, 0) << r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0);
+  ASSERT_EQ(r.exit_code, 0) << output_tail(r);
   // The shear run's own count, the last "Neighbor list builds" of the log.
   const std::regex count(R"(Neighbor list builds = (\d+))");
   long builds = -1;
@@ -140,8 +151,8 @@ TEST(PluginNeighborTrigger, ListsTheRowsCannotBuildAreLeftToLiggghts) {
                               {{"packing", packing}, {"out", out}, {"neighbor_trigger", "affine"},
                                {"skin", "2e-5"}, {"steps", "300"}},
                               1, out + ".log");
-    ASSERT_EQ(r.exit_code, 0) << r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0);
-    dumps[exclusion] = slurp(out + "/spheres.dump") + slurp(out + "/contacts.dump");
+    ASSERT_EQ(r.exit_code, 0) << output_tail(r);
+    dumps[exclusion] = positions_and_contacts(out);
     logs[exclusion] = r.output;
   }
   // The log names the walk at each run whose walk differs from the run before: the
@@ -177,7 +188,7 @@ run 500
   const auto r = run_driver(out + ".in",
                             {{"packing", packing}, {"out", out}, {"neighbor_trigger", "affine"}, {"skin", "2e-5"}},
                             1, out + ".log");
-  ASSERT_EQ(r.exit_code, 0) << r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0);
+  ASSERT_EQ(r.exit_code, 0) << output_tail(r);
   const std::regex count(R"(Neighbor list builds = (\d+))");
   std::vector<long> builds;
   for (std::sregex_iterator it(r.output.begin(), r.output.end(), count), end; it != end; ++it)
@@ -227,8 +238,8 @@ run 5
                                {"neighbor_stencil", stencil}, {"lifted", std::to_string(lifted)},
                                {"below", std::to_string(below)}, {"lift", fmt::format("{:.17g}", lift)}},
                               1, out + ".log");
-    ASSERT_EQ(r.exit_code, 0) << r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0);
-    dumps[stencil] = slurp(out + "/spheres.dump") + slurp(out + "/contacts.dump");
+    ASSERT_EQ(r.exit_code, 0) << output_tail(r);
+    dumps[stencil] = positions_and_contacts(out);
     if (stencil == "full") {
       bool lifted_pair = false;
       for (const auto& snapshot : read_dump(out + "/contacts.dump"))
@@ -260,8 +271,8 @@ TEST(PluginNeighborTrigger, PlanarBuildGivesLiggghtsOwnBitsOnOneAndTwoRanks) {
                                 {{"packing", packing}, {"out", out}, {"neighbor_trigger", "affine"},
                                  {"neighbor_stencil", stencil}, {"skin", "2e-5"}, {"steps", "600"}},
                                 np, out + ".log");
-      ASSERT_EQ(r.exit_code, 0) << r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0);
-      dumps[stencil] = slurp(out + "/spheres.dump") + slurp(out + "/contacts.dump");
+      ASSERT_EQ(r.exit_code, 0) << output_tail(r);
+      dumps[stencil] = positions_and_contacts(out);
       logs[stencil] = r.output;
     }
     EXPECT_NE(logs["planar"].find(announcement), std::string::npos) << np << " ranks";
