@@ -8,6 +8,7 @@
 
 #include "core/packing_reader.h"
 #include "core/periodic.h"
+#include "core/strip_order.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -22,6 +23,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -33,6 +35,9 @@ constexpr const char* kStyle = "fix fdem/rigid2d";
 constexpr int kPerAtom = 3;  // body id, offset x, y: exchanged and in restart files
 enum BodyField { X, Y, THETA, VX, VY, OMEGA, MASS, INERTIA, FX, FY, TORQUE, kBodyFields };
 constexpr double kRestartLayout = 2.0e9 + 201;  // "fdem/rigid2d restart, layout 1"
+// LIGGGHTS's default interval of its spatial sort of the atoms: the grains move much less
+// than their size in as many steps, so the table's order holds that long.
+constexpr bigint kOrderEvery = 1000;
 }  // namespace
 
 // fix ID group fdem/rigid2d
@@ -80,6 +85,8 @@ int FixFdemRigid2d::setmask() {
 
 void FixFdemRigid2d::create_bodies(int n) {
   bodies_.assign(n, fdem::PlanarBody{});
+  slot_.resize(n);
+  for (int b = 0; b < n; ++b) slot_[b] = b;
   sums_.assign(3 * static_cast<std::size_t>(n), 0.0);
   set_owned_range();
 }
@@ -87,7 +94,7 @@ void FixFdemRigid2d::create_bodies(int n) {
 void FixFdemRigid2d::begin_insertion(const fdem::Packing& pk, const std::string&) {
   create_bodies(static_cast<int>(pk.grains.size()));
   for (const fdem::PackingGrain& g : pk.grains) {
-    fdem::PlanarBody& b = bodies_[g.id];
+    fdem::PlanarBody& b = body(g.id);
     b.x = {g.x, g.y};
     b.theta = g.theta;
     b.mass = g.mass;
@@ -124,10 +131,10 @@ void FixFdemRigid2d::init() {
     error->all(FLERR, fmt::format("{} needs 'newton off': each rank sums the forces of its "
                                   "own spheres", kStyle).c_str());
   for (int k = 0; k < n(); ++k)
-    if (!(bodies_[k].mass > 0.0) || !(bodies_[k].inertia > 0.0))
+    if (!(body(k).mass > 0.0) || !(body(k).inertia > 0.0))
       error->all(FLERR, fmt::format("{}: body {} has mass {} and inertia {} (insert the "
-                                    "packing with fdem/insert)", kStyle, k + 1, bodies_[k].mass,
-                                    bodies_[k].inertia).c_str());
+                                    "packing with fdem/insert)", kStyle, k + 1, body(k).mass,
+                                    body(k).inertia).c_str());
   set_owned_range();
   dtv_ = update->dt;
   dtf_ = 0.5 * update->dt * force->ftm2v;
@@ -139,6 +146,27 @@ void FixFdemRigid2d::setup(int) {
   check_bodies_complete("at the start of the run");
   for (fdem::PlanarBody& b : bodies_) fdem::set_rotation(b);
   sum_forces();
+}
+
+// Every rank orders its copy of the table from the same centres, so that the copies, and
+// the force sums gathered in table order, stay alike. The records are moved, never
+// changed, and each body's arithmetic is the same in any order: the same bits. The
+// strips are the neighbour cutoff high, about a grain across.
+void FixFdemRigid2d::order_bodies() {
+  next_order_ = update->ntimestep + kOrderEvery;
+  std::vector<int> order(n());
+  if (strip_order_) {
+    std::vector<Eigen::Vector2d> centres(n());
+    for (int b = 0; b < n(); ++b) centres[b] = body(b).x;
+    order = fdem::strip_order(centres, domain->boxlo[1], neighbor->cutneighmax);
+  } else {
+    for (int b = 0; b < n(); ++b) order[b] = b;
+  }
+  const std::vector<fdem::PlanarBody> old = bodies_;
+  for (int k = 0; k < n(); ++k) {
+    bodies_[k] = old[slot_[order[k]]];
+    slot_[order[k]] = k;
+  }
 }
 
 // A sphere of the group outside every body would sit still with nothing to move it.
@@ -154,12 +182,41 @@ void FixFdemRigid2d::check_bodies_complete(const char* when) {
 }
 
 // Ghost spheres need their body id before the neighbour lists are built, which exclude
-// pairs of one body: ghosts are new after every exchange.
-void FixFdemRigid2d::setup_pre_neighbor() { pre_neighbor(); }
+// pairs of one body: ghosts are new after every exchange. The table is ordered afresh at
+// the start of every run, then every kOrderEvery steps.
+void FixFdemRigid2d::setup_pre_neighbor() {
+  order_bodies();
+  comm->forward_comm_fix(this);
+  index_atoms();
+}
+
+// fix_modify ID order strips|ids: the body table's memory order, strips (the default) or
+// by id. Either gives the same bits; ids reads the table at random.
+int FixFdemRigid2d::modify_param(int narg, char** arg) {
+  if (std::strcmp(arg[0], "order") != 0) return 0;
+  if (narg < 2 || (std::strcmp(arg[1], "strips") != 0 && std::strcmp(arg[1], "ids") != 0))
+    error->all(FLERR, fmt::format("Illegal fix_modify {} order: expected strips or ids, got '{}'",
+                                  id, narg < 2 ? "" : arg[1]).c_str());
+  strip_order_ = std::strcmp(arg[1], "strips") == 0;
+  next_order_ = 0;
+  return 2;
+}
 
 void FixFdemRigid2d::pre_neighbor() {
   const fdem::ScopedStyleTime timer(kStyle);
   comm->forward_comm_fix(this);
+  if (update->ntimestep >= next_order_) order_bodies();
+  index_atoms();
+}
+
+// Atoms change places only when they are exchanged, sorted or made ghosts anew, all of
+// it just before a neighbour build; the table only here too.
+void FixFdemRigid2d::index_atoms() {
+  const int nall = atom->nlocal + atom->nghost;
+  record_of_atom_.resize(nall);
+  // An id out of range is setup's error (check_bodies_complete), after this.
+  for (int i = 0; i < nall; ++i)
+    record_of_atom_[i] = body_[i] > 0 && body_[i] <= n() ? slot_[body_[i] - 1] : -1;
 }
 
 // Velocity Verlet: the opening half kick with the forces of the step before, the drift
@@ -201,14 +258,13 @@ void FixFdemRigid2d::set_spheres(bool move) {
   double* const v = atom->v[0];
   double* const omega = atom->omega[0];
   const double len[2] = {domain->xprd, domain->yprd};
-  const int* const body = body_;
+  const int* const record = record_of_atom_.data();
   const double* const displace = displace_[0];
   const fdem::PlanarBody* const bodies = bodies_.data();
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; ++i) {
-    const int k = body[i] - 1;
-    if (k < 0) continue;
-    const fdem::PlanarBody& b = bodies[k];
+    if (record[i] < 0) continue;
+    const fdem::PlanarBody& b = bodies[record[i]];
     const Eigen::Vector2d r = fdem::to_world(b, {displace[2 * i], displace[2 * i + 1]});
     double* const xi = x + 3 * static_cast<std::size_t>(i);
     if (move) {
@@ -230,12 +286,12 @@ void FixFdemRigid2d::sum_forces() {
   const int nlocal = atom->nlocal;
   const double* const f = nlocal > 0 ? atom->f[0] : nullptr;
   const double* const torque = nlocal > 0 ? atom->torque[0] : nullptr;
-  const int* const body = body_;
+  const int* const record = record_of_atom_.data();
   const double* const displace = nlocal > 0 ? displace_[0] : nullptr;
   const fdem::PlanarBody* const bodies = bodies_.data();
   double* const sums = sums_.data();
   for (int i = 0; i < nlocal; ++i) {
-    const int k = body[i] - 1;
+    const int k = record[i];
     if (k < 0) continue;
     const Eigen::Vector2d r = fdem::to_world(bodies[k], {displace[2 * i], displace[2 * i + 1]});
     const double* const fi = f + 3 * static_cast<std::size_t>(i);
@@ -264,16 +320,16 @@ void FixFdemRigid2d::sum_forces() {
 
 // ---- the bodies as the other styles see them ----
 
-double FixFdemRigid2d::angle(int b) const { return std::remainder(bodies_[b].theta, 2.0 * M_PI); }
+double FixFdemRigid2d::angle(int b) const { return std::remainder(body(b).theta, 2.0 * M_PI); }
 
 void FixFdemRigid2d::add_after_final_kick(int b, const Eigen::Vector2d& f, double tz,
                                           double dtf) {
-  fdem::add_after_closing_kick(bodies_[b], f, tz, dtf);
+  fdem::add_after_closing_kick(body(b), f, tz, dtf);
 }
 
 void FixFdemRigid2d::set_force(int b, const Eigen::Vector2d& f, double tz) {
-  bodies_[b].force = f;
-  bodies_[b].torque = tz;
+  body(b).force = f;
+  body(b).torque = tz;
 }
 
 // Every rank maps all bodies the same way, so the copies stay identical.
@@ -283,13 +339,17 @@ void FixFdemRigid2d::map_centres_affinely(const double lo[2], const double len[2
     for (int d = 0; d < 2; ++d) b.x[d] = fdem::affine_map(b.x[d], lo[d], len[d], lo[d], len_new[d]);
 }
 
+// Between runs, atoms may have come or gone since the last neighbour build (fdem/insert,
+// read_restart): then the styles take the calls below, which read the body ids.
 fdem::ReplicatedBodies FixFdemRigid2d::replicated() const {
-  return {body_, bodies_.data(), atom->nlocal};
+  if (record_of_atom_.size() != static_cast<std::size_t>(atom->nlocal + atom->nghost)) return {};
+  return {bodies_.data(), record_of_atom_.data(), atom->nlocal};
 }
 
 void FixFdemRigid2d::visit_spheres_of_local_bodies(
     const std::function<void(int, const double*)>& visit) const {
-  fdem::for_each_sphere_of_local_bodies(*this, visit);
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (body_[i] > 0) visit(i, body(body_[i] - 1).x.data());
 }
 
 // Ghosts know their body since the last neighbour build, and every rank every body.
@@ -297,8 +357,9 @@ bool FixFdemRigid2d::label_centres(int nall, std::vector<double>& centre,
                                    std::vector<char>& known, const char*) const {
   for (int i = 0; i < nall; ++i) {
     if (body_[i] < 1) continue;
-    centre[2 * i] = bodies_[body_[i] - 1].x.x();
-    centre[2 * i + 1] = bodies_[body_[i] - 1].x.y();
+    const Eigen::Vector2d& c = body(body_[i] - 1).x;
+    centre[2 * i] = c.x();
+    centre[2 * i + 1] = c.y();
     known[i] = 1;
   }
   return false;
@@ -372,7 +433,7 @@ void FixFdemRigid2d::write_restart(FILE* fp) {
   data[1] = n();
   for (int k = 0; k < n(); ++k) {
     double* r = &data[2 + static_cast<std::size_t>(kBodyFields) * k];
-    const fdem::PlanarBody& b = bodies_[k];
+    const fdem::PlanarBody& b = body(k);
     r[X] = b.x.x();
     r[Y] = b.x.y();
     r[THETA] = b.theta;
@@ -399,7 +460,7 @@ void FixFdemRigid2d::restart(char* buf) {
   create_bodies(static_cast<int>(data[1]));
   for (int k = 0; k < n(); ++k) {
     const double* r = &data[2 + static_cast<std::size_t>(kBodyFields) * k];
-    fdem::PlanarBody& b = bodies_[k];
+    fdem::PlanarBody& b = body(k);
     b.x = {r[X], r[Y]};
     b.theta = r[THETA];
     b.v = {r[VX], r[VY]};
@@ -411,9 +472,9 @@ void FixFdemRigid2d::restart(char* buf) {
   }
 }
 
-// Per atom its body id and offset; per body its record, and its 3 force sums on this
-// rank and as gathered from every rank.
+// Per atom its body id, offset and body record; per body its record, its slot, and its 3
+// force sums on this rank and as gathered from every rank.
 double FixFdemRigid2d::memory_usage() {
-  return atom->nmax * (sizeof(int) + 2 * sizeof(double)) +
-         n() * (sizeof(fdem::PlanarBody) + 3 * (1 + comm->nprocs) * sizeof(double));
+  return atom->nmax * (2 * sizeof(int) + 2 * sizeof(double)) +
+         n() * (sizeof(fdem::PlanarBody) + sizeof(int) + 3 * (1 + comm->nprocs) * sizeof(double));
 }

@@ -38,6 +38,7 @@ class FixFdemRigid2d : public Fix, public fdem::GrainBodies {
   void setup(int) override;
   void setup_pre_neighbor() override;
   void pre_neighbor() override;
+  int modify_param(int narg, char** arg) override;
   void initial_integrate(int) override;
   void final_integrate() override;
 
@@ -64,19 +65,20 @@ class FixFdemRigid2d : public Fix, public fdem::GrainBodies {
   bool owns(int b) const override { return b >= owned_begin_ && b < owned_end_; }
   std::int64_t n_all() const override { return n(); }
   std::int64_t body_id(int b) const override { return b + 1; }
-  double mass(int b) const override { return bodies_[b].mass; }
-  double inertia_z(int b) const override { return bodies_[b].inertia; }
+  double mass(int b) const override { return body(b).mass; }
+  double inertia_z(int b) const override { return body(b).inertia; }
   double angle(int b) const override;
-  Eigen::Vector2d centre(int b) const override { return bodies_[b].x; }
-  Eigen::Vector2d velocity(int b) const override { return bodies_[b].v; }
-  double omega_z(int b) const override { return bodies_[b].omega; }
-  Eigen::Vector2d net_force(int b) const override { return bodies_[b].force; }
-  double torque_z(int b) const override { return bodies_[b].torque; }
+  Eigen::Vector2d centre(int b) const override { return body(b).x; }
+  Eigen::Vector2d velocity(int b) const override { return body(b).v; }
+  double omega_z(int b) const override { return body(b).omega; }
+  Eigen::Vector2d net_force(int b) const override { return body(b).force; }
+  double torque_z(int b) const override { return body(b).torque; }
   void add_after_final_kick(int b, const Eigen::Vector2d& f, double tz, double dtf) override;
   void set_force(int b, const Eigen::Vector2d& f, double tz) override;
   const int* atom_body_ids() const override { return body_; }
   void map_centres_affinely(const double lo[2], const double len[2],
                             const double len_new[2]) override;
+  // In the table's memory order, not by body id ("Memory order" in the doc page).
   fdem::PlanarBody* planar_records() override { return bodies_.data(); }
   fdem::ReplicatedBodies replicated() const override;
   void visit_spheres_of_local_bodies(
@@ -97,8 +99,19 @@ class FixFdemRigid2d : public Fix, public fdem::GrainBodies {
   void set_spheres(bool move);  // local spheres' v, ω (and with move x) from their bodies
   void set_owned_range();
   void check_bodies_complete(const char* when);
+  void order_bodies();  // the table in strip order of the centres (core/strip_order.h)
+  void index_atoms();   // record_of_atom_ from the body ids
+  fdem::PlanarBody& body(int b) { return bodies_[slot_[b]]; }
+  const fdem::PlanarBody& body(int b) const { return bodies_[slot_[b]]; }
 
-  std::vector<fdem::PlanarBody> bodies_;  // row k: body id k + 1
+  // Body b (id b + 1) is the record bodies_[slot_[b]]: the records lie in the order the
+  // per-sphere passes meet them (order_bodies), or by id (fix_modify order ids).
+  std::vector<fdem::PlanarBody> bodies_;
+  std::vector<int> slot_;
+  bool strip_order_ = true;
+  bigint next_order_ = 0;  // the step from which pre_neighbor orders the table again
+  // Per atom (local + ghost) as of the last neighbour build: its body's record, or −1.
+  std::vector<int> record_of_atom_;
   std::vector<double> sums_;      // 3 per body: force x, y, torque (this rank's spheres)
   std::vector<double> gathered_;  // every rank's sums_, in rank order
   int owned_begin_ = 0, owned_end_ = 0;

@@ -34,8 +34,8 @@ struct PackingGrain;
 // records, and the body id of each atom (local and ghost): what the per-sphere passes read
 // directly (for_each_sphere_of_local_bodies, SphereBodyCentres). Empty for the others.
 struct ReplicatedBodies {
-  const int* atom_body_ids = nullptr;  // per atom: body id (row + 1), or −1
-  const PlanarBody* bodies = nullptr;  // row k: body id k + 1
+  const PlanarBody* bodies = nullptr;  // the records, in the integrator's memory order
+  const int* atom_record = nullptr;    // per atom (local + ghost): its body's record, or −1
   int n_local_atoms = 0;
   explicit operator bool() const { return bodies != nullptr; }
 };
@@ -82,7 +82,8 @@ class GrainBodies {
   virtual void map_centres_affinely(const double lo[2], const double len[2],
                                     const double len_new[2]) = 0;
 
-  // The n() bodies as PlanarBody records in body order that a style may change in place,
+  // The n() bodies as PlanarBody records in the integrator's order (not necessarily by
+  // id: a per-body operation must not depend on the order) that a style may change in place,
   // for an integrator that keeps them so (fix fdem/rigid2d); nullptr for the others, where
   // the calls above serve. A pass over every body each step (fix fdem/damping) then makes
   // no virtual call per body.
@@ -128,7 +129,7 @@ template <class Visit>
 void for_each_sphere_of_local_bodies(const GrainBodies& bodies, Visit&& visit) {
   if (const ReplicatedBodies r = bodies.replicated()) {
     for (int i = 0; i < r.n_local_atoms; ++i)
-      if (const int id = r.atom_body_ids[i]; id > 0) visit(i, r.bodies[id - 1].x.data());
+      if (const int k = r.atom_record[i]; k >= 0) visit(i, r.bodies[k].x.data());
     return;
   }
   bodies.visit_spheres_of_local_bodies(visit);

@@ -48,8 +48,8 @@ class SphereBodyCentres {
 
   Eigen::Vector2d centre(int i) const {
     if (replicated_) {
-      const int id = replicated_.atom_body_ids[i];
-      return id > 0 ? replicated_.bodies[id - 1].x : Eigen::Vector2d(0, 0);
+      const int k = replicated_.atom_record[i];
+      return k >= 0 ? replicated_.bodies[k].x : Eigen::Vector2d(0, 0);
     }
     return {centre_[2 * i], centre_[2 * i + 1]};
   }

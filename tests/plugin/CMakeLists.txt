@@ -65,7 +65,7 @@ if(TARGET liggghts_fdem)
       DiscPath.DiscsOnOneAndTwoRanksAgree DiscPath.ResumedDiscShearContinuesTheCurve
       DiscPath.DiscsRefuseAPackingOfClumps
       Rigid2d.DiffersFromMultisphereAsRealisationsDo Rigid2d.SpheresStayInThePlane
-      Rigid2d.ResumedShearContinuesTheCurve
+      Rigid2d.ResumedShearContinuesTheCurve Rigid2d.TheBodyTablesOrderKeepsEveryBit
       PluginVtk.Rigid2dSeriesIsTheShearsStateOnOneAndTwoRanks
       PluginVtk.DiscSeriesIsTheShearsStateOnOneAndTwoRanks
       PluginVtk.ASeriesWithoutThePackingFolderIsRefused

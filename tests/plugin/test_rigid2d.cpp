@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace {
@@ -84,6 +85,45 @@ TEST(Rigid2d, ResumedShearContinuesTheCurve) {
   const double worst = resumed_difference(full, kExactSteps, "rigid2d");
   std::printf("[rigid2d] resumed vs uninterrupted: worst relative difference %.3g\n", worst);
   EXPECT_EQ(worst, 0.0);
+}
+
+// The body table lies in strips of the sample (fix_modify order strips, the default) so
+// that the per-sphere passes read it in the order they meet the bodies; by id it is read
+// at random. The records move, the arithmetic does not: with the table in either order,
+// a sample squeezed and damped, its table ordered afresh at the run's start and again at
+// the first of many list builds after step 1000, has every sphere at the same position
+// and velocity to the bit, on 1 and 2 ranks. Reading a centre by id from the strip-ordered
+// table (as before the order existed) fails it.
+TEST(Rigid2d, TheBodyTablesOrderKeepsEveryBit) {
+  const std::string packing = generated_packing("rigid2d_order", kGrains, "0.12");
+  for (const int np : {1, 2}) {
+    std::string positions[2];
+    for (const int strips : {0, 1}) {
+      const std::string order = strips ? "strips" : "ids";
+      const std::string out = work_dir("rigid2d_order_" + order + std::to_string(np));
+      std::filesystem::remove_all(out);
+      write_text(out + ".in", R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+include ${scripts}/in.fdem_setup
+fix_modify integrate order ${order}
+dump s all custom 100 ${out}/spheres.dump id x y vx vy
+dump_modify s sort id format "%d %.17g %.17g %.17g %.17g"
+compute sv all fdem/stress/virial
+fix damp all fdem/damping alpha 0.1
+fix squeeze all fdem/biaxial stress sv x erate -10 y erate -15 every 100000
+thermo_style custom step
+run 1500
+)");
+      const auto r = run_driver(out + ".in", {{"packing", packing}, {"out", out},
+                                              {"integrator", "rigid2d"}, {"order", order},
+                                              {"skin", "1e-4"}},
+                                np, out + ".log");
+      ASSERT_EQ(r.exit_code, 0) << r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0);
+      positions[strips] = slurp(out + "/spheres.dump");
+    }
+    ASSERT_EQ(read_dump(work_dir("rigid2d_order_ids" + std::to_string(np)) + "/spheres.dump").size(), 16u);
+    EXPECT_TRUE(positions[0] == positions[1]) << "positions differ on " << np << " ranks";
+  }
 }
 
 }  // namespace
