@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# How the shear's cost per grain grows with the sample (docs/speed_accuracy.md, "Sample
+# size"), one case at a time. The n_grains sweep runs two cases at once, each with
+# whichever partner xargs gives it, and a case shares the machine's cache and memory with
+# it: its times scatter by ±10 % with the same code. Here, for each grain count, the D3 =
+# 0.12 packing of seed 1 (the sweep's seed-1 case; DISC=1: D3 = 0) is consolidated to
+# 1 MPa and sheared for PRESHEAR steps on 2 ranks (default 14000: into the flow, where
+# the lists are rebuilt every few tens of steps), then every round shears each size's
+# state for the next STEPS steps on 1 rank, the sizes one after the other. Per round:
+# each size's loop time per grain and step over the first size's. Prints, per size, the
+# median of REPEAT rounds (default 3) with its range, and the median ns per sphere and
+# step. All sizes run the same steps with the same time step and rate, so the ratio is
+# that of the seconds per unit strain per grain.
+# Usage: bench/bench_cost_per_grain.sh [BUILD_DIR] [GRAIN_COUNTS] [STEPS]
+#   e.g. bench/bench_cost_per_grain.sh build "400 2000 8000" 6000   (KEEP=1 keeps the work
+#   directory)
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${1:-build}
+read -r -a SIZES <<< "${2:-400 2000 8000}"
+STEPS=${3:-6000}
+REPEAT=${REPEAT:-3}
+PRESHEAR=${PRESHEAR:-14000}
+D3=$([[ ${DISC:-0} -eq 1 ]] && echo 0 || echo 0.12)
+DRIVER="$BUILD/liggghts_plugin/liggghts_fdem"
+GEN=${FOURIER_GEN:-$BUILD/fourier_gen/fourier_gen}
+WORK=$(mktemp -d /tmp/fdem_cost_per_grain.XXXXXX)
+[[ ${KEEP:-0} -eq 1 ]] || trap 'rm -rf "$WORK"' EXIT
+MPI=(mpirun --oversubscribe)
+[[ $(id -u) -eq 0 ]] && MPI+=(--allow-run-as-root)
+median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : 0.5 * (a[NR / 2] + a[NR / 2 + 1])}'; }
+
+# Each size's flow state, as bench_plugin.sh PRESHEAR= prepares it.
+for n in "${SIZES[@]}"; do
+  dir=$WORK/n$n
+  mkdir -p "$dir"
+  "$GEN" pack --n "$n" --d3 "$D3" --seed 1 --out "$dir/packing" > /dev/null
+  "${MPI[@]}" -np 2 "$DRIVER" -in bench/in.bench_prepare -var packing "$dir/packing" \
+    -var out "$dir" -log "$dir/prepare.log" -screen none > /dev/null
+  dt=$(grep -m1 '^BENCH dt' "$dir/prepare.log" | awk '{print $3}')
+  echo "$dt" > "$dir/dt"
+  "${MPI[@]}" -np 2 "$DRIVER" -in bench/in.bench_plugin -var resume "$dir/consolidated.restart" \
+    -var out "$dir" -var dt "$dt" -var stage shear -var styles 1 -var steps "$PRESHEAR" \
+    -var save_state 1 -var state_file "$dir/presheared.restart" -log "$dir/preshear.log" \
+    -screen none > /dev/null
+  echo "$(($(wc -l < "$dir/packing/circles.csv") - 1))" > "$dir/spheres"
+done
+
+# Loop time per grain and step of each size, round by round.
+for k in $(seq "$REPEAT"); do
+  for n in "${SIZES[@]}"; do
+    dir=$WORK/n$n
+    "${MPI[@]}" -np 1 "$DRIVER" -in bench/in.bench_plugin -var resume "$dir/presheared.restart" \
+      -var out "$dir" -var dt "$(cat "$dir/dt")" -var stage shear -var styles 1 -var steps "$STEPS" \
+      -log "$dir/run$k.log" -screen none > /dev/null
+    grep 'Loop time' "$dir/run$k.log" | tail -1 | awk -v n="$n" -v s="$STEPS" '{print $4 / (n * s)}' \
+      >> "$dir/per_grain.txt"
+  done
+done
+
+first=$WORK/n${SIZES[0]}/per_grain.txt
+echo "shear in flow ($PRESHEAR steps in), D3 = $D3, $STEPS steps per case on 1 rank, $REPEAT rounds"
+printf '%8s %9s %16s %11s %13s\n' grains spheres ns/sphere-step per-grain ratio-range
+for n in "${SIZES[@]}"; do
+  dir=$WORK/n$n
+  paste -d ' ' "$dir/per_grain.txt" "$first" | awk '{print $1 / $2}' > "$dir/ratios.txt"
+  ns=$(awk -v n="$n" -v sp="$(cat "$dir/spheres")" '{print 1e9 * $1 * n / sp}' "$dir/per_grain.txt" | median)
+  r=$(median < "$dir/ratios.txt")
+  range=$(sort -g "$dir/ratios.txt" | awk 'NR == 1 {lo = $1} {hi = $1} END {printf "%.3f-%.3f", lo, hi}')
+  printf '%8d %9d %16.1f %11.3f %13s\n' "$n" "$(cat "$dir/spheres")" "$ns" "$r" "$range"
+done
+echo "per-grain = loop time per grain and step / that of ${SIZES[0]} grains in the same round"
