@@ -131,6 +131,12 @@ void PairGranFdem::lean_force_loop(int eflag, int vflag) {
   const bool apply = computeflag();
   const bool update_history = computeflag() && shearupdate();
   const double dt = update->dt;
+  // With one atom type (every sample of the project) and no freeze group, a touching pair
+  // needs neither sphere's type nor mask: the loads of the neighbour's, one array each
+  // that waits on memory in a large sample, are skipped; the values are the same.
+  const bool one_type = ntypes_ == 1;
+  const fdem::HookeHistoryCoefficients coeff_one_type =
+      one_type ? coefficients(1, 1) : fdem::HookeHistoryCoefficients{};
 
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
@@ -170,12 +176,12 @@ void PairGranFdem::lean_force_loop(int eflag, int vflag) {
 
       const double mi = rmass[i], mj = rmass[j];
       double meff = mi * mj / (mi + mj);
-      if (mask[i] & freeze) meff = mj;
-      if (mask[j] & freeze) meff = mi;
-      const int itype = type[i], jtype = type[j];
-      const fdem::HookeHistoryCoefficients coeff{at(kn_, itype, jtype), at(kt_, itype, jtype),
-                                                 at(gamman_, itype, jtype),
-                                                 at(gammat_, itype, jtype), at(mu_, itype, jtype)};
+      if (freeze) {
+        if (mask[i] & freeze) meff = mj;
+        if (mask[j] & freeze) meff = mi;
+      }
+      const fdem::HookeHistoryCoefficients coeff =
+          one_type ? coeff_one_type : coefficients(type[i], type[j]);
       flags[jj] |= fdem::internals::kTouchingPairFlags;
       const fdem::HookeHistoryForces c = fdem::hooke_history_contact(
           {del, rsq, radi, radj, v + 3 * i, v + 3 * j, omega + 3 * i, omega + 3 * j, meff},

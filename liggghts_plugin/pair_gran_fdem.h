@@ -22,6 +22,8 @@ PairStyle(gran, PairGranFdem)
 #ifndef FDEM_PAIR_GRAN_FDEM_H
 #define FDEM_PAIR_GRAN_FDEM_H
 
+#include "core/hooke_history_contact.h"
+
 #include "pair_gran_proxy.h"
 
 #include <string>
@@ -58,6 +60,10 @@ class PairGranFdem : public PairGranProxy {
   std::vector<double> kn_, kt_, gamman_, gammat_, mu_;
   double at(const std::vector<double>& m, int itype, int jtype) const {
     return m[static_cast<std::size_t>(itype) * (ntypes_ + 1) + jtype];
+  }
+  fdem::HookeHistoryCoefficients coefficients(int itype, int jtype) const {
+    return {at(kn_, itype, jtype), at(kt_, itype, jtype), at(gamman_, itype, jtype),
+            at(gammat_, itype, jtype), at(mu_, itype, jtype)};
   }
 };
 

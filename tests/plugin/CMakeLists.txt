@@ -57,6 +57,7 @@ if(TARGET liggghts_fdem)
       PluginBench.BenchInputRunsEveryStageWithTheStudysServoGain
       PluginContactLoop.LeanLoopGivesThePackagedLoopsBitsOnOneAndTwoRanks
       PluginContactLoop.OtherModelsRunThePackagedLoop
+      PluginContactLoop.LeanLoopGivesThePackagedLoopsBitsWithTwoAtomTypes
       PluginPacking.ThicknessAndDensityComeFromThePacking PluginPacking.RecordFromThePackingFolder
       PluginFailures.TimeStepAboveTheCriticalStepStops PluginFailures.OscillatingServoStops
       PluginFailures.ErrorOnOneRankIsPrintedBeforeTheAbort

@@ -2,6 +2,7 @@
 // The cases share one consolidated sample: PluginMain.ConsolidateAndShear runs the
 // project's input_scripts/in.biaxial (CTest fixture "plugin_main"); the others resume
 // from its restart files. All runs are on 1 or 2 MPI ranks of this machine.
+#include "integrator_runs.h"
 #include "run_helpers.h"
 #include "test_packing.h"
 
@@ -866,6 +867,69 @@ TEST(PluginContactLoop, LeanLoopGivesThePackagedLoopsBitsOnOneAndTwoRanks) {
       ASSERT_FALSE(a.empty()) << csv;
       EXPECT_TRUE(a == b) << csv << " differs between the loops on " << np << " ranks";
     }
+  }
+}
+
+// With more than one atom type the lean loop reads each pair's coefficients by the two
+// spheres' types (with one, it takes them once): half the spheres of a clump sample as
+// type 2, every property different for the 1-2 and 2-2 pairs, squeezed on 1 and 2 ranks,
+// give the same positions and velocities to the bit with either loop, and other ones
+// than with every property that of 1-1 pairs.
+TEST(PluginContactLoop, LeanLoopGivesThePackagedLoopsBitsWithTwoAtomTypes) {
+  const std::string packing = fdem::test::generated_packing("two_types", 120, "0.12");
+  const char* script = R"(variable scripts index input_scripts
+include ${scripts}/in.fdem_defaults
+shell mkdir ${out}
+atom_style granular
+atom_modify map array
+boundary p p f
+newton off
+units si
+processors * * 1
+region cell block 0 1 0 1 -0.02 0.02 units box
+create_box 2 cell
+communicate single vel yes
+neighbor ${skin} bin
+neigh_modify delay 0
+fix mat_kn all property/global kn peratomtypepair 2 4e8 ${kn12} ${kn12} 6e8
+fix mat_kt all property/global kt peratomtypepair 2 3e8 2e8 2e8 4e8
+fix mat_gn all property/global gamman peratomtypepair 2 1e4 2e4 2e4 3e4
+fix mat_gt all property/global gammat peratomtypepair 2 1e4 1.5e4 1.5e4 2e4
+fix mat_mu all property/global coefficientFriction peratomtypepair 2 0.5 0.3 0.3 0.7
+fix fdem_packing all fdem/packing
+pair_style gran model hooke/stiffness tangential history
+include ${scripts}/in.fdem_contact_loop_${contact_loop}
+pair_coeff * *
+fdem/integrator rigid2d packing ${packing}
+include ${scripts}/in.fdem_integrator_${fdem_integrator}
+fdem/insert ${packing} type 1
+group half id 1:700
+set group half type 2
+timestep 2e-6
+dump s all custom 100 ${out}/spheres.dump id type x y vx vy
+dump_modify s sort id format "%d %d %.17g %.17g %.17g %.17g"
+compute sv all fdem/stress/virial
+fix squeeze all fdem/biaxial stress sv x erate -10 y erate -15 every 100000
+thermo_style custom step
+run 1500
+)";
+  for (const int np : {1, 2}) {
+    std::map<std::string, std::string> dumps;
+    for (const std::string run : {"packaged", "lean", "lean_1-1"}) {
+      const std::string loop = run == "packaged" ? "packaged" : "lean";
+      const std::string out = work_dir("loop_two_types_" + run + std::to_string(np));
+      std::filesystem::remove_all(out);
+      fdem::test::write_text(out + ".in", script);
+      const auto r = run_driver(out + ".in", {{"packing", packing}, {"out", out}, {"contact_loop", loop},
+                                              {"kn12", run == "lean_1-1" ? "4e8" : "5e8"}},
+                                np, out + ".log");
+      expect_ok(r);
+      EXPECT_NE(slurp(out + ".log").find("fdem: pair gran force loop " + loop), std::string::npos) << run;
+      dumps[run] = slurp(out + "/spheres.dump");
+      ASSERT_EQ(fdem::test::read_dump(out + "/spheres.dump").size(), 16u) << run;
+    }
+    EXPECT_TRUE(dumps["packaged"] == dumps["lean"]) << "the loops differ on " << np << " ranks";
+    EXPECT_FALSE(dumps["lean"] == dumps["lean_1-1"]) << "the 1-2 stiffness changed nothing";
   }
 }
 
