@@ -31,8 +31,9 @@ struct PackingCircle;
 struct PackingGrain;
 
 // The body table of an integrator that holds every body on every rank as PlanarBody
-// records, and the body id of each atom (local and ghost): what the per-sphere passes read
-// directly (for_each_sphere_of_local_bodies, SphereBodyCentres). Empty for the others.
+// records, and each atom's (local and ghost) record in it: what the per-sphere passes read
+// directly (for_each_sphere_of_local_bodies, SphereBodyCentres). Empty for the others, and
+// while the per-atom records are out of date (between runs, after atoms came or went).
 struct ReplicatedBodies {
   const PlanarBody* bodies = nullptr;  // the records, in the integrator's memory order
   const int* atom_record = nullptr;    // per atom (local + ghost): its body's record, or −1
