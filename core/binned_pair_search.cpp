@@ -39,11 +39,20 @@ int near_atoms_above(const BinRows& rows, int i, const double xi[3], double radi
   // Offsets that step by one bin are neighbouring rows of the sorted atoms: walked as one
   // run, in the same order (LAMMPS's stencils step the x bin fastest). The few bins of a
   // quasi-2D sample hold one or two atoms each, so a search for the first j > i per bin
-  // would cost more than testing j > i with the distance.
+  // would cost more than testing j > i with the distance. Whole bins with no j > i (a
+  // bin's last row is its largest index) are cut off the run's ends, though: LIGGGHTS
+  // sorts the atoms by rows of bins, so the bins below and to the left of i's hold lower
+  // indices, and their candidates, half of all, would fail the test.
+  const int* const start = rows.start.data();
   for (int k = 0; k < n_stencil;) {
     int last = k;
     while (last + 1 < n_stencil && stencil[last + 1] == stencil[last] + 1) ++last;
-    const int begin = rows.start[bin_i + stencil[k]], end = rows.start[bin_i + stencil[last] + 1];
+    int first_bin = bin_i + stencil[k], last_bin = bin_i + stencil[last];
+    while (first_bin <= last_bin && (start[first_bin + 1] == start[first_bin] || atom[start[first_bin + 1] - 1] <= i))
+      ++first_bin;
+    while (last_bin >= first_bin && (start[last_bin + 1] == start[last_bin] || atom[start[last_bin + 1] - 1] <= i))
+      --last_bin;
+    const int begin = start[first_bin], end = first_bin <= last_bin ? start[last_bin + 1] : begin;
     for (int r = begin; r < end; ++r) {
       // LAMMPS's expressions, in its order of operations.
       const double delx = xtmp - x[r], dely = ytmp - y[r], delz = ztmp - z[r];

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <utility>
 #include <vector>
@@ -145,6 +147,39 @@ TEST(BinnedPairSearch, WalksAStencilWithGapsInItsOrder) {
   const auto [pairs, touches] = expect_linked_walks(sc, {0.3, 1.0}, "gaps");
   EXPECT_GT(pairs, sc.n());
   EXPECT_GT(touches, 0);
+}
+
+// The atoms renumbered in the order of their bins, as LIGGGHTS's spatial sort leaves
+// them, with a share of them swapped at random, as the atoms that have changed bins since
+// the last sort are: most bins of the stencil below and to the left of an atom's then hold
+// only lower indices and are cut off the walk, the others not.
+Scene sorted_by_bins(const Scene& unsorted, double share_swapped, unsigned seed) {
+  std::vector<int> order(unsorted.n());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return unsorted.bin_of[a] < unsorted.bin_of[b]; });
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> any(0, unsorted.n() - 1);
+  for (int k = 0; k < share_swapped * unsorted.n(); ++k) std::swap(order[any(rng)], order[any(rng)]);
+  Scene sc = unsorted;
+  for (int i = 0; i < sc.n(); ++i) {
+    const int a = order[i];
+    std::copy_n(&unsorted.x3[3 * a], 3, &sc.x3[3 * i]);
+    sc.radius[i] = unsorted.radius[a];
+    sc.bin_of[i] = unsorted.bin_of[a];
+    sc.key[i] = unsorted.key[a] < 0 ? -1 - i : unsorted.key[a];
+  }
+  return sc;
+}
+
+TEST(BinnedPairSearch, AtomsSortedByBinsGiveTheLinkedWalksPairs) {
+  for (const double swapped : {0.0, 0.1, 0.5})
+    for (const unsigned seed : {4u, 5u}) {
+      const Scene sc = sorted_by_bins(make_scene(seed, 900, 2, 0, true), swapped, seed);
+      const auto [pairs, touches] = expect_linked_walks(sc, {0.3, 1.0}, "sorted");
+      EXPECT_GT(pairs, 5 * sc.n());
+      EXPECT_GT(touches, sc.n() / 2);
+    }
 }
 
 }  // namespace
