@@ -16,8 +16,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -101,6 +103,37 @@ void PairGranFdem::compute_force(int eflag, int vflag, int addflag) {
     lean_force_loop(eflag, vflag);
 }
 
+// LIGGGHTS keeps the spheres sorted by rows of bins (atom_modify sort), so a sphere's
+// neighbours of higher index lie at most a few rows of bins further on in the arrays:
+// the lead (at 8000 grains in flow, half the pairs 590 spheres or more ahead, 99.9 %
+// within 1250). A sphere's data is first read as the neighbour of a sphere about one lead
+// before it, at a place no hardware prefetcher foresees, and in a sample larger than the
+// cache it then comes from memory. The loop asks for the data of the spheres one lead
+// ahead instead, in order, so that it has arrived when it is first read. The lead is the
+// 99.9th percentile of j − i over the local pairs of every 16th sphere, plus a sixteenth:
+// the largest is no measure, since a sphere wrapped across a periodic side keeps its index
+// far from its new neighbours until the next sort. (Ghosts lie after the local spheres,
+// out of that order: not counted.)
+void PairGranFdem::measure_lead() {
+  const int nlocal = atom->nlocal;
+  leads_.clear();
+  for (int ii = 0; ii < list->inum; ii += 16) {
+    const int i = list->ilist[ii];
+    const int* const jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (j < nlocal) leads_.push_back(j - i);
+    }
+  }
+  lead_ = 0;
+  if (!leads_.empty()) {
+    const auto at = leads_.begin() + static_cast<std::ptrdiff_t>(leads_.size() * 999 / 1000);
+    std::nth_element(leads_.begin(), at, leads_.end());
+    lead_ = std::max(0, *at) + std::max(0, *at) / 16;
+  }
+  lead_build_ = neighbor->lastcall;
+}
+
 // Per touching pair: gather it from LIGGGHTS's arrays, apply the contact law
 // (core/hooke_history_contact.h, the packaged loop's arithmetic in its order of
 // operations), scatter the forces and torques, so that every force, torque and history
@@ -138,6 +171,9 @@ void PairGranFdem::lean_force_loop(int eflag, int vflag) {
   const fdem::HookeHistoryCoefficients coeff_one_type =
       one_type ? coefficients(1, 1) : fdem::HookeHistoryCoefficients{};
 
+  if (neighbor->lastcall != lead_build_) measure_lead();
+  const int lead = lead_;
+
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
     const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2], radi = radius[i];
@@ -152,6 +188,19 @@ void PairGranFdem::lean_force_loop(int eflag, int vflag) {
       const double* const next = first_hist[ilist[ii + 1]];
       __builtin_prefetch(next, 1);
       __builtin_prefetch(next + 8, 1);
+    }
+    // The data of the spheres one lead ahead (measure_lead), every 8 spheres: the line of
+    // their radii and masses, and the three lines of each of their rows of three.
+    if (const int a = i + lead; lead > 0 && (ii & 7) == 0 && a + 8 <= nlocal) {
+      __builtin_prefetch(radius + a);
+      __builtin_prefetch(rmass + a);
+      for (int line = 0; line < 24; line += 8) {
+        __builtin_prefetch(x + 3 * a + line);
+        __builtin_prefetch(v + 3 * a + line);
+        __builtin_prefetch(omega + 3 * a + line);
+        __builtin_prefetch(f + 3 * a + line, 1);
+        __builtin_prefetch(torque + 3 * a + line, 1);
+      }
     }
     // First pass: the touching neighbours, without a branch. Most listed pairs are skin
     // pairs, and which of them touch is unpredictable: a branch per pair mispredicts

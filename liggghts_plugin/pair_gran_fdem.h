@@ -50,6 +50,13 @@ class PairGranFdem : public PairGranProxy {
   bool insert_stream_ = false;   // a fix insert/stream/predefined copies history per pair
   std::string announced_loop_;   // the loop the log last named
   std::vector<int> touching_;    // lean loop: positions of one sphere's touching neighbours
+  // Lean loop: how far ahead of a sphere in the atom arrays its neighbours of higher index
+  // lie (measure_lead), the distance at which the loop prefetches the spheres' data,
+  // measured once per list build (the one at step lead_build_), from leads_.
+  int lead_ = 0;
+  bigint lead_build_ = -1;
+  std::vector<int> leads_;
+  void measure_lead();
 
   // Per type pair (1-based, as LIGGGHTS's property matrices): k_n, k_t (N/m, divided by
   // force->nktv2p as the packaged model does), the
