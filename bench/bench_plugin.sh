@@ -31,8 +31,9 @@
 # (-var NAME V), interleaved; ratio = each one's loop time / the first's. E.g.
 # VARY="sort_every 1000 0 100", LIGGGHTS's spatial sort of the spheres (`atom_modify
 # sort EVERY 0`: at a re-neighbouring every EVERY steps, by bins of half the neighbour
-# cutoff; 0 = never; 1000 is LIGGGHTS's default), or VARY="skin 1e-3 2e-3" (the
-# neighbour-list skin, m: the same contacts, fewer rebuilds against longer lists).
+# cutoff; 0 = never; 1000 is LIGGGHTS's default), VARY="sort_bin 0.0 0.0033" (the size
+# of those bins, m; 0.0: half the cutoff), or VARY="skin 1e-3 2e-3" (the neighbour-list
+# skin, m: the same contacts, fewer rebuilds against longer lists).
 # PRESHEAR=STEPS: every shear stage starts from the consolidated sample sheared for STEPS
 # steps first (2 ranks, project styles), in the flow regime where the grains rearrange
 # and the lists are rebuilt every few tens of steps, not from the quiet start of the
