@@ -129,7 +129,8 @@ void PairGranFdem::measure_lead() {
   if (!leads_.empty()) {
     const auto at = leads_.begin() + static_cast<std::ptrdiff_t>(leads_.size() * 999 / 1000);
     std::nth_element(leads_.begin(), at, leads_.end());
-    lead_ = std::max(0, *at) + std::max(0, *at) / 16;
+    const int percentile = std::max(0, *at);
+    lead_ = percentile + percentile / 16;
   }
   lead_build_ = neighbor->lastcall;
 }

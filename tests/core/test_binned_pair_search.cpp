@@ -160,7 +160,10 @@ Scene sorted_by_bins(const Scene& unsorted, double share_swapped, unsigned seed)
                    [&](int a, int b) { return unsorted.bin_of[a] < unsorted.bin_of[b]; });
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> any(0, unsorted.n() - 1);
-  for (int k = 0; k < share_swapped * unsorted.n(); ++k) std::swap(order[any(rng)], order[any(rng)]);
+  for (int k = 0; k < share_swapped * unsorted.n(); ++k) {
+    const int a = any(rng), b = any(rng);  // in this order: the scene must not depend on the compiler's
+    std::swap(order[a], order[b]);
+  }
   Scene sc = unsorted;
   for (int i = 0; i < sc.n(); ++i) {
     const int a = order[i];
