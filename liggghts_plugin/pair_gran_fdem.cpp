@@ -26,6 +26,8 @@ using namespace LAMMPS_NS;
 namespace {
 constexpr const char* kStyle = "pair_style gran (liggghts_fdem)";
 constexpr const char* kModel[] = {"model", "hooke/stiffness", "tangential", "history"};
+// How many spheres ahead the lean loop asks for the pages of a sphere's pairs.
+constexpr int kListsAhead = 4;
 }  // namespace
 
 PairGranFdem::PairGranFdem(LAMMPS* lmp) : PairGranProxy(lmp) {}
@@ -182,13 +184,19 @@ void PairGranFdem::lean_force_loop(int eflag, int vflag) {
     double* const hist_i = first_hist[i];
     const int* const jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    // The next sphere's contact history, requested now: its pairs are few and sparse in
-    // the history pages, too short a stream for the hardware prefetcher, and its load
-    // would otherwise wait on memory once the sample no longer fits the cache.
-    if (ii + 1 < inum) {
-      const double* const next = first_hist[ilist[ii + 1]];
-      __builtin_prefetch(next, 1);
-      __builtin_prefetch(next + 8, 1);
+    // The contact history, touch flags and neighbour list of the sphere kListsAhead on,
+    // requested now: a sphere's pairs are few and sparse in those pages, too short a
+    // stream for the hardware prefetcher, and their loads would otherwise wait on memory
+    // once the sample no longer fits the cache. One sphere takes some 30 ns here, a load
+    // from memory over 100 ns: 4 spheres ahead took the 8000-grain step in flow to 0.97x
+    // the time of 1 ahead with the history alone (docs/pair_gran_fdem.md).
+    if (ii + kListsAhead < inum) {
+      const int ahead = ilist[ii + kListsAhead];
+      const double* const hist = first_hist[ahead];
+      __builtin_prefetch(hist, 1);
+      __builtin_prefetch(hist + 8, 1);
+      __builtin_prefetch(first_flag[ahead], 1);
+      __builtin_prefetch(firstneigh[ahead]);
     }
     // The data of the spheres one lead ahead (measure_lead), every 8 spheres: the line of
     // their radii and masses, and the three lines of each of their rows of three.
