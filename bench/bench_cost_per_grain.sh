@@ -11,6 +11,10 @@
 # median of REPEAT rounds (default 3) with its range, and the median ns per sphere and
 # step. All sizes run the same steps with the same time step and rate, so the ratio is
 # that of the seconds per unit strain per grain.
+# LOOPS="lean packaged": every round also shears each state with LIGGGHTS's own force loop
+# of pair_style gran (`pair_modify fdem_loop packaged`, the same bits, docs/pair_gran_fdem.md)
+# and prints a table per loop: how LIGGGHTS's code grows on the same states and machine in
+# the same invocation (default LOOPS=lean).
 # Usage: bench/bench_cost_per_grain.sh [BUILD_DIR] [GRAIN_COUNTS] [STEPS]
 #   e.g. bench/bench_cost_per_grain.sh build "400 2000 8000" 6000   (KEEP=1 keeps the work
 #   directory)
@@ -21,6 +25,7 @@ BUILD=${1:-build}
 read -r -a SIZES <<< "${2:-400 2000 8000}"
 STEPS=${3:-6000}
 REPEAT=${REPEAT:-3}
+read -r -a LOOP_NAMES <<< "${LOOPS:-lean}"
 PRESHEAR=${PRESHEAR:-14000}
 D3=$([[ ${DISC:-0} -eq 1 ]] && echo 0 || echo 0.12)
 DRIVER="$BUILD/liggghts_plugin/liggghts_fdem"
@@ -47,27 +52,32 @@ for n in "${SIZES[@]}"; do
   echo "$(($(wc -l < "$dir/packing/circles.csv") - 1))" > "$dir/spheres"
 done
 
-# Loop time per grain and step of each size, round by round.
+# Loop time per grain and step of each size and loop, round by round.
 for k in $(seq "$REPEAT"); do
   for n in "${SIZES[@]}"; do
     dir=$WORK/n$n
-    "${MPI[@]}" -np 1 "$DRIVER" -in bench/in.bench_plugin -var resume "$dir/presheared.restart" \
-      -var out "$dir" -var dt "$(cat "$dir/dt")" -var stage shear -var styles 1 -var steps "$STEPS" \
-      -log "$dir/run$k.log" -screen none > /dev/null
-    grep 'Loop time' "$dir/run$k.log" | tail -1 | awk -v n="$n" -v s="$STEPS" '{print $4 / (n * s)}' \
-      >> "$dir/per_grain.txt"
+    for loop in "${LOOP_NAMES[@]}"; do
+      "${MPI[@]}" -np 1 "$DRIVER" -in bench/in.bench_plugin -var resume "$dir/presheared.restart" \
+        -var out "$dir" -var dt "$(cat "$dir/dt")" -var stage shear -var styles 1 -var steps "$STEPS" \
+        -var contact_loop "$loop" -log "$dir/$loop$k.log" -screen none > /dev/null
+      grep 'Loop time' "$dir/$loop$k.log" | tail -1 | awk -v n="$n" -v s="$STEPS" '{print $4 / (n * s)}' \
+        >> "$dir/per_grain_$loop.txt"
+    done
   done
 done
 
-first=$WORK/n${SIZES[0]}/per_grain.txt
 echo "shear in flow ($PRESHEAR steps in), D3 = $D3, $STEPS steps per case on 1 rank, $REPEAT rounds"
-printf '%8s %9s %16s %11s %13s\n' grains spheres ns/sphere-step per-grain ratio-range
-for n in "${SIZES[@]}"; do
-  dir=$WORK/n$n
-  paste -d ' ' "$dir/per_grain.txt" "$first" | awk '{print $1 / $2}' > "$dir/ratios.txt"
-  ns=$(awk -v n="$n" -v sp="$(cat "$dir/spheres")" '{print 1e9 * $1 * n / sp}' "$dir/per_grain.txt" | median)
-  r=$(median < "$dir/ratios.txt")
-  range=$(sort -g "$dir/ratios.txt" | awk 'NR == 1 {lo = $1} {hi = $1} END {printf "%.3f-%.3f", lo, hi}')
-  printf '%8d %9d %16.1f %11.3f %13s\n' "$n" "$(cat "$dir/spheres")" "$ns" "$r" "$range"
+for loop in "${LOOP_NAMES[@]}"; do
+  first=$WORK/n${SIZES[0]}/per_grain_$loop.txt
+  echo "force loop: $loop"
+  printf '%8s %9s %16s %11s %13s\n' grains spheres ns/sphere-step per-grain ratio-range
+  for n in "${SIZES[@]}"; do
+    dir=$WORK/n$n
+    paste -d ' ' "$dir/per_grain_$loop.txt" "$first" | awk '{print $1 / $2}' > "$dir/ratios_$loop.txt"
+    ns=$(awk -v n="$n" -v sp="$(cat "$dir/spheres")" '{print 1e9 * $1 * n / sp}' "$dir/per_grain_$loop.txt" | median)
+    r=$(median < "$dir/ratios_$loop.txt")
+    range=$(sort -g "$dir/ratios_$loop.txt" | awk 'NR == 1 {lo = $1} {hi = $1} END {printf "%.3f-%.3f", lo, hi}')
+    printf '%8d %9d %16.1f %11.3f %13s\n' "$n" "$(cat "$dir/spheres")" "$ns" "$r" "$range"
+  done
 done
-echo "per-grain = loop time per grain and step / that of ${SIZES[0]} grains in the same round"
+echo "per-grain = loop time per grain and step / that of ${SIZES[0]} grains with the same loop in the same round"
