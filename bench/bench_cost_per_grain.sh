@@ -10,7 +10,11 @@
 # each size's loop time per grain and step over the first size's. Prints, per size, the
 # median of REPEAT rounds (default 3) with its range, and the median ns per sphere and
 # step. All sizes run the same steps with the same time step and rate, so the ratio is
-# that of the seconds per unit strain per grain.
+# that of the seconds per unit strain per grain. Also per size: the neighbour lists' ns
+# per sphere and step (LIGGGHTS's "Neigh time", median), and `lists-at-first`, the
+# per-grain ratio the round would give if the lists cost per sphere and step what they
+# cost at the first size (the rest of the step as measured): how much of the growth the
+# lists hold, since they are rebuilt more often in a larger sample.
 # LOOPS="lean packaged": every round also shears each state with LIGGGHTS's own force loop
 # of pair_style gran (`pair_modify fdem_loop packaged`, the same bits, docs/pair_gran_fdem.md)
 # and prints a table per loop: how LIGGGHTS's code grows on the same states and machine in
@@ -62,22 +66,35 @@ for k in $(seq "$REPEAT"); do
         -var contact_loop "$loop" -log "$dir/$loop$k.log" -screen none > /dev/null
       grep 'Loop time' "$dir/$loop$k.log" | tail -1 | awk -v n="$n" -v s="$STEPS" '{print $4 / (n * s)}' \
         >> "$dir/per_grain_$loop.txt"
+      grep '^Neigh time' "$dir/$loop$k.log" | tail -1 | awk -v n="$n" -v s="$STEPS" '{print $5 / (n * s)}' \
+        >> "$dir/lists_per_grain_$loop.txt"
     done
   done
 done
 
 echo "shear in flow ($PRESHEAR steps in), D3 = $D3, $STEPS steps per case on 1 rank, $REPEAT rounds"
 for loop in "${LOOP_NAMES[@]}"; do
-  first=$WORK/n${SIZES[0]}/per_grain_$loop.txt
+  dir0=$WORK/n${SIZES[0]}
   echo "force loop: $loop"
-  printf '%8s %9s %16s %11s %13s\n' grains spheres ns/sphere-step per-grain ratio-range
+  printf '%8s %9s %16s %11s %13s %9s %15s\n' grains spheres ns/sphere-step per-grain ratio-range \
+    lists-ns lists-at-first
   for n in "${SIZES[@]}"; do
     dir=$WORK/n$n
-    paste -d ' ' "$dir/per_grain_$loop.txt" "$first" | awk '{print $1 / $2}' > "$dir/ratios_$loop.txt"
+    paste -d ' ' "$dir/per_grain_$loop.txt" "$dir0/per_grain_$loop.txt" | awk '{print $1 / $2}' \
+      > "$dir/ratios_$loop.txt"
+    # Per round: this size's step with its lists' cost per sphere replaced by the first size's.
+    paste -d ' ' "$dir/per_grain_$loop.txt" "$dir/lists_per_grain_$loop.txt" \
+      "$dir0/per_grain_$loop.txt" "$dir0/lists_per_grain_$loop.txt" |
+      awk -v g="$n" -v sp="$(cat "$dir/spheres")" -v g0="${SIZES[0]}" -v sp0="$(cat "$dir0/spheres")" \
+        '{print ($1 - $2 + $4 * (g0 / sp0) * (sp / g)) / $3}' > "$dir/lists_at_first_$loop.txt"
     ns=$(awk -v n="$n" -v sp="$(cat "$dir/spheres")" '{print 1e9 * $1 * n / sp}' "$dir/per_grain_$loop.txt" | median)
+    lists=$(awk -v n="$n" -v sp="$(cat "$dir/spheres")" '{print 1e9 * $1 * n / sp}' \
+      "$dir/lists_per_grain_$loop.txt" | median)
     r=$(median < "$dir/ratios_$loop.txt")
     range=$(sort -g "$dir/ratios_$loop.txt" | awk 'NR == 1 {lo = $1} {hi = $1} END {printf "%.3f-%.3f", lo, hi}')
-    printf '%8d %9d %16.1f %11.3f %13s\n' "$n" "$(cat "$dir/spheres")" "$ns" "$r" "$range"
+    printf '%8d %9d %16.1f %11.3f %13s %9.2f %15.3f\n' "$n" "$(cat "$dir/spheres")" "$ns" "$r" "$range" \
+      "$lists" "$(median < "$dir/lists_at_first_$loop.txt")"
   done
 done
 echo "per-grain = loop time per grain and step / that of ${SIZES[0]} grains with the same loop in the same round"
+echo "lists-at-first = the same, with the lists' time per sphere and step that of ${SIZES[0]} grains (median over the rounds)"
