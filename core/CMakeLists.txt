@@ -15,3 +15,7 @@ add_library(fdem_core STATIC ${FDEM_CORE_SOURCES})
 target_include_directories(fdem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fdem_core PUBLIC fdem_core_exact Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_options(fdem_core PRIVATE -Wall -Wextra)
+# The vector test of the list build must round as the one-at-a-time test (and LAMMPS)
+# does: no fused multiply-adds (core/binned_pair_search.cpp).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/binned_pair_search.cpp PROPERTIES
+                            COMPILE_OPTIONS -ffp-contract=off)

@@ -1,5 +1,9 @@
 #include "core/binned_pair_search.h"
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 namespace fdem {
 
 void sort_into_bin_rows(int n, int n_bins, const int* bin_of, const double* x3,
@@ -26,15 +30,98 @@ void sort_into_bin_rows(int n, int n_bins, const int* bin_of, const double* x3,
   }
 }
 
+namespace {
+
+// The rows a run's candidates are read from.
+struct Candidates {
+  const int* atom;
+  const double *x, *y, *z, *radius;
+  const int* key;
+};
+
+// The atom whose pairs are sought.
+struct Atom {
+  int i, key;
+  double x, y, z, radius;
+};
+
+int test_run_one_at_a_time(const Candidates& c, int begin, int end, const Atom& a, const PairReach& reach,
+                           int* neighbours, unsigned char* touching, int n) {
+  const double skin = reach.skin, factor = reach.contact_distance_factor;
+  for (int r = begin; r < end; ++r) {
+    // LAMMPS's expressions, in its order of operations.
+    const double delx = a.x - c.x[r], dely = a.y - c.y[r], delz = a.z - c.z[r];
+    const double rsq = delx * delx + dely * dely + delz * delz;
+    const double radsum = (a.radius + c.radius[r]) * factor;
+    const double cutsq = (radsum + skin) * (radsum + skin);
+    neighbours[n] = c.atom[r];
+    touching[n] = rsq < radsum * radsum;
+    n += (c.atom[r] > a.i) & (rsq <= cutsq) & (c.key[r] != a.key);
+  }
+  return n;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define FDEM_RUN_TEST_AVX512 1
+// The same expressions on eight candidates per instruction; the kept atoms and their
+// overlap flags are packed in order (compressed). The file is compiled with -ffp-contract=off, so that no
+// multiply and add is fused into one rounding here (the one-at-a-time test, for x86-64
+// without FMA, has none).
+__attribute__((target("avx512f,avx512vl"))) int test_run_avx512(
+    const Candidates& c, int begin, int end, const Atom& a, const PairReach& reach, int* neighbours,
+    unsigned char* touching, int n) {
+  const __m512d xi = _mm512_set1_pd(a.x), yi = _mm512_set1_pd(a.y), zi = _mm512_set1_pd(a.z);
+  const __m512d radius_i = _mm512_set1_pd(a.radius), factor = _mm512_set1_pd(reach.contact_distance_factor);
+  const __m512d skin = _mm512_set1_pd(reach.skin);
+  const __m256i index_i = _mm256_set1_epi32(a.i), key_i = _mm256_set1_epi32(a.key);
+  for (int r = begin; r < end; r += 8) {
+    // The last eight or fewer: masked loads read nothing beyond the run.
+    const __mmask8 in_run = end - r >= 8 ? 0xFF : static_cast<__mmask8>((1u << (end - r)) - 1);
+    const __m512d delx = _mm512_sub_pd(xi, _mm512_maskz_loadu_pd(in_run, c.x + r));
+    const __m512d dely = _mm512_sub_pd(yi, _mm512_maskz_loadu_pd(in_run, c.y + r));
+    const __m512d delz = _mm512_sub_pd(zi, _mm512_maskz_loadu_pd(in_run, c.z + r));
+    const __m512d rsq = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(delx, delx), _mm512_mul_pd(dely, dely)),
+                                      _mm512_mul_pd(delz, delz));
+    const __m512d radsum =
+        _mm512_mul_pd(_mm512_add_pd(radius_i, _mm512_maskz_loadu_pd(in_run, c.radius + r)), factor);
+    const __m512d reach_r = _mm512_add_pd(radsum, skin);
+    const __mmask8 overlaps = _mm512_cmp_pd_mask(rsq, _mm512_mul_pd(radsum, radsum), _CMP_LT_OQ);
+    const __mmask8 in_reach = _mm512_cmp_pd_mask(rsq, _mm512_mul_pd(reach_r, reach_r), _CMP_LE_OQ);
+    const __m256i atom = _mm256_maskz_loadu_epi32(in_run, c.atom + r);
+    const __m256i key = _mm256_maskz_loadu_epi32(in_run, c.key + r);
+    const __mmask8 keep = in_run & in_reach & _mm256_cmpgt_epi32_mask(atom, index_i) &
+                          _mm256_cmpneq_epi32_mask(key, key_i);
+    // Packed in a register and stored whole (the slack takes the lanes beyond the kept
+    // ones): a compressing store to memory is much slower on AMD's processors.
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(neighbours + n), _mm256_maskz_compress_epi32(keep, atom));
+    const __m256i flags = _mm256_maskz_compress_epi32(keep, _mm256_maskz_set1_epi32(overlaps, 1));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(touching + n), _mm256_maskz_cvtepi32_epi8(0xFF, flags));
+    n += __builtin_popcount(keep);
+  }
+  return n;
+}
+#endif
+
+}  // namespace
+
+bool run_test_is_vectorised() {
+#ifdef FDEM_RUN_TEST_AVX512
+  static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
+  return avx512;
+#else
+  return false;
+#endif
+}
+
 int near_atoms_above(const BinRows& rows, int i, const double xi[3], double radius_i, int key_i,
                      int bin_i, const int* stencil, int n_stencil, const PairReach& reach,
-                     int* neighbours, unsigned char* touching) {
-  const int* const atom = rows.atom.data();
-  const double *const x = rows.x.data(), *const y = rows.y.data(), *const z = rows.z.data();
-  const double* const rad = rows.radius.data();
-  const int* const key = rows.key.data();
-  const double xtmp = xi[0], ytmp = xi[1], ztmp = xi[2];
-  const double skin = reach.skin, factor = reach.contact_distance_factor;
+                     int* neighbours, unsigned char* touching, RunTest test) {
+  const Candidates c{rows.atom.data(), rows.x.data(), rows.y.data(), rows.z.data(), rows.radius.data(),
+                     rows.key.data()};
+  const Atom a{i, key_i, xi[0], xi[1], xi[2], radius_i};
+#ifdef FDEM_RUN_TEST_AVX512
+  const bool eight = test == RunTest::fastest && run_test_is_vectorised();
+#endif
   int n = 0;
   // Offsets that step by one bin are neighbouring rows of the sorted atoms: walked as one
   // run, in the same order (LAMMPS's stencils step the x bin fastest). The few bins of a
@@ -44,6 +131,7 @@ int near_atoms_above(const BinRows& rows, int i, const double xi[3], double radi
   // sorts the atoms by rows of bins, so the bins below and to the left of i's hold lower
   // indices, and their candidates, half of all, would fail the test.
   const int* const start = rows.start.data();
+  const int* const atom = c.atom;
   for (int k = 0; k < n_stencil;) {
     int last = k;
     while (last + 1 < n_stencil && stencil[last + 1] == stencil[last] + 1) ++last;
@@ -53,16 +141,11 @@ int near_atoms_above(const BinRows& rows, int i, const double xi[3], double radi
     while (last_bin >= first_bin && (start[last_bin + 1] == start[last_bin] || atom[start[last_bin + 1] - 1] <= i))
       --last_bin;
     const int begin = start[first_bin], end = first_bin <= last_bin ? start[last_bin + 1] : begin;
-    for (int r = begin; r < end; ++r) {
-      // LAMMPS's expressions, in its order of operations.
-      const double delx = xtmp - x[r], dely = ytmp - y[r], delz = ztmp - z[r];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radsum = (radius_i + rad[r]) * factor;
-      const double cutsq = (radsum + skin) * (radsum + skin);
-      neighbours[n] = atom[r];
-      touching[n] = rsq < radsum * radsum;
-      n += (atom[r] > i) & (rsq <= cutsq) & (key[r] != key_i);
-    }
+#ifdef FDEM_RUN_TEST_AVX512
+    if (eight) n = test_run_avx512(c, begin, end, a, reach, neighbours, touching, n);
+    else
+#endif
+      n = test_run_one_at_a_time(c, begin, end, a, reach, neighbours, touching, n);
     k = last + 1;
   }
   return n;

@@ -13,7 +13,8 @@
 // candidate, and tests every j <= i before skipping it. Here each bin is a contiguous row
 // of copies of its atoms' coordinates, radii and exclusion keys, and the bins of a stencil
 // row are one run of rows: the candidates stream from memory, and the test of a candidate
-// (j > i included) has no branch.
+// (j > i included) has no branch, eight candidates at a time where the processor has
+// AVX-512.
 #include <vector>
 
 namespace fdem {
@@ -39,13 +40,25 @@ struct PairReach {
   double contact_distance_factor = 1.0;
 };
 
+// How the candidates of a run of rows are tested: eight at a time with the processor's
+// AVX-512 instructions where it has them (the same operations on each candidate, in the
+// same order, so the same pairs and flags), or one at a time.
+enum class RunTest { fastest, one_at_a_time };
+
+// Whether RunTest::fastest tests eight candidates at a time on this processor.
+bool run_test_is_vectorised();
+
+// Room the output arrays of near_atoms_above need beyond the rows of the stencil's bins:
+// a vector test stores eight candidates' atoms and flags at once.
+constexpr int kRunTestSlack = 8;
+
 // The atoms j > i of the bins bin_i + stencil[0 .. n_stencil), in the build's order, that
 // pass the reach test and are not excluded from i: written to neighbours[0 .. n), n
 // returned, and touching[m] = 1 where the pair overlaps (rsq < radsum², where LAMMPS
 // carries a pair's contact history over). Both arrays need room for every row of the
-// stencil's bins.
+// stencil's bins plus kRunTestSlack.
 int near_atoms_above(const BinRows& rows, int i, const double xi[3], double radius_i, int key_i,
                      int bin_i, const int* stencil, int n_stencil, const PairReach& reach,
-                     int* neighbours, unsigned char* touching);
+                     int* neighbours, unsigned char* touching, RunTest test = RunTest::fastest);
 
 }  // namespace fdem

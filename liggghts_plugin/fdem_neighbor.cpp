@@ -66,8 +66,8 @@ void FdemNeighbor::granular_rows_no_newton(NeighList* list) {
   fill_exclusion_keys(nall);
   fdem::sort_into_bin_rows(nall, mbins, bin_of_.data(), nall > 0 ? x[0] : nullptr, radius,
                            key_.data(), rows_);
-  neighbours_.resize(static_cast<std::size_t>(nall) + 1);
-  touching_.resize(static_cast<std::size_t>(nall) + 1);
+  neighbours_.resize(static_cast<std::size_t>(nall) + fdem::kRunTestSlack);
+  touching_.resize(static_cast<std::size_t>(nall) + fdem::kRunTestSlack);
   const fdem::PairReach reach{skin, contactDistanceFactor};
 
   int* ilist = list->ilist;

@@ -68,31 +68,38 @@ std::vector<std::pair<int, bool>> linked_walk(const Scene& sc, int i, const fdem
   return found;
 }
 
-// near_atoms_above for every atom of the scene: its pairs and overlap flags.
-std::vector<std::vector<std::pair<int, bool>>> row_walks(const Scene& sc, const fdem::PairReach& reach) {
+// near_atoms_above for every atom of the scene: its pairs and overlap flags. The output
+// arrays are exactly as large as the function asks, so that a write beyond them is a
+// heap overflow for the sanitizer build.
+std::vector<std::vector<std::pair<int, bool>>> row_walks(const Scene& sc, const fdem::PairReach& reach,
+                                                         fdem::RunTest test) {
   fdem::BinRows rows;
   fdem::sort_into_bin_rows(sc.n(), sc.mx * sc.my * sc.mz, sc.bin_of.data(), sc.x3.data(), sc.radius.data(),
                            sc.key.data(), rows);
-  std::vector<int> neighbours(sc.n() + 1);
-  std::vector<unsigned char> touching(sc.n() + 1);
+  std::vector<int> neighbours(sc.n() + fdem::kRunTestSlack);
+  std::vector<unsigned char> touching(sc.n() + fdem::kRunTestSlack);
   std::vector<std::vector<std::pair<int, bool>>> walks(sc.n());
   for (int i = 0; i < sc.n(); ++i) {
     const int n = fdem::near_atoms_above(rows, i, &sc.x3[3 * i], sc.radius[i], sc.key[i], sc.bin_of[i],
                                          sc.stencil.data(), static_cast<int>(sc.stencil.size()), reach,
-                                         neighbours.data(), touching.data());
+                                         neighbours.data(), touching.data(), test);
     for (int m = 0; m < n; ++m) walks[i].emplace_back(neighbours[m], touching[m] != 0);
   }
   return walks;
 }
 
-// Every atom's walk over the rows against its linked walk; returns how many pairs were
-// found and how many of them overlap.
+// Every atom's walk over the rows, with the candidates tested one at a time and with the
+// fastest test of this processor (eight at a time with AVX-512), against its linked walk;
+// returns how many pairs were found and how many of them overlap.
 std::pair<long, long> expect_linked_walks(const Scene& sc, const fdem::PairReach& reach, const char* what) {
-  const auto walks = row_walks(sc, reach);
+  const auto one = row_walks(sc, reach, fdem::RunTest::one_at_a_time);
+  const auto fastest = row_walks(sc, reach, fdem::RunTest::fastest);
+  const char* fastest_name = fdem::run_test_is_vectorised() ? "eight at a time" : "one at a time";
   long pairs = 0, touches = 0;
   for (int i = 0; i < sc.n(); ++i) {
     const auto expected = linked_walk(sc, i, reach);
-    EXPECT_EQ(walks[i], expected) << what << ": atom " << i;
+    EXPECT_EQ(one[i], expected) << what << ", one at a time: atom " << i;
+    EXPECT_EQ(fastest[i], expected) << what << ", " << fastest_name << ": atom " << i;
     pairs += static_cast<long>(expected.size());
     for (const auto& p : expected) touches += p.second;
   }
