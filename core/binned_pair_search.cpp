@@ -2,6 +2,7 @@
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
+#define FDEM_RUN_TEST_AVX512 1
 #endif
 
 namespace fdem {
@@ -61,12 +62,11 @@ int test_run_one_at_a_time(const Candidates& c, int begin, int end, const Atom& 
   return n;
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#define FDEM_RUN_TEST_AVX512 1
+#ifdef FDEM_RUN_TEST_AVX512
 // The same expressions on eight candidates per instruction; the kept atoms and their
-// overlap flags are packed in order (compressed). The file is compiled with -ffp-contract=off, so that no
-// multiply and add is fused into one rounding here (the one-at-a-time test, for x86-64
-// without FMA, has none).
+// overlap flags are packed in order (compressed). The file is compiled with
+// -ffp-contract=off, so that no multiply and add is fused into one rounding here (the
+// one-at-a-time test, for x86-64 without FMA, has none).
 __attribute__((target("avx512f,avx512vl"))) int test_run_avx512(
     const Candidates& c, int begin, int end, const Atom& a, const PairReach& reach, int* neighbours,
     unsigned char* touching, int n) {
